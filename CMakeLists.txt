@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(ersa_sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(ERSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ERSA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ERSA_BUILD_BENCH "Build the benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(ERSA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+# Where the program finds assets, scenarios and test data when run from the build tree.
+set(ERSA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_compile_definitions(ERSA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Dependencies point one way: headless -> study -> operator -> (world, render, perception)
+# -> robot -> ersa. Each directory owns its CMakeLists.txt; a missing one is skipped so that
+# parts can land one at a time.
+foreach(dir sim/ersa sim/robot sim/world sim/render sim/perception sim/operator study headless)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(ERSA_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+  foreach(dir ersa robot world render perception operator study headless)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
+      add_subdirectory(tests/${dir})
+    endif()
+  endforeach()
+endif()
+
+if(ERSA_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

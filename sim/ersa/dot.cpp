@@ -1,0 +1,98 @@
+#include "ersa/dot.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace ersa {
+
+const char* update_colour(UpdateKind kind) {
+  // Fig. 2: object-relative red, save cyan, absolute green, restore magenta, relative blue.
+  switch (kind) {
+    case UpdateKind::Absolute: return "#2e9e3e";
+    case UpdateKind::Relative: return "#2b5fd9";
+    case UpdateKind::RelativeToObject: return "#d62728";
+    case UpdateKind::Save: return "#17becf";
+    case UpdateKind::Restore: return "#c41fc4";
+  }
+  return "black";
+}
+
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", std::abs(v) < 5e-4 ? 0.0 : v);
+  return buf;
+}
+
+std::string update_label(const Program& p, const Transition& t, ToolState tool_before_known, bool tool_known) {
+  const Update& u = t.update;
+  const auto& X = u.p_bar.X_world_tcp;
+  const Eigen::Vector3d x = X.translation();
+  const std::string xyz = "(" + fmt(x.x()) + ", " + fmt(x.y()) + ", " + fmt(x.z()) + ")";
+  const std::string tool = std::string(to_string(u.p_bar.tool));
+  switch (u.kind) {
+    case UpdateKind::Absolute: return "p <- " + xyz + " [" + tool + "]";
+    case UpdateKind::Relative:
+      if (u.is_identity_relative()) {
+        if (tool_known && u.p_bar.tool == tool_before_known) return "link";
+        return "gripper " + tool;
+      }
+      return "p <- p * " + xyz + " [" + tool + "]";
+    case UpdateKind::RelativeToObject: return "p <- p_b * " + xyz + " [" + tool + "]";
+    case UpdateKind::Save: return "d" + std::to_string(u.variable) + " <- p";
+    case UpdateKind::Restore: return "p <- d" + std::to_string(u.variable);
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string program_to_dot(const Program& p) {
+  std::ostringstream o;
+  o << "digraph \"" << escape(p.name().empty() ? "ersa" : p.name()) << "\" {\n";
+  o << "  rankdir=LR;\n  node [shape=circle, fontname=\"Helvetica\", fontsize=11];\n";
+  o << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
+  o << "  __start [shape=point, width=0.08];\n";
+  for (StateId q = 0; q < static_cast<StateId>(p.states().size()); ++q) {
+    o << "  s" << q << " [label=\"" << escape(p.states()[q].name) << "\"";
+    if (p.is_final(q)) o << ", shape=doublecircle";
+    o << "];\n";
+  }
+  if (p.valid_state(p.initial_state())) o << "  __start -> s" << p.initial_state() << ";\n";
+
+  // Tool state on entry to each state, where every incoming move agrees (to tell a link from a
+  // gripper toggle, which are both identity relative updates).
+  const auto& ts = p.transitions();
+  for (TransitionId id = 0; id < static_cast<TransitionId>(ts.size()); ++id) {
+    const Transition& t = ts[id];
+    if (!p.valid_state(t.from) || !p.valid_state(t.to)) continue;
+    bool tool_known = false;
+    ToolState tool_before = ToolState::Open;
+    for (const Transition& in : ts) {
+      if (in.to != t.from || in.update.kind == UpdateKind::Save || in.update.is_identity_relative()) continue;
+      if (in.update.kind == UpdateKind::Restore) { tool_known = false; break; }
+      if (!tool_known) tool_known = true, tool_before = in.update.p_bar.tool;
+      else if (tool_before != in.update.p_bar.tool) { tool_known = false; break; }
+    }
+    std::string label = update_label(p, t, tool_before, tool_known);
+    if (t.input.kind != InputKind::Epsilon) label = p.describe_input(t.input) + ": " + label;
+    const bool link = label.size() >= 4 && label.compare(label.size() - 4, 4, "link") == 0;
+    o << "  s" << t.from << " -> s" << t.to << " [label=\"" << escape(label) << "\", color=\"" << update_colour(t.update.kind)
+      << "\", fontcolor=\"" << update_colour(t.update.kind) << "\"" << (link ? ", style=dashed" : "") << "];\n";
+  }
+  o << "}\n";
+  return o.str();
+}
+
+}  // namespace ersa
