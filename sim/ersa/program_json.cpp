@@ -38,7 +38,8 @@ AcceptanceRegion read_region(const json& j, const std::string& path) {
     ConeRegion c;
     c.bearing_camera = jf::vector3(jf::member(j, path, "bearing"), path + "/bearing");
     if (c.bearing_camera.norm() < 1e-9) jf::fail(path + "/bearing", "bearing must not be the zero vector");
-    c.bearing_camera.normalize();
+    // Keep a unit vector as written (exact round trip); normalise only what is visibly off.
+    if (std::abs(c.bearing_camera.norm() - 1.0) > 1e-12) c.bearing_camera.normalize();
     c.half_angle = jf::number(jf::member(j, path, "half_angle"), path + "/half_angle");
     if (c.half_angle <= 0.0 || c.half_angle >= M_PI) jf::fail(path + "/half_angle", "half_angle must be in (0, pi) rad");
     c.range_min = jf::number(jf::member(j, path, "range_min"), path + "/range_min");
@@ -181,6 +182,8 @@ Expected<Program> parse_program_json(const std::string& text, const std::string&
     root = json::parse(text);
   } catch (const json::parse_error& e) {
     return make_error(source + ": malformed JSON at " + jf::line_column(text, e.byte) + ": " + e.what());
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    return make_error(source + ": malformed JSON: " + e.what());
   }
   try {
     return read_program(root);

@@ -1,0 +1,215 @@
+#!/usr/bin/env python3
+"""Writes dip_or_place.json, the reference ERSA for the study task, from the cell's planned layout.
+
+The reference program is what a competent participant teaches (DESIGN.md, "reference automaton"):
+observe; branch on the object type; dip branch: object-relative pick, save, absolute dip moves,
+restore, release, back to observe; place branch: object-relative pick, go to the rightmost cross,
+loop of relative moves while the cross is occupied, place, back to observe.
+
+Numbers come from scenarios/dip_or_place.yaml (layout) and assets/robot/lwr4_2f85.urdf (camera
+mount). Rerun after changing either:  python3 scenarios/programs/make_dip_or_place.py
+Only the standard library is used; output is deterministic.
+"""
+import json
+import math
+import os
+
+# --- layout (world frame: origin at the robot base on the table top, z up) ---------------
+OBSERVE = (0.50, 0.05, 0.50)          # TCP above the arrival rectangle, gripper down
+RECT_CENTRE = (0.50, 0.05)
+CONTAINER = (0.35, 0.40)              # centre of the green container
+RIM_Z = 0.10                          # container rim height
+CROSS_RIGHTMOST = (0.30, -0.30)
+CROSS_STEP_Y = -0.10                  # next cross to the left (operator's left is -y)
+DIP_HALF_HEIGHT = 0.03                # red cylinder, 60 mm tall; object frame at its centre
+PLACE_HALF_HEIGHT = 0.02              # blue cube, 40 mm
+GRASP_ABOVE_CENTRE = 0.005            # TCP 5 mm above the object's centre: pads clear the table
+APPROACH = 0.10                       # pre-grasp height above the grasp pose
+LIFT = 0.15
+DIP_TCP_Z = RIM_Z - 0.04 + DIP_HALF_HEIGHT + GRASP_ABOVE_CENTRE  # cylinder bottom 40 mm below the rim
+ABOVE_CONTAINER_Z = 0.25
+CROSS_CHECK_Z = 0.185                 # TCP height when looking at a cross (cube held)
+PLACE_CLEARANCE = 0.002
+
+# --- camera mount (assets/robot/lwr4_2f85.urdf): X_tcp_camera -----------------------------
+# gripper_base -> tcp: (0, 0, 0.13); gripper_base -> camera optical: (0.06, 0, 0.0675 + 0.0125), yaw +90 deg
+P_TCP_CAMERA = (0.06, 0.0, 0.08 - 0.13)
+YAW_TCP_CAMERA = math.pi / 2
+
+CONE_HALF_ANGLE = math.radians(20.0)
+
+
+def mat_mul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def mat_vec(a, v):
+    return [sum(a[i][k] * v[k] for k in range(3)) for i in range(3)]
+
+
+def transpose(a):
+    return [[a[j][i] for j in range(3)] for i in range(3)]
+
+
+def rot_x(t):
+    c, s = math.cos(t), math.sin(t)
+    return [[1, 0, 0], [0, c, -s], [0, s, c]]
+
+
+def rot_z(t):
+    c, s = math.cos(t), math.sin(t)
+    return [[c, -s, 0], [s, c, 0], [0, 0, 1]]
+
+
+R_DOWN = rot_x(math.pi)               # TCP z (approach) pointing down
+Q_DOWN = {"w": 0.0, "x": 1.0, "y": 0.0, "z": 0.0}
+Q_IDENTITY = {"w": 1.0, "x": 0.0, "y": 0.0, "z": 0.0}
+
+
+def r6(v):
+    return [round(x, 6) + 0.0 for x in v]
+
+
+def pose(position, orientation, tool):
+    return {"position": r6(position), "orientation": orientation, "tool": tool}
+
+
+def camera_at(tcp_position):
+    p = [tcp_position[i] + mat_vec(R_DOWN, P_TCP_CAMERA)[i] for i in range(3)]
+    return p, mat_mul(R_DOWN, rot_z(YAW_TCP_CAMERA))
+
+
+def cone(tcp_position, object_position, band=(0.65, 1.4)):
+    p_cam, R_cam = camera_at(tcp_position)
+    v = mat_vec(transpose(R_cam), [object_position[i] - p_cam[i] for i in range(3)])
+    r = math.sqrt(sum(x * x for x in v))
+    return {"type": "cone", "bearing": r6([x / r for x in v]), "half_angle": round(CONE_HALF_ANGLE, 6),
+            "range_min": round(band[0] * r, 4), "range_max": round(band[1] * r, 4)}
+
+
+states, transitions = [], []
+
+
+def state(name, position):
+    states.append({"name": name, "taught_position": r6(position)})
+    return name
+
+
+def move(frm, to, update, inp="epsilon"):
+    transitions.append({"from": frm, "to": to, "input": inp, "update": update})
+
+
+def absolute(position, tool):
+    return {"kind": "absolute", "pose": pose(position, Q_DOWN, tool)}
+
+
+def relative(dx, dy, dz, tool):  # offset in the TCP frame (z = approach = down here)
+    return {"kind": "relative", "pose": pose((dx, dy, dz), Q_IDENTITY, tool)}
+
+
+def object_relative(dz, tool):  # TCP above the object's centre by dz, gripper down
+    return {"kind": "relative_to_object", "pose": pose((0, 0, dz), Q_DOWN, tool)}
+
+
+def up(position, dz):
+    return (position[0], position[1], position[2] + dz)
+
+
+obs = OBSERVE
+dip_obj = (RECT_CENTRE[0], RECT_CENTRE[1], DIP_HALF_HEIGHT)
+place_obj = (RECT_CENTRE[0], RECT_CENTRE[1], PLACE_HALF_HEIGHT)
+
+state("start", obs)
+state("observe", obs)
+move("start", "observe", absolute(obs, "open"))
+
+inputs = [
+    {"name": "dip_object", "conditions": [{"object_class": "dip", "region": cone(obs, dip_obj), "reference_yaw": 0.0}]},
+    {"name": "place_object", "conditions": [{"object_class": "place", "region": cone(obs, place_obj), "reference_yaw": 0.0}]},
+]
+
+# Dip branch.
+g = up(dip_obj, GRASP_ABOVE_CENTRE)
+state("dip_above", up(g, APPROACH))
+move("observe", "dip_above", object_relative(GRASP_ABOVE_CENTRE + APPROACH, "open"), "dip_object")
+state("dip_at", g)
+move("dip_above", "dip_at", relative(0, 0, APPROACH, "open"))
+state("dip_closed", g)
+move("dip_at", "dip_closed", relative(0, 0, 0, "closed"))
+state("dip_saved", g)
+move("dip_closed", "dip_saved", {"kind": "save", "variable": 1})
+state("dip_lifted", up(g, LIFT))
+move("dip_saved", "dip_lifted", relative(0, 0, -LIFT, "closed"))
+over = (CONTAINER[0], CONTAINER[1], ABOVE_CONTAINER_Z)
+state("dip_over_container", over)
+move("dip_lifted", "dip_over_container", absolute(over, "closed"))
+dip = (CONTAINER[0], CONTAINER[1], DIP_TCP_Z)
+state("dip_in_container", dip)
+move("dip_over_container", "dip_in_container", absolute(dip, "closed"))
+state("dip_out", over)
+move("dip_in_container", "dip_out", absolute(over, "closed"))
+via = (RECT_CENTRE[0], RECT_CENTRE[1], 0.20)
+state("dip_via", via)
+move("dip_out", "dip_via", absolute(via, "closed"))
+state("dip_restored", g)
+move("dip_via", "dip_restored", {"kind": "restore", "variable": 1})
+state("dip_released", g)
+move("dip_restored", "dip_released", relative(0, 0, 0, "open"))
+state("dip_clear", up(g, LIFT))
+move("dip_released", "dip_clear", relative(0, 0, -LIFT, "open"))
+state("dip_home", obs)
+move("dip_clear", "dip_home", absolute(obs, "open"))
+move("dip_home", "observe", relative(0, 0, 0, "open"))  # link (circle gesture)
+
+# Place branch.
+g = up(place_obj, GRASP_ABOVE_CENTRE)
+state("place_above", up(g, APPROACH))
+move("observe", "place_above", object_relative(GRASP_ABOVE_CENTRE + APPROACH, "open"), "place_object")
+state("place_at", g)
+move("place_above", "place_at", relative(0, 0, APPROACH, "open"))
+state("place_closed", g)
+move("place_at", "place_closed", relative(0, 0, 0, "closed"))
+state("place_lifted", up(g, LIFT))
+move("place_closed", "place_lifted", relative(0, 0, -LIFT, "closed"))
+check = (CROSS_RIGHTMOST[0], CROSS_RIGHTMOST[1], CROSS_CHECK_Z)
+state("cross_check", check)
+move("place_lifted", "cross_check", absolute(check, "closed"))
+occupant = (CROSS_RIGHTMOST[0], CROSS_RIGHTMOST[1], PLACE_HALF_HEIGHT)
+inputs.append({"name": "cross_occupied",
+               "conditions": [{"object_class": "place", "region": cone(check, occupant), "reference_yaw": 0.0}]})
+nxt = (check[0], check[1] + CROSS_STEP_Y, check[2])
+state("cross_next", nxt)
+# TCP y is world -y when the gripper points down: one cross to the left is +0.10 in the TCP frame.
+move("cross_check", "cross_next", relative(0, -CROSS_STEP_Y, 0, "closed"), "cross_occupied")
+move("cross_next", "cross_check", relative(0, 0, 0, "closed"))  # link: loop back
+drop = CROSS_CHECK_Z - (PLACE_HALF_HEIGHT + GRASP_ABOVE_CENTRE + PLACE_CLEARANCE)
+at = (check[0], check[1], check[2] - drop)
+state("cross_at", at)
+move("cross_check", "cross_at", relative(0, 0, drop, "closed"), "s0")
+state("cross_released", at)
+move("cross_at", "cross_released", relative(0, 0, 0, "open"))
+state("cross_clear", up(at, LIFT))
+move("cross_released", "cross_clear", relative(0, 0, -LIFT, "open"))
+state("place_home", obs)
+move("cross_clear", "place_home", absolute(obs, "open"))
+move("place_home", "observe", relative(0, 0, 0, "open"))  # link (circle gesture)
+
+program = {
+    "format": "ersa-program",
+    "version": 1,
+    "name": "dip_or_place",
+    "description": "Reference automaton of the study task: dip red cylinders and put them back at their pickup "
+                   "pose; place blue cubes on the first free cross from the right. Generated by "
+                   "make_dip_or_place.py from the planned cell layout.",
+    "variables": 1,
+    "initial_state": "start",
+    "states": states,
+    "inputs": inputs,
+    "transitions": transitions,
+}
+
+out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dip_or_place.json")
+with open(out, "w") as f:
+    json.dump(program, f, indent=2)
+    f.write("\n")
+print(out)

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Exit codes and messages of `ersa validate` and `ersa dot` on good, invalid and broken input.
+set -u
+ersa="$1"; root="$2"; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0
+expect() {  # expect CODE DESCRIPTION -- command...
+  local want=$1 what=$2; shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
+  if [ "$got" != "$want" ]; then echo "FAIL: $what: exit $got, want $want"; cat "$tmp/out" "$tmp/err"; fail=1;
+  else echo "ok: $what"; fi
+}
+ref="$root/scenarios/programs/dip_or_place.json"
+expect 0 "reference program is valid" -- "$ersa" validate "$ref"
+expect 0 "--json" -- "$ersa" validate --json "$ref"
+/usr/bin/python3 -c "import json,sys; d=json.load(open('$tmp/out')); sys.exit(0 if d['valid'] else 1)" || { echo "FAIL: --json output"; fail=1; }
+/usr/bin/python3 - "$ref" "$tmp/nosave.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))
+for t in p["transitions"]:
+    if t["update"]["kind"] == "save":  # a save turned into a plain relative move: restore before save
+        t["update"] = {"kind": "relative", "pose": {"position": [0, 0, 0], "orientation": {"w": 1, "x": 0, "y": 0, "z": 0}, "tool": "closed"}}
+json.dump(p, open(sys.argv[2], "w"))
+PY
+expect 1 "restore before save is invalid" -- "$ersa" validate "$tmp/nosave.json"
+grep -q "restore_before_save" "$tmp/out" || { echo "FAIL: diagnostic code missing"; fail=1; }
+printf '{"format": "ersa-program",\n "version": 1,\n oops }' > "$tmp/bad.json"
+expect 2 "malformed JSON" -- "$ersa" validate "$tmp/bad.json"
+grep -q "line 3" "$tmp/err" || { echo "FAIL: no line number in: $(cat "$tmp/err")"; fail=1; }
+expect 2 "missing file" -- "$ersa" validate "$tmp/none.json"
+expect 2 "no arguments" -- "$ersa" validate
+expect 2 "unknown subcommand" -- "$ersa" frobnicate
+expect 0 "help" -- "$ersa" --help
+expect 0 "dot" -- "$ersa" dot "$ref" -o "$tmp/ref.dot"
+grep -q "digraph" "$tmp/ref.dot" || { echo "FAIL: dot output"; fail=1; }
+if command -v dot >/dev/null; then
+  expect 0 "graphviz renders the diagram" -- dot -Tsvg "$tmp/ref.dot" -o "$tmp/ref.svg"
+fi
+exit $fail
