@@ -23,5 +23,6 @@ bool write_file_atomic(const std::string& path, const std::string& text);
 
 void add_validate(CLI::App& root, Command& cmd);
 void add_dot(CLI::App& root, Command& cmd);
+void add_recognize(CLI::App& root, Command& cmd);
 
 }  // namespace ersa::cli

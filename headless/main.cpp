@@ -14,9 +14,10 @@ int main(int argc, char** argv) {
       "ersa"};
   app.set_version_flag("--version", std::string("ersa ") + ERSA_VERSION);
   app.require_subcommand(1);
-  std::vector<Command> commands(2);
+  std::vector<Command> commands(3);
   add_validate(app, commands[0]);
   add_dot(app, commands[1]);
+  add_recognize(app, commands[2]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -35,4 +35,16 @@ grep -q "digraph" "$tmp/ref.dot" || { echo "FAIL: dot output"; fail=1; }
 if command -v dot >/dev/null; then
   expect 0 "graphviz renders the diagram" -- dot -Tsvg "$tmp/ref.dot" -o "$tmp/ref.svg"
 fi
+# recognize: a still arm has no gestures; a broken log names its line.
+{
+  echo '{"type":"header","format":"ersa-session","version":1,"robot":"kuka_lwr4_2f85","rate_hz":100,"scenario":"x","seed":1,"source":"recorded"}'
+  for i in $(seq 0 200); do
+    printf '{"type":"sample","t":%s,"q":[0,0.5,0,-1.2,0,1.0,0],"gripper":0.085}\n' "$(awk "BEGIN{print $i/100}")"
+  done
+} > "$tmp/still.jsonl"
+expect 0 "recognize a still arm" -- "$ersa" recognize --json "$tmp/still.jsonl"
+[ "$(tr -d ' \n' < "$tmp/out")" = "[]" ] || { echo "FAIL: gestures found in a still arm: $(cat "$tmp/out")"; fail=1; }
+{ head -n 3 "$tmp/still.jsonl"; echo '{"type":"sample","t":0.005,"q":[0,0.5,0,-1.2,0,1.0,0],"gripper":0.085}'; } > "$tmp/unordered.jsonl"
+expect 2 "recognize an unordered log" -- "$ersa" recognize "$tmp/unordered.jsonl"
+grep -q "unordered.jsonl:4" "$tmp/err" || { echo "FAIL: no line number in: $(cat "$tmp/err")"; fail=1; }
 exit $fail

@@ -1,0 +1,3 @@
+# World benchmark (plain program printing its figures). Included by bench/CMakeLists.txt.
+add_executable(world_bench ${CMAKE_CURRENT_LIST_DIR}/world_bench.cpp)
+target_link_libraries(world_bench PRIVATE ersa_world)

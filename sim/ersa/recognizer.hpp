@@ -1,0 +1,210 @@
+// Haptic gesture recognition from the arm's own motion (docs/gestures.md).
+//
+// Robot-agnostic: the caller computes the TCP pose (forward kinematics) and passes it with the
+// last joint's angle; the recognizer never sees a robot model. Per sample it low-pass filters
+// the TCP's translational and rotational velocity, segments the stream into standstills and
+// motions with hysteresis, and classifies each motion between two standstills as pin_down,
+// pin_up, twist_cw, twist_ccw, circle or plain guiding. Work per sample is O(1) except the
+// classification at the end of a segment, which is bounded by the segment buffer's fixed
+// capacity (max_segment_duration_s / buffer_period_s points).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "ersa/expected.hpp"
+
+namespace ersa {
+
+enum class GestureKind { Guiding, PinDown, PinUp, TwistCw, TwistCcw, Circle };
+inline constexpr int kGestureKindCount = 6;
+
+std::string_view to_string(GestureKind k);  // guiding, pin_down, pin_up, twist_cw, twist_ccw, circle
+std::optional<GestureKind> gesture_kind_from_string(std::string_view s);
+
+// Gesture: all criteria of `kind` passed. Rejected: close to `kind` but at least one criterion
+// failed (see `reason`). Guiding: not close to any gesture (kind == Guiding).
+enum class SegmentVerdict { Gesture, Rejected, Guiding };
+std::string_view to_string(SegmentVerdict v);
+
+struct MotionSample {
+  double t = 0.0;                                           // s, strictly increasing
+  Eigen::Isometry3d X_world_tcp = Eigen::Isometry3d::Identity();
+  double q_last = 0.0;                                      // last joint angle, rad
+};
+
+// Every threshold of the recognizer; defaults and rationale in docs/gestures.md.
+struct RecognizerConfig {
+  // Standstill segmentation.
+  double velocity_filter_tau_s = 0.07;          // each of two cascaded first-order low-passes
+  double standstill_enter_speed_mps = 0.010;    // below this (and the rate below) ...
+  double standstill_enter_rate_radps = 0.08;
+  double standstill_min_duration_s = 0.30;      // ... for this long: standstill
+  double standstill_leave_speed_mps = 0.025;    // above this (or the rate above): motion
+  double standstill_leave_rate_radps = 0.25;
+  double standstill_pose_window_s = 0.5;        // averaging window of the standstill pose
+
+  // Segment buffer.
+  double buffer_period_s = 0.02;                // decimation of the stored path
+  double preroll_s = 0.3;                       // path kept from before the motion was detected
+  double max_segment_duration_s = 8.0;          // longer motions are plain guiding
+
+  // Pin down / pin up (down then up / up then down, back to the start).
+  double pin_min_duration_s = 0.2;
+  double pin_max_duration_s = 3.0;
+  double pin_min_depth_m = 0.010;
+  double pin_max_depth_m = 0.150;
+  double pin_max_lateral_ratio = 0.5;           // horizontal excursion / depth
+  double pin_max_overshoot_ratio = 0.35;        // travel the other way / depth
+  double pin_max_return_ratio = 0.35;           // |end - start| / depth
+  double pin_max_twist_rad = 0.26;              // last-joint excursion (15 deg)
+  double pin_max_tilt_rad = 0.35;               // tool-axis tilt (20 deg)
+
+  // Twist of the last joint and back, TCP nearly still.
+  double twist_min_duration_s = 0.2;
+  double twist_max_duration_s = 3.0;
+  double twist_min_angle_rad = 0.26;            // 15 deg
+  double twist_max_angle_rad = 2.6;             // 150 deg
+  double twist_max_return_ratio = 0.3;          // |q_end - q_start| / angle
+  double twist_max_opposite_ratio = 0.3;        // excursion the other way / angle
+  double twist_max_translation_m = 0.020;
+  double twist_max_tilt_rad = 0.26;             // 15 deg
+  // +1: a positive last-joint rotation is a right-handed rotation about the TCP z axis (the
+  // approach direction). Gripper pointing down, that is clockwise seen from above: twist_cw.
+  double twist_sign = 1.0;
+
+  // Circle in a roughly horizontal plane, closed.
+  double circle_min_duration_s = 0.5;
+  double circle_max_duration_s = 6.0;
+  double circle_min_radius_m = 0.025;
+  double circle_max_radius_m = 0.150;
+  double circle_min_coverage_rad = 5.24;        // 300 deg swept about the fitted centre
+  double circle_max_coverage_rad = 8.73;        // 500 deg
+  double circle_max_closure_ratio = 0.6;        // horizontal |end - start| / radius
+  double circle_max_fit_rms_ratio = 0.25;       // RMS distance from the fitted circle / radius
+  double circle_max_vertical_ratio = 0.5;       // vertical extent / radius
+
+  // "Almost a gesture": every criterion within these factors of its limit.
+  double near_min_factor = 0.3;                 // value >= factor * minimum
+  double near_max_factor = 2.5;                 // value <= factor * maximum
+};
+
+// Checks ranges and consistency (e.g. leave thresholds above enter thresholds).
+Expected<RecognizerConfig> validated(const RecognizerConfig& c);
+// Reads a JSON object of overrides; unknown keys and wrong types are errors naming the key.
+Expected<RecognizerConfig> recognizer_config_from_json(const nlohmann::json& j, RecognizerConfig base = {});
+nlohmann::json to_json(const RecognizerConfig& c);
+
+// Features of one motion segment, relative to the standstill before it. All are computed for
+// every segment, whatever its verdict.
+struct GestureFeatures {
+  double duration_s = 0;
+  double depth_m = 0;              // lowest point below the start
+  double height_m = 0;             // highest point above the start
+  double lateral_m = 0;            // largest horizontal distance from the start
+  double translation_m = 0;        // largest 3D distance from the start
+  double net_displacement_m = 0;   // |end - start|
+  double tilt_rad = 0;             // largest angle of the tool z axis from its start direction
+  double twist_rad = 0;            // signed largest last-joint excursion (+: clockwise)
+  double twist_opposite_rad = 0;   // largest excursion the other way (>= 0)
+  double twist_return_rad = 0;     // |q_end - q_start|
+  double circle_radius_m = 0;      // horizontal least-squares circle
+  Eigen::Vector3d circle_center_world = Eigen::Vector3d::Zero();
+  double circle_coverage_rad = 0;  // signed angle swept about the centre (+: counter-clockwise from above)
+  double circle_fit_rms_m = 0;
+  double circle_closure_m = 0;     // horizontal |end - start|
+  double vertical_extent_m = 0;
+  int path_points = 0;
+  bool truncated = false;          // longer than max_segment_duration_s
+};
+
+struct GestureEvent {
+  SegmentVerdict verdict = SegmentVerdict::Guiding;
+  GestureKind kind = GestureKind::Guiding;  // the gesture (or the one nearly made)
+  double t_start = 0;                       // motion began (last standstill sample)
+  double t_end = 0;                         // motion ended (first sample of the next standstill)
+  double t_detected = 0;                    // when the standstill after it was confirmed
+  Eigen::Isometry3d X_world_tcp_before = Eigen::Isometry3d::Identity();  // standstill pose before
+  double q_last_before = 0;
+  Eigen::Isometry3d X_world_tcp_after = Eigen::Isometry3d::Identity();
+  GestureFeatures features;
+  double confidence = 0;  // [0.5, 1] for a gesture, [0, 0.5) when rejected; 0 for guiding
+  std::string reason;     // for Rejected (and truncated guiding): why
+};
+
+nlohmann::json to_json(const GestureEvent& e);
+
+class GestureRecognizer {
+ public:
+  explicit GestureRecognizer(const RecognizerConfig& config = {});  // throws std::invalid_argument
+
+  // Feeds one sample; returns the segments that ended with it (usually none, at most one).
+  // Throws std::invalid_argument if t does not increase or the input is not finite.
+  std::vector<GestureEvent> push(const MotionSample& s);
+  // Ends the stream: a motion still running is reported as guiding.
+  std::vector<GestureEvent> finish();
+  void reset();
+
+  bool in_standstill() const { return state_ == State::Standstill; }
+  // Filtered speeds of the last sample (for feedback and plots).
+  double speed() const { return speed_; }
+  double rate() const { return rate_; }
+  const RecognizerConfig& config() const { return config_; }
+
+  struct PathPoint {
+    double t;
+    Eigen::Vector3d p;
+    Eigen::Vector3d z_axis;
+    double q_last;
+  };
+
+  // A mean pose over the recent quiet samples (mean, then exponential once the window is full).
+  struct PoseMean {
+    double t_first = 0;
+    int n = 0;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    double q_last = 0;
+    void reset() { n = 0; }
+    void add(const MotionSample& s, double dt, double window);
+    Eigen::Isometry3d pose() const;
+  };
+
+ private:
+  enum class State { Unknown, Standstill, Motion };
+
+  void store_point(const MotionSample& s, bool force);
+  GestureEvent classify(double t_end, double t_detected, int n_points) const;
+
+  RecognizerConfig config_;
+  State state_ = State::Unknown;
+  bool has_prev_ = false;
+  MotionSample prev_;
+  Eigen::Vector3d v1_ = Eigen::Vector3d::Zero(), v2_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w1_ = Eigen::Vector3d::Zero(), w2_ = Eigen::Vector3d::Zero();
+  double speed_ = 0, rate_ = 0;
+
+  bool quiet_run_ = false;
+  double quiet_start_ = 0;
+  double last_quiet_t_ = 0;
+  PoseMean standstill_;  // the current (or last) standstill's pose
+  PoseMean after_;       // candidate standstill after a motion
+  PoseMean before_;      // the standstill the current motion started from
+
+  // Pre-roll ring (during standstill) and the segment buffer (during motion); fixed capacity.
+  std::vector<PathPoint> preroll_;
+  int preroll_head_ = 0, preroll_size_ = 0;
+  std::vector<PathPoint> segment_;
+  int segment_size_ = 0;
+  int points_at_quiet_ = 0;
+  double last_store_t_ = -1e300;
+  double segment_t_start_ = 0;
+  bool truncated_ = false;
+};
+
+}  // namespace ersa

@@ -1,0 +1,198 @@
+#include "render/renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <stdexcept>
+
+namespace ersa::render {
+
+struct Renderer::GpuMesh {
+  std::shared_ptr<const MeshData> keep;  // holds the key's address stable while uploaded
+  GLuint buffers[3] = {0, 0, 0};         // positions, normals, indices
+  GLsizei index_count = 0;
+};
+
+Renderer::Renderer(RendererConfig config) : config_(std::move(config)) {
+  context_ = std::make_unique<GlContext>(640, 480);
+}
+
+Renderer::~Renderer() {
+  if (!context_) return;
+  context_->make_current(context_->width(), context_->height());
+  for (auto& [key, m] : gpu_meshes_) glDeleteBuffers(3, m->buffers);
+}
+
+const Renderer::GpuMesh& Renderer::gpu_mesh(const std::shared_ptr<const MeshData>& mesh) {
+  auto it = gpu_meshes_.find(mesh.get());
+  if (it != gpu_meshes_.end()) return *it->second;
+  auto g = std::make_unique<GpuMesh>();
+  g->keep = mesh;
+  glGenBuffers(3, g->buffers);
+  glBindBuffer(GL_ARRAY_BUFFER, g->buffers[0]);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh->positions.size() * sizeof(Eigen::Vector3f)),
+               mesh->positions.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, g->buffers[1]);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh->normals.size() * sizeof(Eigen::Vector3f)),
+               mesh->normals.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->buffers[2]);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh->indices.size() * sizeof(std::uint32_t)),
+               mesh->indices.data(), GL_STATIC_DRAW);
+  g->index_count = static_cast<GLsizei>(mesh->indices.size());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  return *gpu_meshes_.emplace(mesh.get(), std::move(g)).first->second;
+}
+
+void Renderer::begin_frame(const CameraIntrinsics& K, const Eigen::Isometry3d& X_world_camera, bool colour) {
+  if (K.width <= 0 || K.height <= 0) throw std::invalid_argument("Renderer: camera size must be positive");
+  context_->make_current(K.width, K.height);
+  glViewport(0, 0, K.width, K.height);
+  glDisable(GL_DITHER);
+  glDisable(GL_CULL_FACE);  // meshes from files may have mixed winding; planes are one-sided
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glColorMask(colour, colour, colour, colour);
+  const auto& bg = config_.background_rgb;
+  glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  const Eigen::Matrix4d P = gl_projection(K);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(P.data());
+  glMatrixMode(GL_MODELVIEW);
+  const Eigen::Matrix4d V = gl_view(X_world_camera);
+  glLoadMatrixd(V.data());
+
+  if (colour) {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);  // scale is non-uniform; GL uses the inverse transpose, we renormalise
+    glShadeModel(GL_SMOOTH);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    const float amb[4] = {config_.ambient, config_.ambient, config_.ambient, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    const float zero[4] = {0, 0, 0, 1};
+    const float key[4] = {config_.key_intensity, config_.key_intensity, config_.key_intensity, 1.0f};
+    glLightfv(GL_LIGHT0, GL_AMBIENT, zero);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, key);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, zero);
+    // A directional light's "position" is the direction towards it, transformed by the current
+    // modelview (the view matrix here), so it stays fixed in the world.
+    const Eigen::Vector3d to_light = -config_.key_light_direction_world.normalized();
+    const float pos[4] = {static_cast<float>(to_light.x()), static_cast<float>(to_light.y()),
+                          static_cast<float>(to_light.z()), 0.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    const float black[4] = {0, 0, 0, 1};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, black);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, black);
+  } else {
+    glDisable(GL_LIGHTING);
+  }
+}
+
+void Renderer::draw(const RenderScene& scene, const Eigen::Matrix4d& view, bool colour) {
+  glEnableClientState(GL_VERTEX_ARRAY);
+  if (colour) glEnableClientState(GL_NORMAL_ARRAY);
+  // Opaque first, then translucent ones in scene order without depth writes.
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool translucent_pass = pass == 1;
+    if (translucent_pass) {
+      if (!colour) break;  // depth sees only opaque surfaces
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+    }
+    for (const auto& d : scene.drawables) {
+      const bool translucent = d.rgba.w() < 1.0f;
+      if (translucent != translucent_pass) continue;
+      const auto& mesh = scene.meshes().at(static_cast<std::size_t>(d.mesh));
+      if (mesh->indices.empty()) continue;
+      const GpuMesh& g = gpu_mesh(mesh);
+      Eigen::Matrix4d M = view * d.X_world_drawable.matrix();
+      M.block<4, 3>(0, 0) = M.block<4, 3>(0, 0) * d.scale.asDiagonal();
+      glLoadMatrixd(M.data());
+      if (colour) glColor4f(d.rgba.x(), d.rgba.y(), d.rgba.z(), d.rgba.w());
+      glBindBuffer(GL_ARRAY_BUFFER, g.buffers[0]);
+      glVertexPointer(3, GL_FLOAT, 0, nullptr);
+      if (colour) {
+        glBindBuffer(GL_ARRAY_BUFFER, g.buffers[1]);
+        glNormalPointer(GL_FLOAT, 0, nullptr);
+      }
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[2]);
+      glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+cv::Mat Renderer::render_colour(const RenderScene& scene, const CameraIntrinsics& K,
+                                const Eigen::Isometry3d& X_world_camera) {
+  cv::Mat bgr;
+  render_colour(scene, K, X_world_camera, bgr);
+  return bgr;
+}
+
+cv::Mat Renderer::render_depth(const RenderScene& scene, const CameraIntrinsics& K,
+                               const Eigen::Isometry3d& X_world_camera) {
+  cv::Mat depth;
+  render_depth(scene, K, X_world_camera, depth);
+  return depth;
+}
+
+void Renderer::render_colour(const RenderScene& scene, const CameraIntrinsics& K,
+                             const Eigen::Isometry3d& X_world_camera, cv::Mat& bgr) {
+  begin_frame(K, X_world_camera, true);
+  draw(scene, gl_view(X_world_camera), true);
+  glFinish();
+  // OSMesa draws straight into our RGBA buffer, bottom row first: flip rows while converting.
+  const cv::Mat rgba(K.height, K.width, CV_8UC4, const_cast<std::uint8_t*>(context_->colour_buffer()));
+  bgr.create(K.height, K.width, CV_8UC3);
+  for (int r = 0; r < K.height; ++r) {
+    const std::uint8_t* src = rgba.ptr<std::uint8_t>(K.height - 1 - r);
+    std::uint8_t* dst = bgr.ptr<std::uint8_t>(r);
+    for (int c = 0; c < K.width; ++c) {
+      dst[3 * c + 0] = src[4 * c + 2];
+      dst[3 * c + 1] = src[4 * c + 1];
+      dst[3 * c + 2] = src[4 * c + 0];
+    }
+  }
+}
+
+void Renderer::render_depth(const RenderScene& scene, const CameraIntrinsics& K,
+                            const Eigen::Isometry3d& X_world_camera, cv::Mat& depth) {
+  begin_frame(K, X_world_camera, false);
+  draw(scene, gl_view(X_world_camera), false);
+  window_depth_.create(K.height, K.width, CV_32FC1);
+  cv::Mat& window = window_depth_;
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, K.width, K.height, GL_DEPTH_COMPONENT, GL_FLOAT, window.data);
+  depth.create(K.height, K.width, CV_32FC1);
+  // Window depth d in [0, 1] -> NDC z = 2d - 1 -> optical z = 2 f n / (f + n - z_ndc (f - n)).
+  const double n = K.near, f = K.far;
+  for (int r = 0; r < K.height; ++r) {
+    const float* src = window.ptr<float>(K.height - 1 - r);  // GL rows are bottom-up
+    float* dst = depth.ptr<float>(r);
+    for (int c = 0; c < K.width; ++c) {
+      const double d = src[c];
+      if (d >= 1.0) {
+        dst[c] = 0.0f;  // background: nothing hit
+        continue;
+      }
+      const double z_ndc = 2.0 * d - 1.0;
+      dst[c] = static_cast<float>(2.0 * f * n / (f + n - z_ndc * (f - n)));
+    }
+  }
+}
+
+}  // namespace ersa::render

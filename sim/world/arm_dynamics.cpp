@@ -1,0 +1,54 @@
+#include "world/arm_dynamics.hpp"
+
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/jntspaceinertiamatrix.hpp>
+
+namespace world {
+
+struct ArmDynamics::Impl {
+  KDL::Chain chain;
+  KDL::ChainDynParam dyn;
+  KDL::ChainFkSolverPos_recursive fk;
+  KDL::ChainJntToJacSolver jac;
+  KDL::JntArray q{7}, g{7};
+  KDL::JntSpaceInertiaMatrix M{7};
+  Impl(const KDL::Chain& c, const Eigen::Vector3d& grav)
+      : chain(c), dyn(chain, KDL::Vector(grav.x(), grav.y(), grav.z())), fk(chain), jac(chain) {}
+};
+
+ArmDynamics::ArmDynamics(const ersa::robot::RobotModel& model, const Eigen::Vector3d& gravity_base)
+    : impl_(std::make_unique<Impl>(model.chain(), gravity_base)) {}
+ArmDynamics::~ArmDynamics() = default;
+
+void ArmDynamics::update_dynamics(const Vector7d& q) {
+  for (int i = 0; i < 7; ++i) impl_->q(i) = q[i];
+  impl_->dyn.JntToMass(impl_->q, impl_->M);
+  impl_->dyn.JntToGravity(impl_->q, impl_->g);
+  M_ = impl_->M.data;
+  g_ = impl_->g.data;
+}
+
+Eigen::Isometry3d ArmDynamics::X_base_tcp(const Vector7d& q) const {
+  for (int i = 0; i < 7; ++i) impl_->q(i) = q[i];  // scratch: no allocation
+  KDL::Frame f;
+  impl_->fk.JntToCart(impl_->q, f);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    X.translation()[r] = f.p[r];
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = f.M(r, c);
+  }
+  return X;
+}
+
+Matrix67d ArmDynamics::jacobian(const Vector7d& q) const {
+  KDL::JntArray jq(7);
+  for (int i = 0; i < 7; ++i) jq(i) = q[i];
+  KDL::Jacobian J(7);
+  impl_->jac.JntToJac(jq, J);
+  return J.data;
+}
+
+}  // namespace world

@@ -1,0 +1,38 @@
+// Preallocated KDL evaluation of the arm's model terms for the controllers: M(q), g(q), TCP pose
+// and Jacobian, on the robot model's chain (base -> TCP, tool inertia lumped). No allocation in update().
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+
+#include "robot/robot_model.hpp"
+
+namespace world {
+
+using ersa::robot::Matrix67d;
+using ersa::robot::Matrix7d;
+using ersa::robot::Vector7d;
+
+class ArmDynamics {
+ public:
+  ArmDynamics(const ersa::robot::RobotModel& model, const Eigen::Vector3d& gravity_base);
+  ~ArmDynamics();
+  ArmDynamics(const ArmDynamics&) = delete;
+  ArmDynamics& operator=(const ArmDynamics&) = delete;
+
+  // Mass matrix and gravity torques at q.
+  void update_dynamics(const Vector7d& q);
+  const Matrix7d& M() const { return M_; }
+  const Vector7d& g() const { return g_; }
+
+  Eigen::Isometry3d X_base_tcp(const Vector7d& q) const;
+  Matrix67d jacobian(const Vector7d& q) const;  // base frame, reference point at the TCP, rows [v; w]
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Matrix7d M_ = Matrix7d::Identity();
+  Vector7d g_ = Vector7d::Zero();
+};
+
+}  // namespace world

@@ -1,0 +1,112 @@
+#include "world/arrivals.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "world/world.hpp"
+
+namespace world {
+namespace {
+// Bit-exact uniform [0, 1) from the top 53 bits (std::uniform_real_distribution is not
+// specified bit-exactly across standard libraries).
+double unit(std::mt19937_64& r) { return double(r() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& r, double lo, double hi) { return lo + (hi - lo) * unit(r); }
+}  // namespace
+
+Arrivals::Arrivals(const Scenario& s) : s_(&s) {
+  const auto& a = s.arrivals;
+  std::mt19937_64 rng(a.seed ^ (s.random_seed * 0x9E3779B97F4A7C15ull));
+  std::vector<std::string> classes;
+  if (a.mode == ArrivalsConfig::Mode::List) {
+    classes = a.sequence;
+  } else {
+    for (int i = 0; i < a.count; ++i) {
+      const auto k = std::size_t(unit(rng) * double(s.object_classes.size()));
+      classes.push_back(s.object_classes[std::min(k, s.object_classes.size() - 1)].name);
+    }
+  }
+  const auto& r = s.arrival_rectangle;
+  for (const auto& c : classes) {
+    PlannedArrival p;
+    p.class_name = c;
+    p.x = r.center[0] + uniform(rng, -a.position_range[0], a.position_range[0]);
+    p.y = r.center[1] + uniform(rng, -a.position_range[1], a.position_range[1]);
+    p.yaw = uniform(rng, a.yaw_range[0], a.yaw_range[1]);
+    schedule_.push_back(p);
+  }
+  clear_since_ = a.first_delay - a.delay;  // so the first arrival comes at first_delay
+  tracked_.reserve(schedule_.size());
+  events_.reserve(2 * schedule_.size());
+}
+
+void Arrivals::update(World& w) {
+  const auto& r = s_->arrival_rectangle;
+  const auto& at = s_->attendant;
+  const double t = w.time();
+  const Eigen::Vector3d p_tcp = w.X_world_tcp().translation();
+  const int held = w.held_object();
+
+  // Is anything resting in (or on the edge of) the rectangle?
+  bool occupied = false;
+  w.for_each_object([&](int id, Role, const Eigen::Vector3d& p, double) {
+    if (std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] + 0.02 && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1] + 0.02 &&
+        p.z() < 0.1)
+      occupied = true;
+  });
+
+  // Attendant: returned dip objects are taken away.
+  for (std::size_t k = 0; k < tracked_.size();) {
+    Tracked& tr = tracked_[k];
+    auto o = w.object(tr.id);
+    if (!o) { tracked_.erase(tracked_.begin() + long(k)); continue; }
+    const Eigen::Vector3d p = o->X_world_object.translation();
+    if (p.z() > tr.rest_z + at.lift_height) tr.lifted = true;
+    bool remove = false;
+    if (at.remove_returned_dip && o->role == Role::Dip && tr.lifted) {
+      const bool in_rect = std::abs(p.x() - r.center[0]) <= 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) <= 0.5 * r.size[1];
+      const bool resting = p.z() < tr.rest_z + 0.005 && o->v_world.norm() < at.rest_speed;
+      const bool clear = held != tr.id && (p_tcp - p).norm() > at.gripper_clear_distance;
+      if (in_rect && resting && clear) {
+        if (tr.settled_since < 0) tr.settled_since = t;
+        remove = t - tr.settled_since >= at.settle_time;
+      } else {
+        tr.settled_since = -1;
+      }
+    }
+    if (remove) {
+      events_.push_back({t, ArrivalEvent::Kind::Removed, tr.id, o->class_name});
+      w.remove_object(tr.id);
+      tracked_.erase(tracked_.begin() + long(k));
+      occupied = false;  // re-evaluated next step
+      continue;
+    }
+    ++k;
+  }
+
+  // A dip object that was picked will come back to the rectangle: it keeps the place reserved.
+  for (const auto& tr : tracked_)
+    if (tr.lifted && tr.role == Role::Dip && at.remove_returned_dip) occupied = true;
+  if (occupied) {
+    clear_ = false;
+  } else if (!clear_) {
+    clear_ = true;
+    clear_since_ = t;
+  }
+  const PlannedArrival* np = next_ < schedule_.size() ? &schedule_[next_] : nullptr;
+  // The attendant does not put an object under the gripper.
+  const bool gripper_away = np && (std::hypot(p_tcp.x() - np->x, p_tcp.y() - np->y) > at.gripper_clear_distance || p_tcp.z() > 0.3);
+  if (clear_ && np && gripper_away && t - clear_since_ >= s_->arrivals.delay - 1e-12) {
+    const PlannedArrival& p = *np;
+    const auto* cls = s_->find_class(p.class_name);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(p.x, p.y, 0.5 * cls->height() + 0.0005);
+    X.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const int id = w.spawn_object(p.class_name, X);
+    tracked_.push_back({id, cls->role, X.translation().z()});
+    events_.push_back({t, ArrivalEvent::Kind::Arrived, id, p.class_name});
+    ++next_;
+    clear_ = false;
+  }
+}
+
+}  // namespace world

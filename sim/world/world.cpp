@@ -1,0 +1,573 @@
+#include "world/world.hpp"
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace world {
+
+namespace {
+// Collision groups: robot links never collide with each other (the LWR's limits keep it clear
+// of itself; the fingers would otherwise touch the housing), everything else does.
+constexpr int kGroupStatic = 1, kGroupObject = 2, kGroupRobot = 4;
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btTransform bt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  btMatrix3x3 B(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
+  return btTransform(B, bt(Eigen::Vector3d(X.translation())));
+}
+Eigen::Isometry3d eig(const btTransform& T) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = T.getBasis()[r][c];
+  X.translation() = eig(T.getOrigin());
+  return X;
+}
+btQuaternion bt_quat(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+Eigen::Isometry3d pose_of(const PoseConfig& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p.xyz[0], p.xyz[1], p.xyz[2]);
+  X.linear() = (Eigen::AngleAxisd(p.rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p.rpy[1], Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(p.rpy[0], Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return X;
+}
+}  // namespace
+
+struct World::Object {
+  int id = -1;
+  const ObjectClassConfig* cls = nullptr;
+  std::unique_ptr<btCollisionShape> shape;
+  std::unique_ptr<btRigidBody> body;
+};
+
+struct World::Bullet {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> statics;
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<btMultiBodyJointMotor*> friction_motors;  // one per arm joint
+  std::vector<btMultiBodyJointMotor*> finger_motors;
+  std::vector<double> friction_torque;
+  btCollisionObject* table = nullptr;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  std::vector<const btCollisionShape*> pad_shapes;  // leaf shapes of the pads
+
+  ~Bullet() {
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (mb) world.removeMultiBody(mb.get());
+    for (auto& s : statics) world.removeCollisionObject(s.get());
+  }
+};
+
+ersa::Expected<std::unique_ptr<World>> World::create(const Scenario& scenario) {
+  try {
+    auto model = ersa::robot::RobotModel::load(resolve_urdf_path(scenario));
+    return std::make_unique<World>(scenario, std::move(model));
+  } catch (const std::exception& e) {
+    return ersa::make_error(e.what());
+  }
+}
+
+static Eigen::Vector3d gravity_in_base(const Scenario& s) {
+  const Eigen::Vector3d g(s.physics.gravity[0], s.physics.gravity[1], s.physics.gravity[2]);
+  return pose_of(s.robot.base).linear().transpose() * g;
+}
+
+World::World(const Scenario& scenario, ersa::robot::RobotModel model)
+    : scenario_(scenario),
+      model_(std::move(model)),
+      bt_(std::make_unique<Bullet>()),
+      dyn_(model_, gravity_in_base(scenario_)),
+      arm_(model_) {
+  auto tree = build_body_tree(model_);
+  if (!tree) throw std::runtime_error(tree.error().message);
+  tree_ = std::move(*tree);
+  X_world_base_ = pose_of(scenario_.robot.base);
+  gripper_cfg_.force = scenario_.robot.grip_force;
+  gripper_cfg_.speed = scenario_.robot.finger_speed;
+
+  const auto& ph = scenario_.physics;
+  auto& w = bt_->world;
+  w.setGravity(btVector3(ph.gravity[0], ph.gravity[1], ph.gravity[2]));
+  btContactSolverInfo& si = w.getSolverInfo();
+  si.m_numIterations = ph.solver_iterations;
+  si.m_erp = ph.erp2;
+  si.m_erp2 = ph.erp2;
+  si.m_frictionERP = ph.friction_erp;
+  si.m_restitution = ph.restitution;
+  si.m_splitImpulse = 0;  // measured: made no difference; off keeps one code path
+  si.m_solverMode = SOLVER_USE_2_FRICTION_DIRECTIONS;
+  if (ph.warm_starting) si.m_solverMode |= SOLVER_USE_WARMSTARTING | SOLVER_USE_ARTICULATED_WARMSTARTING;
+  si.m_timeStep = ph.dt;
+
+  contacts_.reserve(256);
+  build_static();
+  build_robot();
+  arrivals_ = std::make_unique<Arrivals>(scenario_);
+
+  // Occupied crosses carry a place-class object at the start.
+  for (int k : scenario_.crosses.occupied) {
+    const auto* cls = scenario_.find_class(scenario_.crosses.occupied_class);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    const auto& p = scenario_.crosses.positions[k];
+    X.translation() = Eigen::Vector3d(p[0], p[1], 0.5 * cls->height() + 0.0005);
+    spawn_object(cls->name, X);
+  }
+  Vector7d q0;
+  for (int i = 0; i < 7; ++i) q0[i] = scenario_.robot.initial_q[i];
+  reset_arm(q0);
+  set_gripper(ersa::ToolState::Open);
+  for (int i = 0; i < 2 && i < int(finger_body_.size()); ++i) {
+    bt_->mb->setJointPos(finger_body_[i], tree_.bodies[finger_body_[i]].upper);
+  }
+  bt_->mb->forwardKinematics(bt_->scratch_q, bt_->scratch_m);
+  bt_->mb->updateCollisionObjectWorldTransforms(bt_->scratch_q, bt_->scratch_m);
+}
+
+World::~World() {
+  for (auto& o : objects_) bt_->world.removeRigidBody(o->body.get());
+}
+
+btMultiBodyDynamicsWorld& World::bullet() { return bt_->world; }
+btMultiBody& World::multibody() { return *bt_->mb; }
+
+void World::build_static() {
+  const auto& ph = scenario_.physics;
+  auto add_box = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind) {
+    auto shape = std::make_unique<btBoxShape>(bt(half));
+    shape->setMargin(ph.collision_margin);
+    auto obj = std::make_unique<btCollisionObject>();
+    obj->setCollisionShape(shape.get());
+    btTransform T;
+    T.setIdentity();
+    T.setOrigin(bt(centre));
+    obj->setWorldTransform(T);
+    obj->setFriction(friction);
+    obj->setRestitution(ph.restitution);
+    obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    obj->setUserIndex(int(kind));
+    bt_->world.addCollisionObject(obj.get(), kGroupStatic, kGroupObject | kGroupRobot);
+    btCollisionObject* raw = obj.get();
+    bt_->shapes.push_back(std::move(shape));
+    bt_->statics.push_back(std::move(obj));
+    return raw;
+  };
+  const auto& t = scenario_.table;
+  bt_->table = add_box({0.5 * t.size[0], 0.5 * t.size[1], 0.5 * t.thickness}, {t.center[0], t.center[1], -0.5 * t.thickness},
+                       t.friction, BodyKind::Table);
+  // Container: a bottom plate and four walls (the two along x span the corners).
+  const auto& c = scenario_.container;
+  const double hx = 0.5 * c.inner_size[0], hy = 0.5 * c.inner_size[1], wt = c.wall_thickness, h = c.rim_height;
+  const double cx = c.center[0], cy = c.center[1];
+  const double f = t.friction;
+  add_box({hx, hy, 0.5 * c.bottom_thickness}, {cx, cy, 0.5 * c.bottom_thickness}, f, BodyKind::Container);
+  add_box({hx + wt, 0.5 * wt, 0.5 * h}, {cx, cy + hy + 0.5 * wt, 0.5 * h}, f, BodyKind::Container);
+  add_box({hx + wt, 0.5 * wt, 0.5 * h}, {cx, cy - hy - 0.5 * wt, 0.5 * h}, f, BodyKind::Container);
+  add_box({0.5 * wt, hy, 0.5 * h}, {cx + hx + 0.5 * wt, cy, 0.5 * h}, f, BodyKind::Container);
+  add_box({0.5 * wt, hy, 0.5 * h}, {cx - hx - 0.5 * wt, cy, 0.5 * h}, f, BodyKind::Container);
+}
+
+// The URDF -> btMultiBody builder. Bullet puts each link frame at its centre of mass with a
+// diagonal inertia; our bodies keep the URDF link axes, so the principal-axes rotation is not
+// modelled (the inertias here are axis-aligned by construction; small products are dropped).
+void World::build_robot() {
+  const auto& ph = scenario_.physics;
+  const int n = int(tree_.bodies.size());
+  const TreeBody& base = tree_.base;
+  auto inertia_diag = [](const TreeBody& b) {
+    return btVector3(std::max(b.inertia(0, 0), 1e-7), std::max(b.inertia(1, 1), 1e-7), std::max(b.inertia(2, 2), 1e-7));
+  };
+  bt_->mb = std::make_unique<btMultiBody>(n, base.mass, inertia_diag(base), /*fixedBase=*/true, /*canSleep=*/false);
+  btMultiBody* mb = bt_->mb.get();
+  for (int i = 0; i < n; ++i) {
+    const TreeBody& b = tree_.bodies[i];
+    const TreeBody& p = b.parent < 0 ? base : tree_.bodies[b.parent];
+    const Eigen::Vector3d parent_com_to_pivot = b.X_parent_joint.translation() - p.com;  // parent axes
+    const btQuaternion rot_parent_to_this = bt_quat(b.X_parent_joint.linear().transpose());
+    const btVector3 axis = bt(b.axis);
+    if (b.joint == TreeBody::Joint::Revolute)
+      mb->setupRevolute(i, b.mass, inertia_diag(b), b.parent, rot_parent_to_this, axis, bt(parent_com_to_pivot), bt(b.com), true);
+    else
+      mb->setupPrismatic(i, b.mass, inertia_diag(b), b.parent, rot_parent_to_this, axis, bt(parent_com_to_pivot), bt(b.com), true);
+    mb->getLink(i).m_jointName = nullptr;
+  }
+  mb->setBaseWorldTransform(bt(X_world_base_ * Eigen::Translation3d(base.com)));
+  mb->setLinearDamping(0.0);   // Bullet's default 0.04 would act like unmodelled friction
+  mb->setAngularDamping(0.0);
+  mb->setHasSelfCollision(false);
+  mb->setCanSleep(false);
+  mb->setUseGyroTerm(true);
+  mb->finalizeMultiDof();
+  bt_->world.addMultiBody(mb, kGroupRobot, kGroupStatic | kGroupObject);
+
+  // Colliders: one compound per body, children placed relative to the body's COM frame.
+  auto make_collider = [&](const TreeBody& b, int link) {
+    if (b.shapes.empty()) return;
+    auto compound = std::make_unique<btCompoundShape>();
+    bool pad = false;
+    for (const auto& s : b.shapes) {
+      std::unique_ptr<btCollisionShape> leaf;
+      if (s.type == Primitive::Type::Box) leaf = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(0.5 * s.size)));
+      else if (s.type == Primitive::Type::Cylinder)
+        leaf = std::make_unique<btCylinderShapeZ>(btVector3(s.size[0], s.size[0], 0.5 * s.size[1]));
+      else leaf = std::make_unique<btSphereShape>(s.size[0]);
+      leaf->setMargin(ph.collision_margin);
+      if (s.name == "pad") {
+        pad = true;
+        bt_->pad_shapes.push_back(leaf.get());
+      }
+      Eigen::Isometry3d X_com_shape = Eigen::Translation3d(-b.com) * s.X_body_shape;
+      compound->addChildShape(bt(X_com_shape), leaf.get());
+      bt_->shapes.push_back(std::move(leaf));
+    }
+    compound->setMargin(ph.collision_margin);
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb, link);
+    col->setCollisionShape(compound.get());
+    col->setFriction(pad ? scenario_.robot.pad_friction : scenario_.robot.link_friction);
+    col->setRestitution(ph.restitution);
+    col->setUserIndex(int(BodyKind::Robot));
+    col->setUserIndex2(link);
+    col->setActivationState(DISABLE_DEACTIVATION);
+    if (pad && ph.friction_anchors) col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    if (link < 0) {
+      col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      bt_->world.addCollisionObject(col.get(), kGroupRobot, kGroupObject);  // the base stands on the table
+      mb->setBaseCollider(col.get());
+    } else {
+      bt_->world.addCollisionObject(col.get(), kGroupRobot, kGroupStatic | kGroupObject);
+      mb->getLink(link).m_collider = col.get();
+    }
+    bt_->shapes.push_back(std::move(compound));
+    bt_->colliders.push_back(std::move(col));
+  };
+  make_collider(base, -1);
+  for (int i = 0; i < n; ++i) make_collider(tree_.bodies[i], i);
+
+  // Arm joints by name, fingers, limits, friction motors.
+  for (int j : model_.arm_joints()) {
+    const int b = tree_.find_body(model_.links()[model_.joints()[j].child_link].name);
+    if (b < 0) throw std::runtime_error(model_.source_path() + ": arm joint '" + model_.joints()[j].name + "' not movable");
+    arm_body_.push_back(b);
+  }
+  for (int j : model_.finger_joints()) {
+    const int b = tree_.find_body(model_.links()[model_.joints()[j].child_link].name);
+    if (b >= 0) finger_body_.push_back(b);
+  }
+  Eigen::Isometry3d X;
+  if (!tree_.find_frame(model_.links()[model_.flange_link()].name, &flange_body_, &X))
+    throw std::runtime_error("flange link not found in the body tree");
+  X_flangebody_flange_ = X;
+  for (int i = 0; i < n; ++i) {
+    const TreeBody& b = tree_.bodies[i];
+    if (b.upper > b.lower) {
+      auto lim = std::make_unique<btMultiBodyJointLimitConstraint>(mb, i, b.lower, b.upper);
+      bt_->world.addMultiBodyConstraint(lim.get());
+      bt_->constraints.push_back(std::move(lim));
+    }
+  }
+  for (int k = 0; k < 7; ++k) {
+    auto m = std::make_unique<btMultiBodyJointMotor>(mb, arm_body_[k], 0.0, 0.0);
+    bt_->friction_motors.push_back(m.get());
+    bt_->friction_torque.push_back(tree_.bodies[arm_body_[k]].friction);
+    bt_->world.addMultiBodyConstraint(m.get());
+    bt_->constraints.push_back(std::move(m));
+  }
+  for (int b : finger_body_) {
+    auto m = std::make_unique<btMultiBodyJointMotor>(mb, b, 0.0, 0.0);
+    bt_->finger_motors.push_back(m.get());
+    bt_->world.addMultiBodyConstraint(m.get());
+    bt_->constraints.push_back(std::move(m));
+  }
+  if (finger_body_.size() == 2) {
+    // Keeps the two fingers symmetric (the URDF's mimic joint): qd_left = qd_right.
+    auto g = std::make_unique<btMultiBodyGearConstraint>(mb, finger_body_[0], mb, finger_body_[1], btVector3(0, 0, 0),
+                                                          btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+                                                          btMatrix3x3::getIdentity());
+    g->setGearRatio(-1.0);
+    g->setMaxAppliedImpulse(200.0 * ph.dt);
+    bt_->world.addMultiBodyConstraint(g.get());
+    bt_->constraints.push_back(std::move(g));
+  }
+  bt_->scratch_q.resize(mb->getNumLinks() + 1);
+  bt_->scratch_m.resize(mb->getNumLinks() + 1);
+}
+
+void World::set_joint_friction_enabled(bool on) {
+  friction_on_ = on;
+  for (std::size_t k = 0; k < bt_->friction_motors.size(); ++k)
+    bt_->friction_motors[k]->setMaxAppliedImpulse(on ? bt_->friction_torque[k] * dt() : 0.0);
+}
+
+void World::arm_guiding() {
+  arm_.guiding();
+  set_joint_friction_enabled(true);
+}
+
+void World::arm_hold() {
+  arm_.hold(q_, time_);
+  set_joint_friction_enabled(false);
+}
+
+void World::reset_arm(const Vector7d& q) {
+  btMultiBody* mb = bt_->mb.get();
+  for (int k = 0; k < 7; ++k) {
+    mb->setJointPos(arm_body_[k], q[k]);
+    mb->setJointVel(arm_body_[k], 0.0);
+  }
+  mb->forwardKinematics(bt_->scratch_q, bt_->scratch_m);
+  mb->updateCollisionObjectWorldTransforms(bt_->scratch_q, bt_->scratch_m);
+  read_state();
+  arm_.hold(q, time_);
+  set_joint_friction_enabled(false);
+}
+
+void World::set_gripper(ersa::ToolState state) {
+  gripper_closed_ = state == ersa::ToolState::Closed;
+  // Keep driving at the force cap: holding at zero velocity lets the squeeze decay (FACTS).
+  const double v = gripper_closed_ ? -gripper_cfg_.speed : gripper_cfg_.speed;
+  for (auto* m : bt_->finger_motors) {
+    m->setVelocityTarget(v);
+    m->setMaxAppliedImpulse(gripper_cfg_.force * dt());
+  }
+}
+
+double World::finger_position(int i) const { return bt_->mb->getJointPos(finger_body_.at(i)); }
+double World::finger_opening() const {
+  return finger_body_.size() == 2 ? finger_position(0) + finger_position(1) : 0.0;
+}
+
+void World::apply_flange_force(const Eigen::Vector3d& f, const Eigen::Vector3d& p) {
+  // The flange body's COM is where Bullet applies link forces; add the moment about it.
+  const Eigen::Vector3d com = eig(bt_->mb->localPosToWorld(flange_body_, btVector3(0, 0, 0)));
+  ext_force_ += f;
+  ext_torque_ += (p - com).cross(f);
+}
+void World::apply_flange_torque(const Eigen::Vector3d& t) { ext_torque_ += t; }
+
+void World::read_state() {
+  for (int k = 0; k < 7; ++k) {
+    q_[k] = bt_->mb->getJointPos(arm_body_[k]);
+    qd_[k] = bt_->mb->getJointVel(arm_body_[k]);
+  }
+}
+
+void World::step() {
+  btMultiBody* mb = bt_->mb.get();
+  dyn_.update_dynamics(q_);
+  arm_.compute(time_, q_, qd_, dyn_, dt(), tau_);
+  for (int k = 0; k < 7; ++k) mb->addJointTorque(arm_body_[k], tau_[k]);
+  if (ext_force_.squaredNorm() > 0 || ext_torque_.squaredNorm() > 0) {
+    mb->addLinkForce(flange_body_, bt(ext_force_));
+    mb->addLinkTorque(flange_body_, bt(ext_torque_));
+    ext_force_.setZero();
+    ext_torque_.setZero();
+  }
+  if (!gripper_closed_) {
+    // Opening: servo to just inside the upper limit, so the fingers do not keep pushing into it
+    // (that bounces against the limit constraint and shakes the wrist).
+    for (std::size_t k = 0; k < finger_body_.size(); ++k) {
+      const TreeBody& b = tree_.bodies[finger_body_[k]];
+      const double e = (b.upper - 0.0002) - mb->getJointPos(finger_body_[k]);
+      bt_->finger_motors[k]->setVelocityTarget(std::clamp(20.0 * e, -gripper_cfg_.speed, gripper_cfg_.speed));
+    }
+  }
+  // maxSubSteps = 0: exactly one step of dt, no interpolation.
+  bt_->world.stepSimulation(dt(), 0, dt());
+  ++steps_;
+  time_ = double(steps_) * dt();
+  read_state();
+  collect_contacts();
+  arrivals_->update(*this);
+}
+
+void World::step_for(double seconds) {
+  const auto n = std::int64_t(std::llround(seconds / dt()));
+  for (std::int64_t i = 0; i < n; ++i) step();
+}
+
+void World::collect_contacts() {
+  contacts_.clear();
+  auto& d = bt_->dispatcher;
+  const int nm = d.getNumManifolds();
+  for (int m = 0; m < nm; ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    if (pm->getNumContacts() == 0) continue;
+    const btCollisionObject* a = pm->getBody0();
+    const btCollisionObject* b = pm->getBody1();
+    bool a_robot = a->getUserIndex() == int(BodyKind::Robot);
+    if (!a_robot && b->getUserIndex() != int(BodyKind::Robot)) continue;
+    if (!a_robot) std::swap(a, b);
+    if (b->getUserIndex() == int(BodyKind::Robot)) continue;
+    ContactEvent e;
+    e.robot_body = a->getUserIndex2();
+    e.other = BodyKind(b->getUserIndex());
+    e.object_id = e.other == BodyKind::Object ? b->getUserIndex2() : -1;
+    double fn = 0;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    const btCompoundShape* comp = static_cast<const btCompoundShape*>(a->getCollisionShape());
+    for (int c = 0; c < pm->getNumContacts(); ++c) {
+      const btManifoldPoint& cp = pm->getContactPoint(c);
+      fn += cp.getAppliedImpulse() / dt();
+      p += eig(a_robot ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB());
+      const int part = a_robot ? cp.m_index0 : cp.m_index1;
+      if (part >= 0 && part < comp->getNumChildShapes())
+        for (const auto* ps : bt_->pad_shapes)
+          if (comp->getChildShape(part) == ps) e.pad = true;
+    }
+    e.p_world = p / pm->getNumContacts();
+    e.normal_force = fn;
+    if (contacts_.size() < contacts_.capacity()) contacts_.push_back(e);
+  }
+}
+
+int World::held_object() const {
+  if (!gripper_closed_ || finger_body_.size() != 2) return -1;
+  for (const auto& c : contacts_) {
+    if (c.other != BodyKind::Object || c.robot_body != finger_body_[0] || !c.pad) continue;
+    for (const auto& d : contacts_)
+      if (d.other == BodyKind::Object && d.object_id == c.object_id && d.robot_body == finger_body_[1] && d.pad) return c.object_id;
+  }
+  return -1;
+}
+
+Eigen::Isometry3d World::X_world_tcp() const { return X_world_base_ * dyn_.X_base_tcp(q_); }
+
+Eigen::Isometry3d World::X_world_flange() const {
+  return X_world_link_bullet(model_.links()[model_.flange_link()].name);
+}
+
+Eigen::Isometry3d World::X_world_link_bullet(const std::string& link) const {
+  int body;
+  Eigen::Isometry3d X_body_link;
+  if (!tree_.find_frame(link, &body, &X_body_link)) throw std::runtime_error("unknown link '" + link + "'");
+  const TreeBody& b = body < 0 ? tree_.base : tree_.bodies[body];
+  btTransform T;
+  if (body < 0) T = bt_->mb->getBaseWorldTransform();
+  else T = bt_->mb->getLink(body).m_cachedWorldTransform;
+  return eig(T) * Eigen::Translation3d(-b.com) * X_body_link;
+}
+
+int World::spawn_object(const std::string& class_name, const Eigen::Isometry3d& X) {
+  const ObjectClassConfig* cls = scenario_.find_class(class_name);
+  if (!cls) throw std::runtime_error("spawn_object: unknown object class '" + class_name + "'");
+  const auto& ph = scenario_.physics;
+  auto o = std::make_unique<Object>();
+  o->id = next_object_id_++;
+  o->cls = cls;
+  if (cls->shape == Shape::Box)
+    o->shape = std::make_unique<btBoxShape>(btVector3(0.5 * cls->size[0], 0.5 * cls->size[1], 0.5 * cls->size[2]));
+  else
+    o->shape = std::make_unique<btCylinderShapeZ>(btVector3(0.5 * cls->size[0], 0.5 * cls->size[0], 0.5 * cls->size[1]));
+  o->shape->setMargin(ph.collision_margin);
+  btVector3 inertia;
+  o->shape->calculateLocalInertia(cls->mass, inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(cls->mass, nullptr, o->shape.get(), inertia);
+  info.m_friction = cls->friction;
+  info.m_restitution = ph.restitution;
+  info.m_startWorldTransform = bt(X);
+  info.m_linearDamping = 0;
+  info.m_angularDamping = 0;
+  o->body = std::make_unique<btRigidBody>(info);
+  o->body->setActivationState(DISABLE_DEACTIVATION);  // sleeping off: a sleeping object ignores a slow gripper
+  o->body->setUserIndex(int(BodyKind::Object));
+  o->body->setUserIndex2(o->id);
+  if (ph.friction_anchors) o->body->setCollisionFlags(o->body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  bt_->world.addRigidBody(o->body.get(), kGroupObject, kGroupStatic | kGroupObject | kGroupRobot);
+  const int id = o->id;
+  objects_.push_back(std::move(o));
+  return id;
+}
+
+bool World::remove_object(int id) {
+  for (auto it = objects_.begin(); it != objects_.end(); ++it) {
+    if ((*it)->id != id) continue;
+    bt_->world.removeRigidBody((*it)->body.get());
+    objects_.erase(it);
+    return true;
+  }
+  return false;
+}
+
+static ObjectState state_of(const World::Object& o) {
+  ObjectState s;
+  s.id = o.id;
+  s.class_name = o.cls->name;
+  s.role = o.cls->role;
+  s.X_world_object = eig(o.body->getWorldTransform());
+  s.v_world = eig(o.body->getLinearVelocity());
+  s.w_world = eig(o.body->getAngularVelocity());
+  return s;
+}
+
+std::vector<ObjectState> World::objects() const {
+  std::vector<ObjectState> out;
+  for (const auto& o : objects_) out.push_back(state_of(*o));
+  return out;
+}
+
+std::optional<ObjectState> World::object(int id) const {
+  for (const auto& o : objects_)
+    if (o->id == id) return state_of(*o);
+  return std::nullopt;
+}
+
+void World::object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const {
+  *id = o.id;
+  *role = o.cls->role;
+  *p = eig(o.body->getWorldTransform().getOrigin());
+  *speed = o.body->getLinearVelocity().length();
+}
+
+std::uint64_t World::state_hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i) {
+      h ^= (bits >> (8 * i)) & 0xff;
+      h *= 1099511628211ull;
+    }
+  };
+  mix(time_);
+  const btMultiBody* mb = bt_->mb.get();
+  for (int i = 0; i < mb->getNumLinks(); ++i) {
+    mix(mb->getJointPos(i));
+    mix(mb->getJointVel(i));
+  }
+  for (const auto& o : objects_) {
+    mix(double(o->id));
+    const btTransform& T = o->body->getWorldTransform();
+    for (int r = 0; r < 3; ++r) {
+      mix(T.getOrigin()[r]);
+      for (int c = 0; c < 3; ++c) mix(T.getBasis()[r][c]);
+      mix(o->body->getLinearVelocity()[r]);
+      mix(o->body->getAngularVelocity()[r]);
+    }
+  }
+  return h;
+}
+
+}  // namespace world

@@ -1,0 +1,164 @@
+// The live study cell: a btMultiBodyDynamicsWorld (double precision, fixed dt) built from a
+// Scenario and the robot model. One step() = controllers -> torques -> one Bullet step ->
+// state read-back -> contacts -> arrivals. Settings and their reasons: docs/physics.md.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ersa/expected.hpp"
+#include "ersa/pose.hpp"
+#include "robot/robot_model.hpp"
+#include "world/arm_dynamics.hpp"
+#include "world/arrivals.hpp"
+#include "world/body_tree.hpp"
+#include "world/controllers/arm_controller.hpp"
+#include "world/scenario.hpp"
+
+class btMultiBodyDynamicsWorld;
+class btMultiBody;
+
+namespace world {
+
+enum class BodyKind : int { None = 0, Table = 1, Container = 2, Object = 3, Robot = 4 };
+
+struct ObjectState {
+  int id = -1;
+  std::string class_name;
+  Role role = Role::Place;
+  Eigen::Isometry3d X_world_object = Eigen::Isometry3d::Identity();  // centre of the object
+  Eigen::Vector3d v_world = Eigen::Vector3d::Zero(), w_world = Eigen::Vector3d::Zero();
+};
+
+// One touching pair in the last step between a robot body and something else.
+struct ContactEvent {
+  int robot_body = -1;              // index into body_tree().bodies, -1 the base
+  BodyKind other = BodyKind::None;
+  int object_id = -1;               // when other == Object
+  Eigen::Vector3d p_world = Eigen::Vector3d::Zero();
+  double normal_force = 0.0;        // N, summed over the pair's contact points
+  bool pad = false;                 // the robot shape touching is a gripper pad
+};
+
+struct GripperConfig {
+  double force = 30.0;  // N cap per finger
+  double speed = 0.05;  // m/s per finger
+};
+
+class World {
+ public:
+  // Loads the robot model from the scenario's URDF.
+  static ersa::Expected<std::unique_ptr<World>> create(const Scenario& scenario);
+  World(const Scenario& scenario, ersa::robot::RobotModel model);  // throws std::runtime_error
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  void step();
+  void step_for(double seconds);
+  double time() const { return time_; }
+  std::int64_t step_count() const { return steps_; }
+  double dt() const { return scenario_.physics.dt; }
+  const Scenario& scenario() const { return scenario_; }
+  const ersa::robot::RobotModel& robot_model() const { return model_; }
+  const BodyTree& body_tree() const { return tree_; }
+
+  // ---- robot state (after the last step)
+  const Vector7d& q() const { return q_; }
+  const Vector7d& qd() const { return qd_; }
+  double finger_position(int i) const;  // each finger's joint (m, 0 = closed)
+  double finger_opening() const;        // distance between the pads (m)
+  Eigen::Isometry3d X_world_tcp() const;     // forward kinematics of the robot model
+  Eigen::Isometry3d X_world_flange() const;
+  Eigen::Isometry3d X_world_link_bullet(const std::string& link) const;  // from Bullet's own state
+  const Eigen::Isometry3d& X_world_base() const { return X_world_base_; }
+  ersa::ToolState tool_state() const { return gripper_closed_ ? ersa::ToolState::Closed : ersa::ToolState::Open; }
+  // An object both pads touch while the gripper is commanded closed (its id), or -1.
+  int held_object() const;
+
+  // ---- control
+  ArmController& arm() { return arm_; }
+  const ArmController& arm() const { return arm_; }
+  ArmDynamics& dynamics() { return dyn_; }
+  void set_gripper(ersa::ToolState state);
+  GripperConfig& gripper_config() { return gripper_cfg_; }
+  void set_joint_friction_enabled(bool on);  // on in guiding mode (set by arm_guiding())
+  void arm_guiding();                        // guiding mode + joint friction
+  void arm_hold();                           // hold the current configuration, no friction
+  // Teleport the arm (zero velocity) and hold there; fingers keep their state.
+  void reset_arm(const Vector7d& q);
+  // A force at a world point of the flange body, applied during the next step only.
+  void apply_flange_force(const Eigen::Vector3d& f_world, const Eigen::Vector3d& p_world);
+  void apply_flange_torque(const Eigen::Vector3d& t_world);
+
+  // ---- objects
+  int spawn_object(const std::string& class_name, const Eigen::Isometry3d& X_world_object);
+  bool remove_object(int id);
+  std::vector<ObjectState> objects() const;
+  std::optional<ObjectState> object(int id) const;
+  std::size_t object_count() const { return objects_.size(); }
+  // Fast ground-truth access for per-step rules: (id, role, position, speed) without allocation.
+  template <class F> void for_each_object(F&& f) const;
+
+  const std::vector<ContactEvent>& contacts() const { return contacts_; }
+  const Arrivals& arrivals() const { return *arrivals_; }
+  Arrivals& arrivals() { return *arrivals_; }
+
+  // FNV-1a over the bits of time, joint positions/velocities and every object's pose/velocity.
+  std::uint64_t state_hash() const;
+
+  btMultiBodyDynamicsWorld& bullet();
+  btMultiBody& multibody();
+
+  struct Object;  // internal
+
+ private:
+  void build_static();
+  void build_robot();
+  void read_state();
+  void collect_contacts();
+  void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
+
+  Scenario scenario_;
+  ersa::robot::RobotModel model_;
+  BodyTree tree_;
+  struct Bullet;
+  std::unique_ptr<Bullet> bt_;
+  ArmDynamics dyn_;
+  ArmController arm_;
+  std::unique_ptr<Arrivals> arrivals_;
+  GripperConfig gripper_cfg_;
+  bool gripper_closed_ = false;
+  bool friction_on_ = false;
+
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+  Eigen::Isometry3d X_world_base_ = Eigen::Isometry3d::Identity();
+  std::vector<int> arm_body_;      // body index of arm joint i
+  std::vector<int> finger_body_;   // body indices of the two fingers
+  int flange_body_ = -1;
+  Eigen::Isometry3d X_flangebody_flange_ = Eigen::Isometry3d::Identity();
+  Vector7d q_ = Vector7d::Zero(), qd_ = Vector7d::Zero(), tau_ = Vector7d::Zero();
+  Eigen::Vector3d ext_force_ = Eigen::Vector3d::Zero(), ext_torque_ = Eigen::Vector3d::Zero();
+  std::vector<std::unique_ptr<Object>> objects_;
+  int next_object_id_ = 1;
+  std::vector<ContactEvent> contacts_;
+};
+
+template <class F>
+void World::for_each_object(F&& f) const {
+  for (const auto& o : objects_) {
+    int id;
+    Role role;
+    Eigen::Vector3d p;
+    double speed;
+    object_position_speed(*o, &id, &role, &p, &speed);
+    f(id, role, p, speed);
+  }
+}
+
+}  // namespace world

@@ -1,0 +1,11 @@
+add_executable(test_world_scenario test_scenario.cpp)
+target_link_libraries(test_world_scenario PRIVATE ersa_world GTest::gtest_main)
+gtest_discover_tests(test_world_scenario DISCOVERY_TIMEOUT 60)
+
+add_executable(test_world_cell test_world.cpp)
+target_link_libraries(test_world_cell PRIVATE ersa_world GTest::gtest_main)
+gtest_discover_tests(test_world_cell DISCOVERY_TIMEOUT 60)
+
+add_executable(test_world_arrivals test_arrivals.cpp)
+target_link_libraries(test_world_arrivals PRIVATE ersa_world GTest::gtest_main)
+gtest_discover_tests(test_world_arrivals DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,100 @@
+// Scenario loader: the study cell loads, round-trips through YAML, and every broken file in
+// tests/world/data gives the error written in its first line ("# expect: ...").
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "world/scenario_yaml.hpp"
+
+namespace fs = std::filesystem;
+using namespace world;
+
+namespace {
+const std::string kRepo = ERSA_SOURCE_DIR;
+}
+
+TEST(Scenario, StudyCellLoads) {
+  auto s = load_scenario_file(kRepo + "/scenarios/dip_or_place.yaml");
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s->object_classes.size(), 2u);
+  EXPECT_DOUBLE_EQ(s->arrival_rectangle.center[0], 0.50);
+  EXPECT_DOUBLE_EQ(s->container.inner_size[1], 0.14);
+  ASSERT_EQ(s->crosses.positions.size(), 4u);
+  EXPECT_DOUBLE_EQ(s->crosses.positions[0][1], -0.30);  // rightmost first
+  const auto* dip = s->find_class("dip");
+  ASSERT_NE(dip, nullptr);
+  EXPECT_EQ(dip->shape, Shape::Cylinder);
+  EXPECT_DOUBLE_EQ(dip->mass, 0.08);
+  EXPECT_TRUE(dip->symmetry.continuous);
+  EXPECT_DOUBLE_EQ(s->physics.dt, 1e-3);
+  EXPECT_EQ(s->physics.solver_iterations, 50);
+}
+
+TEST(Scenario, DefaultsEqualStudyFile) {
+  // The file spells out the defaults: an empty document must give the same scenario.
+  auto empty = load_scenario_string("version: 1\nrandom_seed: 1\n", "inline");
+  auto file = load_scenario_file(kRepo + "/scenarios/dip_or_place.yaml");
+  ASSERT_TRUE(empty && file);
+  Scenario a = *empty, b = *file;
+  b.arrivals.sequence = a.arrivals.sequence;  // the file lists a longer schedule
+  EXPECT_TRUE(a == b) << scenario_to_yaml(a) << "\n----\n" << scenario_to_yaml(b);
+}
+
+TEST(Scenario, RoundTrip) {
+  auto s = load_scenario_file(kRepo + "/scenarios/dip_or_place.yaml");
+  ASSERT_TRUE(s);
+  Scenario changed = *s;
+  changed.physics.dt = 1.0 / 240.0;  // not exactly representable in short decimal
+  changed.arrivals.mode = ArrivalsConfig::Mode::Random;
+  changed.arrivals.seed = 12345678901234567ull;
+  changed.crosses.occupied = {0, 2};
+  CameraConfig wrist;
+  wrist.name = "wrist";
+  wrist.mount_link = "camera_link";
+  wrist.pose_in_link.rpy = {0.1, -0.2, 0.3};
+  CameraConfig study;
+  study.name = "study";
+  study.width = 1280;
+  study.pose = PoseConfig{{1.5, 0.2, 1.1}, {0.0, 0.6, 3.0}};
+  changed.cameras = {wrist, study};
+  const std::string text = scenario_to_yaml(changed);
+  auto back = load_scenario_string(text, "roundtrip");
+  ASSERT_TRUE(back) << back.error().message << "\n" << text;
+  EXPECT_TRUE(*back == changed) << text;
+  EXPECT_EQ(scenario_to_yaml(*back), text);
+  EXPECT_FALSE(*back == *s);  // the comparison can fail
+}
+
+TEST(Scenario, MissingFile) {
+  auto s = load_scenario_file("/nonexistent/x.yaml");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("/nonexistent/x.yaml"), std::string::npos);
+}
+
+TEST(Scenario, BrokenFilesGiveTheirErrors) {
+  int n = 0;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(kRepo + "/tests/world/data"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& p : files) {
+    std::ifstream in(p);
+    std::string first;
+    std::getline(in, first);
+    const std::string tag = "# expect: ";
+    ASSERT_EQ(first.rfind(tag, 0), 0u) << p << " lacks an expect line";
+    const std::string expect = first.substr(tag.size());
+    auto s = load_scenario_file(p.string());
+    ASSERT_FALSE(s) << p << " loaded but should fail with: " << expect;
+    const std::string& msg = s.error().message;
+    EXPECT_EQ(msg.rfind(p.string(), 0), 0u) << "error does not start with the file name: " << msg;
+    // Where the expectation starts with line:column, it must follow the file name directly.
+    const bool positioned = !expect.empty() && std::isdigit(static_cast<unsigned char>(expect[0]));
+    const std::string want = positioned ? p.string() + ":" + expect : expect;
+    EXPECT_NE(msg.find(want), std::string::npos) << "got:  " << msg << "\nwant: " << want;
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+}

@@ -1,0 +1,210 @@
+// The cell in Bullet: the builder against KDL, holding, reaching, guiding, grasping through a
+// dip, determinism.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cell_helpers.hpp"
+#include "robot/dynamics.hpp"
+#include "robot/kinematics.hpp"
+
+using namespace world;
+using namespace world::test;
+
+namespace {
+std::unique_ptr<World> make_world(const Scenario& s) {
+  auto w = World::create(s);
+  if (!w) throw std::runtime_error(w.error().message);
+  return std::move(*w);
+}
+Scenario no_arrivals() {
+  Scenario s = study_scenario();
+  s.arrivals.sequence.clear();
+  return s;
+}
+}  // namespace
+
+TEST(World, BulletBuilderMatchesKdl) {
+  auto w = make_world(no_arrivals());
+  ersa::robot::RobotData data(w->robot_model());
+  std::mt19937_64 rng(3);
+  for (int k = 0; k < 10; ++k) {
+    Vector7d q;
+    for (int i = 0; i < 7; ++i) q[i] = (double(rng() >> 11) * 0x1.0p-53 - 0.5) * 2.0;
+    w->reset_arm(q);
+    const Eigen::Isometry3d a = w->X_world_link_bullet("tcp");
+    const Eigen::Isometry3d b = w->X_world_tcp();
+    EXPECT_LT((a.translation() - b.translation()).norm(), 1e-9);
+    EXPECT_LT((a.linear() - b.linear()).norm(), 1e-9);
+    // Our preallocated dynamics equal the robot library's.
+    w->dynamics().update_dynamics(q);
+    EXPECT_LT((w->dynamics().g() - ersa::robot::gravity_torques(w->robot_model(), data, q)).norm(), 1e-9);
+    EXPECT_LT((w->dynamics().M() - ersa::robot::mass_matrix(w->robot_model(), data, q)).norm(), 1e-9);
+  }
+}
+
+TEST(World, HoldsPoseTenSeconds) {
+  auto w = make_world(no_arrivals());
+  const Eigen::Vector3d p0 = w->X_world_tcp().translation();
+  double worst = 0;
+  for (int i = 0; i < 10000; ++i) {
+    w->step();
+    worst = std::max(worst, (w->X_world_tcp().translation() - p0).norm());
+  }
+  RecordProperty("hold_drift_mm", std::to_string(worst * 1e3));
+  EXPECT_LT(worst, 0.5e-3);
+}
+
+TEST(World, ReachesRandomTargetsAndReportsUnreachable) {
+  auto w = make_world(no_arrivals());
+  std::mt19937_64 rng(11);
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53; };
+  double worst_p = 0, worst_r = 0;
+  // Reachable by construction: forward kinematics of random configurations near the start
+  // one, kept when the TCP lies in the cell's working region.
+  ersa::robot::RobotData data(w->robot_model());
+  ASSERT_EQ(go(*w, down({0.45, 0.0, 0.30})).status, MoveStatus::Reached);
+  const Vector7d q_start = w->q();
+  int k = 0;
+  for (int tries = 0; k < 20; ++tries) {
+    ASSERT_LT(tries, 100000);
+    Vector7d q;
+    for (int i = 0; i < 7; ++i)
+      q[i] = std::clamp(q_start[i] + u(-0.6, 0.6), w->robot_model().q_lower()[i] + 0.05, w->robot_model().q_upper()[i] - 0.05);
+    const Eigen::Isometry3d X = w->X_world_base() * ersa::robot::X_base_tcp(w->robot_model(), data, q);
+    const Eigen::Vector3d p = X.translation();
+    if (p.z() < 0.12 || p.z() > 0.5 || p.x() < 0.25 || p.x() > 0.7 || std::abs(p.y()) > 0.4) continue;
+    if (X.linear()(2, 2) > -0.5) continue;  // gripper roughly down, as in the cell
+    ++k;
+    const auto r = go(*w, X);
+    EXPECT_EQ(r.status, MoveStatus::Reached) << k << ": " << r.message;
+    const auto e = ersa::robot::pose_error(w->X_world_tcp(), X);
+    worst_p = std::max(worst_p, e.position);
+    worst_r = std::max(worst_r, e.orientation);
+    EXPECT_LT(e.position, 1e-3);
+    EXPECT_LT(e.orientation, 0.5 * M_PI / 180);
+  }
+  RecordProperty("reach_worst_mm", std::to_string(worst_p * 1e3));
+  RecordProperty("reach_worst_deg", std::to_string(worst_r * 180 / M_PI));
+  const Vector7d q_before = w->q();
+  const auto r = go(*w, down({1.6, 0.0, 0.3}));
+  EXPECT_EQ(r.status, MoveStatus::Unreachable);
+  EXPECT_LT((w->q() - q_before).norm(), 1e-6);  // did not move
+}
+
+TEST(World, GuidingPushMovesThenRests) {
+  auto w = make_world(no_arrivals());
+  ASSERT_EQ(go(*w, down({0.45, 0.0, 0.30})).status, MoveStatus::Reached);
+  w->arm_guiding();
+  const Eigen::Vector3d p0 = w->X_world_tcp().translation();
+  // 10 N along +x at the flange for 0.3 s.
+  for (int i = 0; i < 300; ++i) {
+    w->apply_flange_force({10, 0, 0}, w->X_world_flange().translation());
+    w->step();
+  }
+  const double moved = (w->X_world_tcp().translation() - p0).norm();
+  EXPECT_GT(moved, 0.01) << "a 10 N push must move the arm";
+  // Comes to rest within 0.5 s: TCP speed below 1 mm/s.
+  Eigen::Vector3d last = w->X_world_tcp().translation();
+  double rest_at = -1;
+  for (int i = 0; i < 1000; ++i) {
+    w->step();
+    const Eigen::Vector3d p = w->X_world_tcp().translation();
+    const double v = (p - last).norm() / w->dt();
+    last = p;
+    if (v < 1e-3 && rest_at < 0) rest_at = 0.001 * (i + 1);
+    if (v >= 1e-3) rest_at = -1;
+  }
+  RecordProperty("guiding_moved_mm", std::to_string(moved * 1e3));
+  RecordProperty("guiding_rest_s", std::to_string(rest_at));
+  EXPECT_GE(rest_at, 0.0);
+  EXPECT_LE(rest_at, 0.5);
+  const Eigen::Vector3d p_rest = w->X_world_tcp().translation();
+  w->step_for(5.0);
+  const double drift = (w->X_world_tcp().translation() - p_rest).norm();
+  RecordProperty("guiding_drift_mm", std::to_string(drift * 1e3));
+  EXPECT_LT(drift, 2e-3);
+}
+
+class Grasp : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Grasp, HoldsThroughDipAndRestsWhereReleased) {
+  auto w = make_world(no_arrivals());
+  Eigen::Isometry3d X0 = Eigen::Isometry3d::Identity();
+  const auto* cls = w->scenario().find_class(GetParam());
+  X0.translation() = Eigen::Vector3d(0.50, 0.05, 0.5 * cls->height() + 0.0005);
+  const int id = w->spawn_object(GetParam(), X0);
+  w->step_for(0.3);
+  ASSERT_TRUE(pick(*w, id)) << "not held after the pick";
+  // The gear constraint keeps the fingers symmetric (the object's 20 mm half-width each).
+  EXPECT_NEAR(w->finger_position(0), w->finger_position(1), 1e-3);
+  auto rel = [&] { return Eigen::Isometry3d(w->X_world_tcp().inverse() * w->object(id)->X_world_object); };
+  const Eigen::Isometry3d held0 = rel();
+  const auto& c = w->scenario().container;
+  // Start so that 10 cm down brings the object's bottom 1 cm below the dip depth.
+  const double bottom_offset = w->X_world_tcp().translation().z() - (w->object(id)->X_world_object.translation().z() - 0.5 * cls->height());
+  const double top = c.rim_height - c.dip_depth - 0.01 + bottom_offset + 0.10;
+  ASSERT_EQ(go(*w, down({c.center[0], c.center[1], top})).status, MoveStatus::Reached);
+  double worst_slip = 0;
+  for (int dip = 0; dip < 2; ++dip) {
+    // Down 10 cm into the container and up again, 0.5 m/s peak.
+    EXPECT_EQ(go(*w, down({c.center[0], c.center[1], top - 0.10}), 0.5).status, MoveStatus::Reached);
+    const double bottom = w->object(id)->X_world_object.translation().z() - 0.5 * cls->height();
+    EXPECT_LT(bottom, c.rim_height - c.dip_depth) << "the object must enter dip_depth below the rim";
+    EXPECT_EQ(w->held_object(), id);
+    EXPECT_EQ(go(*w, down({c.center[0], c.center[1], top}), 0.5).status, MoveStatus::Reached);
+    EXPECT_EQ(w->held_object(), id) << "dropped during dip " << dip;
+    worst_slip = std::max(worst_slip, (rel().translation() - held0.translation()).norm());
+  }
+  RecordProperty("slip_mm", std::to_string(worst_slip * 1e3));
+  EXPECT_LT(worst_slip, 3e-3);
+  // Set it down on the table and let go.
+  const int held = w->held_object();
+  ASSERT_EQ(held, id);
+  Eigen::Isometry3d X = w->X_world_tcp();
+  X.translation() = Eigen::Vector3d(0.45, -0.10, 0.20);
+  ASSERT_EQ(go(*w, X).status, MoveStatus::Reached);
+  X.translation().z() = grasp_height(*cls) + 0.001;
+  ASSERT_EQ(go(*w, X, 0.2).status, MoveStatus::Reached);
+  w->set_gripper(ersa::ToolState::Open);
+  w->step_for(0.02);
+  const Eigen::Vector3d p_release = w->object(id)->X_world_object.translation();
+  actuate_gripper(*w, false, 1.5);
+  X.translation().z() = 0.20;
+  ASSERT_EQ(go(*w, X, 0.3).status, MoveStatus::Reached);
+  w->step_for(0.5);
+  const auto o = w->object(id);
+  const double d = (Eigen::Vector2d(o->X_world_object.translation().head<2>()) - p_release.head<2>()).norm();
+  RecordProperty("rest_from_release_mm", std::to_string(d * 1e3));
+  EXPECT_LT(d, 2e-3);
+  EXPECT_GT(o->X_world_object.linear()(2, 2), 0.999) << "upright";
+}
+
+INSTANTIATE_TEST_SUITE_P(Classes, Grasp, ::testing::Values("dip", "place"));
+
+TEST(World, SameSeedSameHash) {
+  auto run = [] {
+    Scenario s = study_scenario();
+    s.crosses.occupied = {1};
+    auto w = make_world(s);
+    w->step_for(1.0);  // the first object arrives at 0.5 s
+    const auto objs = w->objects();
+    int arrived = -1;
+    for (const auto& o : objs)
+      if (o.class_name == "dip") arrived = o.id;
+    EXPECT_GE(arrived, 0);
+    pick(*w, arrived, 0.15);  // motion and contacts
+    while (w->time() < 10.0 - 1e-9) w->step();
+    return w->state_hash();
+  };
+  const auto a = run(), b = run();
+  EXPECT_EQ(a, b);
+  // And it changes with the state: a different seed moves the arrival.
+  Scenario s2 = study_scenario();
+  s2.random_seed = 99;
+  auto w2 = make_world(s2);
+  w2->step_for(1.0);
+  auto w1 = make_world(study_scenario());
+  w1->step_for(1.0);
+  EXPECT_NE(w1->state_hash(), w2->state_hash());
+}
