@@ -1,9 +1,10 @@
-// Shared conventions of every subcommand: exit codes and file output.
+// Shared conventions of every subcommand: exit codes, registration and file output.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace ersa::cli {
 
@@ -12,17 +13,30 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInvalid = 1;
 inline constexpr int kExitUsage = 2;
 
-// A subcommand registers itself and sets `run` to what executes it after parsing.
+// A subcommand adds itself to the root app and sets `run` to what executes it after parsing.
 struct Command {
   CLI::App* app = nullptr;
   std::function<int()> run;
 };
 
+using AddCommand = void (*)(CLI::App& root, Command& cmd);
+
+// Subcommands in --help order (smaller first).
+struct CommandRegistration {
+  int order;
+  AddCommand add;
+};
+std::vector<CommandRegistration>& command_registry();
+
+struct CommandRegistrar {
+  CommandRegistrar(int order, AddCommand add) { command_registry().push_back({order, add}); }
+};
+
+// In a cmd_*.cpp: ERSA_REGISTER_COMMAND(30, add_snapshot);
+#define ERSA_REGISTER_COMMAND(order, fn) \
+  static const ::ersa::cli::CommandRegistrar ersa_register_##fn(order, &fn)
+
 // Writes text to path atomically (temporary file + rename); returns false with a message on stderr.
 bool write_file_atomic(const std::string& path, const std::string& text);
-
-void add_validate(CLI::App& root, Command& cmd);
-void add_dot(CLI::App& root, Command& cmd);
-void add_recognize(CLI::App& root, Command& cmd);
 
 }  // namespace ersa::cli

@@ -31,4 +31,6 @@ void add_dot(CLI::App& root, Command& cmd) {
   };
 }
 
+ERSA_REGISTER_COMMAND(20, add_dot);
+
 }  // namespace ersa::cli

@@ -99,4 +99,6 @@ void add_recognize(CLI::App& root, Command& cmd) {
   };
 }
 
+ERSA_REGISTER_COMMAND(40, add_recognize);
+
 }  // namespace ersa::cli

@@ -58,4 +58,6 @@ void add_validate(CLI::App& root, Command& cmd) {
   };
 }
 
+ERSA_REGISTER_COMMAND(10, add_validate);
+
 }  // namespace ersa::cli

@@ -1,4 +1,5 @@
 // ersa: the command line of the ERSA study simulator.
+#include <algorithm>
 #include <iostream>
 #include <vector>
 
@@ -14,10 +15,10 @@ int main(int argc, char** argv) {
       "ersa"};
   app.set_version_flag("--version", std::string("ersa ") + ERSA_VERSION);
   app.require_subcommand(1);
-  std::vector<Command> commands(3);
-  add_validate(app, commands[0]);
-  add_dot(app, commands[1]);
-  add_recognize(app, commands[2]);
+  auto registry = command_registry();
+  std::stable_sort(registry.begin(), registry.end(), [](auto& a, auto& b) { return a.order < b.order; });
+  std::vector<Command> commands(registry.size());
+  for (std::size_t i = 0; i < registry.size(); ++i) registry[i].add(app, commands[i]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
