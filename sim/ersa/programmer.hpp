@@ -1,0 +1,225 @@
+// The programming system: applies the operator's commands (gestures and buttons) to a growing
+// ERSA (docs/programming.md). The program under construction is plain data (ProgramSpec); an
+// immutable Program is produced on demand. The robot and its camera are reached only through
+// the engine's ports, so the same programmer could sit on a real robot.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ersa/interpreter.hpp"
+#include "ersa/ports.hpp"
+#include "ersa/program.hpp"
+
+namespace ersa {
+
+enum class CommandKind {
+  AbsoluteMove,        // pin down
+  RelativeMove,        // pin up
+  ObjectRelativeMove,  // button OBJECT
+  Save,                // twist clockwise and back
+  Restore,             // twist counter-clockwise and back
+  Gripper,             // button GRIPPER
+  Link,                // circle in a horizontal plane
+  Branch,              // button BRANCH
+  Variable,            // button VARIABLE
+  Undo,                // button UNDO
+  Run,                 // button RUN
+};
+
+std::string_view to_string(CommandKind k);  // absolute_move, relative_move, object_relative_move, ...
+std::optional<CommandKind> command_kind_from_string(std::string_view s);
+
+struct Command {
+  CommandKind kind = CommandKind::AbsoluteMove;
+  // Moves: the TCP pose to record, i.e. the pose at the standstill before the gesture (the
+  // gesture itself moves the arm). Empty: robot.current_pose().
+  std::optional<Eigen::Isometry3d> X_world_tcp;
+  // Link: centre of the drawn circle. Empty: the current TCP position.
+  std::optional<Eigen::Vector3d> p_world_circle_center;
+  // Name of the new state (Branch: of a new input sigma). Empty: automatic (s1, s2, ... / sigma1, ...).
+  std::string label;
+  // When the gesture or button happened. Empty: robot.now().
+  std::optional<double> t;
+
+  static Command make(CommandKind k, std::string label = {}) {
+    Command c;
+    c.kind = k;
+    c.label = std::move(label);
+    return c;
+  }
+  static Command at(CommandKind k, const Eigen::Isometry3d& X_world_tcp, std::string label = {}) {
+    Command c = make(k, std::move(label));
+    c.X_world_tcp = X_world_tcp;
+    return c;
+  }
+  static Command link(const Eigen::Vector3d& p_world_circle_center) {
+    Command c = make(CommandKind::Link);
+    c.p_world_circle_center = p_world_circle_center;
+    return c;
+  }
+};
+
+enum class FeedbackKind {
+  Applied,  // a command changed the program or the programming state
+  Warning,  // applied, but something is probably wrong
+  Refused,  // not applied; nothing changed
+  Run,      // a RUN finished (data: end, steps)
+  Gesture,  // a gesture was recognized or nearly made (see programmer_gestures.hpp)
+};
+std::string_view to_string(FeedbackKind k);  // applied, warning, refused, run, gesture
+
+// Stable codes of warnings and refusals (documented in docs/programming.md).
+namespace feedback {
+// warnings
+inline constexpr const char* kRestoreNotSaved = "restore_before_save";
+inline constexpr const char* kVariableNotSet = "variable_not_set";
+inline constexpr const char* kUnrecordedMotion = "unrecorded_motion";
+inline constexpr const char* kPartialIgnored = "partial_detection_ignored";
+inline constexpr const char* kBranchWillConflict = "branch_will_conflict";
+inline constexpr const char* kPendingDropped = "pending_branch_dropped";
+inline constexpr const char* kRunError = "run_error";
+// refusals
+inline constexpr const char* kNoObjectBranch = "no_object_branch";
+inline constexpr const char* kEpsilonBesideInput = "nondeterministic_epsilon";
+inline constexpr const char* kDuplicateInput = "nondeterministic_duplicate_input";
+inline constexpr const char* kNoLinkTarget = "no_link_target";
+inline constexpr const char* kNothingToUndo = "nothing_to_undo";
+inline constexpr const char* kMoveFailed = "move_failed";
+inline constexpr const char* kDuplicateName = "duplicate_name";
+}  // namespace feedback
+
+struct FeedbackEvent {
+  FeedbackKind kind = FeedbackKind::Applied;
+  double t = 0.0;    // s (the command's time)
+  std::string code;  // Applied/Run/Gesture: the command or gesture name; else a feedback:: code
+  std::string message;
+  nlohmann::json data = nlohmann::json::object();
+};
+nlohmann::json to_json(const FeedbackEvent& e);  // one line of feedback.jsonl
+
+struct CommandResult {
+  bool applied = false;
+  std::vector<FeedbackEvent> events;
+  std::optional<RunResult> run;  // for Run
+};
+
+struct ProgrammerConfig {
+  std::string program_name = "program";
+  std::string initial_state_name = "start";
+  std::string state_prefix = "s";      // automatic names s1, s2, ...
+  std::string input_prefix = "sigma";  // automatic names sigma1, sigma2, ...
+  // A new sigma: a cone around the bearing at which the object was seen, and a band of ranges
+  // around its distance. 20 deg tolerates the arrival area's spread without catching neighbours.
+  double cone_half_angle_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  double range_min_factor = 0.65;
+  double range_max_factor = 1.4;
+  // Link: distances to the circle's centre closer than this are a tie (lowest state index wins).
+  double link_tie_tolerance_m = 1e-9;
+  // Save/Gripper/Branch record the pose the state was reached with, not the arm's; warn when the
+  // arm has been guided further than this since (the motion is not in the program).
+  double unrecorded_motion_m = 0.005;
+  double unrecorded_motion_rad = 0.05;
+  // RUN (stop_when_stuck is always set).
+  RunOptions run = [] {
+    RunOptions o;
+    o.max_steps = 1000;
+    o.stop_when_stuck = true;
+    return o;
+  }();
+};
+
+// The input a pending BRANCH gives the next transition, with what was seen.
+struct PendingBranch {
+  Input input;                               // a sigma or s0
+  std::optional<Eigen::Isometry3d> X_world_object;  // p_b (folded to the sigma's reference yaw); empty for s0
+  std::string object_class;
+};
+
+class Programmer {
+ public:
+  // Creates the initial state (config.initial_state_name) at the robot's current pose.
+  Programmer(RobotPort& robot, PerceptionPort& perception, ProgrammerConfig config = {});
+
+  CommandResult apply(const Command& command);
+  CommandResult apply(CommandKind kind, std::string label = {}) { return apply(Command::make(kind, std::move(label))); }
+
+  Program program() const { return Program(spec_); }
+  const ProgramSpec& spec() const { return spec_; }
+  StateId current_state() const { return current_; }
+  // p_prev: the pose the current state was reached with (what relative moves are taught against).
+  const Pose& state_pose() const { return p_prev_; }
+  int active_variable() const { return k_; }   // k
+  int variables() const { return spec_.variables; }  // n
+  // The pose variables as they are while programming (set by Save, by a RUN's execution).
+  const PoseVariables& variable_values() const { return d_; }
+  const std::optional<PendingBranch>& pending() const { return pending_; }
+  std::size_t undo_depth() const { return undo_.size(); }
+  // Every event emitted so far, in order (undo does not remove events).
+  const std::vector<FeedbackEvent>& feedback() const { return feedback_; }
+  const ProgrammerConfig& config() const { return config_; }
+
+  // Emits an event that did not come from a command (e.g. a recognized gesture).
+  void emit(FeedbackEvent e) { feedback_.push_back(std::move(e)); }
+
+ private:
+  struct Snapshot {
+    ProgramSpec spec;
+    StateId current = 0;
+    Pose p_prev;
+    PoseVariables d;
+    std::optional<PendingBranch> pending;
+    int k = 1;
+  };
+  struct UndoEntry {
+    CommandKind kind;
+    Snapshot before;
+    Pose robot_before;  // to reverse what the robot did by itself (restore, gripper)
+    std::string what;   // for the undo message
+  };
+  struct Ctx;
+
+  Snapshot snapshot() const { return {spec_, current_, p_prev_, d_, pending_, k_}; }
+  void restore_snapshot(const Snapshot& s);
+
+  void move_command(Ctx& c);
+  void save_command(Ctx& c);
+  void restore_command(Ctx& c);
+  void gripper_command(Ctx& c);
+  void link_command(Ctx& c);
+  void branch_command(Ctx& c);
+  void variable_command(Ctx& c);
+  void undo_command(Ctx& c);
+  void run_command(Ctx& c);
+
+  // The input the next transition takes, or a refusal when it would make `current_` non-deterministic.
+  bool check_determinism(Ctx& c, const Input& in);
+  // Appends the transition (and, unless `to` is given, a new state); returns the state reached.
+  StateId add_transition(Ctx& c, const Update& u, std::optional<StateId> to);
+  std::string new_state_name(Ctx& c);
+  void warn_unrecorded_motion(Ctx& c, const Pose& state_pose, StateId q, const Pose& robot_pose, const char* what);
+  void warn_new_restore_diagnostics(Ctx& c, const Program& before);
+  std::string state_name(StateId q) const;
+  std::string input_name(const Input& in) const;
+
+  RobotPort& robot_;
+  PerceptionPort& perception_;
+  ProgrammerConfig config_;
+
+  ProgramSpec spec_;
+  StateId current_ = 0;
+  Pose p_prev_;
+  PoseVariables d_;
+  std::optional<PendingBranch> pending_;
+  int k_ = 1;
+
+  std::vector<UndoEntry> undo_;
+  std::vector<FeedbackEvent> feedback_;
+};
+
+}  // namespace ersa

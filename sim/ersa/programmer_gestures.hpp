@@ -1,0 +1,28 @@
+// From what the recognizer and the keypad report to programmer commands (DESIGN.md's table).
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "ersa/programmer.hpp"
+#include "ersa/recognizer.hpp"
+
+namespace ersa {
+
+// pin_down -> absolute move, pin_up -> relative move (both at the standstill pose before the
+// gesture), twist_cw -> save, twist_ccw -> restore, circle -> link at the circle's centre.
+// Rejected segments and plain guiding give no command.
+std::optional<Command> command_for_gesture(const GestureEvent& e);
+
+// OBJECT, GRIPPER, BRANCH, VARIABLE, UNDO, RUN (session-log button names).
+std::optional<Command> command_for_button(std::string_view button, double t);
+
+// What the participant hears when a gesture is recognized ("pin down") or nearly made
+// ("almost a circle: ..."). Guiding gives nothing.
+std::optional<FeedbackEvent> gesture_feedback(const GestureEvent& e);
+
+// Feeds one recognizer event to the programmer: emits the gesture feedback, then applies the
+// command, if any. Returns the command's result (empty when there was no command).
+std::optional<CommandResult> apply_gesture(Programmer& programmer, const GestureEvent& e);
+
+}  // namespace ersa
