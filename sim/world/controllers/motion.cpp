@@ -1,6 +1,8 @@
 #include "world/controllers/motion.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "robot/inverse_kinematics.hpp"
 #include "world/world.hpp"
@@ -56,6 +58,7 @@ MoveResult move_to(World& w, const Eigen::Isometry3d& X_world_tcp_target, const 
   const double t_end = w.arm().trajectory().t_end();
   while (true) {
     w.step();
+    if (opt.on_step) opt.on_step(w);
     if (opt.stop_on_collision && colliding(w, opt.collision_force)) {
       w.arm_hold();
       r.status = MoveStatus::Collision;
@@ -82,13 +85,95 @@ MoveResult move_to(World& w, const Eigen::Isometry3d& X_world_tcp_target, const 
   return r;
 }
 
-bool actuate_gripper(World& w, bool close, double timeout) {
+MoveResult move_linear(World& w, const Eigen::Isometry3d& X_target, const MoveOptions& opt) {
+  MoveResult r;
+  const auto& model = w.robot_model();
+  ersa::robot::RobotData data(model);
+  const Eigen::Isometry3d X_start = w.X_world_tcp();
+  const Eigen::Vector3d p0 = X_start.translation(), p1 = X_target.translation();
+  const Eigen::Quaterniond r0(X_start.linear()), r1(X_target.linear());
+  const double dist = (p1 - p0).norm();
+  const double angle = r0.angularDistance(r1);
+  const double spacing = std::max(opt.linear_waypoint_spacing, 1e-4);
+  const int n = std::max(1, int(std::ceil(std::max(dist / spacing, angle / 0.01))));
+  // The joint path, solved before moving so an unreachable line does not move the arm.
+  std::vector<Vector7d> path(std::size_t(n) + 1);
+  path[0] = w.q();
+  ersa::robot::IkOptions ik_opt;
+  ik_opt.restarts = false;
+  for (int i = 1; i <= n; ++i) {
+    const double s = double(i) / n;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = r0.slerp(s, r1).toRotationMatrix();
+    X.translation() = p0 + s * (p1 - p0);
+    const auto ik = ersa::robot::solve_ik(model, data, w.X_world_base().inverse() * X, path[std::size_t(i) - 1], ik_opt);
+    if (!ik.ok() || (ik.q - path[std::size_t(i) - 1]).cwiseAbs().maxCoeff() > 0.2) {
+      r.status = MoveStatus::Unreachable;
+      r.message = ik.ok() ? "the straight line passes a singular or limit configuration" : "straight line: " + ik.message();
+      const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_target);
+      r.position_error = err.position;
+      r.orientation_error = err.orientation;
+      return r;
+    }
+    path[std::size_t(i)] = ik.q;
+  }
+  // Duration: the TCP's peak speeds and every joint's velocity limit along the path.
+  const double v_tcp = opt.max_tcp_speed > 0 ? opt.max_tcp_speed : 0.1;
+  double T = std::max({0.05, 1.875 * dist / v_tcp, 1.875 * angle / std::max(opt.max_tcp_angular_speed, 1e-3)});
+  const Vector7d v = opt.speed_fraction * model.velocity_limits();
+  for (int i = 1; i <= n; ++i)
+    for (int j = 0; j < 7; ++j)
+      T = std::max(T, 1.875 * std::abs(path[std::size_t(i)][j] - path[std::size_t(i) - 1][j]) * n / v[j]);
+  const double t_start = w.time();
+  const double t_end = t_start + T;
+  w.set_joint_friction_enabled(false);
+  Vector7d q_des;
+  while (true) {
+    const double tau = std::clamp((w.time() + w.dt() - t_start) / T, 0.0, 1.0);
+    const double s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+    const double f = s * n;
+    const int i = std::min(int(f), n - 1);
+    q_des = path[std::size_t(i)] + (f - i) * (path[std::size_t(i) + 1] - path[std::size_t(i)]);
+    w.arm().hold(q_des, w.time());
+    w.step();
+    if (opt.on_step) opt.on_step(w);
+    if (opt.stop_on_collision && colliding(w, opt.collision_force)) {
+      w.arm_hold();
+      r.status = MoveStatus::Collision;
+      r.message = "contact with the cell while moving";
+      break;
+    }
+    if (w.time() >= t_end) {
+      const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_target);
+      if (err.position <= opt.position_tolerance && err.orientation <= opt.orientation_tolerance && w.qd().norm() < 1e-2) {
+        r.status = MoveStatus::Reached;
+        break;
+      }
+      if (w.time() >= t_end + opt.settle_timeout) {
+        r.status = MoveStatus::Timeout;
+        r.message = "did not settle at the end of the straight line";
+        break;
+      }
+    }
+  }
+  if (r.status != MoveStatus::Collision) w.arm().hold(path.back(), w.time());
+  const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_target);
+  r.position_error = err.position;
+  r.orientation_error = err.orientation;
+  r.duration = w.time() - t_start;
+  return r;
+}
+
+bool actuate_gripper(World& w, bool close, double timeout) { return actuate_gripper(w, close, timeout, {}); }
+
+bool actuate_gripper(World& w, bool close, double timeout, const std::function<void(const World&)>& on_step) {
   w.set_gripper(close ? ersa::ToolState::Closed : ersa::ToolState::Open);
   const double t0 = w.time();
   double last = w.finger_opening();
   int still = 0;
   while (w.time() - t0 < timeout) {
     w.step();
+    if (on_step) on_step(w);
     const double now = w.finger_opening();
     still = std::abs(now - last) < 1e-6 ? still + 1 : 0;  // < 1 mm/s for 50 ms
     last = now;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <string>
 
 namespace world {
@@ -21,6 +22,11 @@ struct MoveOptions {
   double settle_timeout = 2.0;       // s after the planned end before giving up
   double collision_force = 2.0;      // N: contact with table/container, or a non-pad contact with an object
   bool stop_on_collision = true;
+  // Called after every physics step of the motion (observers such as the study's task checker).
+  std::function<void(const World&)> on_step;
+  // move_linear only: peak angular TCP speed (rad/s) and waypoint spacing of the IK path.
+  double max_tcp_angular_speed = 0.5;
+  double linear_waypoint_spacing = 0.002;  // m (and 0.01 rad)
 };
 
 struct MoveResult {
@@ -32,8 +38,16 @@ struct MoveResult {
 
 MoveResult move_to(World& world, const Eigen::Isometry3d& X_world_tcp_target, const MoveOptions& options = {});
 
+// Cartesian straight line from the current TCP pose to the target (position linear, orientation
+// slerp), with a min-jerk timing along the line; max_tcp_speed is its peak speed (0: 0.1 m/s).
+// The line is solved by IK at waypoints (each seeded by the previous one) before the arm moves:
+// unreachable when a waypoint has no solution or the joint path jumps (no motion then). The
+// controller holds the moving setpoint, so the TCP lags a little behind along the line.
+MoveResult move_linear(World& world, const Eigen::Isometry3d& X_world_tcp_target, const MoveOptions& options = {});
+
 // Close or open the gripper and wait until the fingers stop (or `timeout`). Returns true when,
 // closing, an object is held between the pads; opening, when fully open.
 bool actuate_gripper(World& world, bool close, double timeout = 2.0);
+bool actuate_gripper(World& world, bool close, double timeout, const std::function<void(const World&)>& on_step);
 
 }  // namespace world

@@ -1,0 +1,194 @@
+// ersa run SCENARIO.yaml --program PROGRAM.json --out DIR [--schedule FILE | --arrivals dip,place,...]
+//          [--seed N] [--frames] [--time-limit S] [--perception wrist_camera|ground_truth] [--rubric FILE]
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "ersa/program_json.hpp"
+#include "ersa/validator.hpp"
+#include "study/cell_run.hpp"
+#include "study/cell_views.hpp"
+#include "study/pacu.hpp"
+#include "study/result_json.hpp"
+#include "study/schedule.hpp"
+#include "world/scenario_yaml.hpp"
+#include "world/world.hpp"
+
+namespace ersa::cli {
+
+namespace {
+nlohmann::json json_string(const std::string& s) { return nlohmann::json(s); }
+
+struct RunArgs {
+  std::string scenario, program, out, schedule, arrivals, perception = "wrist_camera", rubric;
+  std::uint64_t seed = 0;
+  bool seed_given = false, frames = false;
+  double time_limit = 900.0, idle_timeout = 5.0;
+};
+
+int run_command(const RunArgs& a) {
+  const char* me = "ersa run: ";
+  auto scenario = world::load_scenario_file(a.scenario);
+  if (!scenario) return std::cerr << me << scenario.error().message << "\n", kExitUsage;
+  auto program = load_program_file(a.program);
+  if (!program) return std::cerr << me << program.error().message << "\n", kExitUsage;
+  if (!a.schedule.empty() && !a.arrivals.empty())
+    return std::cerr << me << "give either --schedule or --arrivals, not both\n", kExitUsage;
+  if (!a.schedule.empty())
+    if (auto r = study::apply_schedule_file(*scenario, a.schedule); !r) return std::cerr << me << r.error().message << "\n", kExitUsage;
+  if (!a.arrivals.empty())
+    if (auto r = study::apply_arrival_list(*scenario, a.arrivals); !r) return std::cerr << me << r.error().message << "\n", kExitUsage;
+  if (a.seed_given) scenario->random_seed = a.seed;
+  if (const std::string p = world::check_scenario(*scenario); !p.empty()) return std::cerr << me << p << "\n", kExitUsage;
+  study::Rubric rubric = study::Rubric::default_rubric();
+  if (!a.rubric.empty()) {
+    auto r = study::load_rubric_file(a.rubric);
+    if (!r) return std::cerr << me << r.error().message << "\n", kExitUsage;
+    rubric = *r;
+  }
+  study::PerceptionFactory perception;
+  if (a.perception == "ground_truth") {
+    perception = study::ground_truth_perception_factory();
+  } else if (a.perception == "wrist_camera") {
+#if ERSA_HAVE_CELL
+    perception = study::wrist_camera_perception_factory(scenario->random_seed);
+#else
+    // The study's perception (wrist RGB-D camera + detector) lives in sim/cell.
+    std::cerr << me << "--perception wrist_camera needs the cell binding (sim/cell, target ersa_cell), which this build "
+                       "does not have; use --perception ground_truth to run with physics ground truth instead\n";
+    return kExitUsage;
+#endif
+  } else {
+    return std::cerr << me << "--perception: expected wrist_camera or ground_truth, got '" << a.perception << "'\n", kExitUsage;
+  }
+
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec || !fs::is_directory(a.out)) return std::cerr << me << "cannot create " << a.out << "\n", kExitUsage;
+  const fs::path dir(a.out);
+  // Inputs first, so they are there whatever happens later.
+  if (!write_file_atomic((dir / "scenario.yaml").string(), world::scenario_to_yaml(*scenario))) return kExitUsage;
+  if (!write_file_atomic((dir / "program.json").string(), program_to_json(*program))) return kExitUsage;
+  if (!write_file_atomic((dir / "seed.txt").string(), std::to_string(scenario->random_seed) + "\n")) return kExitUsage;
+
+  study::CellRunConfig cfg;
+  cfg.time_limit = a.time_limit;
+  cfg.idle_timeout = a.idle_timeout;
+  const bool tty = isatty(2);
+  std::ofstream live((dir / "trace.jsonl.partial").string(), std::ios::trunc);
+#if ERSA_HAVE_CELL
+  // Keyframes from the study camera after every transition; with --frames, 10 frames per
+  // simulated second. Rendering only reads the world, so results do not depend on it.
+  fs::create_directories(dir / "keyframes", ec);
+  if (a.frames) fs::create_directories(dir / "frames", ec);
+  std::unique_ptr<study::CameraRecorder> keys, film;
+  int frame_no = 0;
+  cfg.on_physics_step = [&](const world::World& w) {
+    if (!a.frames || w.step_count() % 100 != 0) return;
+    if (!film) film = std::make_unique<study::CameraRecorder>(w, "study");
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.png", frame_no++);
+    film->write_png(w, (dir / "frames" / name).string());
+  };
+#endif
+  cfg.on_transition = [&](const StepRecord& r, const world::World& w) {
+#if ERSA_HAVE_CELL
+    if (!keys) keys = std::make_unique<study::CameraRecorder>(w, "study");
+    char name[160];
+    std::snprintf(name, sizeof name, "%04d_%s.png", r.step, program->states()[r.to].name.c_str());
+    keys->write_png(w, (dir / "keyframes" / name).string());
+#endif
+    // Written as it happens, so a crash mid-run leaves the steps so far.
+    live << nlohmann::json{{"step", r.step}, {"t", r.t}, {"from", program->states()[r.from].name},
+                           {"to", program->states()[r.to].name}, {"outcome", std::string(to_string(r.outcome))}}
+                .dump()
+         << "\n"
+         << std::flush;
+    if (tty) std::cerr << "\r" << me << "t=" << int(w.time()) << " s, " << r.step + 1 << " transitions, "
+                       << w.arrivals().arrived() << "/" << w.arrivals().schedule().size() << " arrived   " << std::flush;
+  };
+  std::unique_ptr<world::World> final_world;
+  auto out = study::run_in_cell(*scenario, *program, perception, cfg, &final_world);
+  if (tty) std::cerr << "\n";
+  if (!out) return std::cerr << me << out.error().message << "\n", kExitUsage;
+  live.close();
+  if (!write_file_atomic((dir / "trace.jsonl").string(), study::trace_to_jsonl(*program, out->run))) return kExitUsage;
+  fs::remove(dir / "trace.jsonl.partial", ec);
+
+  study::ResultMeta meta;
+  meta.scenario_file = a.scenario;
+  meta.program_file = a.program;
+  meta.schedule = !a.schedule.empty() ? a.schedule : !a.arrivals.empty() ? "--arrivals " + a.arrivals : "scenario";
+  meta.seed = scenario->random_seed;
+  meta.perception = a.perception;
+#if ERSA_HAVE_CELL
+  meta.image_check = study::top_camera_check(*final_world, (dir / "top_final.png").string());
+  nlohmann::json result = study::result_to_json(*out, meta, rubric);
+  result["keyframes"] = {{"available", true}, {"directory", "keyframes"}, {"count", out->run.trace.size()}};
+  if (a.frames) {
+    result["frames"] = {{"available", true}, {"directory", "frames"}, {"count", frame_no}, {"rate_hz", 10}};
+    if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
+      const std::string cmdline = "ffmpeg -loglevel error -y -framerate 10 -i '" + (dir / "frames").string() +
+                                  "/%06d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + (dir / "run.mp4").string() + "'";
+      result["frames"]["mp4"] = std::system(cmdline.c_str()) == 0 ? json_string("run.mp4") : nlohmann::json(nullptr);
+    } else {
+      result["frames"]["mp4"] = nullptr;
+      result["frames"]["mp4_reason"] = "ffmpeg not found";
+    }
+  }
+#else
+  meta.image_check = {{"available", false},
+                      {"reason", "the top camera and its perception binding (sim/cell) are not in this build"}};
+  nlohmann::json result = study::result_to_json(*out, meta, rubric);
+  result["keyframes"] = {{"available", false}, {"reason", "the study camera (sim/cell) is not in this build"}};
+  if (a.frames) result["frames"] = {{"available", false}, {"reason", "the study camera (sim/cell) is not in this build"}};
+#endif
+  nlohmann::json diags = nlohmann::json::array();
+  for (const auto& d : validate(*program))
+    diags.push_back({{"code", d.code}, {"severity", std::string(to_string(d.severity))}, {"message", d.message}});
+  result["validator"] = diags;
+  if (!write_file_atomic((dir / "result.json").string(), result.dump(2) + "\n")) return kExitUsage;
+  std::cout << (dir / "result.json").string() << ": " << out->report.objects_correct << "/" << out->report.objects_total
+            << " objects correct, end " << to_string(out->run.end) << " at t=" << out->sim_time << " s, PAC-U-style level "
+            << result["pacu"]["level"].get<int>() << " (project's own rubric)";
+  if (result["image_check"].value("available", false))
+    std::cout << "; top-camera check " << (result["image_check"]["agree"].get<bool>() ? "agrees with" : "DISAGREES with")
+              << " ground truth";
+  std::cout << "\n";
+  return kExitOk;
+}
+}  // namespace
+
+void add_run(CLI::App& root, Command& cmd) {
+  auto* app = root.add_subcommand(
+      "run",
+      "Execute a program in the Bullet cell on a test schedule of arrivals and score it: writes DIR/result.json\n"
+      "(objects_total, objects_correct, end_reason, per-object outcome and errors, PAC-U-style level -- the\n"
+      "project's own rubric), DIR/trace.jsonl, the resolved scenario.yaml, program.json and seed.txt.\n"
+      "Exit 0 when the run was carried out (whatever the score), 2 for bad input.");
+  auto a = std::make_shared<RunArgs>();
+  app->add_option("scenario", a->scenario, "scenario YAML file")->required();
+  app->add_option("--program", a->program, "program JSON file")->required();
+  app->add_option("--out", a->out, "output directory (created)")->required();
+  app->add_option("--schedule", a->schedule, "schedule YAML (sequence, occupied crosses, ranges, seed)");
+  app->add_option("--arrivals", a->arrivals, "arrival classes in order, comma-separated (dip,place,...)");
+  app->add_option("--seed", a->seed, "random seed (the scenario's random_seed)")->each([a](const std::string&) { a->seed_given = true; });
+  app->add_flag("--frames", a->frames, "also write a frame sequence (and an MP4 when ffmpeg exists)");
+  app->add_option("--time-limit", a->time_limit, "simulated seconds before the run is stopped (default 900)");
+  app->add_option("--idle-timeout", a->idle_timeout, "simulated seconds without a transition that end the run (default 5)");
+  app->add_option("--perception", a->perception, "wrist_camera (default, the study's) or ground_truth (physics)");
+  app->add_option("--rubric", a->rubric, "PAC-U-style rubric YAML (default: docs/scoring.md)");
+  cmd.app = app;
+  cmd.run = [a]() { return run_command(*a); };
+}
+
+ERSA_REGISTER_COMMAND(50, add_run);
+
+}  // namespace ersa::cli

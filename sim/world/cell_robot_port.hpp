@@ -1,0 +1,66 @@
+// The World as the engine's ersa::RobotPort: blocking moves and gripper actions in simulated time.
+//
+// Motion policy (docs/running.md, "How the robot moves"): carried and resting objects must not be
+// swept sideways, so every move is split into at most three segments:
+//   - a "vertical" move (horizontal travel <= vertical_xy_tolerance and rotation <=
+//     vertical_rotation_tolerance) is one Cartesian straight line;
+//   - otherwise, when the target is higher than the start, the first min(approach_distance, dz)
+//     is a straight line up (retreat); when it is lower, the last min(approach_distance, |dz|)
+//     is a straight line down to the target (approach, in the target's orientation);
+//   - the rest is a joint-space min-jerk motion to the IK solution nearest the current q.
+// Then the tool is set to the target's tool state and the port waits until the fingers stop.
+// The first segment that does not reach ends the move with its outcome (reached / unreachable /
+// collision / timeout).
+#pragma once
+
+#include <functional>
+
+#include "ersa/ports.hpp"
+#include "world/controllers/motion.hpp"
+
+namespace world {
+
+class World;
+
+struct CellRobotPortConfig {
+  double approach_distance = 0.04;          // m of straight vertical line at the low end of a move
+  double vertical_xy_tolerance = 0.01;      // m: a move with less horizontal travel is all straight line
+  double vertical_rotation_tolerance = 0.17;  // rad (~10 deg)
+  double line_speed = 0.10;                 // m/s peak TCP speed on straight lines
+  double transfer_speed_fraction = 0.5;     // of the joint velocity limits, joint-space segments
+  double skip_distance = 2e-4;              // m: closer than this (and skip_angle) the arm does not move
+  double skip_angle = 0.002;                // rad
+  double gripper_timeout = 2.0;             // s to wait for the fingers to stop
+  MoveOptions move;                         // tolerances, settle timeout, collision force
+};
+
+class CellRobotPort : public ersa::RobotPort {
+ public:
+  explicit CellRobotPort(World& world, CellRobotPortConfig config = {});
+
+  ersa::Pose current_pose() const override;  // measured TCP pose, commanded tool state
+  ersa::MoveOutcome move_to(const ersa::Pose& target) override;
+  double now() const override;
+  void wait(double seconds) override;  // the world steps on (arrivals happen), the arm holds
+
+  // Called after every physics step the port makes (the task checker, frame capture).
+  void set_step_observer(std::function<void(const World&)> observer);
+  // The last segment's result (errors, message) of the last move_to.
+  const MoveResult& last_move() const { return last_; }
+  int moves() const { return moves_; }
+  World& world() { return world_; }
+
+ private:
+  MoveResult segment_linear(const Eigen::Isometry3d& X);
+  MoveResult segment_joint(const Eigen::Isometry3d& X);
+
+  World& world_;
+  CellRobotPortConfig cfg_;
+  std::function<void(const World&)> observer_;
+  MoveResult last_;
+  int moves_ = 0;
+};
+
+ersa::MoveOutcome to_move_outcome(MoveStatus s);
+
+}  // namespace world

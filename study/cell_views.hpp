@@ -1,0 +1,43 @@
+// What the study sees through the cell's cameras (needs sim/cell, target ersa_cell; compiled only
+// when ERSA_HAVE_CELL): the wrist-camera perception the runs use by default, study-camera
+// keyframes, and the cross-check of the top camera's final frame against ground truth.
+#pragma once
+
+#if ERSA_HAVE_CELL
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "study/cell_run.hpp"
+
+namespace study {
+
+// CellPerception (wrist D435 + detector) with depth noise seeded by `seed`.
+PerceptionFactory wrist_camera_perception_factory(std::uint64_t seed);
+
+// Renders one camera of the cell to PNG files (reuses its renderer and scene).
+class CameraRecorder {
+ public:
+  CameraRecorder(const world::World& world, const std::string& camera = "study");
+  ~CameraRecorder();
+  void write_png(const world::World& world, const std::string& path);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct ImageCheckConfig {
+  double position_tolerance = 0.015;  // m (xy) between a detection and a ground-truth object
+};
+
+// Renders the top camera at the world's current state, detects objects, and matches them with
+// the ground-truth objects resting upright on the table. Returns {"available", "agree",
+// "ground_truth", "detected", "matched", "missing": [...], "extra": [...]}; writes the frame
+// to `png_path` when not empty.
+nlohmann::json top_camera_check(const world::World& world, const std::string& png_path = "", const ImageCheckConfig& cfg = {});
+
+}  // namespace study
+
+#endif

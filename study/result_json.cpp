@@ -1,0 +1,119 @@
+#include "study/result_json.hpp"
+
+#include <cmath>
+#include <set>
+
+namespace study {
+namespace {
+// Numbers rounded to a fixed resolution so the file is stable and readable.
+double round_to(double v, double q) {
+  const double inv = std::round(1.0 / q);
+  return std::round(v * inv) / inv;
+}
+
+nlohmann::json pose_json(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  const Eigen::Vector3d p = X.translation();
+  return {{"position", {round_to(p.x(), 1e-6), round_to(p.y(), 1e-6), round_to(p.z(), 1e-6)}},
+          {"orientation", {{"w", round_to(q.w(), 1e-6)}, {"x", round_to(q.x(), 1e-6)}, {"y", round_to(q.y(), 1e-6)}, {"z", round_to(q.z(), 1e-6)}}}};
+}
+}  // namespace
+
+ProgramQuality program_quality(const TaskReport& r) {
+  if (r.all_correct()) return ProgramQuality::Correct;
+  std::set<std::string> classes;
+  for (const auto& o : r.objects) classes.insert(o.class_name);
+  for (const auto& c : classes)
+    if (r.class_handled(c)) return ProgramQuality::Partial;
+  return ProgramQuality::None;
+}
+
+nlohmann::json result_to_json(const CellRunOutput& out, const ResultMeta& meta, const Rubric& rubric) {
+  using nlohmann::json;
+  json j;
+  j["format"] = "ersa-run-result";
+  j["version"] = 1;
+  j["objects_total"] = out.report.objects_total;
+  j["objects_correct"] = out.report.objects_correct;
+  j["end_reason"] = std::string(ersa::to_string(out.run.end));
+  j["end_message"] = out.run.message;
+  if (out.run.end == ersa::RunEnd::MoveFailed) {
+    j["move_outcome"] = std::string(ersa::to_string(out.last_move));
+    j["move_message"] = out.last_move_message;
+  }
+  j["scenario"] = meta.scenario_file;
+  j["program"] = meta.program_file;
+  j["schedule"] = meta.schedule;
+  j["seed"] = meta.seed;
+  j["perception"] = meta.perception;
+  j["sim_time"] = round_to(out.sim_time, 1e-3);
+  j["physics_steps"] = out.physics_steps;
+  j["transitions_fired"] = out.run.trace.size();
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(out.final_state_hash));
+  j["final_state_hash"] = hash;
+  json objects = json::array();
+  for (const auto& v : out.report.objects) {
+    json o;
+    o["arrival"] = v.arrival;
+    o["id"] = v.id;
+    o["class"] = v.class_name;
+    o["role"] = world::to_string(v.role);
+    o["outcome"] = std::string(to_string(v.outcome));
+    if (!v.detail.empty()) o["detail"] = v.detail;
+    o["errors"] = {{"position_mm", v.position_error_mm < 0 ? json(nullptr) : json(round_to(v.position_error_mm, 1e-3))},
+                   {"rotation_deg", v.rotation_error_deg < 0 ? json(nullptr) : json(round_to(v.rotation_error_deg, 1e-3))}};
+    o["grasped"] = v.grasped;
+    o["released"] = v.released;
+    o["upright"] = v.upright;
+    o["at_rest"] = v.at_rest;
+    if (v.role == world::Role::Dip) {
+      o["dipped"] = v.dipped;
+      o["dip_depth_mm"] = round_to(v.dip_depth_mm, 1e-3);
+    } else {
+      o["expected_cross"] = v.expected_cross;
+    }
+    if (v.X_pickup) o["pickup_pose"] = pose_json(*v.X_pickup);
+    if (v.X_final) o["final_pose"] = pose_json(*v.X_final);
+    objects.push_back(o);
+  }
+  j["objects"] = objects;
+  const ProgramQuality q = program_quality(out.report);
+  PacuInput in;
+  in.program = q;
+  j["pacu"] = {{"level", pacu_level(rubric, in)},
+               {"program", to_string(q)},
+               {"hints", 0},
+               {"self_corrections", 0},
+               {"note", "no programming session behind this run: hints and self-corrections counted as 0"},
+               {"assumption", rubric.label}};
+  j["image_check"] = meta.image_check;
+  return j;
+}
+
+std::string trace_to_jsonl(const ersa::Program& program, const ersa::RunResult& run) {
+  std::string out;
+  for (const auto& r : run.trace) {
+    nlohmann::json j;
+    j["step"] = r.step;
+    j["t"] = round_to(r.t, 1e-3);
+    j["from"] = program.valid_state(r.from) ? program.states()[r.from].name : std::to_string(r.from);
+    j["to"] = program.valid_state(r.to) ? program.states()[r.to].name : std::to_string(r.to);
+    j["transition"] = r.transition;
+    j["input"] = program.describe_input(r.input);
+    j["update"] = std::string(ersa::to_string(r.update));
+    j["target"] = pose_json(r.target.X_world_tcp);
+    j["target"]["tool"] = std::string(ersa::to_string(r.target.tool));
+    if (r.X_world_object) j["object_pose"] = pose_json(*r.X_world_object);
+    j["moved"] = r.moved;
+    j["outcome"] = std::string(ersa::to_string(r.outcome));
+    out += j.dump() + "\n";
+  }
+  nlohmann::json end;
+  end["end"] = std::string(ersa::to_string(run.end));
+  end["message"] = run.message;
+  out += end.dump() + "\n";
+  return out;
+}
+
+}  // namespace study

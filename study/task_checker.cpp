@@ -1,0 +1,234 @@
+#include "study/task_checker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "world/world.hpp"
+
+namespace study {
+
+std::string_view to_string(Outcome o) {
+  switch (o) {
+    case Outcome::Correct: return "correct";
+    case Outcome::Dropped: return "dropped";
+    case Outcome::WrongTarget: return "wrong_target";
+    case Outcome::NotReturned: return "not_returned";
+    case Outcome::NotDipped: return "not_dipped";
+    case Outcome::NotPlaced: return "not_placed";
+    case Outcome::NotHandled: return "not_handled";
+    case Outcome::NotArrived: return "not_arrived";
+    case Outcome::Collision: return "collision";
+    case Outcome::Unreachable: return "unreachable";
+    case Outcome::ProgramError: return "program_error";
+    case Outcome::Timeout: return "timeout";
+  }
+  return "?";
+}
+
+double symmetric_rotation_distance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, double symmetry) {
+  if (symmetry <= 0.0) return std::acos(std::clamp(a.col(2).dot(b.col(2)), -1.0, 1.0));
+  const int n = std::max(1, int(std::lround(2 * M_PI / symmetry)));
+  double best = M_PI;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Matrix3d r = a.transpose() * b * Eigen::AngleAxisd(k * symmetry, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    best = std::min(best, Eigen::AngleAxisd(r).angle());
+  }
+  return best;
+}
+
+namespace {
+double tilt_of(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
+constexpr int kReleaseSteps = 30;  // not held this many steps in a row = released (pad contact flickers)
+}  // namespace
+
+bool TaskReport::class_handled(const std::string& class_name) const {
+  int n = 0;
+  for (const auto& o : objects) {
+    if (o.class_name != class_name) continue;
+    if (o.outcome != Outcome::Correct) return false;
+    ++n;
+  }
+  return n > 0;
+}
+
+TaskChecker::TaskChecker(const world::Scenario& scenario, CheckerConfig config) : s_(&scenario), cfg_(config) {
+  tracks_.reserve(64);
+}
+
+TaskChecker::Track* TaskChecker::find(int id) {
+  for (auto& t : tracks_)
+    if (t.id == id) return &t;
+  return nullptr;
+}
+
+int TaskChecker::first_free_cross(const world::World& w, int except_id) const {
+  const auto& crosses = s_->crosses.positions;
+  for (std::size_t i = 0; i < crosses.size(); ++i) {
+    bool occupied = false;
+    w.for_each_object([&](int id, world::Role, const Eigen::Vector3d& p, double) {
+      if (id != except_id && p.z() < 0.1 && std::hypot(p.x() - crosses[i][0], p.y() - crosses[i][1]) < cfg_.cross_free_radius)
+        occupied = true;
+    });
+    if (!occupied) return int(i);
+  }
+  return -1;
+}
+
+void TaskChecker::observe(const world::World& w) {
+  const auto& events = w.arrivals().events();
+  for (; events_seen_ < events.size(); ++events_seen_) {
+    const auto& e = events[events_seen_];
+    if (e.kind == world::ArrivalEvent::Kind::Arrived) {
+      Track t;
+      t.id = e.object_id;
+      t.arrival = int(tracks_.size());
+      t.class_name = e.class_name;
+      if (const auto* cls = s_->find_class(e.class_name)) {
+        t.role = cls->role;
+        t.half_height = 0.5 * cls->height();
+        t.symmetry = cls->symmetry.continuous ? 0.0 : cls->symmetry.period;
+      }
+      if (auto o = w.object(e.object_id)) t.X_pickup = t.X_last = o->X_world_object;
+      tracks_.push_back(std::move(t));
+    } else if (Track* t = find(e.object_id)) {
+      t->removed = true;
+    }
+  }
+  const int held = w.held_object();
+  const auto& c = s_->container;
+  for (auto& t : tracks_) {
+    if (t.removed) continue;
+    auto o = w.object(t.id);
+    if (!o) {
+      t.removed = true;
+      continue;
+    }
+    const Eigen::Isometry3d& X = o->X_world_object;
+    const bool is_held = held == t.id;
+    t.speed = o->v_world.norm();
+    if (!t.grasped && !is_held && t.speed < cfg_.rest_speed) t.X_pickup = X;
+    const Eigen::Vector3d p = X.translation();
+    const double bottom = p.z() - t.half_height * std::abs(X.linear()(2, 2));
+    if (is_held) {
+      t.grasped = true;
+      t.held = true;
+      t.unheld_steps = 0;
+      if (t.role == world::Role::Dip && std::abs(p.x() - c.center[0]) <= 0.5 * c.inner_size[0] &&
+          std::abs(p.y() - c.center[1]) <= 0.5 * c.inner_size[1]) {
+        const double depth = c.rim_height - bottom;
+        t.dip_depth = std::max(t.dip_depth, depth);
+        if (depth >= c.dip_depth) t.dipped = true;
+      }
+    } else if (t.held) {
+      if (t.unheld_steps == 0) {  // candidate release: remember where it was let go
+        t.release_bottom = bottom;
+        t.release_cross = t.role == world::Role::Place ? first_free_cross(w, t.id) : -1;
+      }
+      if (++t.unheld_steps >= kReleaseSteps) {
+        t.held = false;
+        t.released_once = true;
+        if (t.release_bottom > cfg_.drop_height) {
+          t.dropped = true;
+          t.drop_detail = "let go with its bottom " + std::to_string(int(std::lround(t.release_bottom * 1000))) + " mm above the table";
+        }
+        if (t.role == world::Role::Place) t.expected_cross = t.release_cross;
+      }
+    }
+    t.X_last = X;
+  }
+}
+
+TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::MoveOutcome move) const {
+  TaskReport rep;
+  const auto& schedule = w.arrivals().schedule();
+  const int held = w.held_object();
+  std::optional<Outcome> run_failure;
+  switch (end) {
+    case ersa::RunEnd::ProgramError: run_failure = Outcome::ProgramError; break;
+    case ersa::RunEnd::TimeLimit: case ersa::RunEnd::StepLimit: run_failure = Outcome::Timeout; break;
+    case ersa::RunEnd::MoveFailed:
+      run_failure = move == ersa::MoveOutcome::Collision     ? Outcome::Collision
+                    : move == ersa::MoveOutcome::Unreachable ? Outcome::Unreachable
+                                                             : Outcome::Timeout;
+      break;
+    default: break;
+  }
+  for (std::size_t k = 0; k < schedule.size(); ++k) {
+    ObjectVerdict v;
+    v.arrival = int(k);
+    v.class_name = schedule[k].class_name;
+    if (const auto* cls = s_->find_class(v.class_name)) v.role = cls->role;
+    const Track* t = nullptr;
+    for (const auto& tr : tracks_)
+      if (tr.arrival == int(k)) t = &tr;
+    if (!t) {
+      v.outcome = run_failure ? *run_failure : Outcome::NotArrived;
+      v.detail = "the run ended before it arrived";
+      rep.objects.push_back(v);
+      continue;
+    }
+    v.id = t->id;
+    Eigen::Isometry3d X = t->X_last;
+    double speed = t->speed;
+    if (!t->removed)
+      if (auto o = w.object(t->id)) X = o->X_world_object, speed = o->v_world.norm();
+    const bool still_held = held == t->id || t->held;
+    v.grasped = t->grasped;
+    v.dipped = t->dipped;
+    v.dip_depth_mm = 1000 * t->dip_depth;
+    v.released = t->grasped && !still_held;
+    v.at_rest = t->removed || speed < cfg_.rest_speed;
+    const double tilt = tilt_of(X.linear());
+    v.upright = tilt <= cfg_.upright_tolerance;
+    v.X_pickup = t->X_pickup;
+    v.X_final = X;
+    v.expected_cross = t->expected_cross;
+    bool ok = false;
+    if (v.role == world::Role::Dip) {
+      v.position_error_mm = 1000 * (X.translation() - t->X_pickup.translation()).norm();
+      v.rotation_error_deg = 180 / M_PI * symmetric_rotation_distance(t->X_pickup.linear(), X.linear(), t->symmetry);
+      ok = v.grasped && v.dipped && v.released && v.at_rest && v.upright && !t->dropped &&
+           v.position_error_mm <= 1000 * cfg_.dip_position_tolerance && v.rotation_error_deg <= 180 / M_PI * cfg_.dip_rotation_tolerance;
+    } else {
+      v.rotation_error_deg = 180 / M_PI * tilt;
+      if (t->expected_cross >= 0) {
+        const auto& cr = s_->crosses.positions[std::size_t(t->expected_cross)];
+        v.position_error_mm = 1000 * std::hypot(X.translation().x() - cr[0], X.translation().y() - cr[1]);
+      }
+      ok = v.grasped && v.released && v.at_rest && v.upright && !t->dropped && t->expected_cross >= 0 &&
+           v.position_error_mm <= 1000 * cfg_.place_position_tolerance;
+    }
+    const bool unfinished = !t->grasped || still_held;
+    if (ok) {
+      v.outcome = Outcome::Correct;
+    } else if (t->dropped) {
+      v.outcome = Outcome::Dropped;
+      v.detail = t->drop_detail;
+    } else if (!v.upright) {
+      v.outcome = Outcome::Dropped;
+      v.detail = "fell over (tilt " + std::to_string(int(std::lround(v.rotation_error_deg))) + " deg)";
+    } else if (unfinished && run_failure) {
+      v.outcome = *run_failure;
+      v.detail = t->grasped ? "still held when the run ended" : "not grasped when the run ended";
+    } else if (!t->grasped) {
+      v.outcome = Outcome::NotHandled;
+      v.detail = "never grasped";
+    } else if (still_held) {
+      v.outcome = v.role == world::Role::Dip ? Outcome::NotReturned : Outcome::NotPlaced;
+      v.detail = "still held when the run ended";
+    } else if (v.role == world::Role::Dip) {
+      v.outcome = t->dipped ? Outcome::NotReturned : Outcome::NotDipped;
+      v.detail = t->dipped ? "put down away from its pickup pose"
+                           : "deepest " + std::to_string(int(std::lround(v.dip_depth_mm))) + " mm below the rim";
+    } else {
+      v.outcome = Outcome::WrongTarget;
+      v.detail = t->expected_cross >= 0 ? "expected cross " + std::to_string(t->expected_cross) : "no cross was free";
+    }
+    if (v.outcome == Outcome::Correct) ++rep.objects_correct;
+    rep.objects.push_back(v);
+  }
+  rep.objects_total = int(rep.objects.size());
+  return rep;
+}
+
+}  // namespace study

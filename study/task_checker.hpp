@@ -1,0 +1,112 @@
+// The task checker: follows every arrived object from physics ground truth, step by step, and
+// judges it at the end of the run (criteria: docs/scoring.md, "Task checker").
+//   dip:   grasped; while held its bottom went at least dip_depth below the rim with its centre
+//          inside the container's inner footprint; at the end at rest, upright, released, within
+//          10 mm / 10 deg (symmetry-aware) of the pose it was picked up from.
+//   place: at rest, upright, released, centre within 15 mm (xy) of the first cross from the
+//          right that was free at the moment it was released.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ersa/interpreter.hpp"
+#include "world/scenario.hpp"
+
+namespace world {
+class World;
+}
+
+namespace study {
+
+enum class Outcome {
+  Correct,
+  Dropped,       // released or lost with its bottom above the table, or fell over
+  WrongTarget,   // place object at rest somewhere other than the expected cross
+  NotReturned,   // dip object dipped and put down, but not back at its pickup pose
+  NotDipped,     // dip object put back without going deep enough into the container
+  NotPlaced,     // still held (or never put down) when the run ended normally
+  NotHandled,    // never grasped although the run ended normally (final / idle)
+  NotArrived,    // scheduled, but the run ended before it arrived
+  Collision,     // unfinished when the run ended on a collision
+  Unreachable,   // unfinished when the run ended on an unreachable move
+  ProgramError,  // unfinished when the run ended on a program error
+  Timeout,       // unfinished when the run ended on a move timeout or the time limit
+};
+std::string_view to_string(Outcome o);
+
+struct CheckerConfig {
+  double dip_position_tolerance = 0.010;                  // m
+  double dip_rotation_tolerance = 10.0 * M_PI / 180.0;    // rad
+  double place_position_tolerance = 0.015;                // m (xy)
+  double upright_tolerance = 10.0 * M_PI / 180.0;         // rad of tilt
+  double drop_height = 0.015;   // m: released with the bottom higher above the table = dropped
+  double rest_speed = 0.005;    // m/s
+  double cross_free_radius = 0.03;  // m: a cross with an object centre this close is occupied
+};
+
+struct ObjectVerdict {
+  int id = -1;                 // world object id (-1 when it never arrived)
+  int arrival = -1;            // index in the schedule
+  std::string class_name;
+  world::Role role = world::Role::Place;
+  Outcome outcome = Outcome::NotArrived;
+  std::string detail;
+  double position_error_mm = -1;  // dip: to the pickup pose; place: xy to the expected cross (-1: n/a)
+  double rotation_error_deg = -1; // dip: to the pickup pose (symmetry-aware); place: tilt
+  bool grasped = false, dipped = false, released = false, upright = false, at_rest = false;
+  double dip_depth_mm = 0;     // deepest bottom below the rim while inside the footprint and held
+  int expected_cross = -1;     // place: first free cross from the right at release
+  std::optional<Eigen::Isometry3d> X_pickup, X_final;
+};
+
+struct TaskReport {
+  int objects_total = 0;
+  int objects_correct = 0;
+  std::vector<ObjectVerdict> objects;
+  // Per class: how many arrived / correct (for "at least one object type handled correctly").
+  bool all_correct() const { return objects_total > 0 && objects_correct == objects_total; }
+  bool class_handled(const std::string& class_name) const;  // every object of it correct, at least one
+};
+
+class TaskChecker {
+ public:
+  explicit TaskChecker(const world::Scenario& scenario, CheckerConfig config = {});
+  // After every physics step. Cheap; allocates only when an object appears.
+  void observe(const world::World& w);
+  // Judges every scheduled object; `end` and `move` say how the run ended.
+  TaskReport finish(const world::World& w, ersa::RunEnd end, ersa::MoveOutcome move) const;
+
+ private:
+  struct Track {
+    int id = -1, arrival = -1;
+    std::string class_name;
+    world::Role role = world::Role::Place;
+    double half_height = 0.02;
+    double symmetry = 0;  // 0 continuous, else the period
+    bool grasped = false, held = false, dipped = false, dropped = false, removed = false, released_once = false;
+    int unheld_steps = 0;
+    double release_bottom = 0;
+    int release_cross = -1;
+    double dip_depth = 0;
+    int expected_cross = -1;
+    std::string drop_detail;
+    Eigen::Isometry3d X_pickup = Eigen::Isometry3d::Identity(), X_last = Eigen::Isometry3d::Identity();
+    double speed = 0;
+  };
+  Track* find(int id);
+  int first_free_cross(const world::World& w, int except_id) const;
+
+  const world::Scenario* s_;
+  CheckerConfig cfg_;
+  std::vector<Track> tracks_;
+  std::size_t events_seen_ = 0;
+};
+
+// Rotation distance with the class's yaw symmetry (0: continuous, only the tilt counts).
+double symmetric_rotation_distance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, double symmetry);
+
+}  // namespace study

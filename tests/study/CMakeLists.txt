@@ -1,0 +1,12 @@
+add_executable(test_study_units test_units.cpp)
+target_link_libraries(test_study_units PRIVATE ersa_study GTest::gtest_main)
+gtest_discover_tests(test_study_units DISCOVERY_TIMEOUT 60)
+
+add_executable(test_study_robot_port test_robot_port.cpp)
+target_link_libraries(test_study_robot_port PRIVATE ersa_study GTest::gtest_main)
+gtest_discover_tests(test_study_robot_port DISCOVERY_TIMEOUT 60)
+
+# Full runs in the cell (tens of seconds each): the reference program, mutants, determinism.
+add_executable(test_study_runs test_runs.cpp)
+target_link_libraries(test_study_runs PRIVATE ersa_study GTest::gtest_main)
+gtest_discover_tests(test_study_runs DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
