@@ -28,7 +28,7 @@ APPROACH = 0.10                       # pre-grasp height above the grasp pose
 LIFT = 0.15
 DIP_TCP_Z = RIM_Z - 0.04 + DIP_HALF_HEIGHT + GRASP_ABOVE_CENTRE  # cylinder bottom 40 mm below the rim
 ABOVE_CONTAINER_Z = 0.25
-CROSS_CHECK_Z = 0.185                 # TCP height when looking at a cross (cube held)
+CROSS_CHECK_Z = 0.24                  # TCP height when looking at a cross (cube held); lower cuts the cube at the image border
 PLACE_CLEARANCE = 0.002
 
 # --- camera mount (assets/robot/lwr4_2f85.urdf): X_tcp_camera -----------------------------
@@ -36,7 +36,7 @@ PLACE_CLEARANCE = 0.002
 P_TCP_CAMERA = (0.06, 0.0, 0.08 - 0.13)
 YAW_TCP_CAMERA = math.pi / 2
 
-CONE_HALF_ANGLE = math.radians(20.0)
+CONE_HALF_ANGLE = math.radians(15.0)  # the programmer's default; 20 deg catches the neighbouring cross
 
 
 def mat_mul(a, b):

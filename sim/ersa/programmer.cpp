@@ -454,22 +454,30 @@ void Programmer::branch_command(Ctx& c) {
   const Pose robot_now = robot_.current_pose();
   const PerceptionResult seen = perception_.perceive();
   Snapshot before = snapshot();
-  int nearest = -1, partial = 0;
+  // The object the operator means is the one the gripper points at: nearest the tool's approach
+  // axis (apex at the TCP), and only within branch_max_angle of it, so a neighbour that the wide
+  // camera also sees (e.g. the next cross) does not turn "nothing here" into a new input.
+  int nearest = -1, partial = 0, ignored = 0;
   double nearest_angle = 0.0;
-  const Eigen::Isometry3d camera_inv = seen.X_world_camera.inverse();
+  const Eigen::Isometry3d tcp_inv = robot_now.X_world_tcp.inverse();
   for (int i = 0; i < static_cast<int>(seen.detections.size()); ++i) {
     const Detection& det = seen.detections[i];
     if (det.partial) {
       ++partial;
       continue;
     }
-    const Eigen::Vector3d p_camera = camera_inv * det.X_world_object.translation();
-    const double angle = std::acos(std::clamp(p_camera.normalized().z(), -1.0, 1.0));
+    const Eigen::Vector3d p_tcp = tcp_inv * det.X_world_object.translation();
+    const double angle = std::acos(std::clamp(p_tcp.normalized().z(), -1.0, 1.0));
+    if (angle > config_.branch_max_angle_rad) {
+      ++ignored;
+      continue;
+    }
     if (nearest < 0 || angle < nearest_angle) nearest = i, nearest_angle = angle;
   }
   PendingBranch pb;
   bool reused = false;
-  nlohmann::json data = {{"state", state_name(current_)}, {"detections", seen.detections.size()}};
+  nlohmann::json data = {{"state", state_name(current_)}, {"detections", seen.detections.size()},
+                         {"ignored_off_axis", ignored}};
   if (nearest < 0) {
     pb.input = Input::no_object();
   } else {

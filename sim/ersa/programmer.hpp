@@ -115,8 +115,15 @@ struct ProgrammerConfig {
   std::string state_prefix = "s";      // automatic names s1, s2, ...
   std::string input_prefix = "sigma";  // automatic names sigma1, sigma2, ...
   // A new sigma: a cone around the bearing at which the object was seen, and a band of ranges
-  // around its distance. 20 deg tolerates the arrival area's spread without catching neighbours.
-  double cone_half_angle_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  // around its distance. 15 deg (DESIGN.md said 20): from the observation pose it still covers the
+  // whole arrival rectangle (corners at ~11 deg), and from the cross-check height the wrist camera
+  // needs (TCP 0.24 m, below that the cube is cut by the image border) the neighbouring cross lies at
+  // 19.9 deg, so 20 deg would catch it. See docs/semantics.md.
+  double cone_half_angle_rad = 15.0 * 3.14159265358979323846 / 180.0;
+  // BRANCH considers only objects within this angle of the tool's approach axis (apex at the TCP):
+  // the arrival rectangle's corners are ~12 deg off it from the observation pose, the neighbouring
+  // cross ~24 deg from the cross-check pose.
+  double branch_max_angle_rad = 18.0 * 3.14159265358979323846 / 180.0;
   double range_min_factor = 0.65;
   double range_max_factor = 1.4;
   // Link: distances to the circle's centre closer than this are a tie (lowest state index wins).

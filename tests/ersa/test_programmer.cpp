@@ -164,7 +164,7 @@ TEST(Programmer, ObjectRelativeMoveIsPbInverseTimesPnowAndBranchBuildsTheCone) {
   const Eigen::Isometry3d X_world_camera = tcp_down(0.5, 0.05, 0.5) * cell.X_tcp_camera;
   const Eigen::Vector3d p_cam = X_world_camera.inverse() * Eigen::Vector3d(0.52, 0.06, 0.02);
   EXPECT_LE((cone.bearing_camera - p_cam.normalized()).norm(), 1e-12);
-  EXPECT_NEAR(cone.half_angle, 20.0 * M_PI / 180.0, 1e-15);
+  EXPECT_NEAR(cone.half_angle, 15.0 * M_PI / 180.0, 1e-15);
   EXPECT_NEAR(cone.range_min, 0.65 * p_cam.norm(), 1e-12);
   EXPECT_NEAR(cone.range_max, 1.4 * p_cam.norm(), 1e-12);
   ASSERT_TRUE(p.pending());
@@ -390,11 +390,11 @@ TEST(Programmer, TeachesTheReferenceDipOrPlaceProgramCaseByCase) {
   at(0.5, 0.05, 0.025); ok(K::RelativeMove, "place_at");
   ok(K::Gripper, "place_closed");
   at(0.5, 0.05, 0.175); ok(K::RelativeMove, "place_lifted");
-  at(0.3, -0.3, 0.185); ok(K::AbsoluteMove, "cross_check");
+  at(0.3, -0.3, 0.24); ok(K::AbsoluteMove, "cross_check");
   ok(K::Branch, "cross_occupied");
   EXPECT_EQ(p.spec().inputs.size(), 3u) << "the occupant is not the arrival area's place_object";
-  at(0.3, -0.4, 0.185); ok(K::RelativeMove, "cross_next");
-  ASSERT_TRUE(p.apply(Command::link({0.3, -0.3, 0.19})).applied);
+  at(0.3, -0.4, 0.24); ok(K::RelativeMove, "cross_next");
+  ASSERT_TRUE(p.apply(Command::link({0.3, -0.3, 0.245})).applied);
   EXPECT_EQ(p.spec().states[p.current_state()].name, "cross_check");
 
   // Next cube: the program takes it to the second cross, which is free: stuck there.
@@ -406,7 +406,7 @@ TEST(Programmer, TeachesTheReferenceDipOrPlaceProgramCaseByCase) {
   EXPECT_EQ(run.run->end, RunEnd::Stuck);
   EXPECT_EQ(run.run->trace.size(), 8u);
   EXPECT_EQ(p.spec().states[p.current_state()].name, "cross_check");
-  expect_iso_near(p.state_pose().X_world_tcp, tcp_down(0.3, -0.4, 0.185), 1e-12);
+  expect_iso_near(p.state_pose().X_world_tcp, tcp_down(0.3, -0.4, 0.24), 1e-12);
   ok(K::Branch, "");
   ASSERT_TRUE(p.pending());
   EXPECT_EQ(p.pending()->input, Input::no_object());

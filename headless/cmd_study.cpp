@@ -1,0 +1,79 @@
+// ersa study STUDY.yaml --out DIR [--jobs N] [--shard I/N] [--replay DIR]
+// ersa study merge DIR... --out DIR
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "batch/runner.hpp"
+#include "cli_common.hpp"
+
+namespace ersa::cli {
+
+namespace {
+std::string self_exe() {
+  if (const char* e = std::getenv("ERSA_STUDY_EXE")) return e;  // tests: a stand-in participant
+  std::error_code ec;
+  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("/proc/self/exe") : p.string();
+}
+}  // namespace
+
+void add_study(CLI::App& root, Command& cmd) {
+  auto* app = root.add_subcommand(
+      "study",
+      "Run a batch study: every participant of STUDY.yaml teaches (ersa teach) or is replayed from a\n"
+      "recorded session (ersa program), then runs the taught program on the test schedule (ersa run) and\n"
+      "is scored; each stage is a separate process, N at a time. Results go to DIR: participants.csv,\n"
+      "summary.json, report.html, figures/, participants/pNNNN/. Rerunning the same command continues an\n"
+      "interrupted study. Format of STUDY.yaml: docs/formats/study.md; how-to: docs/study.md.");
+  auto opt = std::make_shared<batch::StudyOptions>();
+  auto shard = std::make_shared<std::string>();
+  auto no_report = std::make_shared<bool>(false);
+  auto summarize = std::make_shared<bool>(false);
+  app->add_option("study", opt->study_file, "study file (YAML)");
+  app->add_option("-o,--out", opt->out_dir, "study directory (created; reused to continue)");
+  app->add_option("-j,--jobs", opt->jobs, "participants run at the same time")->check(CLI::Range(1, 4096));
+  app->add_option("--shard", *shard, "run only shard I of N (1 <= I <= N): participants p with (p-1) % N == I-1");
+  app->add_option("--replay", opt->replay_dir, "score the recorded sessions DIR/*.jsonl instead of teaching");
+  app->add_flag("--retry-failed", opt->retry_failed, "run failed participants again (finished ones are kept)");
+  app->add_flag("--no-report", *no_report, "skip the report step (figures, report.html)");
+  app->add_flag("--summarize-only", *summarize,
+                "only rewrite participants.csv, summary.json and the report of --out from its participants");
+
+  auto* merge = app->add_subcommand("merge", "Join shard directories of one study into one study directory.");
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto merge_out = std::make_shared<std::string>();
+  auto merge_no_report = std::make_shared<bool>(false);
+  merge->add_option("dirs", *dirs, "shard directories")->required();
+  merge->add_option("-o,--out", *merge_out, "merged study directory")->required();
+  merge->add_flag("--no-report", *merge_no_report, "skip the report step");
+
+  cmd.app = app;
+  cmd.run = [=]() {
+    const std::string version = std::string("ersa ") + ERSA_VERSION;
+    if (merge->parsed()) return batch::merge_studies(*dirs, *merge_out, !*merge_no_report, version);
+    if (opt->out_dir.empty()) {
+      std::cerr << "ersa study: --out DIR is required\n";
+      return kExitUsage;
+    }
+    if (*summarize) return batch::write_study_outputs(opt->out_dir, !*no_report);
+    if (opt->study_file.empty()) {
+      std::cerr << "ersa study: a study file is required (ersa study STUDY.yaml --out DIR)\n";
+      return kExitUsage;
+    }
+    if (!shard->empty() && !batch::parse_shard(*shard, opt->shard_index, opt->shard_count)) {
+      std::cerr << "ersa study: --shard: expected I/N with 1 <= I <= N, got '" << *shard << "'\n";
+      return kExitUsage;
+    }
+    batch::StudyOptions o = *opt;
+    o.report = !*no_report;
+    o.exe = self_exe();
+    o.version = version;
+    return batch::run_study(o);
+  };
+}
+
+ERSA_REGISTER_COMMAND(70, add_study);
+
+}  // namespace ersa::cli

@@ -1,0 +1,64 @@
+#include "cell/cell_perception.hpp"
+
+#include <stdexcept>
+
+namespace ersa::cell {
+
+perception::ObjectDatabase object_database(const world::Scenario& s) {
+  perception::ObjectDatabase db;
+  for (const auto& oc : s.object_classes) {
+    perception::ObjectClassInfo c;
+    c.name = oc.name;
+    if (oc.shape == world::Shape::Box) {
+      c.shape = perception::ObjectShape::Box;
+      c.size = Eigen::Vector3d(oc.size[0], oc.size[1], oc.size[2]);
+    } else {
+      c.shape = perception::ObjectShape::Cylinder;
+      c.size = Eigen::Vector3d(oc.size[0], oc.size[0], oc.size[1]);
+    }
+    c.rgb = Eigen::Vector3d(oc.colour[0], oc.colour[1], oc.colour[2]);
+    // ersa::Detection's convention: 0 = full symmetry, 2 pi/N for N-fold.
+    c.symmetry_angle = oc.symmetry.continuous ? 0.0 : oc.symmetry.period;
+    db.classes.push_back(c);
+  }
+  return db;
+}
+
+namespace {
+CellCamera pick_camera(const world::World& w, const std::string& name) {
+  const auto cams = cell_cameras(w.scenario(), w.robot_model());
+  const CellCamera* c = find_camera(cams, name);
+  if (!c) throw std::runtime_error("perception camera '" + name + "' is not one of: " + camera_names(cams));
+  return *c;
+}
+}  // namespace
+
+CellPerception::CellPerception(const world::World& world, CellPerceptionConfig config,
+                               std::shared_ptr<render::Renderer> renderer)
+    : world_(world),
+      config_(std::move(config)),
+      renderer_(renderer ? std::move(renderer) : std::make_shared<render::Renderer>()),
+      scene_(world),
+      camera_(pick_camera(world, config_.camera)),
+      db_(object_database(world.scenario())) {
+  config_.detector.table_z = 0.0;  // the world's table top
+  config_.detector.depth_min_range = camera_.depth_model.min_range_m;
+}
+
+ersa::PerceptionResult CellPerception::perceive() {
+  scene_.update(world_);
+  render_camera(*renderer_, scene_, camera_, /*with_depth=*/true, config_.seed + frames_, frame_);
+  ++frames_;
+  perception::RgbdFrame f;
+  f.colour = frame_.colour;
+  f.K_colour = frame_.K;
+  f.X_world_colour = frame_.X_world_camera;
+  f.depth = frame_.depth;
+  f.K_depth = frame_.K_depth;
+  f.X_world_depth = frame_.X_world_camera;
+  ersa::PerceptionResult r = perception::detect_objects(f, db_, config_.detector);
+  r.X_world_camera = frame_.X_world_camera;
+  return r;
+}
+
+}  // namespace ersa::cell

@@ -1,0 +1,52 @@
+// The engine's PerceptionPort for the simulated cell: render the wrist RGB-D frame of the world's
+// current state, run the detector with the scenario's object classes, report in the world frame.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "cell/cameras.hpp"
+#include "cell/world_scene.hpp"
+#include "ersa/ports.hpp"
+#include "perception/detector.hpp"
+#include "perception/object_db.hpp"
+#include "render/renderer.hpp"
+#include "world/world.hpp"
+
+namespace ersa::cell {
+
+// The detector's classes from the scenario's object classes (shape, size, colour, symmetry).
+perception::ObjectDatabase object_database(const world::Scenario& scenario);
+
+struct CellPerceptionConfig {
+  std::string camera = "wrist";       // which of cell_cameras() takes the frames
+  std::uint64_t seed = 0;             // depth noise of frame k is drawn from seed + k
+  perception::DetectorConfig detector;
+};
+
+class CellPerception : public ersa::PerceptionPort {
+ public:
+  // Keeps a reference to the world (which must outlive this). `renderer` may be shared with other
+  // users in the same thread; null: one is created.
+  CellPerception(const world::World& world, CellPerceptionConfig config = {},
+                 std::shared_ptr<render::Renderer> renderer = nullptr);
+
+  ersa::PerceptionResult perceive() override;
+
+  const CameraFrame& last_frame() const { return frame_; }  // what the last perceive() saw
+  const perception::ObjectDatabase& database() const { return db_; }
+  const CellCamera& camera() const { return camera_; }
+  std::uint64_t frame_count() const { return frames_; }
+
+ private:
+  const world::World& world_;
+  CellPerceptionConfig config_;
+  std::shared_ptr<render::Renderer> renderer_;
+  WorldScene scene_;
+  CellCamera camera_;
+  perception::ObjectDatabase db_;
+  CameraFrame frame_;
+  std::uint64_t frames_ = 0;
+};
+
+}  // namespace ersa::cell

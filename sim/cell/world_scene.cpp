@@ -1,0 +1,162 @@
+#include "cell/world_scene.hpp"
+
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "render/mesh_loader.hpp"
+#include "robot/kinematics.hpp"
+
+namespace ersa::cell {
+namespace {
+
+Eigen::Isometry3d at(double x, double y, double z, double yaw = 0.0) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+Eigen::Vector4f rgba(const world::Rgb& c, double a = 1.0) {
+  return Eigen::Vector4f(float(c[0]), float(c[1]), float(c[2]), float(a));
+}
+
+}  // namespace
+
+std::shared_ptr<const render::MeshData> cached_mesh(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const render::MeshData>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(path);
+  if (it != cache.end()) return it->second;
+  auto mesh = render::load_mesh(path);
+  if (!mesh) throw std::runtime_error(mesh.error().message);
+  cache.emplace(path, *mesh);
+  return *mesh;
+}
+
+WorldScene::WorldScene(const world::World& world, WorldSceneOptions options) : options_(options) {
+  const world::Scenario& s = world.scenario();
+  const double mt = options_.marker_thickness;
+
+  // Table: its top at z = 0.
+  const auto& t = s.table;
+  scene_.add(render::Primitive::Box, rgba(t.colour), at(t.center[0], t.center[1], -0.5 * t.thickness),
+             {t.size[0], t.size[1], t.thickness});
+  // Arrival rectangle: black tape whose outer edges bound its size.
+  const auto& r = s.arrival_rectangle;
+  render::add_rectangle_outline(scene_, at(r.center[0], r.center[1], 0.0), r.size[0], r.size[1],
+                                options_.rectangle_line_width, mt, rgba(r.colour));
+  // Crosses: two bars of the scenario's arm length and line width.
+  const auto& cr = s.crosses;
+  for (const auto& p : cr.positions)
+    render::add_cross(scene_, at(p[0], p[1], 0.0), cr.size, cr.line_width, mt, rgba(cr.colour));
+  // Container: the same bottom plate and four walls as the world's collision boxes.
+  const auto& c = s.container;
+  const double hx = 0.5 * c.inner_size[0], hy = 0.5 * c.inner_size[1], wt = c.wall_thickness, h = c.rim_height;
+  const double cx = c.center[0], cy = c.center[1];
+  const Eigen::Vector4f green = rgba(c.colour);
+  scene_.add(render::Primitive::Box, green, at(cx, cy, 0.5 * c.bottom_thickness), {2 * hx, 2 * hy, c.bottom_thickness});
+  scene_.add(render::Primitive::Box, green, at(cx, cy + hy + 0.5 * wt, 0.5 * h), {2 * (hx + wt), wt, h});
+  scene_.add(render::Primitive::Box, green, at(cx, cy - hy - 0.5 * wt, 0.5 * h), {2 * (hx + wt), wt, h});
+  scene_.add(render::Primitive::Box, green, at(cx + hx + 0.5 * wt, cy, 0.5 * h), {wt, 2 * hy, h});
+  scene_.add(render::Primitive::Box, green, at(cx - hx - 0.5 * wt, cy, 0.5 * h), {wt, 2 * hy, h});
+  static_count_ = scene_.drawables.size();
+
+  // Robot: every visual of every link, meshes registered once.
+  const auto& model = world.robot_model();
+  data_ = std::make_unique<robot::RobotData>(model);
+  X_world_link_.assign(model.links().size(), Eigen::Isometry3d::Identity());
+  if (options_.draw_robot) {
+    std::map<const render::MeshData*, render::MeshId> ids;
+    for (std::size_t li = 0; li < model.links().size(); ++li) {
+      for (const auto& v : model.links()[li].visuals) {
+        const auto& g = v.geometry;
+        render::MeshId mesh = 0;
+        Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+        switch (g.type) {
+          case robot::Geometry::Type::mesh: {
+            auto data = cached_mesh(g.mesh_path);
+            auto it = ids.find(data.get());
+            mesh = it != ids.end() ? it->second : (ids[data.get()] = scene_.add_mesh(data));
+            scale = g.mesh_scale;
+            break;
+          }
+          case robot::Geometry::Type::box:
+            mesh = scene_.primitive(render::Primitive::Box);
+            scale = g.box_size;
+            break;
+          case robot::Geometry::Type::cylinder:
+            mesh = scene_.primitive(render::Primitive::Cylinder);
+            scale = Eigen::Vector3d(2 * g.radius, 2 * g.radius, g.length);
+            break;
+          case robot::Geometry::Type::sphere:
+            mesh = scene_.primitive(render::Primitive::Sphere);
+            scale = Eigen::Vector3d::Constant(2 * g.radius);
+            break;
+        }
+        RobotPart part;
+        part.link = int(li);
+        part.drawable = scene_.drawables.size();
+        part.X_link_geometry = v.X_link_geometry;
+        robot_.push_back(part);
+        scene_.add(mesh, v.rgba.cast<float>(), Eigen::Isometry3d::Identity(), scale);
+      }
+    }
+  }
+
+  // Objects: one look per class; drawables appended after everything else.
+  for (const auto& oc : s.object_classes) {
+    ClassLook look;
+    look.name = oc.name;
+    look.rgba = rgba(oc.colour);
+    if (oc.shape == world::Shape::Box) {
+      look.mesh = scene_.primitive(render::Primitive::Box);
+      look.scale = Eigen::Vector3d(oc.size[0], oc.size[1], oc.size[2]);
+    } else {
+      look.mesh = scene_.primitive(render::Primitive::Cylinder);
+      look.scale = Eigen::Vector3d(oc.size[0], oc.size[0], oc.size[1]);
+    }
+    classes_.push_back(look);
+  }
+  objects_begin_ = scene_.drawables.size();
+  scene_.drawables.reserve(objects_begin_ + std::size_t(std::max(0, options_.max_objects)));
+  update(world);
+}
+
+void WorldScene::update(const world::World& world) {
+  update_robot(world);
+  update_objects(world);
+}
+
+void WorldScene::update_robot(const world::World& world) {
+  const auto& model = world.robot_model();
+  // Forward kinematics of the robot model (the same as X_world_tcp() and the camera pose), fingers
+  // at their mean opening (the gear constraint keeps them equal).
+  robot::link_poses(model, *data_, world.q(), 0.5 * world.finger_opening());
+  for (std::size_t i = 0; i < X_world_link_.size(); ++i) X_world_link_[i] = world.X_world_base() * data_->X_base_link[i];
+  for (const auto& p : robot_)
+    scene_.drawables[p.drawable].X_world_drawable = X_world_link_[std::size_t(p.link)] * p.X_link_geometry;
+}
+
+void WorldScene::update_objects(const world::World& world) {
+  // objects() copies the states; the drawables themselves stay within their reserved capacity.
+  const auto objects = world.objects();
+  std::size_t n = 0;
+  for (const auto& o : objects) {
+    const ClassLook* look = nullptr;
+    for (const auto& c : classes_)
+      if (c.name == o.class_name) look = &c;
+    if (!look) continue;
+    const std::size_t k = objects_begin_ + n++;
+    if (k >= scene_.drawables.size()) scene_.drawables.emplace_back();
+    auto& d = scene_.drawables[k];
+    d.mesh = look->mesh;
+    d.rgba = look->rgba;
+    d.scale = look->scale;
+    d.X_world_drawable = o.X_world_object;
+  }
+  scene_.drawables.resize(objects_begin_ + n);
+}
+
+}  // namespace ersa::cell

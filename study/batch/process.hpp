@@ -1,0 +1,29 @@
+// Child processes of a study: each stage of a participant (teach, program, run) is the same ersa
+// binary started anew, so a crash or hang of one participant cannot take the study down.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace ersa::batch {
+
+struct SpawnSpec {
+  std::vector<std::string> argv;  // argv[0] is the executable path
+  std::string stdout_path;        // created/truncated
+  std::string stderr_path;
+};
+
+// Starts the child in its own process group (so a timeout kills everything it started) with
+// stdin from /dev/null; the child is killed if the study process dies (PR_SET_PDEATHSIG).
+// Returns the pid, or -1 with `error` set.
+pid_t spawn_process(const SpawnSpec& spec, std::string& error);
+
+// "exit code 2", "killed by signal 11 (SIGSEGV)".
+std::string describe_wait_status(int wstatus);
+
+// Monotonic seconds.
+double now_s();
+
+}  // namespace ersa::batch

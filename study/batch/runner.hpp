@@ -1,0 +1,40 @@
+// `ersa study`: runs every participant of a study (or of one shard of it) as separate processes,
+// N at a time, writing each participant's results atomically, then the study's tables, summary
+// and report. Rerunning the same command continues where it stopped. See docs/study.md.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ersa::batch {
+
+struct StudyOptions {
+  std::string study_file;
+  std::string out_dir;
+  int jobs = 1;
+  int shard_index = 1;   // 1-based: shard I of N takes participants p with (p - 1) % N == I - 1
+  int shard_count = 1;
+  std::string replay_dir;  // non-empty: participants are DIR/*.jsonl, scored via `ersa program`
+  bool retry_failed = false;
+  bool report = true;
+  std::string exe;       // the ersa binary to start for each stage
+  std::string version;   // "ersa 0.1.0"
+};
+
+// Exit code: 0 the study ran (failed participants are results, not errors), 2 bad input, 130
+// interrupted.
+int run_study(const StudyOptions& opt);
+
+// `ersa study merge`: joins shard directories of one study into `out`. Exit 0 / 1 (shards do not
+// fit together) / 2.
+int merge_studies(const std::vector<std::string>& dirs, const std::string& out, bool report,
+                  const std::string& version);
+
+// Rewrites participants.csv, summary.json (and the report) from the participant directories in
+// `dir`. Used at the end of a study and of a merge, and by `ersa study DIR --summarize-only`.
+int write_study_outputs(const std::string& dir, bool report);
+
+// Parses "I/N" (1 <= I <= N); false on bad input.
+bool parse_shard(const std::string& text, int& index, int& count);
+
+}  // namespace ersa::batch

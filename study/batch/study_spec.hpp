@@ -1,0 +1,67 @@
+// The study file (YAML, version 1): what a batch study runs. Format: docs/formats/study.md.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ersa/expected.hpp"
+
+namespace ersa::batch {
+
+// A per-participant draw of one profile parameter (population "parameter distributions").
+struct Distribution {
+  std::string kind;            // uniform | normal | choice
+  std::vector<double> args;    // uniform: lo, hi; normal: mean, sd; choice: values
+  std::optional<double> min;   // clamp after drawing
+  std::optional<double> max;
+};
+
+struct ProfileSpec {
+  std::string name;            // profile name or path, passed to `ersa teach --profile`
+  double weight = 1.0;
+  // Dotted key inside the profile YAML -> distribution. Non-empty: each participant gets its own
+  // profile file (the base profile with these keys drawn from the participant's seed).
+  std::map<std::string, Distribution> vary;
+};
+
+struct StudySpec {
+  int version = 1;
+  std::string name;
+  std::string file;             // the study file as given (for messages)
+  std::string dir;              // directory of the study file (relative paths are resolved here)
+  std::string scenario;         // absolute path
+  std::string scenario_as_written;
+  int participants = 0;
+  std::uint64_t base_seed = 0;
+  std::string assignment = "quota";  // quota | random
+  std::vector<ProfileSpec> profiles;
+  std::string profile_dir;       // where `vary` finds base profiles NAME.yaml (absolute; may be empty)
+  std::string schedule;          // absolute path or empty (the scenario's own arrivals)
+  std::string schedule_as_written;
+  std::string test_seed = "shared";  // shared | per_participant
+  std::string perception;        // ersa run --perception (empty: its default, the wrist camera)
+  std::optional<double> run_time_limit_s;  // ersa run --time-limit (simulated seconds)
+  std::string rubric;            // absolute path or empty (built-in default rubric)
+  std::string rubric_as_written;
+  double teach_limit_s = 1800.0;
+  double run_limit_s = 900.0;
+  // Fault injection for tests (docs/formats/study.md "debug").
+  std::vector<int> crash_participants;   // their teach process gets SIGSEGV after crash_after_s
+  double crash_after_s = 0.0;
+  std::vector<int> hang_participants;    // their teach process is stopped (SIGSTOP): a hang
+};
+
+// Loads and checks a study file; errors name file:line:column and the field.
+Expected<StudySpec> load_study_file(const std::string& path);
+
+// The study with every default filled in and paths resolved, as YAML (written next to results).
+std::string resolved_study_yaml(const StudySpec& s);
+
+// Identity of a study for merging shards: FNV-1a over the canonical study (paths as written)
+// and the bytes of the scenario, schedule and rubric files. Hex string.
+std::string study_fingerprint(const StudySpec& s);
+
+}  // namespace ersa::batch

@@ -1,0 +1,340 @@
+#!/usr/bin/python3
+"""Report of an `ersa study` directory: figures (PNG and SVG) and a self-contained report.html.
+
+Usage: /usr/bin/python3 study/report/make_report.py STUDY_DIR [--no-diagrams]
+
+Reads STUDY_DIR/participants.csv, summary.json, study.json and study.yaml (written by
+`ersa study`), writes STUDY_DIR/figures/{pacu_levels,profiles}.{png,svg}, STUDY_DIR/diagrams/
+pNNNN.svg (the program diagrams, when Graphviz `dot` is installed) and STUDY_DIR/report.html.
+Needs Debian's python3 with matplotlib and numpy (python3-matplotlib, python3-numpy); the
+figures' look follows the paper's Fig. 3 (one panel per measure, box plots with the mean marked).
+"""
+import csv
+import html
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
+import numpy as np  # noqa: E402
+
+PAPER_PACU_MEAN = 2.43  # Sauer & Henrich (RAAD 2021), n = 7 (FACTS.md)
+RUBRIC_NOTE_DEFAULT = ("project's own assumption: MINERIC's exact PAC-U levels are not public")
+
+# Deterministic SVG output: fixed hash salt for element ids, no date in the metadata.
+plt.rcParams["svg.hashsalt"] = "ersa-study"
+plt.rcParams["font.size"] = 9
+plt.rcParams["svg.fonttype"] = "none"  # text stays text: smaller, searchable report
+METADATA_SVG = {"Date": None}
+METADATA_PNG = {"Software": None}
+
+
+def num(s):
+    if s is None or s == "":
+        return None
+    try:
+        return float(s)
+    except ValueError:
+        return None
+
+
+def load(dir_):
+    with open(os.path.join(dir_, "participants.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    with open(os.path.join(dir_, "summary.json")) as f:
+        summary = json.load(f)
+    meta = {}
+    if os.path.exists(os.path.join(dir_, "study.json")):
+        with open(os.path.join(dir_, "study.json")) as f:
+            meta = json.load(f)
+    return rows, summary, meta
+
+
+def profiles_of(rows):
+    seen = []
+    for r in rows:
+        if r["profile"] not in seen:
+            seen.append(r["profile"])
+    return sorted(seen)
+
+
+def save(fig, dir_, name):
+    os.makedirs(os.path.join(dir_, "figures"), exist_ok=True)
+    base = os.path.join(dir_, "figures", name)
+    fig.savefig(base + ".png", dpi=150, metadata=METADATA_PNG)
+    fig.savefig(base + ".svg", metadata=METADATA_SVG)
+    plt.close(fig)
+    return base + ".svg"
+
+
+def fig_levels(rows, profiles, dir_, summary):
+    fig, ax = plt.subplots(figsize=(5.0, 3.2), layout="constrained")
+    levels = np.arange(6)
+    bottom = np.zeros(6)
+    colours = plt.cm.tab10.colors
+    for i, p in enumerate(profiles):
+        counts = np.zeros(6)
+        for r in rows:
+            v = num(r["pacu_level"])
+            if r["profile"] == p and r["status"] == "ok" and v is not None:
+                counts[int(v)] += 1
+        ax.bar(levels, counts, bottom=bottom, color=colours[i % 10], label=p, edgecolor="black", linewidth=0.5)
+        bottom += counts
+    failed = sum(1 for r in rows if r["status"] != "ok")
+    mean = summary.get("pacu_mean")
+    if mean is not None:
+        ax.axvline(mean, color="black", linestyle="-", linewidth=1.2, label=f"simulated mean {mean:.2f}")
+    ax.axvline(PAPER_PACU_MEAN, color="grey", linestyle="--", linewidth=1.2,
+               label=f"paper mean {PAPER_PACU_MEAN} (n = 7)")
+    ax.set_xticks(levels)
+    ax.set_xlabel("PAC-U-style level (project's own rubric)")
+    ax.set_ylabel("participants")
+    title = f"PAC-U-style level, n = {len(rows) - failed}"
+    if failed:
+        title += f" ({failed} failed, not shown)"
+    ax.set_title(title)
+    ax.set_ylim(0, max(1.0, bottom.max()) * 1.45)  # headroom for the legend
+    ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+    ax.legend(fontsize=7, frameon=False, loc="upper left", ncol=2)
+    return save(fig, dir_, "pacu_levels")
+
+
+def fig_profiles(rows, profiles, dir_):
+    measures = [
+        ("pacu_level", "PAC-U-style level\n(higher is better)", lambda r: num(r["pacu_level"]), (-0.3, 5.3)),
+        ("teach_time_s", "teaching time [s]", lambda r: num(r["teach_time_s"]), None),
+        ("hints", "hints", lambda r: num(r["hints"]), None),
+        ("success", "task success [%]\n(objects correct)",
+         lambda r: (100.0 * num(r["objects_correct"]) / num(r["objects_total"])
+                    if num(r["objects_total"]) else None), (-5, 105)),
+    ]
+    fig, axes = plt.subplots(1, len(measures), figsize=(2.1 * len(measures) + 0.6, 3.4), layout="constrained")
+    rng = np.random.default_rng(7)  # jitter of the points only
+    for ax, (key, label, get, ylim) in zip(axes, measures):
+        data = []
+        for p in profiles:
+            vals = [get(r) for r in rows if r["profile"] == p and r["status"] == "ok"]
+            data.append([v for v in vals if v is not None])
+        positions = np.arange(1, len(profiles) + 1)
+        nonempty = [d if d else [np.nan] for d in data]
+        ax.boxplot(nonempty, positions=positions, widths=0.55, showmeans=True, medianprops={"color": "black"},
+                   meanprops={"marker": "D", "markerfacecolor": "white", "markeredgecolor": "black",
+                              "markersize": 5},
+                   flierprops={"marker": ""})
+        for x, d in zip(positions, data):
+            if d:
+                ax.scatter(x + rng.uniform(-0.12, 0.12, len(d)), d, s=10, color="tab:blue", alpha=0.6, zorder=3)
+        if key == "pacu_level":
+            ax.axhline(PAPER_PACU_MEAN, color="grey", linestyle="--", linewidth=1)
+            ax.text(0.5, PAPER_PACU_MEAN + 0.08, "paper", color="grey", fontsize=7)
+        ax.set_xticks(positions)
+        labels = []
+        for p in profiles:
+            nf = sum(1 for r in rows if r["profile"] == p and r["status"] != "ok")
+            labels.append(f"{p}\n({nf} failed)" if nf else p)
+        ax.set_xticklabels(labels, rotation=30 if len(profiles) > 3 else 0, fontsize=8)
+        top = max((max(d) for d in data if d), default=1.0)
+        if key in ("teach_time_s", "hints"):  # counts and durations: from 0, as in the paper's panels
+            ylim = (-0.05 * max(top, 1.0) if key == "hints" else 0, max(top, 1.0) * 1.15 + (0.5 if key == "hints" else 0))
+        ax.set_title(label, fontsize=9)
+        if ylim:
+            ax.set_ylim(*ylim)
+        if key in ("pacu_level", "hints"):
+            ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+        ax.grid(axis="y", linewidth=0.3)
+    fig.suptitle("Per profile (box: quartiles, line: median, diamond: mean, dots: participants)", fontsize=9)
+    return save(fig, dir_, "profiles")
+
+
+def inline_svg(path):
+    with open(path) as f:
+        text = f.read()
+    start = text.find("<svg")
+    return text[start:] if start >= 0 else text
+
+
+def make_diagrams(dir_, rows):
+    """program.dot -> diagrams/pNNNN.svg when Graphviz is there; returns {participant: relpath}."""
+    dot = shutil.which("dot")
+    out = {}
+    for r in rows:
+        p = int(r["participant"])
+        src = os.path.join(dir_, "participants", f"p{p:04d}", "teach", "program.dot")
+        if not os.path.exists(src):
+            continue
+        rel = f"participants/p{p:04d}/teach/program.dot"
+        if dot:
+            os.makedirs(os.path.join(dir_, "diagrams"), exist_ok=True)
+            dst = os.path.join(dir_, "diagrams", f"p{p:04d}.svg")
+            if not os.path.exists(dst) or os.path.getmtime(dst) < os.path.getmtime(src):
+                res = subprocess.run([dot, "-Tsvg", src, "-o", dst], capture_output=True, timeout=60)
+                if res.returncode == 0:
+                    rel = f"diagrams/p{p:04d}.svg"
+            else:
+                rel = f"diagrams/p{p:04d}.svg"
+        out[p] = rel
+    return out
+
+
+def keyframe_links(dir_, p):
+    """Links to the keyframes of teaching and of the test run (directories or first/last image)."""
+    links = []
+    for stage in ("teach", "run"):
+        base = os.path.join(dir_, "participants", f"p{p:04d}", stage)
+        for sub in ("keyframes", "frames"):
+            d = os.path.join(base, sub)
+            if os.path.isdir(d):
+                imgs = sorted(f for f in os.listdir(d) if f.lower().endswith(".png"))
+                rel = f"participants/p{p:04d}/{stage}/{sub}/"
+                links.append(f'<a href="{html.escape(rel)}">{stage} keyframes ({len(imgs)})</a>')
+                break
+    return " · ".join(links) if links else "—"
+
+
+def fmt(v, digits=2):
+    if v is None:
+        return "—"
+    if isinstance(v, float):
+        return f"{v:.{digits}f}"
+    return str(v)
+
+
+def stat_cell(d, digits=2, median=False):
+    if not d or d.get("n", 0) == 0:
+        return "—"
+    if median:
+        return f"{fmt(d['median'], digits)} [{fmt(d['q1'], digits)}, {fmt(d['q3'], digits)}]"
+    s = fmt(d["mean"], digits)
+    if d.get("sd") is not None:
+        s += f" ± {fmt(d['sd'], digits)}"
+    if d.get("ci"):
+        s += f"<br><small>CI {fmt(d['ci'][0], digits)} – {fmt(d['ci'][1], digits)}</small>"
+    return s
+
+
+def profile_table(summary):
+    out = ["<table><tr><th>profile</th><th>n</th><th>failed</th><th>PAC-U-style level<br>mean ± sd</th>"
+           "<th>level histogram<br>0 1 2 3 4 5</th><th>teaching time [s]<br>median [q1, q3]</th>"
+           "<th>hints<br>mean ± sd</th><th>undos<br>mean ± sd</th><th>task success<br>mean ± sd</th>"
+           "<th>teaching errors (total per type)</th></tr>"]
+    groups = list(summary.get("profiles", {}).items()) + [("all", summary.get("overall", {}))]
+    for name, a in groups:
+        errs = ", ".join(f"{html.escape(k)}: {int(v['total'])}" for k, v in a.get("errors", {}).items()) or "—"
+        hist = " ".join(str(c) for c in a.get("pacu_level_histogram", []))
+        cls = ' class="total"' if name == "all" else ""
+        out.append(
+            f"<tr{cls}><td>{html.escape(name)}</td><td>{a.get('participants', 0)}</td><td>{a.get('failed', 0)}</td>"
+            f"<td>{stat_cell(a.get('pacu_level'))}</td><td><code>{hist}</code></td>"
+            f"<td>{stat_cell(a.get('teach_time_s'), 1, median=True)}</td><td>{stat_cell(a.get('hints'))}</td>"
+            f"<td>{stat_cell(a.get('undos'))}</td><td>{stat_cell(a.get('task_success'))}</td><td>{errs}</td></tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def participant_table(dir_, rows, diagrams):
+    err_cols = [c for c in (rows[0].keys() if rows else []) if c.startswith("errors_") and c != "errors_total"]
+    head = ("<tr><th>#</th><th>profile</th><th>seed</th><th>status</th><th>level</th><th>hints</th><th>undos</th>"
+            "<th>teach time [s]</th><th>objects</th><th>end</th>"
+            + "".join(f"<th>{html.escape(c[7:])}</th>" for c in err_cols)
+            + "<th>program diagram</th><th>keyframes</th><th>files</th></tr>")
+    out = ["<table>", head]
+    for r in rows:
+        p = int(r["participant"])
+        status = html.escape(r["status"])
+        if r["status"] != "ok":
+            status = f'<span class="bad" title="{html.escape(r["reason"])}">failed</span><br><small>{html.escape(r["reason"])}</small>'
+        objects = f"{r['objects_correct']}/{r['objects_total']}" if r["objects_total"] else "—"
+        diag = f'<a href="{html.escape(diagrams[p])}">program</a>' if p in diagrams else "—"
+        out.append(
+            f"<tr><td>{p}</td><td>{html.escape(r['profile'])}</td><td>{r['seed']}</td><td>{status}</td>"
+            f"<td>{r['pacu_level'] or '—'}</td><td>{r['hints'] or '—'}</td><td>{r['undos'] or '—'}</td>"
+            f"<td>{fmt(num(r['teach_time_s']), 1)}</td><td>{objects}</td><td>{html.escape(r['end_reason']) or '—'}</td>"
+            + "".join(f"<td>{r[c] or '—'}</td>" for c in err_cols)
+            + f"<td>{diag}</td><td>{keyframe_links(dir_, p)}</td>"
+            f'<td><a href="participants/p{p:04d}/">directory</a></td></tr>')
+    out.append("</table>")
+    return "\n".join(out)
+
+
+CSS = """
+body{font-family:sans-serif;margin:2em;max-width:80em;color:#222}
+table{border-collapse:collapse;margin:1em 0;font-size:90%}
+th,td{border:1px solid #bbb;padding:3px 7px;text-align:right;vertical-align:top}
+th{background:#eee} td:nth-child(2){text-align:left}
+tr.total td{font-weight:bold;background:#f6f6f6}
+.bad{color:#b00;font-weight:bold} .note{background:#fff8dc;border:1px solid #e0c060;padding:0.6em 1em}
+figure{display:inline-block;margin:0.5em 1em 0.5em 0} figure svg{max-width:100%;height:auto}
+code{font-size:95%}
+"""
+
+
+def main(argv):
+    if len(argv) < 2 or argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if len(argv) >= 2 else 2
+    dir_ = argv[1]
+    rows, summary, meta = load(dir_)
+    profiles = profiles_of(rows)
+    svg_levels = fig_levels(rows, profiles, dir_, summary)
+    svg_profiles = fig_profiles(rows, profiles, dir_)
+    diagrams = {} if "--no-diagrams" in argv else make_diagrams(dir_, rows)
+    version = ""
+    if os.path.exists(os.path.join(dir_, "version.txt")):
+        version = open(os.path.join(dir_, "version.txt")).read().strip()
+    study_yaml = ""
+    if os.path.exists(os.path.join(dir_, "study.yaml")):
+        study_yaml = open(os.path.join(dir_, "study.yaml")).read()
+    rubric_note = summary.get("rubric_note") or RUBRIC_NOTE_DEFAULT
+    ci = summary.get("pacu_ci")
+    headline = (f"PAC-U-style level mean <b>{fmt(summary.get('pacu_mean'))}</b>"
+                + (f" (sd {fmt(summary.get('pacu_sd'))}, 95 % CI {fmt(ci[0])} – {fmt(ci[1])})" if ci else "")
+                + f" over {summary.get('completed', 0)} completed participants"
+                + (f"; <span class='bad'>{summary.get('failed')} failed</span>" if summary.get("failed") else "")
+                + f". The paper's seven participants: {PAPER_PACU_MEAN}.")
+    name = html.escape(summary.get("study") or meta.get("name", "study"))
+    doc = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>ERSA study {name}</title><style>{CSS}</style></head>
+<body>
+<h1>ERSA simulated study: {name}</h1>
+<p>{summary.get('participants', 0)} participants · base seed {meta.get('base_seed', '?')} ·
+fingerprint <code>{html.escape(str(meta.get('fingerprint', '?')))}</code> · {html.escape(version)}
+{' · replayed sessions from <code>' + html.escape(meta['replay']) + '</code>' if meta.get('replay') else ''}</p>
+<p>{headline}</p>
+<p class="note"><b>Scoring rubric — the project's own assumption.</b>
+{html.escape(rubric_note if "own assumption" not in rubric_note else rubric_note.split(":", 1)[-1].strip())}.
+Levels: 5 correct program (all test objects handled) without hints, 4 with one hint, 3 with two or three,
+2 with four or more, 1 partially correct (at least one object type handled), 0 no working program
+(default rubric, docs/scoring.md; a study may name its own rubric file).
+Confidence intervals: {html.escape(summary.get('ci_method', ''))}.</p>
+<h2>Figures</h2>
+<figure>{inline_svg(svg_levels)}<figcaption>Distribution of the PAC-U-style level
+(<a href="figures/pacu_levels.png">PNG</a>, <a href="figures/pacu_levels.svg">SVG</a>)</figcaption></figure>
+<figure>{inline_svg(svg_profiles)}<figcaption>Per profile, in the manner of the paper's Fig. 3
+(<a href="figures/profiles.png">PNG</a>, <a href="figures/profiles.svg">SVG</a>)</figcaption></figure>
+<h2>Per profile</h2>
+{profile_table(summary)}
+<h2>Participants</h2>
+<p>Rows as in <a href="participants.csv">participants.csv</a>; summary in <a href="summary.json">summary.json</a>.
+Program diagrams and keyframes link into the study directory (keep it together with this file).</p>
+{participant_table(dir_, rows, diagrams)}
+<h2>Study file (resolved)</h2>
+<pre>{html.escape(study_yaml)}</pre>
+</body></html>
+"""
+    tmp = os.path.join(dir_, "report.html.tmp")
+    with open(tmp, "w") as f:
+        f.write(doc)
+    os.replace(tmp, os.path.join(dir_, "report.html"))
+    print(os.path.join(dir_, "report.html"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

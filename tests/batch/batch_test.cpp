@@ -1,0 +1,244 @@
+// Unit tests of the batch runner: seeds, study files, statistics, and the process runner driven
+// with a stand-in participant (fake_ersa.py) so they run in seconds. The acceptance tests with the
+// real `ersa teach` / `ersa run` are study_acceptance.sh.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "batch/participant_row.hpp"
+#include "batch/runner.hpp"
+#include "batch/seeds.hpp"
+#include "batch/study_spec.hpp"
+#include "batch/summary.hpp"
+
+namespace fs = std::filesystem;
+using namespace ersa::batch;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+fs::path tmpdir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("ersa_batch_test_" + std::to_string(getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path write_study(const fs::path& dir, const std::string& body) {
+  const fs::path f = dir / "study.yaml";
+  std::ofstream(f) << "version: 1\nscenario: " << ERSA_SOURCE_DIR << "/scenarios/dip_or_place.yaml\n" << body;
+  return f;
+}
+
+const char* kFake = ERSA_SOURCE_DIR "/tests/batch/fake_ersa.py";
+
+StudyOptions options(const fs::path& study, const fs::path& out, int jobs = 2) {
+  StudyOptions o;
+  o.study_file = study.string();
+  o.out_dir = out.string();
+  o.jobs = jobs;
+  o.report = false;
+  o.exe = kFake;
+  o.version = "ersa test";
+  return o;
+}
+
+// Removes this process's scratch directories after the last test.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / ("ersa_batch_test_" + std::to_string(getpid())), ec);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+}  // namespace
+
+TEST(Seeds, SplitmixMatchesTheReferenceSequence) {
+  // Reference splitmix64 (Vigna's splitmix64.c) from state 0: first outputs.
+  EXPECT_EQ(splitmix64(0), 0xE220A8397B1DCDAFull);
+  EXPECT_EQ(splitmix64(0x9E3779B97F4A7C15ull), 0x6E789E6AA1B965F4ull);
+  EXPECT_EQ(participant_seed(0, 1), 0xE220A8397B1DCDAFull >> 33);
+  EXPECT_EQ(participant_seed(0, 2), 0x6E789E6AA1B965F4ull >> 33);
+  EXPECT_NE(participant_seed(5, 1), participant_seed(6, 1));
+  EXPECT_EQ(test_seed(5, 1, true), test_seed(5, 9, true));
+  EXPECT_NE(test_seed(5, 1, false), test_seed(5, 9, false));
+}
+
+TEST(Seeds, QuotaAssignmentFollowsTheWeightsInEveryPrefix) {
+  const std::vector<double> w = {2, 1};
+  int count[2] = {0, 0};
+  for (int p = 1; p <= 30; ++p) {
+    ++count[assign_profile(w, p, 1, true)];
+    EXPECT_LE(std::abs(count[0] - 2.0 * p / 3.0), 1.0) << "prefix " << p;
+  }
+  EXPECT_EQ(count[0], 20);
+  EXPECT_EQ(count[1], 10);
+  // Equal weights alternate.
+  for (int p = 1; p <= 6; ++p) EXPECT_EQ(assign_profile({1, 1}, p, 1, true), (p - 1) % 2);
+}
+
+TEST(Seeds, RandomAssignmentIsNearTheWeights) {
+  int first = 0;
+  for (int p = 1; p <= 4000; ++p) first += assign_profile({3, 1}, p, 99, false) == 0;
+  EXPECT_NEAR(first / 4000.0, 0.75, 0.03);  // 4.4 sigma of a binomial
+}
+
+TEST(Seeds, NormalDrawsHaveTheirMoments) {
+  double s = 0, ss = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double x = draw_normal(participant_seed(3, i + 1), "speed", 1.0, 0.2);
+    s += x;
+    ss += x * x;
+  }
+  const double mean = s / n, sd = std::sqrt(ss / n - mean * mean);
+  EXPECT_NEAR(mean, 1.0, 0.006);
+  EXPECT_NEAR(sd, 0.2, 0.005);
+}
+
+TEST(StudyFile, ErrorsNameFileLineAndColumn) {
+  const fs::path d = tmpdir("errors");
+  auto f = write_study(d, "participants: 4\nbase_seed: 1\npopulation:\n  profiles: [expert]\n  colour: red\n");
+  auto s = load_study_file(f.string());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("study.yaml:7:3: population.colour: unknown key"), std::string::npos)
+      << s.error().message;
+  f = write_study(d, "base_seed: 1\npopulation: {profiles: [expert]}\n");
+  s = load_study_file(f.string());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("participants: missing"), std::string::npos) << s.error().message;
+  f = write_study(d, "participants: many\nbase_seed: 1\npopulation: {profiles: [expert]}\n");
+  s = load_study_file(f.string());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find(":3:15: participants: expected an integer"), std::string::npos) << s.error().message;
+  f = write_study(d, "participants: 2\nbase_seed: 1\npopulation: {profiles: [expert]}\ndebug: {crash_participants: [3]}\n");
+  s = load_study_file(f.string());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("no participant 3"), std::string::npos) << s.error().message;
+}
+
+TEST(StudyFile, ShippedStudiesLoad) {
+  for (const auto& e : fs::directory_iterator(fs::path(ERSA_SOURCE_DIR) / "scenarios" / "studies")) {
+    auto s = load_study_file(e.path().string());
+    EXPECT_TRUE(s) << (s ? "" : s.error().message);
+  }
+}
+
+TEST(Summary, DescribeMatchesHandComputedStatistics) {
+  const std::vector<double> xs = {5, 1, 3, 2, 4};
+  const auto j = describe(xs, {});
+  EXPECT_DOUBLE_EQ(j["mean"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(j["sd"].get<double>(), std::sqrt(2.5));
+  EXPECT_DOUBLE_EQ(j["median"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(j["q1"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(j["q3"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(quantile_sorted({1, 2, 3, 4}, 0.25), 1.75);  // numpy: np.quantile([1,2,3,4], .25)
+  const double lo = j["ci"][0].get<double>(), hi = j["ci"][1].get<double>();
+  EXPECT_LT(lo, 3.0);
+  EXPECT_GT(hi, 3.0);
+  // Bootstrap interval of the mean is about mean +- 1.96 * sd_pop / sqrt(n) = 3 +- 1.24.
+  EXPECT_NEAR(hi - lo, 2 * 1.96 * std::sqrt(2.0) / std::sqrt(5.0), 0.4);
+  EXPECT_EQ(describe(xs, {}).dump(), j.dump());  // fixed seed: same bytes
+  EXPECT_EQ(describe({}, {})["n"].get<int>(), 0);
+}
+
+TEST(Rows, CsvHasOneColumnPerErrorTypeAndEmptyCellsForFailures) {
+  ParticipantRow a;
+  a.participant = 1, a.profile = "expert", a.status = "ok", a.pacu_level = 5, a.hints = 0, a.undos = 1;
+  a.teach_time_s = 12.5, a.objects_total = 8, a.objects_correct = 8, a.errors = {{"forgot_save", 2}};
+  ParticipantRow b;
+  b.participant = 2, b.profile = "novice", b.status = "failed", b.reason = "teach: killed by signal 11 (SIGSEGV)";
+  const std::string csv = participants_csv({a, b});
+  std::istringstream in(csv);
+  std::string header, r1, r2;
+  std::getline(in, header), std::getline(in, r1), std::getline(in, r2);
+  EXPECT_NE(header.find("participant,profile,seed,"), std::string::npos);
+  EXPECT_NE(header.find(",errors_forgot_save,"), std::string::npos);
+  EXPECT_NE(r1.find("ok,,5,"), std::string::npos) << r1;
+  EXPECT_NE(r1.find(",12.5,8,8,"), std::string::npos) << r1;
+  EXPECT_NE(r2.find("failed,teach: killed by signal 11 (SIGSEGV),,"), std::string::npos) << r2;
+}
+
+TEST(Runner, SmallStudyWithStandInParticipantsAndItsSummary) {
+  const fs::path d = tmpdir("small");
+  auto f = write_study(d, "participants: 6\nbase_seed: 7\npopulation: {profiles: [expert, novice]}\n");
+  ASSERT_EQ(run_study(options(f, d / "out")), 0);
+  const auto summary = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  EXPECT_EQ(summary["participants"].get<int>(), 6);
+  EXPECT_EQ(summary["profiles"]["expert"]["participants"].get<int>(), 3);
+  // Oracle: the mean level recomputed from the participant files.
+  double sum = 0;
+  for (int p = 1; p <= 6; ++p) {
+    char name[16];
+    std::snprintf(name, sizeof name, "p%04d", p);
+    const auto j = nlohmann::json::parse(read(d / "out" / "participants" / name / "participant.json"));
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_EQ(j["seed"].get<std::uint64_t>(), participant_seed(7, p));
+    sum += j["pacu_level"].get<int>();
+  }
+  EXPECT_DOUBLE_EQ(summary["pacu_mean"].get<double>(), sum / 6);
+}
+
+TEST(Runner, CrashAndHangAreFailuresAndTheOthersComplete) {
+  const fs::path d = tmpdir("faults");
+  auto f = write_study(d,
+                       "participants: 5\nbase_seed: 7\npopulation: {profiles: [typical]}\nlimits: {teach_s: 2}\n"
+                       "debug: {crash_participants: [3], hang_participants: [4]}\n");
+  ASSERT_EQ(run_study(options(f, d / "out", 3)), 0);
+  const auto rows = read(d / "out" / "participants.csv");
+  const auto summary = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  EXPECT_EQ(summary["failed"].get<int>(), 2);
+  EXPECT_EQ(summary["completed"].get<int>(), 3);
+  EXPECT_NE(rows.find("\n3,typical,"), std::string::npos);
+  EXPECT_NE(rows.find("failed,teach: killed by signal 11 (SIGSEGV)"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("failed,teach: timeout after 2 s (killed)"), std::string::npos) << rows;
+}
+
+TEST(Runner, RerunSkipsFinishedParticipantsAndShardsMergeToTheSameStudy) {
+  const fs::path d = tmpdir("shards");
+  auto f = write_study(d, "participants: 7\nbase_seed: 11\npopulation: {profiles: [{name: a, weight: 2}, b]}\n");
+  ASSERT_EQ(run_study(options(f, d / "whole")), 0);
+  // Rerun: nothing started again.
+  setenv("FAKE_ERSA_COUNT_DIR", (d / "count").c_str(), 1);
+  ASSERT_EQ(run_study(options(f, d / "whole")), 0);
+  EXPECT_FALSE(fs::exists(d / "count"));
+  unsetenv("FAKE_ERSA_COUNT_DIR");
+  // A stale half-done participant (as a kill leaves it) is redone, a finished one is not.
+  fs::rename(d / "whole" / "participants" / "p0005", d / "whole" / "participants" / "p0005.tmp");
+  setenv("FAKE_ERSA_COUNT_DIR", (d / "count").c_str(), 1);
+  ASSERT_EQ(run_study(options(f, d / "whole")), 0);
+  unsetenv("FAKE_ERSA_COUNT_DIR");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d / "count"), fs::directory_iterator()), 2);  // teach + run
+  const std::string whole_csv = read(d / "whole" / "participants.csv");
+  for (int i = 1; i <= 2; ++i) {
+    auto o = options(f, d / ("s" + std::to_string(i)));
+    o.shard_index = i, o.shard_count = 2;
+    ASSERT_EQ(run_study(o), 0);
+  }
+  ASSERT_EQ(merge_studies({(d / "s1").string(), (d / "s2").string()}, (d / "merged").string(), false, "ersa test"), 0);
+  EXPECT_EQ(read(d / "merged" / "participants.csv"), whole_csv);
+  EXPECT_EQ(read(d / "merged" / "summary.json"), read(d / "whole" / "summary.json"));
+  // Overlapping shards and different studies are refused.
+  EXPECT_EQ(merge_studies({(d / "s1").string(), (d / "s1").string()}, (d / "m2").string(), false, "t"), 1);
+  const fs::path d2 = tmpdir("other");
+  auto g = write_study(d2, "participants: 7\nbase_seed: 12\npopulation: {profiles: [{name: a, weight: 2}, b]}\n");
+  auto o = options(g, d2 / "s2");
+  o.shard_index = 2, o.shard_count = 2;
+  ASSERT_EQ(run_study(o), 0);
+  EXPECT_EQ(merge_studies({(d / "s1").string(), (d2 / "s2").string()}, (d / "m3").string(), false, "t"), 1);
+  // A study directory is not reused for another study.
+  EXPECT_EQ(run_study(options(g, d / "whole")), 2);
+}

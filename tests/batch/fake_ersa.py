@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""A stand-in participant for unit tests of the batch runner (ERSA_STUDY_EXE=this file).
+
+Implements just enough of `ersa teach`, `ersa program` and `ersa run` to exercise the runner:
+outputs are deterministic functions of the seed. FAKE_ERSA_SLEEP (seconds) slows each stage;
+FAKE_ERSA_COUNT_DIR, when set, gets one file per stage started (to count what was done twice).
+"""
+import json
+import os
+import sys
+import time
+
+
+def arg(name, default=None):
+    a = sys.argv
+    return a[a.index(name) + 1] if name in a else default
+
+
+def main():
+    cmd = sys.argv[1]
+    out = arg("--out")
+    os.makedirs(out, exist_ok=True)
+    count_dir = os.environ.get("FAKE_ERSA_COUNT_DIR")
+    seed = int(arg("--seed", "0"))
+    if count_dir:
+        os.makedirs(count_dir, exist_ok=True)
+        with open(os.path.join(count_dir, f"{cmd}-{os.getpid()}-{time.time_ns()}"), "w") as f:
+            f.write(" ".join(sys.argv[1:]))
+    time.sleep(float(os.environ.get("FAKE_ERSA_SLEEP", "0")))
+    if cmd in ("teach", "program"):
+        profile = arg("--profile", "replay")
+        if cmd == "program":
+            seed = sum(open(sys.argv[2], "rb").read()) % 1000
+        hints = seed % 4 if profile != "expert" else 0
+        teach = {"teach_time_s": 100.0 + (seed % 97) + 0.25, "hints": hints, "undos": seed % 3,
+                 "errors": {"forgot_save": seed % 2, "wrong_link": (seed // 2) % 2}}
+        with open(os.path.join(out, "teach.json"), "w") as f:
+            json.dump(teach, f)
+        with open(os.path.join(out, "program.json"), "w") as f:
+            json.dump({"seed": seed, "good": seed % 5 != 0}, f)
+        with open(os.path.join(out, "program.dot"), "w") as f:
+            f.write("digraph p { q0 -> q1; }\n")
+        return 0
+    if cmd == "run":
+        prog = json.load(open(arg("--program")))
+        total = 6
+        correct = total if prog["good"] else 3
+        objects = [{"class": "dip" if i % 2 == 0 else "place",
+                    "outcome": "correct" if (prog["good"] or i % 2 == 0) else "wrong_target"} for i in range(total)]
+        res = {"objects_total": total, "objects_correct": correct, "end_reason": "idle", "objects": objects}
+        with open(os.path.join(out, "result.json"), "w") as f:
+            json.dump(res, f)
+        return 0
+    print("fake ersa: unknown command", cmd, file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,14 @@
+# The cell glue: render scene, cameras, golden images (tests/golden), perception in the world,
+# and the `ersa snapshot` command.
+add_executable(cell_tests world_scene_test.cpp golden_test.cpp perception_test.cpp)
+target_link_libraries(cell_tests PRIVATE ersa_cell GTest::gtest_main opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(cell_tests PRIVATE
+  ERSA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/cell"
+  ERSA_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
+# llvmpipe's thread count fixed for reproducible pixels (docs/rendering.md).
+gtest_discover_tests(cell_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cell." PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+
+if(TARGET ersa)
+  add_test(NAME cell.snapshot_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/snapshot_cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cell.snapshot_cli PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2" TIMEOUT 120)
+endif()
