@@ -176,3 +176,21 @@ TEST(StudyRun, SameSeedTwiceGivesIdenticalResultJson) {
   EXPECT_EQ(a.report.objects_correct, 1) << describe(a);
   EXPECT_EQ(trace_to_jsonl(p, a.run), trace_to_jsonl(p, b.run));
 }
+
+#if ERSA_HAVE_CELL
+#include "study/cell_views.hpp"
+
+// The acceptance case of the execution issue with the real eye-in-hand camera and detector (not
+// ground truth): 8 arrivals of both classes, a cross occupied at the start, every object correct.
+TEST(StudyRun, ReferenceProgramWithTheWristCameraHandlesEveryObject) {
+  world::Scenario s = study_scenario();
+  s.arrivals.sequence = {"dip", "place", "dip", "place", "dip", "dip", "place", "dip"};
+  s.crosses.occupied = {1};
+  auto out = run_in_cell(s, program_from(reference_json()), wrist_camera_perception_factory(11));
+  ASSERT_TRUE(out) << out.error().message;
+  SCOPED_TRACE(describe(*out));
+  EXPECT_EQ(out->run.end, ersa::RunEnd::Idle) << out->run.message;
+  EXPECT_EQ(out->report.objects_total, 8);
+  EXPECT_EQ(out->report.objects_correct, 8);
+}
+#endif

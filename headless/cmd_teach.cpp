@@ -1,0 +1,117 @@
+// ersa teach SCENARIO.yaml --profile NAME --seed N --out DIR [--plan PLAN.yaml] [--no-keyframes]
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "ersa/program_json.hpp"
+#include "operator/program_compare.hpp"
+#include "operator/replay.hpp"
+#include "operator/virtual_operator.hpp"
+#include "world/scenario_yaml.hpp"
+
+namespace ersa::cli {
+
+void add_teach(CLI::App& root, Command& cmd) {
+  auto* app = root.add_subcommand(
+      "teach",
+      "One simulated participant teaches the scenario's task: a virtual operator guides the physical arm\n"
+      "by hand, makes haptic gestures and presses buttons, following the scenario's teaching plan\n"
+      "(SCENARIO.plan.yaml) with the behaviour of a profile (scenarios/profiles/NAME.yaml).\n"
+      "Writes DIR/session.jsonl (with intent annotations), program.json, program.dot, feedback.jsonl,\n"
+      "teach.json (teach_time_s, hints, undos, errors by type), scenario.yaml (as used) and keyframes/.");
+  struct Options {
+    std::string scenario, profile = "typical", plan, out, reference;
+    std::uint64_t seed = 1;
+    bool no_keyframes = false;
+  };
+  auto o = std::make_shared<Options>();
+  app->add_option("scenario", o->scenario, "scenario YAML")->required();
+  app->add_option("--profile", o->profile, "profile name (scenarios/profiles/NAME.yaml) or a .yaml path")->capture_default_str();
+  app->add_option("--seed", o->seed, "session seed (everything random comes from it)")->capture_default_str();
+  app->add_option("--out", o->out, "output directory")->required();
+  app->add_option("--plan", o->plan, "teaching plan (default: SCENARIO.plan.yaml beside the scenario)");
+  app->add_option("--reference", o->reference, "reference program to compare with (default: scenarios/programs/NAME.json)");
+  app->add_flag("--no-keyframes", o->no_keyframes, "do not render study-camera keyframes");
+  cmd.app = app;
+  cmd.run = [o]() {
+    auto scenario = world::load_scenario_file(o->scenario);
+    if (!scenario) {
+      std::cerr << "ersa teach: " << scenario.error().message << "\n";
+      return kExitUsage;
+    }
+    auto plan = op::load_plan_file(o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan);
+    if (!plan) {
+      std::cerr << "ersa teach: " << plan.error().message << "\n";
+      return kExitUsage;
+    }
+    auto profile = op::load_profile_file(op::profile_path(o->profile));
+    if (!profile) {
+      std::cerr << "ersa teach: " << profile.error().message << "\n";
+      return kExitUsage;
+    }
+    std::filesystem::create_directories(o->out);
+    const world::Scenario used = op::teaching_scenario(*scenario, *plan);
+    if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(used))) return kExitUsage;
+    op::TeachOptions opt;
+    opt.seed = o->seed;
+    opt.out_dir = o->out;
+    opt.scenario_name = o->out + "/scenario.yaml";
+    opt.keyframes = !o->no_keyframes;
+    auto r = op::teach(*scenario, *plan, *profile, opt);
+    if (!r) {
+      std::cerr << "ersa teach: " << r.error().message << "\n";
+      return kExitUsage;
+    }
+    auto w = op::write_program_outputs(o->out, r->program, r->feedback);
+    if (!w) {
+      std::cerr << "ersa teach: " << w.error().message << "\n";
+      return kExitUsage;
+    }
+    const auto& s = r->stats;
+    nlohmann::ordered_json j;
+    j["teach_time_s"] = s.teach_time_s;
+    j["hints"] = s.hints;
+    j["undos"] = s.undos;
+    j["errors"] = s.errors;
+    j["error_opportunities"] = s.opportunities;
+    j["errors_unnoticed"] = s.unnoticed;
+    j["profile"] = profile->name;
+    j["seed"] = o->seed;
+    j["finished"] = s.finished;
+    j["commands_applied"] = s.commands_applied;
+    j["gestures_performed"] = s.gestures_performed;
+    j["buttons"] = s.buttons;
+    j["runs"] = s.runs;
+    j["final_run_end"] = s.final_run_end;
+    j["keyframes"] = s.keyframes;
+    j["wall_time_s"] = r->wall_time_s;
+    j["notes"] = s.notes;
+    std::string ref = o->reference;
+    if (ref.empty()) ref = std::string(ERSA_SOURCE_DIR) + "/scenarios/programs/" + used.name + ".json";
+    if (std::filesystem::exists(ref)) {
+      auto rp = load_program_file(ref);
+      if (rp) {
+        op::CompareTolerance tol;
+        tol.skip_taught_position = {"start", "cross_at", "cross_released", "cross_clear"};
+        tol.heading_rad = M_PI;  // the operator's natural heading (docs/operator.md)
+        const auto c = op::compare_programs(r->program, *rp, tol);
+        j["reference"] = {{"file", ref}, {"same_structure", c.same_structure}, {"poses_within_tolerance", c.poses_within_tolerance},
+                          {"max_position_error_m", c.max_position_error_m}, {"max_angle_error_rad", c.max_angle_error_rad},
+                          {"differences", c.differences}};
+      }
+    }
+    if (!write_file_atomic(o->out + "/teach.json", j.dump(2) + "\n")) return kExitUsage;
+    std::cout << "taught in " << s.teach_time_s << " s simulated (" << r->wall_time_s << " s wall): "
+              << r->program.states().size() << " states, " << r->program.transitions().size() << " transitions, "
+              << s.hints << " hints, " << s.undos << " undos -> " << o->out << "\n";
+    return kExitOk;
+  };
+}
+
+ERSA_REGISTER_COMMAND(60, add_teach);
+
+}  // namespace ersa::cli

@@ -1,0 +1,56 @@
+// A teaching plan (docs/formats/plan.md): what a competent participant intends for a scenario,
+// in named places and the programming commands, case by case as objects arrive.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ersa/expected.hpp"
+
+namespace ersa::op {
+
+// Where the hand puts the TCP (gripper pointing down).
+struct PlaceRef {
+  enum class Frame { World, Object, Cross };
+  Frame frame = Frame::World;
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // World: position; Object: offset from the object's centre
+  int cross = -1;                                 // Cross: index (0 = rightmost); xyz.z() is the height
+};
+
+enum class Action { AbsoluteMove, RelativeMove, ObjectMove, Save, Restore, Gripper, Link, Branch, Guide };
+const char* to_string(Action a);
+
+struct PlanStep {
+  Action action = Action::Guide;
+  std::string label;                 // the state this step creates (or the input a branch adds)
+  std::optional<PlaceRef> at;        // where to guide the arm first
+  std::string link_to;               // Link: label of the target state
+  bool align_object = false;         // turn the gripper to the object's (folded) yaw
+  std::string expect;                // Branch: "new_input" (a new sigma) or "s0"
+  int line = 0;                      // in the plan file, for messages
+};
+
+struct PlanCase {
+  std::string name;
+  std::string when_state;  // teach when a run is stuck in this state ("start": at the beginning)
+  std::string sees;        // ... with an object of this class in the arrival rectangle
+  std::vector<PlanStep> steps;
+};
+
+struct Plan {
+  std::string scenario;
+  Eigen::Vector3d home{0.40, 0.0, 0.60};
+  std::vector<int> occupied_crosses;  // researcher's setup before the session
+  double link_circle_height = 0.01;   // the circle is drawn this far above the target's place
+  double max_session_time_s = 1800;
+  std::vector<PlanCase> cases;
+};
+
+Expected<Plan> load_plan_file(const std::string& path);
+Expected<Plan> load_plan_string(const std::string& text, const std::string& file_name);
+// Default plan of a scenario file: scenarios/NAME.plan.yaml beside scenarios/NAME.yaml.
+std::string plan_path_for_scenario(const std::string& scenario_path);
+
+}  // namespace ersa::op

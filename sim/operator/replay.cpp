@@ -1,0 +1,74 @@
+#include "operator/replay.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "cell/cell_perception.hpp"
+#include "ersa/dot.hpp"
+#include "ersa/program_json.hpp"
+#include "operator/programming_session.hpp"
+#include "world/cell_robot_port.hpp"
+#include "world/world.hpp"
+
+namespace ersa::op {
+
+Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario) {
+  if (log.samples.empty()) return Error{"session has no samples"};
+  auto created = world::World::create(scenario);
+  if (!created) return created.error();
+  world::World& world = **created;
+  world::CellRobotPort port(world);
+  cell::CellPerceptionConfig pc;
+  pc.seed = log.header.seed;
+  cell::CellPerception perception(world, pc);
+  ProgrammingSession session(port, perception, world.robot_model(), world.X_world_base());
+
+  auto q_of = [](const session::Sample& s) {
+    robot::Vector7d q;
+    for (int i = 0; i < 7; ++i) q[i] = s.q[i];
+    return q;
+  };
+  world.set_joint_friction_enabled(false);
+  world.reset_arm(q_of(log.samples.front()));
+  // The live session started its clock with the world; wait until the first sample's time.
+  const double eps = 0.25 * world.dt();
+  ReplayResult out;
+  std::size_t b = 0;
+  for (const session::Sample& s : log.samples) {
+    while (b < log.buttons.size() && log.buttons[b].t < s.t) {
+      session.on_button(log.buttons[b].button, log.buttons[b].t);
+      ++b, ++out.buttons;
+    }
+    world.arm().hold(q_of(s), world.time());
+    while (world.time() + eps < s.t) world.step();
+    session.on_sample(s);
+    ++out.samples;
+  }
+  for (; b < log.buttons.size(); ++b, ++out.buttons) session.on_button(log.buttons[b].button, log.buttons[b].t);
+  session.finish();
+  out.program = session.programmer().program();
+  out.feedback = session.feedback();
+  for (const auto& g : session.gestures()) out.gestures += g.verdict == SegmentVerdict::Gesture;
+  out.sim_time_s = world.time();
+  return out;
+}
+
+Expected<bool> write_program_outputs(const std::string& dir, const Program& program,
+                                     const std::vector<FeedbackEvent>& feedback) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{dir + ": cannot create directory: " + ec.message()};
+  auto saved = save_program_file(program, dir + "/program.json");
+  if (!saved) return saved.error();
+  {
+    std::ofstream f(dir + "/program.dot");
+    f << program_to_dot(program);
+    if (!f) return Error{dir + "/program.dot: write failed"};
+  }
+  std::ofstream f(dir + "/feedback.jsonl");
+  for (const auto& e : feedback) f << to_json(e).dump() << "\n";
+  if (!f) return Error{dir + "/feedback.jsonl: write failed"};
+  return true;
+}
+
+}  // namespace ersa::op

@@ -1,0 +1,593 @@
+#include "operator/virtual_operator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "cell/cameras.hpp"
+#include "cell/cell_perception.hpp"
+#include "cell/world_scene.hpp"
+#include "ersa/session_log.hpp"
+#include "operator/guiding_driver.hpp"
+#include "operator/programming_session.hpp"
+#include "operator/random.hpp"
+#include "render/frame_io.hpp"
+#include "render/renderer.hpp"
+#include "robot/inverse_kinematics.hpp"
+#include "world/cell_robot_port.hpp"
+#include "world/world.hpp"
+
+namespace ersa::op {
+
+world::Scenario teaching_scenario(const world::Scenario& scenario, const Plan& plan) {
+  world::Scenario s = scenario;
+  for (int c : plan.occupied_crosses) {
+    bool have = false;
+    for (int o : s.crosses.occupied) have = have || o == c;
+    if (!have) s.crosses.occupied.push_back(c);
+  }
+  return s;
+}
+
+namespace {
+
+// The participant's natural gripper heading: turned by pi about world z from the reference's,
+// which keeps the last joint mid-range (docs/operator.md); a parallel gripper grasps the same.
+constexpr double kHeading = M_PI;
+
+const char* command_code(Action a) {
+  switch (a) {
+    case Action::AbsoluteMove: return "absolute_move";
+    case Action::RelativeMove: return "relative_move";
+    case Action::ObjectMove: return "object_relative_move";
+    case Action::Save: return "save";
+    case Action::Restore: return "restore";
+    case Action::Gripper: return "gripper";
+    case Action::Link: return "link";
+    case Action::Branch: return "branch";
+    case Action::Guide: return "";
+  }
+  return "";
+}
+
+std::optional<GestureKind> gesture_of(Action a) {
+  switch (a) {
+    case Action::AbsoluteMove: return GestureKind::PinDown;
+    case Action::RelativeMove: return GestureKind::PinUp;
+    case Action::Save: return GestureKind::TwistCw;
+    case Action::Restore: return GestureKind::TwistCcw;
+    case Action::Link: return GestureKind::Circle;
+    default: return std::nullopt;
+  }
+}
+
+// What the participant remembers about a step that changed the program.
+struct Applied {
+  int step = -1;
+  Eigen::Vector3d p_arm = Eigen::Vector3d::Zero();  // where the arm was (the state's place)
+  double yaw = 0;
+};
+
+enum class StepOutcome { Done, Rewind, GaveUp };
+
+// The cell's robot port as the live session uses it: when the robot moves by itself the hand lets
+// go and the arm leaves guiding mode (friction motors off, position control), then goes back.
+class LivePort : public RobotPort {
+ public:
+  LivePort(world::World& w, RobotPort& inner, Hand& hand) : w_(w), inner_(inner), hand_(hand) {}
+  Pose current_pose() const override { return inner_.current_pose(); }
+  MoveOutcome move_to(const Pose& target) override {
+    hand_.release();
+    w_.arm_hold();
+    const MoveOutcome m = inner_.move_to(target);
+    w_.arm_guiding();
+    return m;
+  }
+  double now() const override { return inner_.now(); }
+  void wait(double s) override {
+    w_.arm_hold();
+    inner_.wait(s);
+    w_.arm_guiding();
+  }
+
+ private:
+  world::World& w_;
+  RobotPort& inner_;
+  Hand& hand_;
+};
+
+class Session {
+ public:
+  Session(const world::Scenario& scenario, const Plan& plan, const Profile& profile, const TeachOptions& opt)
+      : plan_(plan), prof_(profile), opt_(opt), rng_(opt.seed), err_rng_(opt.seed ^ 0x5bd1e995ULL) {
+    auto w = world::World::create(teaching_scenario(scenario, plan));
+    if (!w) throw std::runtime_error(w.error().message);
+    world_ = std::move(*w);
+    port_ = std::make_unique<world::CellRobotPort>(*world_);
+    cell::CellPerceptionConfig pc;
+    pc.seed = opt.seed;
+    renderer_ = nullptr;
+    perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
+    live_ = std::make_unique<LivePort>(*world_, *port_, hand_);
+    session_ = std::make_unique<ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base());
+    driver_ = std::make_unique<GuidingDriver>(*world_, hand_, 1.0 / opt.sample_rate_hz);
+    if (!opt.out_dir.empty()) {
+      std::filesystem::create_directories(opt.out_dir);
+      session::Header h;
+      h.rate_hz = opt.sample_rate_hz;
+      h.scenario = opt.scenario_name;
+      h.seed = opt.seed;
+      h.source = "simulated";
+      h.extra = {{"profile", prof_.name}};
+      auto wr = session::SessionWriter::open(opt.out_dir + "/session.jsonl", h);
+      if (!wr) throw std::runtime_error(wr.error().message);
+      writer_ = std::make_unique<session::SessionWriter>(std::move(*wr));
+      if (opt.keyframes) std::filesystem::create_directories(opt.out_dir + "/keyframes");
+    }
+    labels_["start"] = "start";
+    places_["start"] = plan.home;
+  }
+
+  TeachResult run() {
+    const auto wall0 = std::chrono::steady_clock::now();
+    start_at_home();
+    bool ok = true;
+    for (std::size_t ci = 0; ci < plan_.cases.size() && ok; ++ci) ok = teach_case(plan_.cases[ci]);
+    stats_.finished = ok;
+    if (ok && prof_.test_run_after_teaching) final_test_run();
+    hands_off(0.5);
+    session_->finish();
+    stats_.teach_time_s = world_->time();
+    TeachResult r;
+    r.program = session_->programmer().program();
+    r.feedback = session_->feedback();
+    r.stats = stats_;
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
+  }
+
+ private:
+  // ---------------------------------------------------------------- streams and the hand
+  void on_sample(const world::World& w) {
+    session::Sample s;
+    s.t = w.time();
+    for (int i = 0; i < 7; ++i) s.q[i] = w.q()[i];
+    s.gripper = w.finger_opening();
+    if (writer_) writer_->write(s);
+    for (auto& e : session_->on_sample(s)) heard(e);
+  }
+  void heard(const FeedbackEvent& e) {
+    if (e.kind == FeedbackKind::Applied && e.code != "undo") ++stats_.commands_applied;
+    if (writer_) {
+      session::Event ev;
+      ev.t = std::max(world_->time(), last_event_t_);
+      last_event_t_ = ev.t;
+      ev.kind = "feedback";
+      ev.data = {{"feedback", std::string(to_string(e.kind))}, {"code", e.code}, {"message", e.message}};
+      writer_->write(ev);
+    }
+    if (e.kind == FeedbackKind::Applied && e.code != "undo" && e.code != "branch" && e.code != "variable") keyframe(e.code);
+    inbox_.push_back(e);
+  }
+  void annotate(double t0, double t1, const std::string& intent, nlohmann::json data) {
+    if (!writer_) return;
+    session::Annotation a;
+    a.t_start = t0;
+    a.t_end = std::max(t0, t1);
+    a.intent = intent;
+    a.data = std::move(data);
+    writer_->write(a);
+  }
+  void keyframe(const std::string& code) {
+    if (!writer_ || !opt_.keyframes) return;
+    try {
+      if (!study_) {
+        renderer_ = std::make_shared<render::Renderer>();
+        scene_ = std::make_unique<cell::WorldScene>(*world_);
+        auto cams = cell::cell_cameras(world_->scenario(), world_->robot_model());
+        const auto* c = cell::find_camera(cams, "study");
+        if (!c) return;
+        study_ = std::make_unique<cell::CellCamera>(*c);
+      }
+      scene_->update(*world_);
+      cell::CameraFrame frame;
+      cell::render_camera(*renderer_, *scene_, *study_, false, opt_.seed, frame);
+      char name[64];
+      std::snprintf(name, sizeof name, "/keyframes/%03d_%s.png", stats_.keyframes, code.c_str());
+      render::write_png(opt_.out_dir + name, frame.colour);
+      ++stats_.keyframes;
+    } catch (const std::exception& e) {
+      if (stats_.keyframes == 0) stats_.notes.push_back(std::string("keyframes off: ") + e.what());
+      opt_.keyframes = false;
+    }
+  }
+
+  HandPath new_path() {
+    HandTarget h = target_at(world_->X_world_tcp());
+    h.yaw = yaw_;
+    TremorConfig tr;
+    tr.rms_m = rng_.uniform(0.1e-3, 0.3e-3);
+    return HandPath(h, world_->time(), tr, rng_.next());
+  }
+  void run(const HandPath& path) {
+    world_->arm_guiding();
+    driver_->run_until(path.end_time(), &path, [this](const world::World& w) { on_sample(w); });
+  }
+  void hands_off(double seconds) {
+    world_->arm_guiding();
+    hand_.release();
+    driver_->run_until(world_->time() + seconds, nullptr, [this](const world::World& w) { on_sample(w); });
+  }
+  double pause() { return rng_.uniform(prof_.pause_min, prof_.pause_max); }
+
+  // Guides the TCP to p with the gripper heading yaw (precision noise of the profile).
+  void guide_to(const Eigen::Vector3d& p_goal, double yaw) {
+    HandPath path = new_path();
+    path.hold(rng_.uniform(prof_.think_min, prof_.think_max));
+    const Eigen::Vector3d p = p_goal + Eigen::Vector3d(rng_.normal(0, prof_.position_sd_m), rng_.normal(0, prof_.position_sd_m),
+                                                       rng_.normal(0, 0.5 * prof_.position_sd_m));
+    const Eigen::Vector3d p0 = path.end_target().p_world_tcp;
+    const double speed = rng_.uniform(prof_.reach_speed_min, prof_.reach_speed_max);
+    if ((p - p0).norm() > 0.1 && rng_.chance(prof_.hesitation_probability)) {
+      const Eigen::Vector3d mid = p0 + rng_.uniform(0.4, 0.7) * (p - p0);
+      path.reach(mid, yaw, HandPath::reach_duration((mid - p0).norm(), speed));
+      path.hold(rng_.uniform(0.2, 0.8));  // hesitation
+    }
+    // A high point first when going low (people lift over things), as a human would approach.
+    path.reach(p, yaw, HandPath::reach_duration((p - path.end_target().p_world_tcp).norm(), speed));
+    path.hold(pause());
+    yaw_ = yaw;
+    run(path);
+  }
+
+  void gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label) {
+    HandPath path = new_path();
+    PerformedGesture g = append_gesture(path, kind, prof_.gestures, rng_, circle_center, botch);
+    path.hold(pause());
+    run(path);
+    ++stats_.gestures_performed;
+    annotate(g.t_start, g.t_end, std::string(to_string(kind)),
+             {{"label", label}, {"botched", botch}, {"amplitude", g.amplitude}, {"duration", g.duration}});
+  }
+
+  void press(const std::string& button, const std::string& why) {
+    const double t = world_->time();
+    if (writer_) writer_->write(session::ButtonPress{t, button});
+    ++stats_.buttons;
+    if (button == "UNDO") ++stats_.undos;
+    if (button == "RUN") ++stats_.runs;
+    hand_.release();
+    for (auto& e : session_->on_button(button, t)) heard(e);
+    annotate(t, world_->time(), "button", {{"button", button}, {"why", why}});
+    world_->arm_guiding();
+    hand_.release();
+    hands_off(0.3);
+  }
+
+  // ---------------------------------------------------------------- the cell as the participant sees it
+  struct SeenObject {
+    std::string cls;
+    Eigen::Isometry3d X;
+  };
+  std::optional<SeenObject> object_in_rectangle() const {
+    const auto& r = world_->scenario().arrival_rectangle;
+    for (const auto& o : world_->objects()) {
+      const Eigen::Vector3d p = o.X_world_object.translation();
+      if (std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1] &&
+          p.z() < 0.06 && o.v_world.norm() < 0.01)
+        return SeenObject{o.class_name, o.X_world_object};
+    }
+    return std::nullopt;
+  }
+  bool wait_for_object(double timeout) {
+    const double t_end = world_->time() + timeout;
+    while (world_->time() < t_end) {
+      if (object_in_rectangle()) return true;
+      hands_off(0.25);
+    }
+    return false;
+  }
+  double folded_yaw(const SeenObject& o) const {
+    const auto* c = world_->scenario().find_class(o.cls);
+    if (!c || c->symmetry.continuous) return 0.0;
+    const double yaw = std::atan2(o.X.linear()(1, 0), o.X.linear()(0, 0));
+    return std::remainder(yaw, c->symmetry.period);
+  }
+  Eigen::Vector3d resolve(const PlaceRef& p) const {
+    switch (p.frame) {
+      case PlaceRef::Frame::World: return p.xyz;
+      case PlaceRef::Frame::Object: return object_.translation() + p.xyz;
+      case PlaceRef::Frame::Cross: {
+        const auto& c = world_->scenario().crosses.positions.at(p.cross);
+        return {c[0], c[1], p.xyz.z()};
+      }
+    }
+    return p.xyz;
+  }
+
+  void start_at_home() {
+    auto q = guiding_posture(world_->robot_model(), world_->X_world_base(), plan_.home, kHeading);
+    if (q) world_->reset_arm(*q);
+    else stats_.notes.push_back("home pose unreachable");
+    yaw_ = kHeading;
+    hands_off(0.5);
+  }
+
+  // ---------------------------------------------------------------- checking what was heard
+  static const FeedbackEvent* find(const std::vector<FeedbackEvent>& ev, FeedbackKind k, const std::string& code = {}) {
+    for (const auto& e : ev)
+      if (e.kind == k && (code.empty() || e.code == code)) return &e;
+    return nullptr;
+  }
+  std::string data_str(const FeedbackEvent& e, const char* key) const {
+    return e.data.contains(key) && e.data[key].is_string() ? e.data[key].get<std::string>() : std::string();
+  }
+  bool notices() { return rng_.chance(prof_.notice_probability); }
+  bool draw_error(const char* type, double p) {
+    ++stats_.opportunities[type];
+    if (!err_rng_.chance(p)) return false;
+    ++stats_.errors[type];
+    annotate(world_->time(), world_->time(), "error", {{"type", type}});
+    return true;
+  }
+  void undo(const std::string& why) {
+    press("UNDO", why);
+    if (!applied_.empty()) applied_.pop_back();
+  }
+
+  // ---------------------------------------------------------------- one plan step
+  StepOutcome do_step(const PlanCase& pc, int j, bool allow_errors) {
+    const PlanStep& st = pc.steps[j];
+    if (st.action == Action::Save && allow_errors && draw_error("forgot_save", prof_.errors.forget_save)) return StepOutcome::Done;
+    if (st.action == Action::Branch && allow_errors && draw_error("forgot_branch", prof_.errors.forget_branch)) {
+      branch_forgotten_ = true;
+      return StepOutcome::Done;
+    }
+    int failures = 0;
+    bool hinted = false;
+    for (int attempt = 0; attempt < prof_.max_attempts; ++attempt) {
+      if (failures >= prof_.hint_after_failures && !hinted) {
+        hinted = true;
+        ++stats_.hints;
+        annotate(world_->time(), world_->time(), "hint", {{"step", st.label}, {"answer", std::string(to_string(st.action))}});
+      }
+      const bool errors_ok = allow_errors && !hinted;
+      // Where to do it.
+      Eigen::Vector3d circle_center = Eigen::Vector3d::Zero();
+      if (st.action == Action::Link) {
+        const auto it = places_.find(st.link_to);
+        Eigen::Vector3d target = it != places_.end() ? it->second : world_->X_world_tcp().translation();
+        if (errors_ok && attempt == 0 && draw_error("wrong_link", prof_.errors.wrong_link)) {
+          // The circle over another state's place (one the participant confuses with it).
+          for (const auto& [lab, p] : places_)
+            if ((p - target).norm() > 0.05 && lab != current_label_) {
+              target = p;
+              if (rng_.chance(0.5)) break;
+            }
+        }
+        circle_center = target;
+        guide_to(target + Eigen::Vector3d(0, 0, plan_.link_circle_height), kHeading);
+      } else if (st.at) {
+        double yaw = kHeading;
+        if (st.align_object) yaw = kHeading + object_yaw_;
+        else if (st.action == Action::RelativeMove || st.action == Action::Guide || st.action == Action::Gripper) yaw = yaw_;
+        guide_to(resolve(*st.at), yaw);
+      }
+      if (st.action == Action::Guide) return StepOutcome::Done;
+      if (st.action == Action::Branch) {
+        // Over the arrival rectangle: wait until an object has arrived (the participant sees it).
+        const auto& rc = world_->scenario().arrival_rectangle;
+        const Eigen::Vector3d p = world_->X_world_tcp().translation();
+        const bool over_rectangle = std::hypot(p.x() - rc.center[0], p.y() - rc.center[1]) < 0.15;
+        if (st.expect == "new_input" && over_rectangle && !wait_for_object(30.0))
+          stats_.notes.push_back("no object arrived for " + st.label);
+      }
+      // Do it.
+      inbox_.clear();
+      const Eigen::Vector3d p_arm = world_->X_world_tcp().translation();
+      bool botch = false;
+      if (auto g = gesture_of(st.action)) {
+        if (errors_ok) botch = draw_error("botched_gesture", prof_.errors.botch_gesture);
+        gesture(*g, circle_center, botch, st.label);
+      } else if (st.action == Action::ObjectMove) {
+        press("OBJECT", st.label);
+      } else if (st.action == Action::Gripper) {
+        press("GRIPPER", st.label);
+      } else if (st.action == Action::Branch) {
+        press("BRANCH", st.label);
+      }
+      // Judge what was heard against the intent.
+      const std::string code = command_code(st.action);
+      const FeedbackEvent* applied = nullptr;
+      const FeedbackEvent* other = nullptr;
+      for (const auto& e : inbox_)
+        if (e.kind == FeedbackKind::Applied) (e.code == code ? applied : other) = &e;
+      const FeedbackEvent* refused = find(inbox_, FeedbackKind::Refused);
+      if (other && !applied) {  // something else was applied (a gesture taken for another)
+        ++failures;
+        if (notices()) undo("feedback: " + other->message);
+        else ++stats_.unnoticed["wrong_command"];
+        continue;
+      }
+      if (!applied) {
+        ++failures;
+        if (refused && (refused->code == feedback::kNoObjectBranch || refused->code == feedback::kEpsilonBesideInput)) {
+          press("BRANCH", "repair: branch forgotten");  // the refusal says what is missing
+          branch_forgotten_ = false;
+          pending_branch_ = true;
+        }
+        continue;  // not recognized / refused: try again
+      }
+      // Applied: is it what was meant?
+      if (st.action == Action::Branch) {
+        const std::string in = data_str(*applied, "input");
+        pending_branch_ = true;
+        if (st.expect == "s0" && in != "s0") stats_.notes.push_back("branch at " + current_label_ + " saw an object (" + in + ")");
+        applied_.push_back({j, p_arm, yaw_});
+        return StepOutcome::Done;
+      }
+      bool wrong = false;
+      std::string why;
+      const std::string input = data_str(*applied, "input");
+      if (st.action != Action::Restore || true) {
+        const bool want_input = pending_branch_;
+        if (!input.empty() && want_input != (input != "epsilon")) wrong = true, why = "input " + input;
+      }
+      if (st.action == Action::Link) {
+        const auto it = labels_.find(st.link_to);
+        if (it != labels_.end() && data_str(*applied, "to") != it->second) wrong = true, why = "linked to " + data_str(*applied, "to");
+      }
+      if (wrong) {
+        ++failures;
+        if (notices()) {
+          undo("feedback contradicts the intent: " + why);
+          if (branch_forgotten_) {
+            press("BRANCH", "repair: branch forgotten");
+            branch_forgotten_ = false;
+            pending_branch_ = true;
+          }
+          continue;
+        }
+        ++stats_.unnoticed[st.action == Action::Link ? "wrong_link" : "forgot_branch"];
+      }
+      pending_branch_ = false;
+      branch_forgotten_ = false;
+      if (st.action != Action::Link && !st.label.empty()) {
+        labels_[st.label] = data_str(*applied, "to");
+        places_[st.label] = st.action == Action::Restore ? world_->X_world_tcp().translation() : p_arm;
+        current_label_ = st.label;
+      } else if (st.action == Action::Link) {
+        current_label_ = st.link_to;
+      }
+      applied_.push_back({j, p_arm, yaw_});
+      // A restore of a variable never saved: the warning says so.
+      if (st.action == Action::Restore && (find(inbox_, FeedbackKind::Warning, feedback::kRestoreNotSaved) ||
+                                           find(inbox_, FeedbackKind::Warning, feedback::kVariableNotSet))) {
+        if (notices()) {
+          undo("warning: restore before save");
+          return StepOutcome::Rewind;
+        }
+        ++stats_.unnoticed["forgot_save"];
+      }
+      return StepOutcome::Done;
+    }
+    stats_.notes.push_back("gave up on step " + st.label + " (" + to_string(st.action) + ")");
+    return StepOutcome::GaveUp;
+  }
+
+  // Undo back to just before the save step of this case, guide back to where that state was
+  // reached, and teach on from the save.
+  int rewind_to_save(const PlanCase& pc) {
+    int save = -1;
+    for (int k = 0; k < int(pc.steps.size()); ++k)
+      if (pc.steps[k].action == Action::Save) save = k;
+    if (save < 0) return -1;
+    while (!applied_.empty() && applied_.back().step > save && applied_.back().step >= case_first_applied_step_) undo("rewind to the forgotten save");
+    if (!applied_.empty()) guide_to(applied_.back().p_arm, applied_.back().yaw);
+    return save;
+  }
+
+  bool teach_case(const PlanCase& pc) {
+    if (pc.when_state != "start") {
+      // Run until the program is stuck in the situation this case teaches.
+      bool found = false;
+      for (int r = 0; r < 8 && !found && world_->time() < plan_.max_session_time_s; ++r) {
+        if (!wait_for_object(30.0)) break;
+        inbox_.clear();
+        press("RUN", "run until stuck");
+        const auto obj = object_in_rectangle();
+        const std::string state = session_->programmer().spec().states[session_->programmer().current_state()].name;
+        found = obj && obj->cls == pc.sees && labels_.count(pc.when_state) && labels_[pc.when_state] == state;
+      }
+      if (!found) {
+        stats_.notes.push_back("never stuck at " + pc.when_state + " with a " + pc.sees + " object");
+        return false;
+      }
+      current_label_ = pc.when_state;
+      yaw_ = kHeading;
+    } else if (!pc.sees.empty()) {
+      wait_for_object(30.0);
+    }
+    if (auto o = object_in_rectangle()) {
+      object_ = o->X;
+      object_yaw_ = folded_yaw(*o);
+    }
+    case_first_applied_step_ = 0;
+    bool allow_errors = true;
+    for (int j = 0; j < int(pc.steps.size());) {
+      if (world_->time() > plan_.max_session_time_s) {
+        stats_.notes.push_back("session time limit");
+        return false;
+      }
+      const StepOutcome o = do_step(pc, j, allow_errors);
+      if (o == StepOutcome::GaveUp) return false;
+      if (o == StepOutcome::Rewind) {
+        const int k = rewind_to_save(pc);
+        if (k < 0) return false;
+        allow_errors = false;  // now remembers the save
+        j = k;
+        continue;
+      }
+      allow_errors = true;
+      ++j;
+    }
+    applied_.clear();
+    return true;
+  }
+
+  void final_test_run() {
+    if (!wait_for_object(30.0)) return;
+    inbox_.clear();
+    press("RUN", "test run after teaching");
+    const FeedbackEvent* r = find(inbox_, FeedbackKind::Run);
+    if (r && r->data.contains("end")) stats_.final_run_end = r->data["end"].get<std::string>();
+    if (find(inbox_, FeedbackKind::Warning, feedback::kRunError)) {
+      ++stats_.hints;  // the participant asks what went wrong; repairs after the test run are not modelled
+      stats_.notes.push_back("test run failed: " + find(inbox_, FeedbackKind::Warning, feedback::kRunError)->message);
+    }
+  }
+
+  const Plan& plan_;
+  Profile prof_;
+  TeachOptions opt_;
+  Rng rng_, err_rng_;
+  std::unique_ptr<world::World> world_;
+  std::unique_ptr<world::CellRobotPort> port_;
+  std::unique_ptr<LivePort> live_;
+  std::shared_ptr<render::Renderer> renderer_;
+  std::unique_ptr<cell::CellPerception> perception_;
+  std::unique_ptr<cell::WorldScene> scene_;
+  std::unique_ptr<cell::CellCamera> study_;
+  std::unique_ptr<ProgrammingSession> session_;
+  Hand hand_;
+  std::unique_ptr<GuidingDriver> driver_;
+  std::unique_ptr<session::SessionWriter> writer_;
+  double last_event_t_ = 0;
+  std::vector<FeedbackEvent> inbox_;
+  TeachStats stats_;
+  double yaw_ = 0.0, object_yaw_ = 0.0;
+  Eigen::Isometry3d object_ = Eigen::Isometry3d::Identity();
+  std::map<std::string, std::string> labels_;       // plan label -> state name heard in the feedback
+  std::map<std::string, Eigen::Vector3d> places_;   // plan label -> where the arm was when it was taught
+  std::string current_label_ = "start";
+  std::vector<Applied> applied_;
+  int case_first_applied_step_ = 0;
+  bool pending_branch_ = false, branch_forgotten_ = false;
+};
+
+}  // namespace
+
+Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,
+                            const TeachOptions& options) {
+  try {
+    Session s(scenario, plan, profile, options);
+    return s.run();
+  } catch (const std::exception& e) {
+    return Error{e.what()};
+  }
+}
+
+}  // namespace ersa::op

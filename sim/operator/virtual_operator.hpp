@@ -1,0 +1,54 @@
+// The virtual operator (docs/operator.md): one simulated participant who teaches a scenario's
+// task by guiding the physical arm with the hand, making gestures and pressing buttons, following
+// a teaching plan with the behaviour of a profile (speed, precision, errors, recovery, hints).
+// Everything random comes from the session seed. The engine sees only joint states and buttons.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ersa/expected.hpp"
+#include "ersa/program.hpp"
+#include "ersa/programmer.hpp"
+#include "operator/plan.hpp"
+#include "operator/profile.hpp"
+#include "world/scenario.hpp"
+
+namespace ersa::op {
+
+struct TeachOptions {
+  std::uint64_t seed = 1;
+  std::string out_dir;             // empty: nothing is written
+  std::string scenario_name;       // for the session header
+  double sample_rate_hz = 200.0;   // joint-state stream
+  bool keyframes = true;           // study-camera PNG at each applied command (when out_dir is set)
+};
+
+struct TeachStats {
+  double teach_time_s = 0;   // simulated time of the whole session
+  int hints = 0, undos = 0, commands_applied = 0, buttons = 0, gestures_performed = 0, runs = 0;
+  std::map<std::string, int> errors;         // by type: forgot_save, wrong_link, forgot_branch, botched_gesture
+  std::map<std::string, int> opportunities;  // how often each error type could have happened
+  std::map<std::string, int> unnoticed;      // errors left in the program
+  bool finished = true;                      // every case taught (false: gave up on a step or timed out)
+  std::string final_run_end;                 // end of the test run after teaching
+  std::vector<std::string> notes;
+  int keyframes = 0;
+};
+
+struct TeachResult {
+  Program program;
+  std::vector<FeedbackEvent> feedback;
+  TeachStats stats;
+  double wall_time_s = 0;
+};
+
+Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,
+                            const TeachOptions& options);
+
+// The scenario as the teaching session uses it (the plan's setup applied).
+world::Scenario teaching_scenario(const world::Scenario& scenario, const Plan& plan);
+
+}  // namespace ersa::op

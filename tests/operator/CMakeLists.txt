@@ -1,0 +1,3 @@
+add_executable(operator_tests test_hand_gestures.cpp test_teach_replay.cpp)
+target_link_libraries(operator_tests PRIVATE ersa_operator GTest::gtest_main)
+gtest_discover_tests(operator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
