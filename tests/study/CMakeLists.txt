@@ -10,3 +10,8 @@ gtest_discover_tests(test_study_robot_port DISCOVERY_TIMEOUT 60)
 add_executable(test_study_runs test_runs.cpp)
 target_link_libraries(test_study_runs PRIVATE ersa_study GTest::gtest_main)
 gtest_discover_tests(test_study_runs DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+if(TARGET ersa)
+  add_test(NAME study.run_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(study.run_cli PROPERTIES TIMEOUT 300 LABELS study)
+endif()
