@@ -330,7 +330,7 @@ class Session {
     ++stats_.opportunities[type];
     if (!err_rng_.chance(p)) return false;
     ++stats_.errors[type];
-    annotate(world_->time(), world_->time(), "error", {{"type", type}});
+    annotate(world_->time(), world_->time(), "error", {{"error", type}});
     return true;
   }
   void undo(const std::string& why) {
