@@ -57,7 +57,12 @@ ersa::MoveOutcome CellRobotPort::move_to(const ersa::Pose& target) {
   last_ = MoveResult{};
   last_.status = MoveStatus::Reached;
 
-  if (d.norm() > cfg_.skip_distance || angle > cfg_.skip_angle) {
+  // A gripper command at (nearly) the pose the arm already holds: open or close right here. After a
+  // guarded set-down the arm rests a few mm from the commanded pose against the surface, and
+  // insisting on that pose would only push the object into the table.
+  const bool tool_only = target.tool != world_.tool_state() && d.norm() <= cfg_.contact_stop_distance &&
+                         angle <= cfg_.vertical_rotation_tolerance;
+  if (!tool_only && (d.norm() > cfg_.skip_distance || angle > cfg_.skip_angle)) {
     if (dxy <= cfg_.vertical_xy_tolerance && angle <= cfg_.vertical_rotation_tolerance) {
       last_ = segment_linear(X1);
     } else {
@@ -70,6 +75,15 @@ ersa::MoveOutcome CellRobotPort::move_to(const ersa::Pose& target) {
       if (d.z() < 0) pre.translation().z() += std::min(cfg_.approach_distance, -d.z());
       if (last_.status == MoveStatus::Reached) last_ = segment_joint(pre);
       if (last_.status == MoveStatus::Reached && d.z() < 0) last_ = segment_linear(X1);
+    }
+  }
+  if (last_.status == MoveStatus::Timeout && d.z() < 0 && target.tool == ersa::ToolState::Closed &&
+      world_.tool_state() == ersa::ToolState::Closed) {
+    const Eigen::Vector3d e = X1.translation() - world_.X_world_tcp().translation();
+    if (e.z() < 0 && -e.z() <= cfg_.contact_stop_distance && std::hypot(e.x(), e.y()) <= cfg_.contact_xy_tolerance) {
+      last_.status = MoveStatus::Reached;  // stopped by contact just above the target: set down
+      last_.message = "set down against contact " + std::to_string(-e.z() * 1e3) + " mm above the target";
+      ++contact_stops_;
     }
   }
   if (last_.status != MoveStatus::Reached) return to_move_outcome(last_.status);

@@ -31,6 +31,12 @@ struct CellRobotPortConfig {
   double skip_distance = 2e-4;              // m: closer than this (and skip_angle) the arm does not move
   double skip_angle = 0.002;                // rad
   double gripper_timeout = 2.0;             // s to wait for the fingers to stop
+  // Guarded set-down: a downward straight-line approach with the gripper closed that the held
+  // object stops against the surface (timeout) no more than this far above the target, and within
+  // contact_xy_tolerance sideways, counts as reached, as for an impedance-controlled LWR. Hand-taught
+  // set-down poses are often a few mm low (the hand presses while the pose is taken).
+  double contact_stop_distance = 0.006;     // m
+  double contact_xy_tolerance = 0.002;      // m
   MoveOptions move;                         // tolerances, settle timeout, collision force
 };
 
@@ -48,6 +54,7 @@ class CellRobotPort : public ersa::RobotPort {
   // The last segment's result (errors, message) of the last move_to.
   const MoveResult& last_move() const { return last_; }
   int moves() const { return moves_; }
+  int contact_stops() const { return contact_stops_; }  // guarded set-downs (see contact_stop_distance)
   World& world() { return world_; }
 
  private:
@@ -59,6 +66,7 @@ class CellRobotPort : public ersa::RobotPort {
   std::function<void(const World&)> observer_;
   MoveResult last_;
   int moves_ = 0;
+  int contact_stops_ = 0;
 };
 
 ersa::MoveOutcome to_move_outcome(MoveStatus s);
