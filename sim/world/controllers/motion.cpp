@@ -28,6 +28,30 @@ bool colliding(const World& w, double threshold) {
   }
   return false;
 }
+
+// After each step of a move: stop on contact, succeed once settled at the target after the planned
+// end, give up settle_timeout later. Shared by the joint-space and the straight-line moves.
+bool move_finished(World& w, const Eigen::Isometry3d& X_target, double t_end, const MoveOptions& opt,
+                   const char* timeout_message, MoveResult& r) {
+  if (opt.stop_on_collision && colliding(w, opt.collision_force)) {
+    w.arm_hold();
+    r.status = MoveStatus::Collision;
+    r.message = "contact with the cell while moving";
+    return true;
+  }
+  if (w.time() < t_end) return false;
+  const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_target);
+  if (err.position <= opt.position_tolerance && err.orientation <= opt.orientation_tolerance && w.qd().norm() < 1e-2) {
+    r.status = MoveStatus::Reached;
+    return true;
+  }
+  if (w.time() >= t_end + opt.settle_timeout) {
+    r.status = MoveStatus::Timeout;
+    r.message = timeout_message;
+    return true;
+  }
+  return false;
+}
 }  // namespace
 
 MoveResult move_to(World& w, const Eigen::Isometry3d& X_world_tcp_target, const MoveOptions& opt) {
@@ -59,24 +83,7 @@ MoveResult move_to(World& w, const Eigen::Isometry3d& X_world_tcp_target, const 
   while (true) {
     w.step();
     if (opt.on_step) opt.on_step(w);
-    if (opt.stop_on_collision && colliding(w, opt.collision_force)) {
-      w.arm_hold();
-      r.status = MoveStatus::Collision;
-      r.message = "contact with the cell while moving";
-      break;
-    }
-    if (w.time() >= t_end) {
-      const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_world_tcp_target);
-      if (err.position <= opt.position_tolerance && err.orientation <= opt.orientation_tolerance && w.qd().norm() < 1e-2) {
-        r.status = MoveStatus::Reached;
-        break;
-      }
-      if (w.time() >= t_end + opt.settle_timeout) {
-        r.status = MoveStatus::Timeout;
-        r.message = "did not settle at the target";
-        break;
-      }
-    }
+    if (move_finished(w, X_world_tcp_target, t_end, opt, "did not settle at the target", r)) break;
   }
   const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_world_tcp_target);
   r.position_error = err.position;
@@ -137,24 +144,7 @@ MoveResult move_linear(World& w, const Eigen::Isometry3d& X_target, const MoveOp
     w.arm().hold(q_des, w.time());
     w.step();
     if (opt.on_step) opt.on_step(w);
-    if (opt.stop_on_collision && colliding(w, opt.collision_force)) {
-      w.arm_hold();
-      r.status = MoveStatus::Collision;
-      r.message = "contact with the cell while moving";
-      break;
-    }
-    if (w.time() >= t_end) {
-      const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_target);
-      if (err.position <= opt.position_tolerance && err.orientation <= opt.orientation_tolerance && w.qd().norm() < 1e-2) {
-        r.status = MoveStatus::Reached;
-        break;
-      }
-      if (w.time() >= t_end + opt.settle_timeout) {
-        r.status = MoveStatus::Timeout;
-        r.message = "did not settle at the end of the straight line";
-        break;
-      }
-    }
+    if (move_finished(w, X_target, t_end, opt, "did not settle at the end of the straight line", r)) break;
   }
   if (r.status != MoveStatus::Collision) w.arm().hold(path.back(), w.time());
   const auto err = ersa::robot::pose_error(w.X_world_tcp(), X_target);
