@@ -38,10 +38,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "seed %d: %s\n", s, r.error().message.c_str());
       continue;
     }
-    ersa::op::CompareTolerance tol;
-    tol.position_m = 0.04;
-    tol.heading_rad = M_PI;
-    tol.skip_taught_position = {"start", "cross_at", "cross_released", "cross_clear"};
+    const auto tol = ersa::op::reference_comparison_tolerance();
     const bool ok = ersa::op::compare_programs(r->program, *ref, tol).ok() && r->stats.hints == 0;
     matches += ok;
     wall += r->wall_time_s;

@@ -95,9 +95,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     if (std::filesystem::exists(ref)) {
       auto rp = load_program_file(ref);
       if (rp) {
-        op::CompareTolerance tol;
-        tol.skip_taught_position = {"start", "cross_at", "cross_released", "cross_clear"};
-        tol.heading_rad = M_PI;  // the operator's natural heading (docs/operator.md)
+        const auto tol = op::reference_comparison_tolerance();
         const auto c = op::compare_programs(r->program, *rp, tol);
         j["reference"] = {{"file", ref}, {"same_structure", c.same_structure}, {"poses_within_tolerance", c.poses_within_tolerance},
                           {"max_position_error_m", c.max_position_error_m}, {"max_angle_error_rad", c.max_angle_error_rad},

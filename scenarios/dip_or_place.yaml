@@ -79,6 +79,8 @@ physics:
   friction_erp: 0.2
   collision_margin: 0.001
   restitution: 0.0
+  rolling_friction: 0.002
+  spinning_friction: 0.002
   warm_starting: true
   friction_anchors: true
   gravity: [0, 0, -9.81]

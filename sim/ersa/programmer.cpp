@@ -422,12 +422,23 @@ void Programmer::gripper_command(Ctx& c) {
 
 void Programmer::link_command(Ctx& c) {
   const Eigen::Vector3d centre = c.cmd.p_world_circle_center.value_or(robot_.current_pose().X_world_tcp.translation());
-  StateId best = -1;
-  double best_d = 0.0;
+  // Nearest state; states within the tie tolerance of the nearest are one place (a hand cannot
+  // circle a state more precisely than that), and the earliest taught of them is meant.
+  double d_min = -1.0;
   for (StateId q = 0; q < static_cast<StateId>(spec_.states.size()); ++q) {
     if (q == current_ || !spec_.states[q].taught_position) continue;
     const double dist = (*spec_.states[q].taught_position - centre).norm();
-    if (best < 0 || dist < best_d - config_.link_tie_tolerance_m) best = q, best_d = dist;
+    if (d_min < 0 || dist < d_min) d_min = dist;
+  }
+  StateId best = -1;
+  double best_d = 0.0;
+  for (StateId q = 0; q < static_cast<StateId>(spec_.states.size()) && d_min >= 0; ++q) {
+    if (q == current_ || !spec_.states[q].taught_position) continue;
+    const double dist = (*spec_.states[q].taught_position - centre).norm();
+    if (dist <= d_min + config_.link_tie_tolerance_m) {
+      best = q, best_d = dist;
+      break;
+    }
   }
   if (best < 0) {
     c.refuse(feedback::kNoLinkTarget, "there is no other state to link to");

@@ -126,8 +126,10 @@ struct ProgrammerConfig {
   double branch_max_angle_rad = 18.0 * 3.14159265358979323846 / 180.0;
   double range_min_factor = 0.65;
   double range_max_factor = 1.4;
-  // Link: distances to the circle's centre closer than this are a tie (lowest state index wins).
-  double link_tie_tolerance_m = 1e-9;
+  // Link: states within this of the nearest one (to the circle's centre) are a tie and the lowest
+  // state index wins. A hand cannot circle more precisely, and states taught by hand "at the same
+  // place" (observe and dip_home) lie a few mm apart.
+  double link_tie_tolerance_m = 0.015;
   // Save/Gripper/Branch record the pose the state was reached with, not the arm's; warn when the
   // arm has been guided further than this since (the motion is not in the program).
   double unrecorded_motion_m = 0.005;

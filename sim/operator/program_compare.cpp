@@ -22,10 +22,19 @@ CompareReport compare_programs(const Program& a, const Program& b, const Compare
     if (ca.size() != cb.size() || (!ca.empty() && ca[0].object_class != cb[0].object_class))
       structure = false, diff("input " + b.inputs()[i].name + ": other condition");
   }
+  // The transition that created a state (its first incoming one) decides where it was taught.
+  std::vector<int> created_by(b.states().size(), -1);
+  for (std::size_t k = 0; k < b.transitions().size(); ++k) {
+    int& c = created_by[std::size_t(b.transitions()[k].to)];
+    if (c < 0) c = int(k);
+  }
   for (std::size_t i = 0; i < std::min(a.states().size(), b.states().size()); ++i) {
     const auto& sa = a.states()[i];
     const auto& sb = b.states()[i];
     if (tol.skip_taught_position.count(sb.name) || !sa.taught_position || !sb.taught_position) continue;
+    if (tol.world_fixed_positions_only &&
+        (created_by[i] < 0 || b.transitions()[std::size_t(created_by[i])].update.kind != UpdateKind::Absolute))
+      continue;
     const double e = (*sa.taught_position - *sb.taught_position).norm();
     r.max_position_error_m = std::max(r.max_position_error_m, e);
     if (e > tol.position_m) poses = false, diff("state " + sb.name + " taught " + std::to_string(1000 * e) + " mm away");

@@ -20,6 +20,10 @@ struct CompareTolerance {
   double heading_rad = 0.0;
   // Reference states whose taught position is not compared (where the teaching story differs).
   std::set<std::string> skip_taught_position;
+  // Compare taught positions only where the reference state was created by an absolute move (a
+  // place fixed in the world). Elsewhere the place follows where the object lay or where the
+  // loop stood when it was taught, which the update poses (always compared) already capture.
+  bool world_fixed_positions_only = false;
 };
 
 struct CompareReport {

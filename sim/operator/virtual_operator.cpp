@@ -580,6 +580,15 @@ class Session {
 
 }  // namespace
 
+CompareTolerance reference_comparison_tolerance() {
+  CompareTolerance tol;
+  tol.position_m = 0.02;
+  tol.angle_rad = 0.15;
+  tol.heading_rad = kHeading;
+  tol.world_fixed_positions_only = true;
+  return tol;
+}
+
 Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,
                             const TeachOptions& options) {
   try {

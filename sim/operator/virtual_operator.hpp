@@ -13,6 +13,7 @@
 #include "ersa/program.hpp"
 #include "ersa/programmer.hpp"
 #include "operator/plan.hpp"
+#include "operator/program_compare.hpp"
 #include "operator/profile.hpp"
 #include "world/scenario.hpp"
 
@@ -47,6 +48,11 @@ struct TeachResult {
 
 Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,
                             const TeachOptions& options);
+
+// How a taught program is compared with the plan's reference program (teach.json, the tests and
+// the benchmark): 2 cm / 0.15 rad on update poses and on the places of states created by absolute
+// moves, modulo the operator's gripper heading (turned by pi, docs/operator.md).
+CompareTolerance reference_comparison_tolerance();
 
 // The scenario as the teaching session uses it (the plan's setup applied).
 world::Scenario teaching_scenario(const world::Scenario& scenario, const Plan& plan);

@@ -128,6 +128,10 @@ struct PhysicsConfig {
   double friction_erp = 0.2;
   double collision_margin = 0.001;
   double restitution = 0.0;
+  // m: rolling and spinning resistance of the objects (Bullet rolling/spinning friction). Without
+  // it a cylinder set down a fraction of a degree off vertical wobbles on its rim for seconds.
+  double rolling_friction = 0.002;
+  double spinning_friction = 0.002;
   bool warm_starting = true;
   bool friction_anchors = true;
   Vec3 gravity{0.0, 0.0, -9.81};

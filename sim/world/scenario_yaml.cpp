@@ -295,6 +295,8 @@ class Reader {
       t.get("friction_erp", s.physics.friction_erp);
       t.get("collision_margin", s.physics.collision_margin);
       t.get("restitution", s.physics.restitution);
+      t.get("rolling_friction", s.physics.rolling_friction);
+      t.get("spinning_friction", s.physics.spinning_friction);
       t.get("warm_starting", s.physics.warm_starting);
       t.get("friction_anchors", s.physics.friction_anchors);
       t.get("gravity", s.physics.gravity);
@@ -440,6 +442,8 @@ std::optional<Problem> find_problem(const Scenario& s) {
   if (p.collision_margin <= 0 || p.collision_margin > 0.01)
     return Problem{"physics.collision_margin", "must lie in (0, 0.01] m (Bullet's 0.04 m default is far too large for a gripper)"};
   if (p.restitution < 0 || p.restitution > 1) return Problem{"physics.restitution", "must lie in [0, 1]"};
+  if (p.rolling_friction < 0) return Problem{"physics.rolling_friction", "must not be negative"};
+  if (p.spinning_friction < 0) return Problem{"physics.spinning_friction", "must not be negative"};
   // cameras
   std::set<std::string> cams;
   for (std::size_t i = 0; i < s.cameras.size(); ++i) {
@@ -618,6 +622,8 @@ std::string scenario_to_yaml(const Scenario& s) {
   put(e, "friction_erp", p.friction_erp);
   put(e, "collision_margin", p.collision_margin);
   put(e, "restitution", p.restitution);
+  put(e, "rolling_friction", p.rolling_friction);
+  put(e, "spinning_friction", p.spinning_friction);
   e << YAML::Key << "warm_starting" << YAML::Value << p.warm_starting;
   e << YAML::Key << "friction_anchors" << YAML::Value << p.friction_anchors;
   put(e, "gravity", p.gravity);

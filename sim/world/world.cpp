@@ -16,6 +16,10 @@
 namespace world {
 
 namespace {
+constexpr double kMinHeldOpening = 0.005;  // m between the pads; the study's objects are 40 mm wide
+}  // namespace
+
+namespace {
 // Collision groups: robot links never collide with each other (the LWR's limits keep it clear
 // of itself; the fingers would otherwise touch the housing), everything else does.
 constexpr int kGroupStatic = 1, kGroupObject = 2, kGroupRobot = 4;
@@ -307,6 +311,9 @@ void World::build_robot() {
                                                           btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
                                                           btMatrix3x3::getIdentity());
     g->setGearRatio(-1.0);
+    // Position feedback too: velocity coupling alone lets the pair's common mode creep when both
+    // fingers push at their force cap (a held object slid 2 cm along the closing axis in 9 s).
+    g->setErp(0.2);
     g->setMaxAppliedImpulse(200.0 * ph.dt);
     bt_->world.addMultiBodyConstraint(g.get());
     bt_->constraints.push_back(std::move(g));
@@ -366,6 +373,15 @@ void World::apply_flange_force(const Eigen::Vector3d& f, const Eigen::Vector3d& 
   ext_torque_ += (p - com).cross(f);
 }
 void World::apply_flange_torque(const Eigen::Vector3d& t) { ext_torque_ += t; }
+
+bool World::apply_object_force(int id, const Eigen::Vector3d& f) {
+  for (auto& o : objects_)
+    if (o->id == id) {
+      o->body->applyCentralForce(bt(f));  // cleared by Bullet after the step
+      return true;
+    }
+  return false;
+}
 
 void World::read_state() {
   for (int k = 0; k < 7; ++k) {
@@ -445,6 +461,8 @@ void World::collect_contacts() {
 
 int World::held_object() const {
   if (!gripper_closed_ || finger_body_.size() != 2) return -1;
+  // Something must stop the fingers apart: closed pads resting on an object's top touch it too.
+  if (finger_opening() < kMinHeldOpening) return -1;
   for (const auto& c : contacts_) {
     if (c.other != BodyKind::Object || c.robot_body != finger_body_[0] || !c.pad) continue;
     for (const auto& d : contacts_)
@@ -490,6 +508,8 @@ int World::spawn_object(const std::string& class_name, const Eigen::Isometry3d& 
   info.m_startWorldTransform = bt(X);
   info.m_linearDamping = 0;
   info.m_angularDamping = 0;
+  info.m_rollingFriction = ph.rolling_friction;
+  info.m_spinningFriction = ph.spinning_friction;
   o->body = std::make_unique<btRigidBody>(info);
   o->body->setActivationState(DISABLE_DEACTIVATION);  // sleeping off: a sleeping object ignores a slow gripper
   o->body->setUserIndex(int(BodyKind::Object));

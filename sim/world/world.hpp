@@ -77,7 +77,8 @@ class World {
   Eigen::Isometry3d X_world_link_bullet(const std::string& link) const;  // from Bullet's own state
   const Eigen::Isometry3d& X_world_base() const { return X_world_base_; }
   ersa::ToolState tool_state() const { return gripper_closed_ ? ersa::ToolState::Closed : ersa::ToolState::Open; }
-  // An object both pads touch while the gripper is commanded closed (its id), or -1.
+  // An object both pads touch while the gripper is commanded closed and that keeps the pads at
+  // least 5 mm apart (closed pads resting on a top face do not hold it): its id, or -1.
   int held_object() const;
 
   // ---- control
@@ -94,6 +95,8 @@ class World {
   // A force at a world point of the flange body, applied during the next step only.
   void apply_flange_force(const Eigen::Vector3d& f_world, const Eigen::Vector3d& p_world);
   void apply_flange_torque(const Eigen::Vector3d& t_world);
+  // A force on an object's centre during the next step (a disturbance in tests, a bump).
+  bool apply_object_force(int id, const Eigen::Vector3d& f_world);
 
   // ---- objects
   int spawn_object(const std::string& class_name, const Eigen::Isometry3d& X_world_object);

@@ -180,6 +180,75 @@ TEST_P(Grasp, HoldsThroughDipAndRestsWhereReleased) {
   EXPECT_GT(o->X_world_object.linear()(2, 2), 0.999) << "upright";
 }
 
+// Hand-taught poses are a fraction of a degree off vertical and the grasp is rarely centred. The
+// finger pair must hold the object where it closed on it (its common mode must not creep while
+// both fingers sit at their force cap, even under a sideways push along the closing axis), and an
+// object set down off vertical and released must come to rest promptly, so the attendant can take
+// it away before the program looks again. (The creep check fails without the gear constraint's
+// position feedback: 0.02-0.03 mm here, 19 mm in 9 s in a taught program's run. The wobble seen in
+// that run, cured by the objects' rolling friction, is not reproduced by this simpler release.)
+TEST_P(Grasp, TiltedGripperHoldsAndReleasedObjectRests) {
+  auto w = make_world(no_arrivals());
+  const auto* cls = w->scenario().find_class(GetParam());
+  Eigen::Isometry3d X0 = Eigen::Isometry3d::Identity();
+  X0.translation() = Eigen::Vector3d(0.50, 0.051, 0.5 * cls->height() + 0.0005);
+  const int id = w->spawn_object(GetParam(), X0);
+  w->step_for(0.3);
+  const Eigen::Matrix3d R_tilt =
+      (Eigen::AngleAxisd(0.008, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.006, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  auto tilted = [&](const Eigen::Vector3d& p) {
+    Eigen::Isometry3d X = down(p, M_PI);
+    X.linear() = R_tilt * X.linear();
+    return X;
+  };
+  actuate_gripper(*w, false, 1.5);
+  ASSERT_EQ(go(*w, tilted({0.50, 0.05, 0.20})).status, MoveStatus::Reached);
+  ASSERT_EQ(go(*w, tilted({0.50, 0.05, grasp_height(*cls)}), 0.2).status, MoveStatus::Reached);
+  ASSERT_TRUE(actuate_gripper(*w, true, 2.0));
+  auto rel = [&] { return Eigen::Vector3d((w->X_world_tcp().inverse() * w->object(id)->X_world_object).translation()); };
+  ASSERT_EQ(go(*w, tilted({0.50, 0.05, 0.24}), 0.3).status, MoveStatus::Reached);
+  const Eigen::Vector3d held0 = rel();
+  // 5 s of a 3 N push along the closing axis (the TCP's y), then carried about.
+  const Eigen::Vector3d y_closing = w->X_world_tcp().linear().col(1);
+  for (int i = 0; i < 5000; ++i) {
+    w->apply_object_force(id, 3.0 * y_closing);
+    w->step();
+  }
+  ASSERT_EQ(w->held_object(), id);
+  double worst = (rel() - held0).norm();
+  const Eigen::Vector3d stops[] = {{0.30, -0.30, 0.24}, {0.30, -0.40, 0.24}, {0.30, -0.50, 0.24}, {0.30, -0.60, 0.24}};
+  for (const auto& p : stops) {
+    ASSERT_EQ(go(*w, tilted(p)).status, MoveStatus::Reached);
+    w->step_for(0.5);
+    ASSERT_EQ(w->held_object(), id);
+    worst = std::max(worst, (rel() - held0).norm());
+  }
+  RecordProperty("tilted_slip_mm", std::to_string(worst * 1e3));
+  EXPECT_LT(worst, 1e-5) << "the object slid between the pads";
+  EXPECT_NEAR(w->finger_position(0), w->finger_position(1), 1e-3) << "the finger pair's common mode crept";
+  // Down to 2 mm above its resting height, open, retreat: it must rest within 1.5 s of the release.
+  ASSERT_EQ(go(*w, tilted({0.30, -0.60, grasp_height(*cls) + 0.002}), 0.2).status, MoveStatus::Reached);
+  w->set_gripper(ersa::ToolState::Open);
+  const double t_release = w->time();
+  double rest_at = -1;
+  bool retreated = false;
+  while (w->time() < t_release + 3.0) {
+    w->step();
+    if (!retreated && w->time() > t_release + 0.6) {  // the fingers are clear: retreat while it settles
+      retreated = true;
+      ASSERT_EQ(go(*w, tilted({0.30, -0.60, 0.20}), 0.3).status, MoveStatus::Reached);
+    }
+    const auto ob = w->object(id);
+    const bool still = ob->v_world.norm() < 0.005 && ob->w_world.norm() < 0.05;
+    if (still && rest_at < 0) rest_at = w->time() - t_release;
+    if (!still) rest_at = -1;
+  }
+  RecordProperty("rest_after_release_s", std::to_string(rest_at));
+  EXPECT_GE(rest_at, 0.0) << "still moving 3 s after the release";
+  EXPECT_LT(rest_at, 1.5);
+  EXPECT_GT(w->object(id)->X_world_object.linear()(2, 2), 0.999) << "upright";
+}
+
 INSTANTIATE_TEST_SUITE_P(Classes, Grasp, ::testing::Values("dip", "place"));
 
 TEST(World, SameSeedSameHash) {

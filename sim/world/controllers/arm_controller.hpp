@@ -13,7 +13,7 @@ namespace world {
 struct ArmControllerConfig {
   double omega = 40.0;             // rad/s, closed-loop bandwidth of the tracking error
   double zeta = 1.0;               // damping ratio of the tracking error
-  double guiding_time_constant = 0.03;  // s; damping D_ii = M_ii / this (FACTS: came to rest in 0.29 s)
+  double guiding_time_constant = 0.03;  // s; damping M(q) / this (FACTS: came to rest in 0.29 s)
   double accel_fraction = 1.0;     // joint acceleration limit = fraction * a_nominal below
   Vector7d a_max = (Vector7d() << 4, 4, 5, 5, 8, 8, 8).finished();  // rad/s^2, planner limits
 };
@@ -33,7 +33,7 @@ class ArmController {
   const ArmControllerConfig& config() const { return cfg_; }
 
   // Joint torques for the state (q, qd) at time t; dyn must have been updated at q.
-  // dt bounds the explicit damping for stability: D_ii < 2 / ((M^-1)_ii dt).
+  // Guiding damping M(q) qd / T is stable for dt < 2 T (checked here).
   void compute(double t, const Vector7d& q, const Vector7d& qd, const ArmDynamics& dyn, double dt, Vector7d& tau);
 
  private:

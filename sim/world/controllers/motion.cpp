@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "robot/inverse_kinematics.hpp"
@@ -20,23 +22,36 @@ const char* to_string(MoveStatus s) {
 }
 
 namespace {
-bool colliding(const World& w, double threshold) {
+const ContactEvent* colliding(const World& w, double threshold) {
   for (const auto& c : w.contacts()) {
     if (c.normal_force < threshold) continue;
-    if (c.other == BodyKind::Table || c.other == BodyKind::Container) return true;
-    if (c.other == BodyKind::Object && !c.pad) return true;
+    if (c.other == BodyKind::Table || c.other == BodyKind::Container) return &c;
+    if (c.other == BodyKind::Object && !c.pad) return &c;
   }
-  return false;
+  return nullptr;
+}
+
+// "lwr_link7 touched the table (3.1 N at 0.512 0.053 0.002)": what a researcher needs to see why.
+std::string describe(const World& w, const ContactEvent& c) {
+  const auto& bodies = w.body_tree().bodies;
+  std::string who = c.robot_body >= 0 && c.robot_body < int(bodies.size()) ? bodies[std::size_t(c.robot_body)].name : "robot base";
+  std::string what = c.other == BodyKind::Table ? "the table" : c.other == BodyKind::Container ? "the container" : "an object";
+  if (c.other == BodyKind::Object) {
+    if (auto o = w.object(c.object_id)) what = "object " + std::to_string(c.object_id) + " (" + o->class_name + ")";
+  }
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " (%.1f N at %.3f %.3f %.3f)", c.normal_force, c.p_world.x(), c.p_world.y(), c.p_world.z());
+  return "contact with the cell while moving: " + who + (c.pad ? " pad" : "") + " touched " + what + buf;
 }
 
 // After each step of a move: stop on contact, succeed once settled at the target after the planned
 // end, give up settle_timeout later. Shared by the joint-space and the straight-line moves.
 bool move_finished(World& w, const Eigen::Isometry3d& X_target, double t_end, const MoveOptions& opt,
                    const char* timeout_message, MoveResult& r) {
-  if (opt.stop_on_collision && colliding(w, opt.collision_force)) {
+  if (const ContactEvent* c = opt.stop_on_collision ? colliding(w, opt.collision_force) : nullptr) {
     w.arm_hold();
     r.status = MoveStatus::Collision;
-    r.message = "contact with the cell while moving";
+    r.message = describe(w, *c);
     return true;
   }
   if (w.time() < t_end) return false;
