@@ -9,6 +9,9 @@
 #include "cli_common.hpp"
 #include "ersa/program_json.hpp"
 #include "operator/program_compare.hpp"
+#include "operator/session_audit.hpp"
+#include "ersa/session_log.hpp"
+#include "robot/robot_model.hpp"
 #include "operator/replay.hpp"
 #include "operator/virtual_operator.hpp"
 #include "world/scenario_yaml.hpp"
@@ -90,6 +93,17 @@ void add_teach(CLI::App& root, Command& cmd) {
     j["keyframes"] = s.keyframes;
     j["wall_time_s"] = r->wall_time_s;
     j["notes"] = s.notes;
+    // The log audited against its own annotations: what the recognizer made of the gestures meant.
+    if (auto log = session::read_session_file(o->out + "/session.jsonl")) {
+      try {
+        const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
+        const auto a = op::audit_gestures(*log, model, op::X_world_base(*scenario));
+        j["gestures"] = {{"intended", a.intended}, {"recognized_as_meant", a.recognized}, {"accuracy", a.accuracy()},
+                         {"botched", a.botched}, {"false_gestures", a.false_gestures}, {"confusion", a.confusion}};
+      } catch (const std::exception& e) {
+        j["gestures"] = {{"error", e.what()}};
+      }
+    }
     std::string ref = o->reference;
     if (ref.empty()) ref = std::string(ERSA_SOURCE_DIR) + "/scenarios/programs/" + used.name + ".json";
     if (std::filesystem::exists(ref)) {

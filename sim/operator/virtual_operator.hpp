@@ -54,6 +54,9 @@ Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, c
 // moves, modulo the operator's gripper heading (turned by pi, docs/operator.md).
 CompareTolerance reference_comparison_tolerance();
 
+// The robot base in the world (scenario robot.base; the session log's joint angles are about it).
+Eigen::Isometry3d X_world_base(const world::Scenario& scenario);
+
 // The scenario as the teaching session uses it (the plan's setup applied).
 world::Scenario teaching_scenario(const world::Scenario& scenario, const Plan& plan);
 

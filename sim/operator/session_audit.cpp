@@ -1,0 +1,62 @@
+#include "operator/session_audit.hpp"
+
+#include <vector>
+
+#include "robot/kinematics.hpp"
+
+namespace ersa::op {
+namespace {
+bool is_gesture_intent(const std::string& s) {
+  return s == "pin_down" || s == "pin_up" || s == "twist_cw" || s == "twist_ccw" || s == "circle";
+}
+bool overlaps(const GestureEvent& e, const session::Annotation& a) { return !(e.t_end < a.t_start - 0.1 || e.t_start > a.t_end + 0.3); }
+}  // namespace
+
+GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotModel& model,
+                            const Eigen::Isometry3d& X_world_base, const RecognizerConfig& config) {
+  robot::RobotData data(model);
+  GestureRecognizer recognizer(config);
+  std::vector<GestureEvent> gestures;
+  auto keep = [&](std::vector<GestureEvent> ev) {
+    for (auto& e : ev)
+      if (e.verdict == SegmentVerdict::Gesture) gestures.push_back(std::move(e));
+  };
+  for (const auto& s : log.samples) {
+    robot::Vector7d q;
+    for (int i = 0; i < 7; ++i) q[i] = s.q[i];
+    keep(recognizer.push(MotionSample{s.t, X_world_base * robot::X_base_tcp(model, data, q), s.q[6]}));
+  }
+  keep(recognizer.finish());
+
+  GestureAudit a;
+  std::vector<bool> explained(gestures.size(), false);
+  for (const auto& an : log.annotations) {
+    if (!is_gesture_intent(an.intent)) continue;
+    const bool botched = an.data.value("botched", false);
+    std::string got = "none";
+    for (std::size_t k = 0; k < gestures.size(); ++k)
+      if (overlaps(gestures[k], an)) {
+        explained[k] = true;
+        got = std::string(to_string(gestures[k].kind));
+      }
+    if (botched) {
+      ++a.botched;
+      a.botched_recognized += got == an.intent;
+      continue;
+    }
+    ++a.intended;
+    a.recognized += got == an.intent;
+    ++a.confusion[an.intent + "->" + got];
+  }
+  for (bool e : explained) a.false_gestures += !e;
+  return a;
+}
+
+std::map<std::string, int> logged_errors(const session::SessionLog& log) {
+  std::map<std::string, int> n;
+  for (const auto& an : log.annotations)
+    if (an.intent == "error" && an.data.contains("error") && an.data["error"].is_string()) ++n[an.data["error"].get<std::string>()];
+  return n;
+}
+
+}  // namespace ersa::op

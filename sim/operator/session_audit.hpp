@@ -1,0 +1,37 @@
+// What a teach session's log says about itself, from its intent annotations: how many of the
+// gestures the participant meant were recognized as meant (the real recognizer run on the logged
+// joint stream), and how many errors of each type the participant made. Used by `ersa teach`
+// (teach.json), the operator tests and the operator benchmark.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "ersa/recognizer.hpp"
+#include "ersa/session_log.hpp"
+#include "robot/robot_model.hpp"
+
+namespace ersa::op {
+
+struct GestureAudit {
+  int intended = 0;            // gesture annotations not marked botched
+  int recognized = 0;          // of those, recognized as the intended kind
+  int botched = 0;             // annotations of deliberately botched gestures
+  int botched_recognized = 0;  // of those, recognized anyway
+  int false_gestures = 0;      // recognized gestures with no gesture annotation around them
+  std::map<std::string, int> confusion;  // "intended->recognized" ("none": nothing recognized)
+  double accuracy() const { return intended > 0 ? double(recognized) / intended : 1.0; }
+};
+
+// A recognized gesture counts for an annotation when its motion overlaps [t_start - 0.1 s,
+// t_end + 0.3 s] (the recognizer's segment includes the settling after the hand's motion).
+GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotModel& model,
+                            const Eigen::Isometry3d& X_world_base = Eigen::Isometry3d::Identity(),
+                            const RecognizerConfig& config = {});
+
+// Error annotations ({"intent": "error", "error": TYPE}) by type.
+std::map<std::string, int> logged_errors(const session::SessionLog& log);
+
+}  // namespace ersa::op
