@@ -1,4 +1,8 @@
 // ersa program SESSION.jsonl --scenario SCENARIO.yaml --out DIR
+#include "operator/session_audit.hpp"
+#include "operator/virtual_operator.hpp"
+#include "robot/robot_model.hpp"
+#include <nlohmann/json.hpp>
 #include <iostream>
 #include <memory>
 
@@ -15,7 +19,8 @@ void add_program(CLI::App& root, Command& cmd) {
       "Replay a programming session in the simulated cell and rebuild the ERSA program from it: the arm\n"
       "follows the recorded joint angles, buttons are pressed at their recorded times, perception is the\n"
       "wrist camera's. Gestures are recognized from the joint angles alone (annotations are ignored).\n"
-      "Writes DIR/program.json, DIR/program.dot and DIR/feedback.jsonl (docs/operator.md).");
+      "Writes DIR/program.json, DIR/program.dot, DIR/feedback.jsonl and DIR/teach.json (session length,\n"
+      "undos; hints, errors and gesture accuracy when the log has intent annotations) (docs/operator.md).");
   struct Options {
     std::string session, scenario, out;
   };
@@ -43,6 +48,38 @@ void add_program(CLI::App& root, Command& cmd) {
     auto w = op::write_program_outputs(o->out, r->program, r->feedback);
     if (!w) {
       std::cerr << "ersa program: " << w.error().message << "\n";
+      return kExitUsage;
+    }
+    // teach.json from the log itself (what `ersa study --replay` scores): the session's length and
+    // UNDO presses always; hints, errors and gesture accuracy only from intent annotations (a
+    // recorded session without them leaves those unknown rather than zero).
+    nlohmann::ordered_json j;
+    j["source"] = "replay";
+    j["session"] = o->session;
+    j["teach_time_s"] = log->samples.empty() ? 0.0 : log->samples.back().t - log->samples.front().t;
+    int undos = 0, runs = 0;
+    for (const auto& b : log->buttons) undos += b.button == "UNDO", runs += b.button == "RUN";
+    j["undos"] = undos;
+    j["runs"] = runs;
+    j["annotated"] = !log->annotations.empty();
+    if (!log->annotations.empty()) {
+      int hints = 0;
+      for (const auto& a : log->annotations) hints += a.intent == "hint";
+      j["hints"] = hints;
+      j["errors"] = op::logged_errors(*log);
+      try {
+        const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
+        const auto a = op::audit_gestures(*log, model, op::X_world_base(*scenario));
+        j["gestures"] = {{"intended", a.intended}, {"recognized_as_meant", a.recognized}, {"accuracy", a.accuracy()},
+                         {"botched", a.botched}, {"false_gestures", a.false_gestures}};
+      } catch (const std::exception& e) {
+        j["gestures"] = {{"error", e.what()}};
+      }
+    }
+    j["states"] = r->program.states().size();
+    j["transitions"] = r->program.transitions().size();
+    if (!write_file_atomic(o->out + "/teach.json", j.dump(2) + "\n")) {
+      std::cerr << "ersa program: cannot write " << o->out << "/teach.json\n";
       return kExitUsage;
     }
     std::cout << "replayed " << r->samples << " samples, " << r->buttons << " buttons, " << r->gestures

@@ -333,6 +333,16 @@ class Session {
     annotate(world_->time(), world_->time(), "error", {{"error", type}});
     return true;
   }
+  // BRANCH perceives from where the current state was reached: go back there first (pressed
+  // anywhere else the camera sees something else, and the programmer warns that the motion is not
+  // in the program), press it, and let the step guide to its target again.
+  void repair_forgotten_branch() {
+    const auto it = places_.find(current_label_);
+    if (it != places_.end() && (world_->X_world_tcp().translation() - it->second).norm() > 0.01) guide_to(it->second, kHeading);
+    press("BRANCH", "repair: branch forgotten");
+    branch_forgotten_ = false;
+    pending_branch_ = true;
+  }
   void undo(const std::string& why) {
     press("UNDO", why);
     if (!applied_.empty()) applied_.pop_back();
@@ -414,11 +424,8 @@ class Session {
       }
       if (!applied) {
         ++failures;
-        if (refused && (refused->code == feedback::kNoObjectBranch || refused->code == feedback::kEpsilonBesideInput)) {
-          press("BRANCH", "repair: branch forgotten");  // the refusal says what is missing
-          branch_forgotten_ = false;
-          pending_branch_ = true;
-        }
+        if (refused && (refused->code == feedback::kNoObjectBranch || refused->code == feedback::kEpsilonBesideInput))
+          repair_forgotten_branch();  // the refusal says what is missing
         continue;  // not recognized / refused: try again
       }
       // Applied: is it what was meant?
@@ -444,11 +451,7 @@ class Session {
         ++failures;
         if (notices()) {
           undo("feedback contradicts the intent: " + why);
-          if (branch_forgotten_) {
-            press("BRANCH", "repair: branch forgotten");
-            branch_forgotten_ = false;
-            pending_branch_ = true;
-          }
+          if (branch_forgotten_) repair_forgotten_branch();
           continue;
         }
         ++stats_.unnoticed[st.action == Action::Link ? "wrong_link" : "forgot_branch"];
