@@ -23,20 +23,6 @@
 #include "robot/robot_model.hpp"
 #include "world/scenario_yaml.hpp"
 
-namespace {
-double binomial_two_sided_p(int k, int n, double p) {
-  if (p <= 0) return k == 0 ? 1.0 : 0.0;
-  if (p >= 1) return k == n ? 1.0 : 0.0;
-  auto pmf = [&](int i) {
-    return std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) + (n - i) * std::log1p(-p));
-  };
-  double lo = 0, hi = 0;
-  for (int i = 0; i <= n; ++i) (i <= k ? lo : hi) += pmf(i);
-  hi += pmf(k);
-  return std::min(1.0, 2.0 * std::min(lo, hi));
-}
-}  // namespace
-
 int main(int argc, char** argv) {
   int seeds = 1, first = 1;
   std::string profile_name = "expert";
@@ -114,6 +100,6 @@ int main(int argc, char** argv) {
               intended ? 100.0 * recognized / intended : 0.0, false_gestures);
   for (const auto& [type, p] : rate)
     std::printf("  %-16s %4d of %4d opportunities (%.3f, configured %.3f), two-sided binomial p = %.3g\n", type.c_str(), k[type],
-                n[type], n[type] ? double(k[type]) / n[type] : 0.0, p, binomial_two_sided_p(k[type], n[type], p));
+                n[type], n[type] ? double(k[type]) / n[type] : 0.0, p, ersa::op::binomial_two_sided_p(k[type], n[type], p));
   return 0;
 }

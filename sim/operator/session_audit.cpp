@@ -1,5 +1,7 @@
 #include "operator/session_audit.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "robot/kinematics.hpp"
@@ -50,6 +52,20 @@ GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotMo
   }
   for (bool e : explained) a.false_gestures += !e;
   return a;
+}
+
+double binomial_two_sided_p(int k, int n, double p) {
+  if (n <= 0) return 1.0;
+  if (p <= 0) return k == 0 ? 1.0 : 0.0;
+  if (p >= 1) return k == n ? 1.0 : 0.0;
+  auto pmf = [&](int i) {
+    return std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) +
+                    (n - i) * std::log1p(-p));
+  };
+  double lo = 0, hi = 0;  // P(X <= k), P(X > k)
+  for (int i = 0; i <= n; ++i) (i <= k ? lo : hi) += pmf(i);
+  hi += pmf(k);           // P(X >= k)
+  return std::min(1.0, 2.0 * std::min(lo, hi));
 }
 
 std::map<std::string, int> logged_errors(const session::SessionLog& log) {

@@ -34,4 +34,8 @@ GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotMo
 // Error annotations ({"intent": "error", "error": TYPE}) by type.
 std::map<std::string, int> logged_errors(const session::SessionLog& log);
 
+// Exact two-sided binomial test: the probability, under X ~ Binomial(n, p), of a count at least
+// as far in the tail as k (2 min(P(X <= k), P(X >= k)), capped at 1). Judges error rates.
+double binomial_two_sided_p(int k, int n, double p);
+
 }  // namespace ersa::op

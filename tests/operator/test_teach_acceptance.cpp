@@ -65,19 +65,6 @@ Session teach_logged(const char* profile_name, std::uint64_t seed) {
   return Session{std::move(*r), std::move(*log)};
 }
 
-// P(X <= k) and P(X >= k) for X ~ Binomial(n, p), by summing the pmf in log space.
-double binomial_two_sided_p(int k, int n, double p) {
-  if (p <= 0) return k == 0 ? 1.0 : 0.0;
-  if (p >= 1) return k == n ? 1.0 : 0.0;
-  auto pmf = [&](int i) {
-    return std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) + (n - i) * std::log1p(-p));
-  };
-  double lo = 0, hi = 0;
-  for (int i = 0; i <= n; ++i) (i <= k ? lo : hi) += pmf(i);
-  hi += pmf(k);
-  return std::min(1.0, 2.0 * std::min(lo, hi));
-}
-
 TEST(BinomialTest, MatchesHandComputedTails) {
   // n = 4, p = 0.5: P(X <= 0) = 1/16, two-sided 1/8; k = 2 is the centre.
   EXPECT_NEAR(binomial_two_sided_p(0, 4, 0.5), 0.125, 1e-12);

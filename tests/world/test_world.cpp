@@ -126,6 +126,37 @@ TEST(World, GuidingPushMovesThenRests) {
   EXPECT_LT(drift, 2e-3);
 }
 
+// The gravity model the guiding mode compensates with does not know what the gripper holds: a
+// held object is an unmodelled payload (the cylinder, 80 g, about 0.5 N m on the shoulder). Joint
+// friction must keep the released arm where the hand left it; a push must still move it.
+TEST(World, GuidingWithAnUnmodelledPayloadRestsWhereLeft) {
+  auto w = make_world(no_arrivals());
+  Eigen::Isometry3d X0 = Eigen::Isometry3d::Identity();
+  X0.translation() = Eigen::Vector3d(0.50, 0.05, 0.0305);
+  const int id = w->spawn_object("dip", X0);
+  w->step_for(0.3);
+  ASSERT_TRUE(pick(*w, id, 0.30));
+  for (const Eigen::Vector3d p : {Eigen::Vector3d(0.50, 0.05, 0.30), Eigen::Vector3d(0.35, 0.40, 0.25), Eigen::Vector3d(0.30, -0.30, 0.24)}) {
+    ASSERT_EQ(go(*w, down(p)).status, MoveStatus::Reached);
+    w->arm_guiding();
+    const Eigen::Vector3d p_left = w->X_world_tcp().translation();
+    w->step_for(5.0);
+    const double drift = (w->X_world_tcp().translation() - p_left).norm();
+    RecordProperty("payload_drift_mm", std::to_string(drift * 1e3));
+    EXPECT_LT(drift, 2e-3) << "the arm sagged under the held object at " << p.transpose();
+    EXPECT_EQ(w->held_object(), id);
+    // A 10 N push for 0.3 s still moves it.
+    const Eigen::Vector3d before = w->X_world_tcp().translation();
+    for (int i = 0; i < 300; ++i) {
+      w->apply_flange_force({0, 10, 0}, w->X_world_flange().translation());
+      w->step();
+    }
+    w->step_for(0.5);
+    EXPECT_GT((w->X_world_tcp().translation() - before).norm(), 0.005) << "a push must move the loaded arm";
+    w->arm_hold();
+  }
+}
+
 class Grasp : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Grasp, HoldsThroughDipAndRestsWhereReleased) {
