@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include "world/world.hpp"
 
@@ -67,7 +66,7 @@ void Hand::apply_elbow(world::World& world) {
   have_elbow_prev_ = true;
   const double f = std::clamp(cfg_.elbow_stiffness * phi - cfg_.elbow_damping * v, -cfg_.elbow_max_force, cfg_.elbow_max_force);
   const Eigen::Vector3d F = f * t;
-  world.multibody().addLinkForce(elbow_body_, btVector3(F.x(), F.y(), F.z()));
+  world.apply_body_force(elbow_body_, F);
 }
 
 void Hand::step(world::World& world, const HandPath& path) {

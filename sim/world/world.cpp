@@ -374,6 +374,10 @@ void World::apply_flange_force(const Eigen::Vector3d& f, const Eigen::Vector3d& 
 }
 void World::apply_flange_torque(const Eigen::Vector3d& t) { ext_torque_ += t; }
 
+void World::apply_body_force(int body, const Eigen::Vector3d& f) {
+  if (body >= 0 && body < bt_->mb->getNumLinks()) bt_->mb->addLinkForce(body, bt(f));
+}
+
 bool World::apply_object_force(int id, const Eigen::Vector3d& f) {
   for (auto& o : objects_)
     if (o->id == id) {

@@ -95,6 +95,9 @@ class World {
   // A force at a world point of the flange body, applied during the next step only.
   void apply_flange_force(const Eigen::Vector3d& f_world, const Eigen::Vector3d& p_world);
   void apply_flange_torque(const Eigen::Vector3d& t_world);
+  // A force at the centre of mass of robot body `body` (body_tree() index) during the next step
+  // (the operator's other hand on the elbow).
+  void apply_body_force(int body, const Eigen::Vector3d& f_world);
   // A force on an object's centre during the next step (a disturbance in tests, a bump).
   bool apply_object_force(int id, const Eigen::Vector3d& f_world);
 
