@@ -333,12 +333,14 @@ class Session {
     annotate(world_->time(), world_->time(), "error", {{"error", type}});
     return true;
   }
-  // BRANCH perceives from where the current state was reached: go back there first (pressed
-  // anywhere else the camera sees something else, and the programmer warns that the motion is not
-  // in the program), press it, and let the step guide to its target again.
+  // BRANCH perceives from where the arm is: go back to where it should have been pressed (a
+  // forgotten one), else to where the current state was reached (pressed anywhere else the camera
+  // sees something else), press it, and let the step guide to its target again.
   void repair_forgotten_branch() {
-    const auto it = places_.find(current_label_);
-    if (it != places_.end() && (world_->X_world_tcp().translation() - it->second).norm() > 0.01) guide_to(it->second, kHeading);
+    std::optional<Eigen::Vector3d> place;
+    if (branch_forgotten_) place = forgotten_branch_place_;
+    else if (const auto it = places_.find(current_label_); it != places_.end()) place = it->second;
+    if (place && (world_->X_world_tcp().translation() - *place).norm() > 0.01) guide_to(*place, kHeading);
     press("BRANCH", "repair: branch forgotten");
     branch_forgotten_ = false;
     pending_branch_ = true;
@@ -354,6 +356,7 @@ class Session {
     if (st.action == Action::Save && allow_errors && draw_error("forgot_save", prof_.errors.forget_save)) return StepOutcome::Done;
     if (st.action == Action::Branch && allow_errors && draw_error("forgot_branch", prof_.errors.forget_branch)) {
       branch_forgotten_ = true;
+      forgotten_branch_place_ = world_->X_world_tcp().translation();  // where it should have been pressed
       return StepOutcome::Done;
     }
     int failures = 0;
@@ -424,8 +427,11 @@ class Session {
       }
       if (!applied) {
         ++failures;
-        if (refused && (refused->code == feedback::kNoObjectBranch || refused->code == feedback::kEpsilonBesideInput))
-          repair_forgotten_branch();  // the refusal says what is missing
+        // The refusal says what is missing (no branch with an object; an epsilon beside an input or
+        // a second epsilon where the meant branch would have given a new input): press BRANCH.
+        if (refused && (branch_forgotten_ || refused->code == feedback::kNoObjectBranch ||
+                        refused->code == feedback::kEpsilonBesideInput))
+          repair_forgotten_branch();
         continue;  // not recognized / refused: try again
       }
       // Applied: is it what was meant?
@@ -436,13 +442,13 @@ class Session {
         applied_.push_back({j, p_arm, yaw_});
         return StepOutcome::Done;
       }
-      bool wrong = false;
+      bool wrong = false, wrong_input = false;
       std::string why;
       const std::string input = data_str(*applied, "input");
-      if (st.action != Action::Restore || true) {
-        const bool want_input = pending_branch_;
-        if (!input.empty() && want_input != (input != "epsilon")) wrong = true, why = "input " + input;
-      }
+      // The participant meant a branch before this step (pressed or forgotten): the transition
+      // should carry its input, not epsilon.
+      const bool want_input = pending_branch_ || branch_forgotten_;
+      if (!input.empty() && want_input != (input != "epsilon")) wrong = wrong_input = true, why = "input " + input;
       if (st.action == Action::Link) {
         const auto it = labels_.find(st.link_to);
         if (it != labels_.end() && data_str(*applied, "to") != it->second) wrong = true, why = "linked to " + data_str(*applied, "to");
@@ -454,7 +460,7 @@ class Session {
           if (branch_forgotten_) repair_forgotten_branch();
           continue;
         }
-        ++stats_.unnoticed[st.action == Action::Link ? "wrong_link" : "forgot_branch"];
+        ++stats_.unnoticed[wrong_input ? "forgot_branch" : "wrong_link"];
       }
       pending_branch_ = false;
       branch_forgotten_ = false;
@@ -579,6 +585,7 @@ class Session {
   std::vector<Applied> applied_;
   int case_first_applied_step_ = 0;
   bool pending_branch_ = false, branch_forgotten_ = false;
+  Eigen::Vector3d forgotten_branch_place_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace
