@@ -138,6 +138,7 @@ struct ProgrammerConfig {
   RunOptions run = [] {
     RunOptions o;
     o.max_steps = 1000;
+    o.time_limit = 300.0;  // s: nobody watches a test run loop for longer (a wrong link can make one endless)
     o.stop_when_stuck = true;
     return o;
   }();

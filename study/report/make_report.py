@@ -13,6 +13,7 @@ import csv
 import html
 import io
 import json
+import re
 import os
 import shutil
 import subprocess
@@ -57,12 +58,27 @@ def load(dir_):
     return rows, summary, meta
 
 
-def profiles_of(rows):
+def profiles_of(rows, dir_=None):
+    """Profiles in the study file's population order (expert, typical, novice as written), then
+    any others (e.g. replay) sorted."""
     seen = []
     for r in rows:
         if r["profile"] not in seen:
             seen.append(r["profile"])
-    return sorted(seen)
+    order = []
+    path = os.path.join(dir_, "study.yaml") if dir_ else None
+    if path and os.path.exists(path):
+        in_profiles = False
+        for line in open(path):
+            if re.match(r"^\s*profiles:\s*$", line):
+                in_profiles = True
+                continue
+            m = re.match(r"^\s*-\s*(?:\{\s*)?name:\s*([^,}\s]+)", line)
+            if in_profiles and m:
+                order.append(m.group(1))
+            elif in_profiles and re.match(r"^\S", line):
+                in_profiles = False
+    return [p for p in order if p in seen] + sorted(p for p in seen if p not in order)
 
 
 def save(fig, dir_, name):
@@ -281,7 +297,7 @@ def main(argv):
         return 0 if len(argv) >= 2 else 2
     dir_ = argv[1]
     rows, summary, meta = load(dir_)
-    profiles = profiles_of(rows)
+    profiles = profiles_of(rows, dir_)
     svg_levels = fig_levels(rows, profiles, dir_, summary)
     svg_profiles = fig_profiles(rows, profiles, dir_)
     diagrams = {} if "--no-diagrams" in argv else make_diagrams(dir_, rows)
