@@ -70,8 +70,7 @@ void add_program(CLI::App& root, Command& cmd) {
       try {
         const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
         const auto a = op::audit_gestures(*log, model, op::X_world_base(*scenario));
-        j["gestures"] = {{"intended", a.intended}, {"recognized_as_meant", a.recognized}, {"accuracy", a.accuracy()},
-                         {"botched", a.botched}, {"false_gestures", a.false_gestures}};
+        j["gestures"] = op::to_json(a);
       } catch (const std::exception& e) {
         j["gestures"] = {{"error", e.what()}};
       }

@@ -6,15 +6,6 @@
 namespace ersa::cell {
 namespace {
 
-Eigen::Isometry3d pose_of(const world::PoseConfig& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = (Eigen::AngleAxisd(p.rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p.rpy[1], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(p.rpy[0], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  X.translation() = Eigen::Vector3d(p.xyz[0], p.xyz[1], p.xyz[2]);
-  return X;
-}
-
 // The D435 depth intrinsics at a colour resolution: the measured preset when there is one, else
 // the 640x480 preset scaled (same FOV).
 render::CameraIntrinsics d435_depth_for(int width, int height) {
@@ -86,12 +77,12 @@ std::vector<CellCamera> cell_cameras(const world::Scenario& s, const robot::Robo
       c.d435_depth = true;
     }
     if (cfg.pose) {
-      c.X_world_camera = pose_of(*cfg.pose);
+      c.X_world_camera = world::pose_of(*cfg.pose);
     } else {
       c.link = model.link_index(cfg.mount_link);
       if (c.link < 0)
         throw std::runtime_error("camera '" + cfg.name + "': mount link '" + cfg.mount_link + "' is not a link of the robot");
-      c.X_link_camera = pose_of(cfg.pose_in_link);
+      c.X_link_camera = world::pose_of(cfg.pose_in_link);
     }
     bool replaced = false;
     for (auto& existing : cams)

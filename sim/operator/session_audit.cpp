@@ -54,6 +54,12 @@ GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotMo
   return a;
 }
 
+nlohmann::json to_json(const GestureAudit& a) {
+  return {{"intended", a.intended},   {"recognized_as_meant", a.recognized}, {"accuracy", a.accuracy()},
+          {"botched", a.botched},     {"botched_recognized", a.botched_recognized},
+          {"false_gestures", a.false_gestures}, {"confusion", a.confusion}};
+}
+
 double binomial_two_sided_p(int k, int n, double p) {
   if (n <= 0) return 1.0;
   if (p <= 0) return k == 0 ? 1.0 : 0.0;

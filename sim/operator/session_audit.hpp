@@ -8,6 +8,7 @@
 #include <string>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include "ersa/recognizer.hpp"
 #include "ersa/session_log.hpp"
@@ -30,6 +31,9 @@ struct GestureAudit {
 GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotModel& model,
                             const Eigen::Isometry3d& X_world_base = Eigen::Isometry3d::Identity(),
                             const RecognizerConfig& config = {});
+
+// teach.json's "gestures" section.
+nlohmann::json to_json(const GestureAudit& audit);
 
 // Error annotations ({"intent": "error", "error": TYPE}) by type.
 std::map<std::string, int> logged_errors(const session::SessionLog& log);

@@ -590,15 +590,7 @@ class Session {
 
 }  // namespace
 
-Eigen::Isometry3d X_world_base(const world::Scenario& s) {
-  const auto& b = s.robot.base;
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(b.xyz[0], b.xyz[1], b.xyz[2]);
-  X.linear() = (Eigen::AngleAxisd(b.rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(b.rpy[1], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(b.rpy[0], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return X;
-}
+Eigen::Isometry3d X_world_base(const world::Scenario& s) { return world::pose_of(s.robot.base); }
 
 CompareTolerance reference_comparison_tolerance() {
   CompareTolerance tol;

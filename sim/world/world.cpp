@@ -42,6 +42,8 @@ btQuaternion bt_quat(const Eigen::Matrix3d& R) {
   Eigen::Quaterniond q(R);
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
+}  // namespace
+
 Eigen::Isometry3d pose_of(const PoseConfig& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(p.xyz[0], p.xyz[1], p.xyz[2]);
@@ -50,7 +52,6 @@ Eigen::Isometry3d pose_of(const PoseConfig& p) {
                    .toRotationMatrix();
   return X;
 }
-}  // namespace
 
 struct World::Object {
   int id = -1;

@@ -49,6 +49,9 @@ struct GripperConfig {
   double speed = 0.05;  // m/s per finger
 };
 
+// A scenario pose (xyz, roll-pitch-yaw about fixed x, y, z) as a transform.
+Eigen::Isometry3d pose_of(const PoseConfig& pose);
+
 class World {
  public:
   // Loads the robot model from the scenario's URDF.
