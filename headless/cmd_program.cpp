@@ -67,13 +67,7 @@ void add_program(CLI::App& root, Command& cmd) {
       for (const auto& a : log->annotations) hints += a.intent == "hint";
       j["hints"] = hints;
       j["errors"] = op::logged_errors(*log);
-      try {
-        const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
-        const auto a = op::audit_gestures(*log, model, op::X_world_base(*scenario));
-        j["gestures"] = op::to_json(a);
-      } catch (const std::exception& e) {
-        j["gestures"] = {{"error", e.what()}};
-      }
+      j["gestures"] = op::gesture_audit_json(*log, op::X_world_base(*scenario));
     }
     j["states"] = r->program.states().size();
     j["transitions"] = r->program.transitions().size();

@@ -95,13 +95,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     j["notes"] = s.notes;
     // The log audited against its own annotations: what the recognizer made of the gestures meant.
     if (auto log = session::read_session_file(o->out + "/session.jsonl")) {
-      try {
-        const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
-        const auto a = op::audit_gestures(*log, model, op::X_world_base(*scenario));
-        j["gestures"] = op::to_json(a);
-      } catch (const std::exception& e) {
-        j["gestures"] = {{"error", e.what()}};
-      }
+      j["gestures"] = op::gesture_audit_json(*log, op::X_world_base(*scenario));
     }
     std::string ref = o->reference;
     if (ref.empty()) ref = std::string(ERSA_SOURCE_DIR) + "/scenarios/programs/" + used.name + ".json";

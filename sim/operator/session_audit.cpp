@@ -60,6 +60,15 @@ nlohmann::json to_json(const GestureAudit& a) {
           {"false_gestures", a.false_gestures}, {"confusion", a.confusion}};
 }
 
+nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base) {
+  try {
+    const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
+    return to_json(audit_gestures(log, model, X_world_base));
+  } catch (const std::exception& e) {
+    return {{"error", e.what()}};
+  }
+}
+
 double binomial_two_sided_p(int k, int n, double p) {
   if (n <= 0) return 1.0;
   if (p <= 0) return k == 0 ? 1.0 : 0.0;

@@ -35,6 +35,10 @@ GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotMo
 // teach.json's "gestures" section.
 nlohmann::json to_json(const GestureAudit& audit);
 
+// audit_gestures with the shipped robot model, as teach.json's "gestures" section; a model that
+// cannot be loaded gives {"error": message}.
+nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base);
+
 // Error annotations ({"intent": "error", "error": TYPE}) by type.
 std::map<std::string, int> logged_errors(const session::SessionLog& log);
 
