@@ -23,6 +23,11 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(ERSA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting glibc's 16-byte malloc alignment under ASan (__SANITIZE_ADDRESS__) and
+  # switches to its own offset allocations; memory then crosses into the distribution's
+  # liborocos-kdl (built without ASan, plain malloc/free) and ASan reports a bad free in KDL's
+  # destructors. Keep Eigen's allocation ABI as in the libraries we link.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 include(cmake/Dependencies.cmake)

@@ -284,9 +284,12 @@ ersa::PerceptionResult detect_objects(const RgbdFrame& frame, const ObjectDataba
       const double period = has_yaw ? cls.symmetry_angle : 0.0;
       const int starts = has_yaw ? 4 : 1;
       for (int s = 0; s < starts; ++s) {
+        // (x, y) and, for objects with a finite symmetry, yaw. (Filled element-wise: a comma
+        // initializer of the wrong length wrote past the 2-vector of the cylinder; ASan run.)
         Eigen::VectorXd x0(has_yaw ? 3 : 2), step(has_yaw ? 3 : 2);
-        x0 << xy0.x(), xy0.y(), 0.0;
-        step << 0.004, 0.004;
+        x0[0] = xy0.x();
+        x0[1] = xy0.y();
+        step[0] = step[1] = 0.004;
         if (has_yaw) {
           x0[2] = -0.5 * period + period * (s + 0.5) / starts;
           step[2] = 0.1;
