@@ -32,19 +32,29 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
-# Where the program finds assets, scenarios and test data when run from the build tree.
+# The programs find their data at run time (sim/data/data_dir.hpp): the build tree gets a
+# share/ersa whose entries link to the sources, laid out as an install's share/ersa.
 set(ERSA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-add_compile_definitions(ERSA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/ersa)
+foreach(entry assets scenarios study/report docs)
+  get_filename_component(_name ${entry} NAME)
+  if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/ersa/${_name})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${entry} ${CMAKE_BINARY_DIR}/share/ersa/${_name} SYMBOLIC)
+  endif()
+endforeach()
+# Tests and benchmarks (only they) read test data from the source tree through this header.
+configure_file(cmake/ersa_source_dir.hpp.in ${CMAKE_BINARY_DIR}/generated/ersa_source_dir.hpp @ONLY)
 
 # Dependencies point one way: headless -> study -> operator -> (world, render, perception)
 # -> robot -> ersa. Each directory owns its CMakeLists.txt; a missing one is skipped so that
 # parts can land one at a time.
-foreach(dir sim/ersa sim/robot sim/world sim/render sim/perception sim/cell sim/operator study study/batch headless)
+foreach(dir sim/ersa sim/data sim/robot sim/world sim/render sim/perception sim/cell sim/operator study study/batch headless)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
 
+include_directories(${CMAKE_BINARY_DIR}/generated)  # tests and benchmarks only
 if(ERSA_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)

@@ -8,6 +8,7 @@
 // - errors by type against their opportunities, with the configured rate and an exact two-sided
 //   binomial p-value (issue 6: novice over 50 seeds).
 // Seeds S .. S+N-1; split a long run over processes with --first and add the totals.
+#include "ersa_source_dir.hpp"
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,7 @@
 // World benchmark: (1) simulated seconds per wall second of the full cell (arm moving, objects
 // resting, controllers, contacts, arrivals); (2) the cost of one cell step relative to one bare
 // btMultiBodyDynamicsWorld::stepSimulation of the same bodies, measured in one run, interleaved.
+#include "ersa_source_dir.hpp"
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
 #include <chrono>

@@ -1,5 +1,6 @@
 // ersa teach SCENARIO.yaml --profile NAME --seed N --out DIR [--plan PLAN.yaml] [--no-keyframes]
 #include <cmath>
+#include "data/data_dir.hpp"
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -98,7 +99,7 @@ void add_teach(CLI::App& root, Command& cmd) {
       j["gestures"] = op::gesture_audit_json(*log, op::X_world_base(*scenario));
     }
     std::string ref = o->reference;
-    if (ref.empty()) ref = std::string(ERSA_SOURCE_DIR) + "/scenarios/programs/" + used.name + ".json";
+    if (ref.empty()) ref = ersa::data::path("scenarios/programs/" + used.name + ".json");
     if (std::filesystem::exists(ref)) {
       auto rp = load_program_file(ref);
       if (rp) {

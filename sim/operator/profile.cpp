@@ -1,4 +1,5 @@
 #include "operator/profile.hpp"
+#include "data/data_dir.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -9,7 +10,7 @@ namespace ersa::op {
 
 std::string profile_path(const std::string& n) {
   if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml") return n;
-  return std::string(ERSA_SOURCE_DIR) + "/scenarios/profiles/" + n + ".yaml";
+  return ersa::data::path("scenarios/profiles/" + n + ".yaml");
 }
 
 Expected<Profile> load_profile_string(const std::string& text, const std::string& f) {

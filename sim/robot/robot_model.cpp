@@ -1,4 +1,5 @@
 #include "robot/robot_model.hpp"
+#include "data/data_dir.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -16,11 +17,7 @@
 namespace ersa::robot {
 
 std::string default_robot_urdf_path() {
-#ifdef ERSA_SOURCE_DIR
-  return std::string(ERSA_SOURCE_DIR) + "/assets/robot/lwr4_2f85.urdf";
-#else
-  return "assets/robot/lwr4_2f85.urdf";
-#endif
+  return ersa::data::path("assets/robot/lwr4_2f85.urdf");
 }
 
 Eigen::Isometry3d joint_transform(const Joint& joint, double q) {

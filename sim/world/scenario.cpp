@@ -1,4 +1,5 @@
 #include "world/scenario.hpp"
+#include "data/data_dir.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -47,7 +48,7 @@ std::string to_string(Role r) { return r == Role::Dip ? "dip" : "place"; }
 std::string resolve_urdf_path(const Scenario& s) {
   std::filesystem::path p(s.robot.urdf);
   if (p.is_absolute()) return p.string();
-  return (std::filesystem::path(ERSA_SOURCE_DIR) / "assets" / p).lexically_normal().string();
+  return ersa::data::path((std::filesystem::path("assets") / p).string());
 }
 
 }  // namespace world

@@ -1,4 +1,5 @@
 #include "batch/runner.hpp"
+#include "data/data_dir.hpp"
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -184,7 +185,7 @@ std::vector<ParticipantRow> read_rows(const fs::path& dir) {
 
 std::string report_script() {
   if (const char* s = std::getenv("ERSA_REPORT_SCRIPT")) return s;
-  return std::string(ERSA_SOURCE_DIR) + "/study/report/make_report.py";
+  return ersa::data::path("report/make_report.py");
 }
 
 int run_report(const fs::path& dir) {

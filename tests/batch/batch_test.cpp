@@ -1,6 +1,7 @@
 // Unit tests of the batch runner: seeds, study files, statistics, and the process runner driven
 // with a stand-in participant (fake_ersa.py) so they run in seconds. The acceptance tests with the
 // real `ersa teach` / `ersa run` are study_acceptance.sh.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 #include <signal.h>
 

@@ -1,6 +1,7 @@
 // Shared set-up of the cell tests: the study scenario's world, the observation pose, one renderer.
 #pragma once
 
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <memory>

@@ -1,6 +1,7 @@
 // The cell's PerceptionPort in the world: random placements in the arrival rectangle seen from the
 // observation pose, cubes on the crosses seen from 15 cm above, the empty cell, and the reference
 // program's inputs (cones in the camera frame) against these detections.
+#include "ersa_source_dir.hpp"
 #include "cell/cell_perception.hpp"
 #include "cell_test_support.hpp"
 #include "ersa/interpreter.hpp"

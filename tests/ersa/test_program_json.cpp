@@ -1,3 +1,4 @@
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -1,5 +1,6 @@
 // The programmer: each command's update as DESIGN.md's table says, the reference program taught
 // case by case, every warning and refusal, UNDO of each command kind, RUN.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>

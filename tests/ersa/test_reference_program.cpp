@@ -1,4 +1,5 @@
 // The shipped reference program, run by the interpreter against the kinematic cell double.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <random>

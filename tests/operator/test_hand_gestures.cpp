@@ -1,6 +1,7 @@
 // Physically produced gestures: the hand (a spring-damper wrench on the flange of the arm in
 // guiding mode) performs each gesture; the real GestureRecognizer, fed with forward kinematics of
 // the world's joint states at 200 Hz, must recognize what the operator intended.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <cstdio>

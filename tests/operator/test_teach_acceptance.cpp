@@ -4,6 +4,7 @@
 // - the gestures of typical sessions are recognized as the participant meant them (annotations);
 // - novice errors occur at their configured rates (exact binomial test) and sessions end.
 // The 20-seed (expert, typical) and 50-seed (novice) versions run in bench/operator_bench.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
 // A teach session's log replayed through the same pipeline (`ersa program`) rebuilds the same
 // program; plan and profile files name their broken field.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,6 +1,7 @@
 // Shared helpers of the study tests: the study scenario, the reference program and its mutants.
 #pragma once
 
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -1,4 +1,5 @@
 // Scoring pieces without physics: the PAC-U-style rubric, symmetric rotation errors, schedules.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include "study/pacu.hpp"

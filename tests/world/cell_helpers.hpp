@@ -1,6 +1,7 @@
 // Scripted pick-and-place moves shared by the world tests.
 #pragma once
 
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include "world/controllers/motion.hpp"

@@ -1,5 +1,6 @@
 // Scenario loader: the study cell loads, round-trips through YAML, and every broken file in
 // tests/world/data gives the error written in its first line ("# expect: ...").
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <filesystem>
