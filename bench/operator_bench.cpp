@@ -48,10 +48,10 @@ int main(int argc, char** argv) {
   }
   const auto model = ersa::robot::RobotModel::load(ersa::robot::default_robot_urdf_path());
   const auto tol = ersa::op::reference_comparison_tolerance();
-  const std::map<std::string, double> rate = {{"forgot_save", profile->errors.forget_save},
+  const std::map<std::string, double> rate = {{"forgot_save", profile->errors.forgot_save},
                                               {"wrong_link", profile->errors.wrong_link},
-                                              {"forgot_branch", profile->errors.forget_branch},
-                                              {"botched_gesture", profile->errors.botch_gesture}};
+                                              {"forgot_branch", profile->errors.forgot_branch},
+                                              {"botched_gesture", profile->errors.botched_gesture}};
   std::map<std::string, int> k, n;
   int matches = 0, finished = 0, hints = 0, intended = 0, recognized = 0, false_gestures = 0, failed = 0;
   double wall = 0, sim = 0;

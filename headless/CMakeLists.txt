@@ -1,12 +1,8 @@
 # The `ersa` command: one binary, one file per subcommand (cmd_*.cpp registers itself with
-# ERSA_REGISTER_COMMAND). It links every part library that exists.
+# ERSA_REGISTER_COMMAND).
 file(GLOB ERSA_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(ersa main.cpp cli_common.cpp ${ERSA_CLI_COMMANDS})
-target_link_libraries(ersa PRIVATE ersa_core CLI11::CLI11)
-foreach(lib ersa_robot ersa_world ersa_render ersa_perception ersa_cell ersa_operator ersa_study ersa_batch)
-  if(TARGET ${lib})
-    target_link_libraries(ersa PRIVATE ${lib})
-  endif()
-endforeach()
+target_link_libraries(ersa PRIVATE ersa_core ersa_robot ersa_world ersa_render ersa_perception ersa_cell ersa_operator
+                                   ersa_study ersa_batch ersa_config CLI11::CLI11)
 target_include_directories(ersa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ersa PRIVATE ERSA_VERSION="${PROJECT_VERSION}")

@@ -11,6 +11,13 @@ std::vector<CommandRegistration>& command_registry() {
   return registry;
 }
 
+void add_set_option(CLI::App* app, std::vector<std::string>& overrides) {
+  app->add_option("--set", overrides,
+                  "override a setting, KEY=VALUE (repeatable): KEY a dotted path of the configuration as printed by "
+                  "'ersa config', e.g. system.recognizer.pin_min_depth_m=0.02 or physics.dt=0.002")
+      ->type_name("KEY=VALUE");
+}
+
 bool write_file_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {

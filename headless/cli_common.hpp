@@ -36,6 +36,10 @@ struct CommandRegistrar {
 #define ERSA_REGISTER_COMMAND(order, fn) \
   static const ::ersa::cli::CommandRegistrar ersa_register_##fn(order, &fn)
 
+// --set KEY=VALUE (repeatable): overrides any setting of the run configuration
+// (study/configuration.hpp), e.g. --set system.recognizer.pin_min_depth_m=0.02 --set physics.dt=0.002.
+void add_set_option(CLI::App* app, std::vector<std::string>& overrides);
+
 // Writes text to path atomically (temporary file + rename); returns false with a message on stderr.
 bool write_file_atomic(const std::string& path, const std::string& text);
 

@@ -7,6 +7,9 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "ersa/fields_json.hpp"
+#include "study/teach_report.hpp"
+#include "system_settings.hpp"
 #include "ersa/session_log.hpp"
 #include "operator/replay.hpp"
 #include "world/scenario_yaml.hpp"
@@ -23,11 +26,13 @@ void add_program(CLI::App& root, Command& cmd) {
       "undos; hints, errors and gesture accuracy when the log has intent annotations) (docs/operator.md).");
   struct Options {
     std::string session, scenario, out;
+    std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Options>();
   app->add_option("session", o->session, "session log (JSON Lines, docs/formats/session.md)")->required();
   app->add_option("--scenario", o->scenario, "scenario YAML the session was recorded in (for `ersa teach`: DIR/scenario.yaml)")->required();
   app->add_option("--out", o->out, "output directory")->required();
+  add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
     auto log = session::read_session_file(o->session);
@@ -35,12 +40,17 @@ void add_program(CLI::App& root, Command& cmd) {
       std::cerr << "ersa program: " << log.error().message << "\n";
       return kExitUsage;
     }
-    auto scenario = world::load_scenario_file(o->scenario);
-    if (!scenario) {
-      std::cerr << "ersa program: " << scenario.error().message << "\n";
+    auto conf = study::load_run_configuration(o->scenario, o->overrides);
+    if (!conf) {
+      std::cerr << "ersa program: " << conf.error().message << "\n";
       return kExitUsage;
     }
-    auto r = op::replay_session(*log, *scenario);
+    const world::Scenario* scenario = &conf->scenario;
+    if (auto saved = study::save_configuration(*conf, o->out); !saved) {
+      std::cerr << "ersa program: " << saved.error().message << "\n";
+      return kExitUsage;
+    }
+    auto r = op::replay_session(*log, *scenario, session_settings(conf->system));
     if (!r) {
       std::cerr << "ersa program: " << o->session << ": " << r.error().message << "\n";
       return kExitUsage;
@@ -53,25 +63,27 @@ void add_program(CLI::App& root, Command& cmd) {
     // teach.json from the log itself (what `ersa study --replay` scores): the session's length and
     // UNDO presses always; hints, errors and gesture accuracy only from intent annotations (a
     // recorded session without them leaves those unknown rather than zero).
-    nlohmann::ordered_json j;
-    j["source"] = "replay";
-    j["session"] = o->session;
-    j["teach_time_s"] = log->samples.empty() ? 0.0 : log->samples.back().t - log->samples.front().t;
-    int undos = 0, runs = 0;
-    for (const auto& b : log->buttons) undos += b.button == "UNDO", runs += b.button == "RUN";
-    j["undos"] = undos;
-    j["runs"] = runs;
-    j["annotated"] = !log->annotations.empty();
+    study::TeachReport j;
+    j.source = "replay";
+    j.session = o->session;
+    j.teach_time_s = log->samples.empty() ? 0.0 : log->samples.back().t - log->samples.front().t;
+    int undos = 0, runs = 0, buttons = 0;
+    for (const auto& b : log->buttons) undos += b.button == "UNDO", runs += b.button == "RUN", ++buttons;
+    j.undos = undos;
+    j.runs = runs;
+    j.buttons = buttons;
+    j.annotated = !log->annotations.empty();
     if (!log->annotations.empty()) {
       int hints = 0;
       for (const auto& a : log->annotations) hints += a.intent == "hint";
-      j["hints"] = hints;
-      j["errors"] = op::logged_errors(*log);
-      j["gestures"] = op::gesture_audit_json(*log, op::X_world_base(*scenario));
+      j.hints = hints;
+      j.errors = op::logged_errors(*log);
+      j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer);
     }
-    j["states"] = r->program.states().size();
-    j["transitions"] = r->program.transitions().size();
-    if (!write_file_atomic(o->out + "/teach.json", j.dump(2) + "\n")) {
+    j.gestures_performed = r->gestures;
+    j.states = int(r->program.states().size());
+    j.transitions = int(r->program.transitions().size());
+    if (!write_file_atomic(o->out + "/teach.json", fields::JsonWriter::write(j).dump(2) + "\n")) {
       std::cerr << "ersa program: cannot write " << o->out << "/teach.json\n";
       return kExitUsage;
     }

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cli_common.hpp"
+#include "study/configuration.hpp"
 #include "ersa/recognizer.hpp"
 #include "ersa/session_log.hpp"
 #include "robot/kinematics.hpp"
@@ -22,8 +23,9 @@ void add_recognize(CLI::App& root, Command& cmd) {
       "robot base = world frame). Prints one line per gesture; --all also lists rejected near-gestures and\n"
       "plain guiding segments.");
   struct Options {
-    std::string session, config, urdf;
+    std::string session, config, urdf, scenario;
     bool json = false, all = false;
+    std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Options>();
   app->add_option("session", o->session, "session log (JSON Lines, docs/formats/session.md)")->required();
@@ -31,6 +33,8 @@ void add_recognize(CLI::App& root, Command& cmd) {
   app->add_flag("--all", o->all, "include rejected and guiding segments");
   app->add_option("--config", o->config, "JSON file overriding recognizer thresholds (docs/gestures.md)");
   app->add_option("--urdf", o->urdf, "robot URDF (default: the shipped LWR IV + gripper)");
+  app->add_option("--scenario", o->scenario, "take the recognizer settings from this run configuration's system: section");
+  add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
     auto log = session::read_session_file(o->session);
@@ -38,7 +42,20 @@ void add_recognize(CLI::App& root, Command& cmd) {
       std::cerr << "ersa recognize: " << log.error().message << "\n";
       return kExitUsage;
     }
-    RecognizerConfig config;
+    // The recognizer settings: the scenario's system section (or the defaults), then --set.
+    study::RunConfiguration conf;
+    if (!o->scenario.empty()) {
+      auto loaded = study::load_run_configuration(o->scenario, o->overrides);
+      if (!loaded) {
+        std::cerr << "ersa recognize: " << loaded.error().message << "\n";
+        return kExitUsage;
+      }
+      conf = *loaded;
+    } else if (auto applied = study::apply_overrides(conf, o->overrides); !applied) {
+      std::cerr << "ersa recognize: " << applied.error().message << "\n";
+      return kExitUsage;
+    }
+    RecognizerConfig config = conf.system.recognizer;
     if (!o->config.empty()) {
       std::ifstream in(o->config);
       if (!in) {
@@ -52,7 +69,7 @@ void add_recognize(CLI::App& root, Command& cmd) {
         std::cerr << "ersa recognize: " << o->config << ": malformed JSON: " << e.what() << "\n";
         return kExitUsage;
       }
-      auto c = recognizer_config_from_json(j);
+      auto c = recognizer_config_from_json(j, config);
       if (!c) {
         std::cerr << "ersa recognize: " << o->config << ": " << c.error().message << "\n";
         return kExitUsage;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cli_common.hpp"
@@ -14,6 +15,7 @@
 #include "ersa/validator.hpp"
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
+#include "study/configuration.hpp"
 #include "study/pacu.hpp"
 #include "study/result_json.hpp"
 #include "study/schedule.hpp"
@@ -29,13 +31,18 @@ struct RunArgs {
   std::string scenario, program, out, schedule, arrivals, perception = "wrist_camera", rubric;
   std::uint64_t seed = 0;
   bool seed_given = false, frames = false;
-  double time_limit = 900.0, idle_timeout = 5.0;
+  std::optional<double> time_limit, idle_timeout;
+  std::vector<std::string> overrides;
 };
 
 int run_command(const RunArgs& a) {
   const char* me = "ersa run: ";
-  auto scenario = world::load_scenario_file(a.scenario);
-  if (!scenario) return std::cerr << me << scenario.error().message << "\n", kExitUsage;
+  std::vector<std::string> overrides = a.overrides;
+  if (a.time_limit) overrides.insert(overrides.begin(), "system.run.time_limit=" + fields::format_number(*a.time_limit));
+  if (a.idle_timeout) overrides.insert(overrides.begin(), "system.run.idle_timeout=" + fields::format_number(*a.idle_timeout));
+  auto conf = study::load_run_configuration(a.scenario, overrides);
+  if (!conf) return std::cerr << me << conf.error().message << "\n", kExitUsage;
+  world::Scenario* scenario = &conf->scenario;
   auto program = load_program_file(a.program);
   if (!program) return std::cerr << me << program.error().message << "\n", kExitUsage;
   if (!a.schedule.empty() && !a.arrivals.empty())
@@ -56,14 +63,7 @@ int run_command(const RunArgs& a) {
   if (a.perception == "ground_truth") {
     perception = study::ground_truth_perception_factory();
   } else if (a.perception == "wrist_camera") {
-#if ERSA_HAVE_CELL
-    perception = study::wrist_camera_perception_factory(scenario->random_seed);
-#else
-    // The study's perception (wrist RGB-D camera + detector) lives in sim/cell.
-    std::cerr << me << "--perception wrist_camera needs the cell binding (sim/cell, target ersa_cell), which this build "
-                       "does not have; use --perception ground_truth to run with physics ground truth instead\n";
-    return kExitUsage;
-#endif
+    perception = study::wrist_camera_perception_factory(scenario->random_seed, conf->system.perception);
   } else {
     return std::cerr << me << "--perception: expected wrist_camera or ground_truth, got '" << a.perception << "'\n", kExitUsage;
   }
@@ -75,15 +75,13 @@ int run_command(const RunArgs& a) {
   const fs::path dir(a.out);
   // Inputs first, so they are there whatever happens later.
   if (!write_file_atomic((dir / "scenario.yaml").string(), world::scenario_to_yaml(*scenario))) return kExitUsage;
+  if (auto saved = study::save_configuration(*conf, dir.string()); !saved) return std::cerr << me << saved.error().message << "\n", kExitUsage;
   if (!write_file_atomic((dir / "program.json").string(), program_to_json(*program))) return kExitUsage;
   if (!write_file_atomic((dir / "seed.txt").string(), std::to_string(scenario->random_seed) + "\n")) return kExitUsage;
 
-  study::CellRunConfig cfg;
-  cfg.time_limit = a.time_limit;
-  cfg.idle_timeout = a.idle_timeout;
+  study::CellRunConfig cfg = conf->cell_run_config();
   const bool tty = isatty(2);
   std::ofstream live((dir / "trace.jsonl.partial").string(), std::ios::trunc);
-#if ERSA_HAVE_CELL
   // Keyframes from the study camera after every transition; with --frames, 10 frames per
   // simulated second. Rendering only reads the world, so results do not depend on it.
   fs::create_directories(dir / "keyframes", ec);
@@ -97,14 +95,11 @@ int run_command(const RunArgs& a) {
     std::snprintf(name, sizeof name, "%06d.png", frame_no++);
     film->write_png(w, (dir / "frames" / name).string());
   };
-#endif
   cfg.on_transition = [&](const StepRecord& r, const world::World& w) {
-#if ERSA_HAVE_CELL
     if (!keys) keys = std::make_unique<study::CameraRecorder>(w, "study");
     char name[160];
     std::snprintf(name, sizeof name, "%04d_%s.png", r.step, program->states()[r.to].name.c_str());
     keys->write_png(w, (dir / "keyframes" / name).string());
-#endif
     // Written as it happens, so a crash mid-run leaves the steps so far.
     live << nlohmann::json{{"step", r.step}, {"t", r.t}, {"from", program->states()[r.from].name},
                            {"to", program->states()[r.to].name}, {"outcome", std::string(to_string(r.outcome))}}
@@ -128,8 +123,7 @@ int run_command(const RunArgs& a) {
   meta.schedule = !a.schedule.empty() ? a.schedule : !a.arrivals.empty() ? "--arrivals " + a.arrivals : "scenario";
   meta.seed = scenario->random_seed;
   meta.perception = a.perception;
-#if ERSA_HAVE_CELL
-  meta.image_check = study::top_camera_check(*final_world, (dir / "top_final.png").string());
+  meta.image_check = study::top_camera_check(*final_world, (dir / "top_final.png").string(), conf->system.image_check);
   nlohmann::json result = study::result_to_json(*out, meta, rubric);
   result["keyframes"] = {{"available", true}, {"directory", "keyframes"}, {"count", out->run.trace.size()}};
   if (a.frames) {
@@ -143,13 +137,6 @@ int run_command(const RunArgs& a) {
       result["frames"]["mp4_reason"] = "ffmpeg not found";
     }
   }
-#else
-  meta.image_check = {{"available", false},
-                      {"reason", "the top camera and its perception binding (sim/cell) are not in this build"}};
-  nlohmann::json result = study::result_to_json(*out, meta, rubric);
-  result["keyframes"] = {{"available", false}, {"reason", "the study camera (sim/cell) is not in this build"}};
-  if (a.frames) result["frames"] = {{"available", false}, {"reason", "the study camera (sim/cell) is not in this build"}};
-#endif
   nlohmann::json diags = nlohmann::json::array();
   for (const auto& d : validate(*program))
     diags.push_back({{"code", d.code}, {"severity", std::string(to_string(d.severity))}, {"message", d.message}});
@@ -171,7 +158,8 @@ void add_run(CLI::App& root, Command& cmd) {
       "run",
       "Execute a program in the Bullet cell on a test schedule of arrivals and score it: writes DIR/result.json\n"
       "(objects_total, objects_correct, end_reason, per-object outcome and errors, PAC-U-style level -- the\n"
-      "project's own rubric), DIR/trace.jsonl, the resolved scenario.yaml, program.json and seed.txt.\n"
+      "project's own rubric), DIR/trace.jsonl, the resolved config.yaml (scenario + system settings;\n"
+      "scenario.yaml is its scenario part), program.json and seed.txt.\n"
       "Exit 0 when the run was carried out (whatever the score), 2 for bad input.");
   auto a = std::make_shared<RunArgs>();
   app->add_option("scenario", a->scenario, "scenario YAML file")->required();
@@ -181,8 +169,9 @@ void add_run(CLI::App& root, Command& cmd) {
   app->add_option("--arrivals", a->arrivals, "arrival classes in order, comma-separated (dip,place,...)");
   app->add_option("--seed", a->seed, "random seed (the scenario's random_seed)")->each([a](const std::string&) { a->seed_given = true; });
   app->add_flag("--frames", a->frames, "also write a frame sequence (and an MP4 when ffmpeg exists)");
-  app->add_option("--time-limit", a->time_limit, "simulated seconds before the run is stopped (default 900)");
-  app->add_option("--idle-timeout", a->idle_timeout, "simulated seconds without a transition that end the run (default 5)");
+  app->add_option("--time-limit", a->time_limit, "simulated seconds before the run is stopped (system.run.time_limit, default 900)");
+  app->add_option("--idle-timeout", a->idle_timeout, "simulated seconds without a transition that end the run (system.run.idle_timeout, default 5)");
+  add_set_option(app, a->overrides);
   app->add_option("--perception", a->perception, "wrist_camera (default, the study's) or ground_truth (physics)");
   app->add_option("--rubric", a->rubric, "PAC-U-style rubric YAML (default: docs/scoring.md)");
   cmd.app = app;

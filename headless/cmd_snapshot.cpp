@@ -7,6 +7,7 @@
 #include "cell/cameras.hpp"
 #include "cell/world_scene.hpp"
 #include "cli_common.hpp"
+#include "study/configuration.hpp"
 #include "render/frame_io.hpp"
 #include "render/renderer.hpp"
 #include "world/scenario_yaml.hpp"
@@ -52,12 +53,14 @@ void add_snapshot(CLI::App& root, Command& cmd) {
     std::string scenario, camera = "study", out, depth, joints;
     std::uint64_t seed = 0;
     bool seed_given = false;
+    std::vector<std::string> overrides;
   };
   auto a = std::make_shared<Args>();
   app->add_option("scenario", a->scenario, "scenario YAML file")->required();
   app->add_option("--camera", a->camera, "camera name (default: study)");
   app->add_option("--out", a->out, "colour PNG to write (a .json sidecar is written next to it)")->required();
   app->add_option("--depth", a->depth, "also write depth as 16-bit PNG in millimetres (0 = invalid)");
+  add_set_option(app, a->overrides);
   app->add_option("--joints", a->joints, "arm joint angles q1,...,q7 in radians (default: the scenario's initial_q)");
   app->add_option("--seed", a->seed, "seed of the D435 depth noise (default: the scenario's random_seed)")
       ->each([a](const std::string&) { a->seed_given = true; });
@@ -67,8 +70,9 @@ void add_snapshot(CLI::App& root, Command& cmd) {
       std::cerr << "ersa snapshot: " << msg << "\n";
       return kExitUsage;
     };
-    auto scenario = world::load_scenario_file(a->scenario);
-    if (!scenario) return fail(scenario.error().message);
+    auto conf = study::load_run_configuration(a->scenario, a->overrides);
+    if (!conf) return fail(conf.error().message);
+    const world::Scenario* scenario = &conf->scenario;
     auto w = world::World::create(*scenario);
     if (!w) return fail(w.error().message);
     world::World& world = **w;

@@ -8,6 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "ersa/fields_json.hpp"
+#include "study/teach_report.hpp"
+#include "system_settings.hpp"
 #include "ersa/program_json.hpp"
 #include "operator/program_compare.hpp"
 #include "operator/session_audit.hpp"
@@ -31,6 +34,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     std::string scenario, profile = "typical", plan, out, reference;
     std::uint64_t seed = 1;
     bool no_keyframes = false;
+    std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Options>();
   app->add_option("scenario", o->scenario, "scenario YAML")->required();
@@ -40,13 +44,15 @@ void add_teach(CLI::App& root, Command& cmd) {
   app->add_option("--plan", o->plan, "teaching plan (default: SCENARIO.plan.yaml beside the scenario)");
   app->add_option("--reference", o->reference, "reference program to compare with (default: scenarios/programs/NAME.json)");
   app->add_flag("--no-keyframes", o->no_keyframes, "do not render study-camera keyframes");
+  add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
-    auto scenario = world::load_scenario_file(o->scenario);
-    if (!scenario) {
-      std::cerr << "ersa teach: " << scenario.error().message << "\n";
+    auto conf = study::load_run_configuration(o->scenario, o->overrides);
+    if (!conf) {
+      std::cerr << "ersa teach: " << conf.error().message << "\n";
       return kExitUsage;
     }
+    const world::Scenario* scenario = &conf->scenario;
     auto plan = op::load_plan_file(o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan);
     if (!plan) {
       std::cerr << "ersa teach: " << plan.error().message << "\n";
@@ -60,11 +66,20 @@ void add_teach(CLI::App& root, Command& cmd) {
     std::filesystem::create_directories(o->out);
     const world::Scenario used = op::teaching_scenario(*scenario, *plan);
     if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(used))) return kExitUsage;
+    {
+      study::RunConfiguration resolved = *conf;
+      resolved.scenario = used;
+      if (auto saved = study::save_configuration(resolved, o->out); !saved) {
+        std::cerr << "ersa teach: " << saved.error().message << "\n";
+        return kExitUsage;
+      }
+    }
     op::TeachOptions opt;
     opt.seed = o->seed;
     opt.out_dir = o->out;
     opt.scenario_name = o->out + "/scenario.yaml";
     opt.keyframes = !o->no_keyframes;
+    opt.settings = session_settings(conf->system);
     auto r = op::teach(*scenario, *plan, *profile, opt);
     if (!r) {
       std::cerr << "ersa teach: " << r.error().message << "\n";
@@ -76,27 +91,30 @@ void add_teach(CLI::App& root, Command& cmd) {
       return kExitUsage;
     }
     const auto& s = r->stats;
-    nlohmann::ordered_json j;
-    j["teach_time_s"] = s.teach_time_s;
-    j["hints"] = s.hints;
-    j["undos"] = s.undos;
-    j["errors"] = s.errors;
-    j["error_opportunities"] = s.opportunities;
-    j["errors_unnoticed"] = s.unnoticed;
-    j["profile"] = profile->name;
-    j["seed"] = o->seed;
-    j["finished"] = s.finished;
-    j["commands_applied"] = s.commands_applied;
-    j["gestures_performed"] = s.gestures_performed;
-    j["buttons"] = s.buttons;
-    j["runs"] = s.runs;
-    j["final_run_end"] = s.final_run_end;
-    j["keyframes"] = s.keyframes;
-    j["wall_time_s"] = r->wall_time_s;
-    j["notes"] = s.notes;
+    study::TeachReport j;
+    j.source = "simulated";
+    j.teach_time_s = s.teach_time_s;
+    j.hints = s.hints;
+    j.undos = s.undos;
+    j.errors = s.errors;
+    j.error_opportunities = s.opportunities;
+    j.errors_unnoticed = s.unnoticed;
+    j.profile = profile->name;
+    j.seed = o->seed;
+    j.finished = s.finished;
+    j.commands_applied = s.commands_applied;
+    j.gestures_performed = s.gestures_performed;
+    j.buttons = s.buttons;
+    j.runs = s.runs;
+    j.final_run_end = s.final_run_end;
+    j.keyframes = s.keyframes;
+    j.wall_time_s = r->wall_time_s;
+    j.notes = s.notes;
+    j.states = int(r->program.states().size());
+    j.transitions = int(r->program.transitions().size());
     // The log audited against its own annotations: what the recognizer made of the gestures meant.
     if (auto log = session::read_session_file(o->out + "/session.jsonl")) {
-      j["gestures"] = op::gesture_audit_json(*log, op::X_world_base(*scenario));
+      j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer);
     }
     std::string ref = o->reference;
     if (ref.empty()) ref = ersa::data::path("scenarios/programs/" + used.name + ".json");
@@ -105,12 +123,12 @@ void add_teach(CLI::App& root, Command& cmd) {
       if (rp) {
         const auto tol = op::reference_comparison_tolerance();
         const auto c = op::compare_programs(r->program, *rp, tol);
-        j["reference"] = {{"file", ref}, {"same_structure", c.same_structure}, {"poses_within_tolerance", c.poses_within_tolerance},
-                          {"max_position_error_m", c.max_position_error_m}, {"max_angle_error_rad", c.max_angle_error_rad},
-                          {"differences", c.differences}};
+        j.reference = {{"file", ref}, {"same_structure", c.same_structure}, {"poses_within_tolerance", c.poses_within_tolerance},
+                       {"max_position_error_m", c.max_position_error_m}, {"max_angle_error_rad", c.max_angle_error_rad},
+                       {"differences", c.differences}};
       }
     }
-    if (!write_file_atomic(o->out + "/teach.json", j.dump(2) + "\n")) return kExitUsage;
+    if (!write_file_atomic(o->out + "/teach.json", fields::JsonWriter::write(j).dump(2) + "\n")) return kExitUsage;
     std::cout << "taught in " << s.teach_time_s << " s simulated (" << r->wall_time_s << " s wall): "
               << r->program.states().size() << " states, " << r->program.transitions().size() << " transitions, "
               << s.hints << " hints, " << s.undos << " undos -> " << o->out << "\n";

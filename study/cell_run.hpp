@@ -31,6 +31,15 @@ struct CellRunConfig {
   int max_steps = 10000;
   world::CellRobotPortConfig robot;
   CheckerConfig checker;
+
+  template <class V>
+  void describe(V& v) {
+    v("time_limit", time_limit, {.unit = "s", .min = 0, .min_open = true, .max = 1e6, .doc = "simulated time of a whole run"});
+    v("idle_timeout", idle_timeout, {.unit = "s", .min = 0, .min_open = true, .max = 1e6, .doc = "time without a transition before the run ends as idle"});
+    v("perceive_interval", perceive_interval, {.unit = "s", .min = 0.001, .max = 60, .doc = "time between re-perceptions while waiting"});
+    v("settle_time", settle_time, {.unit = "s", .min = 0, .max = 60, .doc = "time stepped after the run before judging"});
+    v("max_steps", max_steps, {.min = 1, .max = 10000000, .doc = "transitions before the run ends"});
+  }
   // Extra observers: every physics step, and every fired transition (after its move).
   std::function<void(const world::World&)> on_physics_step;
   std::function<void(const ersa::StepRecord&, const world::World&)> on_transition;

@@ -1,7 +1,5 @@
 #include "study/cell_views.hpp"
 
-#if ERSA_HAVE_CELL
-
 #include <cmath>
 
 #include "cell/cameras.hpp"
@@ -14,9 +12,9 @@
 
 namespace study {
 
-PerceptionFactory wrist_camera_perception_factory(std::uint64_t seed) {
-  return [seed](world::World& w) -> std::unique_ptr<ersa::PerceptionPort> {
-    ersa::cell::CellPerceptionConfig c;
+PerceptionFactory wrist_camera_perception_factory(std::uint64_t seed, ersa::cell::CellPerceptionConfig config) {
+  return [seed, config](world::World& w) -> std::unique_ptr<ersa::PerceptionPort> {
+    ersa::cell::CellPerceptionConfig c = config;
     c.seed = seed;
     return std::make_unique<ersa::cell::CellPerception>(w, c);
   };
@@ -115,5 +113,3 @@ nlohmann::json top_camera_check(const world::World& w, const std::string& png_pa
 }
 
 }  // namespace study
-
-#endif

@@ -1,20 +1,18 @@
-// What the study sees through the cell's cameras (needs sim/cell, target ersa_cell; compiled only
-// when ERSA_HAVE_CELL): the wrist-camera perception the runs use by default, study-camera
+// What the study sees through the cell's cameras: the wrist-camera perception the runs use by default, study-camera
 // keyframes, and the cross-check of the top camera's final frame against ground truth.
 #pragma once
-
-#if ERSA_HAVE_CELL
 
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cell/cell_perception.hpp"
 #include "study/cell_run.hpp"
 
 namespace study {
 
 // CellPerception (wrist D435 + detector) with depth noise seeded by `seed`.
-PerceptionFactory wrist_camera_perception_factory(std::uint64_t seed);
+PerceptionFactory wrist_camera_perception_factory(std::uint64_t seed, ersa::cell::CellPerceptionConfig config = {});
 
 // Renders one camera of the cell to PNG files (reuses its renderer and scene).
 class CameraRecorder {
@@ -30,6 +28,11 @@ class CameraRecorder {
 
 struct ImageCheckConfig {
   double position_tolerance = 0.015;  // m (xy) between a detection and a ground-truth object
+
+  template <class V>
+  void describe(V& v) {
+    v("position_tolerance", position_tolerance, {.unit = "m", .min = 0, .doc = "xy distance between a detection and a ground-truth object that still matches"});
+  }
 };
 
 // Renders the top camera at the world's current state, detects objects, and matches them with
@@ -39,5 +42,3 @@ struct ImageCheckConfig {
 nlohmann::json top_camera_check(const world::World& world, const std::string& png_path = "", const ImageCheckConfig& cfg = {});
 
 }  // namespace study
-
-#endif

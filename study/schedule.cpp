@@ -1,6 +1,9 @@
 #include "study/schedule.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include <optional>
+#include <vector>
+
+#include "config/fields_yaml.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -9,11 +12,6 @@
 
 namespace study {
 namespace {
-std::string where(const std::string& file, const YAML::Node& n) {
-  const auto m = n.Mark();
-  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
-}
-
 ersa::Expected<bool> check_classes(const world::Scenario& s, const std::string& prefix) {
   for (const auto& c : s.arrivals.sequence)
     if (!s.find_class(c)) return ersa::make_error(prefix + "unknown object class '" + c + "'");
@@ -24,60 +22,50 @@ ersa::Expected<bool> check_classes(const world::Scenario& s, const std::string& 
 }
 }  // namespace
 
+// A schedule file (docs/running.md): the test arrivals of a run, applied over the scenario's.
+struct ScheduleFile {
+  int version = 1;
+  std::vector<std::string> sequence;
+  std::optional<std::vector<int>> occupied;
+  std::optional<world::Vec2> position_range, yaw_range;
+  std::optional<std::uint64_t> seed;
+  template <class V>
+  void describe(V& v) {
+    v("version", version, {.min = 1, .max = 1, .doc = "format version"});
+    v("sequence", sequence, {.required = true, .doc = "classes in order of arrival"});
+    v("occupied", occupied, {.doc = "crosses that carry an object at the start (replaces the scenario's)"});
+    v("position_range", position_range, {.unit = "m", .min = 0, .doc = "half-widths of the arrival offsets"});
+    v("yaw_range", yaw_range, {.unit = "rad", .doc = "[min, max] arrival yaw"});
+    v("seed", seed, {.doc = "the scenario's random_seed for this run"});
+  }
+};
+
 ersa::Expected<bool> apply_schedule_string(world::Scenario& s, const std::string& text, const std::string& file) {
   try {
-    const YAML::Node root = YAML::Load(text);
-    if (!root.IsMap()) return ersa::make_error(file + ": a schedule must be a mapping");
-    bool have_sequence = false;
-    for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
-      const YAML::Node& v = kv.second;
-      auto pair = [&](world::Vec2& out) -> std::string {
-        if (!v.IsSequence() || v.size() != 2) return where(file, v) + key + ": expected [a, b]";
-        out = {v[0].as<double>(), v[1].as<double>()};
-        return "";
-      };
-      if (key == "version") {
-        if (v.as<int>() != 1) return ersa::make_error(where(file, v) + "version: only 1 is read");
-      } else if (key == "sequence") {
-        if (!v.IsSequence()) return ersa::make_error(where(file, v) + "sequence: expected a list of class names");
-        s.arrivals.mode = world::ArrivalsConfig::Mode::List;
-        s.arrivals.sequence.clear();
-        for (const auto& c : v) {
-          const std::string name = c.as<std::string>();
-          if (!s.find_class(name)) return ersa::make_error(where(file, c) + "sequence: unknown object class '" + name + "'");
-          s.arrivals.sequence.push_back(name);
-        }
-        have_sequence = true;
-      } else if (key == "occupied") {
-        if (!v.IsSequence()) return ersa::make_error(where(file, v) + "occupied: expected a list of cross indices");
-        s.crosses.occupied.clear();
-        for (const auto& i : v) s.crosses.occupied.push_back(i.as<int>());
-      } else if (key == "position_range") {
-        if (auto e = pair(s.arrivals.position_range); !e.empty()) return ersa::make_error(e);
-      } else if (key == "yaw_range") {
-        if (auto e = pair(s.arrivals.yaw_range); !e.empty()) return ersa::make_error(e);
-      } else if (key == "seed") {
-        s.random_seed = v.as<std::uint64_t>();
-      } else {
-        return ersa::make_error(where(file, kv.first) + "unknown key '" + key + "'");
-      }
-    }
-    if (!have_sequence) return ersa::make_error(file + ": sequence: missing");
+    ersa::config::YamlReader r(file);
+    ScheduleFile f;
+    r.read(ersa::config::parse_yaml(text, file), f);
+    for (std::size_t i = 0; i < f.sequence.size(); ++i)
+      if (!s.find_class(f.sequence[i]))
+        r.fail(r.mark_of("sequence[" + std::to_string(i) + "]"), "sequence", "unknown object class '" + f.sequence[i] + "'");
+    s.arrivals.mode = world::ArrivalsConfig::Mode::List;
+    s.arrivals.sequence = f.sequence;
+    if (f.occupied) s.crosses.occupied = *f.occupied;
+    if (f.position_range) s.arrivals.position_range = *f.position_range;
+    if (f.yaw_range) s.arrivals.yaw_range = *f.yaw_range;
+    if (f.seed) s.random_seed = *f.seed;
     return check_classes(s, file + ": ");
-  } catch (const YAML::Exception& e) {
-    return ersa::make_error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  } catch (const ersa::config::ConfigError& e) {
+    return ersa::make_error(e.what());
   }
 }
 
 ersa::Expected<bool> apply_schedule_file(world::Scenario& s, const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return ersa::make_error(path + ": cannot read the file");
-  std::string text;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
-  std::fclose(f);
-  return apply_schedule_string(s, text, path);
+  try {
+    return apply_schedule_string(s, ersa::config::read_text_file(path, "schedule"), path);
+  } catch (const ersa::config::ConfigError& e) {
+    return ersa::make_error(e.what());
+  }
 }
 
 ersa::Expected<bool> apply_arrival_list(world::Scenario& s, const std::string& list) {

@@ -38,7 +38,6 @@ double symmetric_rotation_distance(const Eigen::Matrix3d& a, const Eigen::Matrix
 
 namespace {
 double tilt_of(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
-constexpr int kReleaseSteps = 30;  // not held this many steps in a row = released (pad contact flickers)
 }  // namespace
 
 bool TaskReport::class_handled(const std::string& class_name) const {
@@ -66,7 +65,7 @@ int TaskChecker::first_free_cross(const world::World& w, int except_id) const {
   for (std::size_t i = 0; i < crosses.size(); ++i) {
     bool occupied = false;
     w.for_each_object([&](int id, world::Role, const Eigen::Vector3d& p, double) {
-      if (id != except_id && p.z() < 0.1 && std::hypot(p.x() - crosses[i][0], p.y() - crosses[i][1]) < cfg_.cross_free_radius)
+      if (id != except_id && p.z() < cfg_.cross_object_max_z && std::hypot(p.x() - crosses[i][0], p.y() - crosses[i][1]) < cfg_.cross_free_radius)
         occupied = true;
     });
     if (!occupied) return int(i);
@@ -124,7 +123,7 @@ void TaskChecker::observe(const world::World& w) {
         t.release_bottom = bottom;
         t.release_cross = t.role == world::Role::Place ? first_free_cross(w, t.id) : -1;
       }
-      if (++t.unheld_steps >= kReleaseSteps) {
+      if (++t.unheld_steps >= cfg_.release_steps) {
         t.held = false;
         t.released_once = true;
         if (t.release_bottom > cfg_.drop_height) {

@@ -46,6 +46,21 @@ struct CheckerConfig {
   double drop_height = 0.015;   // m: released with the bottom higher above the table = dropped
   double rest_speed = 0.005;    // m/s
   double cross_free_radius = 0.03;  // m: a cross with an object centre this close is occupied
+  double cross_object_max_z = 0.1;  // m: ... and its centre lower than this (not one carried over it)
+  int release_steps = 30;           // not held this many physics steps in a row = released (pad contact flickers)
+
+  template <class V>
+  void describe(V& v) {
+    v("dip_position_tolerance", dip_position_tolerance, {.unit = "m", .min = 0, .doc = "a dip object back within this of where it was picked up"});
+    v("dip_rotation_tolerance", dip_rotation_tolerance, {.unit = "rad", .min = 0, .max = 3.2, .doc = "... and within this rotation (symmetry-aware)"});
+    v("place_position_tolerance", place_position_tolerance, {.unit = "m", .min = 0, .doc = "a place object within this (xy) of the expected cross"});
+    v("upright_tolerance", upright_tolerance, {.unit = "rad", .min = 0, .max = 1.6, .doc = "tilt below this is upright"});
+    v("drop_height", drop_height, {.unit = "m", .min = 0, .doc = "released with the bottom higher than this above the table: dropped"});
+    v("rest_speed", rest_speed, {.unit = "m/s", .min = 0, .min_open = true, .doc = "below this an object is at rest"});
+    v("cross_free_radius", cross_free_radius, {.unit = "m", .min = 0, .doc = "a cross with an object centre this close is occupied"});
+    v("cross_object_max_z", cross_object_max_z, {.unit = "m", .min = 0, .doc = "... when that centre is lower than this"});
+    v("release_steps", release_steps, {.min = 1, .max = 100000, .doc = "physics steps not held in a row before an object counts as released"});
+  }
 };
 
 struct ObjectVerdict {

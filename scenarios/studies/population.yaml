@@ -13,7 +13,7 @@ population:
     - name: typical
       weight: 3
       vary:
-        errors.forget_save: {normal: [0.3, 0.1], min: 0, max: 1}
+        errors.forgot_save: {normal: [0.3, 0.1], min: 0, max: 1}
         errors.wrong_link: {uniform: [0.0, 0.15]}
         recovery.hint_after_failures: {choice: [2, 3, 4]}
     - {name: expert, weight: 1}

@@ -79,10 +79,10 @@ std::vector<CellCamera> cell_cameras(const world::Scenario& s, const robot::Robo
     if (cfg.pose) {
       c.X_world_camera = world::pose_of(*cfg.pose);
     } else {
-      c.link = model.link_index(cfg.mount_link);
+      c.link = model.link_index(cfg.mount->link);
       if (c.link < 0)
-        throw std::runtime_error("camera '" + cfg.name + "': mount link '" + cfg.mount_link + "' is not a link of the robot");
-      c.X_link_camera = world::pose_of(cfg.pose_in_link);
+        throw std::runtime_error("camera '" + cfg.name + "': mount link '" + cfg.mount->link + "' is not a link of the robot");
+      c.X_link_camera = world::pose_of(cfg.mount->pose);
     }
     bool replaced = false;
     for (auto& existing : cams)

@@ -20,8 +20,14 @@ perception::ObjectDatabase object_database(const world::Scenario& scenario);
 
 struct CellPerceptionConfig {
   std::string camera = "wrist";       // which of cell_cameras() takes the frames
-  std::uint64_t seed = 0;             // depth noise of frame k is drawn from seed + k
+  std::uint64_t seed = 0;             // depth noise of frame k is drawn from seed + k (set per session)
   perception::DetectorConfig detector;
+
+  template <class V>
+  void describe(V& v) {
+    v("camera", camera, {.doc = "which camera takes the frames the programmer and interpreter perceive"});
+    v("detector", detector, {.doc = "the OpenCV detector"});
+  }
 };
 
 class CellPerception : public ersa::PerceptionPort {

@@ -15,7 +15,9 @@ namespace ersa {
 // was seen when taught, and a band of ranges. It scales with the camera's height over the scene.
 struct ConeRegion {
   Eigen::Vector3d bearing_camera = Eigen::Vector3d::UnitZ();  // unit vector
-  double half_angle = 20.0 * 3.14159265358979323846 / 180.0;  // rad
+  // rad. The one default of the taught cone: ProgrammerConfig::cone_half_angle_rad starts from it
+  // (15 deg, docs/semantics.md says why; DESIGN.md's 20 deg catches the neighbouring cross).
+  double half_angle = 15.0 * 3.14159265358979323846 / 180.0;
   double range_min = 0.0;                                     // m
   double range_max = 10.0;                                    // m
 };

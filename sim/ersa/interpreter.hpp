@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ersa/execution_state.hpp"
+#include "ersa/fields.hpp"
 #include "ersa/ports.hpp"
 #include "ersa/program.hpp"
 
@@ -48,6 +49,15 @@ struct RunOptions {
   double time_limit = std::numeric_limits<double>::infinity();  // s of robot time since start
   // RUN while programming: stop at the first state that has no transition for what is seen.
   bool stop_when_stuck = false;
+
+  template <class V>
+  void describe(V& v) {
+    v("idle_timeout", idle_timeout, {.unit = "s", .min = 0, .min_open = true, .max = 1e6, .doc = "waiting this long without a transition firing ends the run as idle"});
+    v("perceive_interval", perceive_interval, {.unit = "s", .min = 0.001, .max = 60, .doc = "time between re-perceptions while waiting"});
+    v("max_steps", max_steps, {.min = 1, .max = 10000000, .doc = "transitions before the run ends (step_limit)"});
+    v("time_limit", time_limit, {.unit = "s", .min = 0, .min_open = true, .infinite_ok = true, .doc = "robot time since the start before the run ends (time_limit)"});
+    v("stop_when_stuck", stop_when_stuck, {.doc = "stop at the first state with no transition for what is seen"});
+  }
 };
 
 struct StepRecord {

@@ -266,6 +266,7 @@ void Programmer::warn_unrecorded_motion(Ctx& c, const Pose& state_pose, StateId 
 }
 
 void Programmer::warn_new_restore_diagnostics(Ctx& c, const Program& before) {
+  if (!config_.warn_restore_before_save) return;  // the switch a study can turn off
   std::set<TransitionId> old;
   for (const Diagnostic& d : validate(before))
     if (d.code == diag::kRestoreBeforeSave && d.transition) old.insert(*d.transition);

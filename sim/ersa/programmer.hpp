@@ -119,7 +119,7 @@ struct ProgrammerConfig {
   // whole arrival rectangle (corners at ~11 deg), and from the cross-check height the wrist camera
   // needs (TCP 0.24 m, below that the cube is cut by the image border) the neighbouring cross lies at
   // 19.9 deg, so 20 deg would catch it. See docs/semantics.md.
-  double cone_half_angle_rad = 15.0 * 3.14159265358979323846 / 180.0;
+  double cone_half_angle_rad = ConeRegion{}.half_angle;
   // BRANCH considers only objects within this angle of the tool's approach axis (apex at the TCP):
   // the arrival rectangle's corners are ~12 deg off it from the observation pose, the neighbouring
   // cross ~24 deg from the cross-check pose.
@@ -142,6 +142,25 @@ struct ProgrammerConfig {
     o.stop_when_stuck = true;
     return o;
   }();
+  // Restore-before-save warning: RESTORE of a pose variable that no path from the start saves.
+  bool warn_restore_before_save = true;
+
+  template <class V>
+  void describe(V& v) {
+    v("program_name", program_name, {.doc = "name written into the taught program"});
+    v("initial_state_name", initial_state_name, {.doc = "name of the state created at the first sample"});
+    v("state_prefix", state_prefix, {.doc = "automatic state names: prefix + number"});
+    v("input_prefix", input_prefix, {.doc = "automatic input names: prefix + number"});
+    v("cone_half_angle_rad", cone_half_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 1.5, .doc = "half-angle of a new sigma's cone around the bearing the object was seen at"});
+    v("branch_max_angle_rad", branch_max_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 1.5, .doc = "BRANCH considers only objects within this angle of the tool's approach axis"});
+    v("range_min_factor", range_min_factor, {.min = 0, .max = 1, .doc = "a new sigma's range band starts at this times the seen distance"});
+    v("range_max_factor", range_max_factor, {.min = 1, .max = 100, .doc = "... and ends at this times the seen distance"});
+    v("link_tie_tolerance_m", link_tie_tolerance_m, {.unit = "m", .min = 0, .max = 0.5, .doc = "states this close to the nearest one (to a circle's centre) tie; the lowest index wins"});
+    v("unrecorded_motion_m", unrecorded_motion_m, {.unit = "m", .min = 0, .doc = "warn when the arm was guided further than this since the state's pose was recorded"});
+    v("unrecorded_motion_rad", unrecorded_motion_rad, {.unit = "rad", .min = 0, .doc = "... or turned further than this"});
+    v("warn_restore_before_save", warn_restore_before_save, {.doc = "warn when a RESTORE uses a pose variable no path from the start has saved"});
+    v("run", run, {.doc = "RUN while programming (stops at the first state with no transition for what is seen)"});
+  }
 };
 
 // The input a pending BRANCH gives the next transition, with what was seen.

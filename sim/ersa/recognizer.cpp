@@ -1,4 +1,5 @@
 #include "ersa/recognizer.hpp"
+#include "ersa/fields_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,52 +15,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Parameter table: one place for names, JSON keys and member pointers.
-struct Param {
-  const char* name;
-  double RecognizerConfig::*member;
-};
-
-constexpr Param kParams[] = {
-    {"velocity_filter_tau_s", &RecognizerConfig::velocity_filter_tau_s},
-    {"standstill_enter_speed_mps", &RecognizerConfig::standstill_enter_speed_mps},
-    {"standstill_enter_rate_radps", &RecognizerConfig::standstill_enter_rate_radps},
-    {"standstill_min_duration_s", &RecognizerConfig::standstill_min_duration_s},
-    {"standstill_leave_speed_mps", &RecognizerConfig::standstill_leave_speed_mps},
-    {"standstill_leave_rate_radps", &RecognizerConfig::standstill_leave_rate_radps},
-    {"standstill_pose_window_s", &RecognizerConfig::standstill_pose_window_s},
-    {"buffer_period_s", &RecognizerConfig::buffer_period_s},
-    {"preroll_s", &RecognizerConfig::preroll_s},
-    {"max_segment_duration_s", &RecognizerConfig::max_segment_duration_s},
-    {"pin_min_duration_s", &RecognizerConfig::pin_min_duration_s},
-    {"pin_max_duration_s", &RecognizerConfig::pin_max_duration_s},
-    {"pin_min_depth_m", &RecognizerConfig::pin_min_depth_m},
-    {"pin_max_depth_m", &RecognizerConfig::pin_max_depth_m},
-    {"pin_max_lateral_ratio", &RecognizerConfig::pin_max_lateral_ratio},
-    {"pin_max_overshoot_ratio", &RecognizerConfig::pin_max_overshoot_ratio},
-    {"pin_max_return_ratio", &RecognizerConfig::pin_max_return_ratio},
-    {"pin_max_twist_rad", &RecognizerConfig::pin_max_twist_rad},
-    {"pin_max_tilt_rad", &RecognizerConfig::pin_max_tilt_rad},
-    {"twist_min_duration_s", &RecognizerConfig::twist_min_duration_s},
-    {"twist_max_duration_s", &RecognizerConfig::twist_max_duration_s},
-    {"twist_min_angle_rad", &RecognizerConfig::twist_min_angle_rad},
-    {"twist_max_angle_rad", &RecognizerConfig::twist_max_angle_rad},
-    {"twist_max_return_ratio", &RecognizerConfig::twist_max_return_ratio},
-    {"twist_max_opposite_ratio", &RecognizerConfig::twist_max_opposite_ratio},
-    {"twist_max_translation_m", &RecognizerConfig::twist_max_translation_m},
-    {"twist_max_tilt_rad", &RecognizerConfig::twist_max_tilt_rad},
-    {"twist_sign", &RecognizerConfig::twist_sign},
-    {"circle_min_duration_s", &RecognizerConfig::circle_min_duration_s},
-    {"circle_max_duration_s", &RecognizerConfig::circle_max_duration_s},
-    {"circle_min_radius_m", &RecognizerConfig::circle_min_radius_m},
-    {"circle_max_radius_m", &RecognizerConfig::circle_max_radius_m},
-    {"circle_min_coverage_rad", &RecognizerConfig::circle_min_coverage_rad},
-    {"circle_max_coverage_rad", &RecognizerConfig::circle_max_coverage_rad},
-    {"circle_max_closure_ratio", &RecognizerConfig::circle_max_closure_ratio},
-    {"circle_max_fit_rms_ratio", &RecognizerConfig::circle_max_fit_rms_ratio},
-    {"circle_max_vertical_ratio", &RecognizerConfig::circle_max_vertical_ratio},
-    {"near_min_factor", &RecognizerConfig::near_min_factor},
-    {"near_max_factor", &RecognizerConfig::near_max_factor},
-};
 
 enum class Unit { Metre, Radian, Second, Ratio };
 
@@ -109,7 +64,7 @@ Evaluation evaluate(const std::vector<Criterion>& cs, const RecognizerConfig& c)
     e.near = e.near && near;
   }
   e.confidence = std::clamp(0.5 + 0.5 * min_margin, 0.0, 1.0);
-  if (!e.pass) e.confidence = std::min(e.confidence, 0.49);
+  if (!e.pass) e.confidence = std::min(e.confidence, std::nextafter(0.5, 0.0));  // a failed check stays below 0.5
   return e;
 }
 
@@ -153,9 +108,8 @@ std::string_view to_string(SegmentVerdict v) {
 }
 
 Expected<RecognizerConfig> validated(const RecognizerConfig& c) {
-  for (const Param& p : kParams) {
-    if (!std::isfinite(c.*p.member)) return make_error(std::string("recognizer config: ") + p.name + " is not finite");
-  }
+  if (auto [field, problem] = fields::first_range_problem(c); !problem.empty())
+    return make_error("recognizer config: " + field + " " + problem);
   auto bad = [](const std::string& m) { return make_error("recognizer config: " + m); };
   if (c.velocity_filter_tau_s < 0) return bad("velocity_filter_tau_s must be >= 0");
   if (c.standstill_enter_speed_mps <= 0 || c.standstill_enter_rate_radps <= 0) return bad("standstill enter thresholds must be positive");
@@ -181,24 +135,18 @@ Expected<RecognizerConfig> validated(const RecognizerConfig& c) {
 }
 
 Expected<RecognizerConfig> recognizer_config_from_json(const nlohmann::json& j, RecognizerConfig base) {
-  if (!j.is_object()) return make_error("recognizer config: expected an object");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const Param* found = nullptr;
-    for (const Param& p : kParams) {
-      if (it.key() == p.name) found = &p;
-    }
-    if (!found) return make_error("recognizer config: unknown parameter \"" + it.key() + "\"");
-    if (!it.value().is_number()) return make_error("recognizer config: \"" + it.key() + "\" must be a number");
-    base.*(found->member) = it.value().get<double>();
+  try {
+    return validated(fields::JsonReader::read(j, base));
+  } catch (const fields::JsonFieldError& e) {
+    std::string m = e.what();
+    if (m.rfind("$.", 0) == 0) m = m.substr(2);
+    // "$.pin_depth: unknown key" -> recognizer config: unknown parameter "pin_depth"
+    if (auto k = m.find(": unknown key"); k != std::string::npos) return make_error("recognizer config: unknown parameter \"" + m.substr(0, k) + "\"");
+    return make_error("recognizer config: " + m);
   }
-  return validated(base);
 }
 
-nlohmann::json to_json(const RecognizerConfig& c) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const Param& p : kParams) j[p.name] = c.*p.member;
-  return j;
-}
+nlohmann::json to_json(const RecognizerConfig& c) { return fields::JsonWriter::write(c); }
 
 nlohmann::json to_json(const GestureEvent& e) {
   auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "ersa/fields.hpp"
 #include "ersa/expected.hpp"
 
 namespace ersa {
@@ -92,6 +93,50 @@ struct RecognizerConfig {
   // "Almost a gesture": every criterion within these factors of its limit.
   double near_min_factor = 0.3;                 // value >= factor * minimum
   double near_max_factor = 2.5;                 // value <= factor * maximum
+
+  template <class V>
+  void describe(V& v) {
+    using fields::kInf;
+    v("velocity_filter_tau_s", velocity_filter_tau_s, {.unit = "s", .min = 0, .max = 1, .doc = "time constant of each of the two cascaded low-passes on TCP speed"});
+    v("standstill_enter_speed_mps", standstill_enter_speed_mps, {.unit = "m/s", .min = 0, .min_open = true, .max = 1, .doc = "below this TCP speed (and the rate below) the arm may be at rest"});
+    v("standstill_enter_rate_radps", standstill_enter_rate_radps, {.unit = "rad/s", .min = 0, .min_open = true, .max = 10, .doc = "below this rotation rate the arm may be at rest"});
+    v("standstill_min_duration_s", standstill_min_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "rest this long is a standstill (ends a gesture)"});
+    v("standstill_leave_speed_mps", standstill_leave_speed_mps, {.unit = "m/s", .min = 0, .min_open = true, .max = 1, .doc = "above this TCP speed the arm moves (hysteresis: >= enter speed)"});
+    v("standstill_leave_rate_radps", standstill_leave_rate_radps, {.unit = "rad/s", .min = 0, .min_open = true, .max = 10, .doc = "above this rotation rate the arm moves (>= enter rate)"});
+    v("standstill_pose_window_s", standstill_pose_window_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "averaging window of the standstill pose"});
+    v("buffer_period_s", buffer_period_s, {.unit = "s", .min = 1e-4, .max = 1, .doc = "decimation of the stored path"});
+    v("preroll_s", preroll_s, {.unit = "s", .min = 0, .max = 5, .doc = "path kept from before the motion was detected"});
+    v("max_segment_duration_s", max_segment_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 600, .doc = "longer motions are plain guiding"});
+    v("pin_min_duration_s", pin_min_duration_s, {.unit = "s", .min = 0, .doc = "shortest pin"});
+    v("pin_max_duration_s", pin_max_duration_s, {.unit = "s", .min = 0, .min_open = true, .doc = "longest pin"});
+    v("pin_min_depth_m", pin_min_depth_m, {.unit = "m", .min = 0, .min_open = true, .doc = "smallest pin depth"});
+    v("pin_max_depth_m", pin_max_depth_m, {.unit = "m", .min = 0, .min_open = true, .doc = "largest pin depth"});
+    v("pin_max_lateral_ratio", pin_max_lateral_ratio, {.min = 0, .doc = "horizontal excursion / depth"});
+    v("pin_max_overshoot_ratio", pin_max_overshoot_ratio, {.min = 0, .doc = "travel the other way / depth"});
+    v("pin_max_return_ratio", pin_max_return_ratio, {.min = 0, .doc = "|end - start| / depth"});
+    v("pin_max_twist_rad", pin_max_twist_rad, {.unit = "rad", .min = 0, .doc = "last-joint excursion during a pin"});
+    v("pin_max_tilt_rad", pin_max_tilt_rad, {.unit = "rad", .min = 0, .doc = "tool-axis tilt during a pin"});
+    v("twist_min_duration_s", twist_min_duration_s, {.unit = "s", .min = 0, .doc = "shortest twist"});
+    v("twist_max_duration_s", twist_max_duration_s, {.unit = "s", .min = 0, .min_open = true, .doc = "longest twist"});
+    v("twist_min_angle_rad", twist_min_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "smallest twist angle"});
+    v("twist_max_angle_rad", twist_max_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "largest twist angle"});
+    v("twist_max_return_ratio", twist_max_return_ratio, {.min = 0, .doc = "|q_end - q_start| / angle"});
+    v("twist_max_opposite_ratio", twist_max_opposite_ratio, {.min = 0, .doc = "excursion the other way / angle"});
+    v("twist_max_translation_m", twist_max_translation_m, {.unit = "m", .min = 0, .doc = "TCP travel during a twist"});
+    v("twist_max_tilt_rad", twist_max_tilt_rad, {.unit = "rad", .min = 0, .doc = "tool-axis tilt during a twist"});
+    v("twist_sign", twist_sign, {.min = -1, .max = 1, .doc = "+1: a positive last-joint rotation is twist_cw (gripper down, seen from above); -1 flips"});
+    v("circle_min_duration_s", circle_min_duration_s, {.unit = "s", .min = 0, .doc = "shortest circle"});
+    v("circle_max_duration_s", circle_max_duration_s, {.unit = "s", .min = 0, .min_open = true, .doc = "longest circle"});
+    v("circle_min_radius_m", circle_min_radius_m, {.unit = "m", .min = 0, .min_open = true, .doc = "smallest circle radius"});
+    v("circle_max_radius_m", circle_max_radius_m, {.unit = "m", .min = 0, .min_open = true, .doc = "largest circle radius"});
+    v("circle_min_coverage_rad", circle_min_coverage_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "least angle swept about the fitted centre"});
+    v("circle_max_coverage_rad", circle_max_coverage_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "largest angle swept"});
+    v("circle_max_closure_ratio", circle_max_closure_ratio, {.min = 0, .doc = "horizontal |end - start| / radius"});
+    v("circle_max_fit_rms_ratio", circle_max_fit_rms_ratio, {.min = 0, .doc = "RMS distance from the fitted circle / radius"});
+    v("circle_max_vertical_ratio", circle_max_vertical_ratio, {.min = 0, .doc = "vertical extent / radius"});
+    v("near_min_factor", near_min_factor, {.min = 0, .min_open = true, .max = 1, .doc = "'almost a gesture' (rejected, not guiding): value >= factor * minimum"});
+    v("near_max_factor", near_max_factor, {.min = 1, .doc = "'almost a gesture': value <= factor * maximum"});
+  }
 };
 
 // Checks ranges and consistency (e.g. leave thresholds above enter thresholds).

@@ -5,7 +5,4 @@ file(GLOB ERSA_OPERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(ersa_operator STATIC ${ERSA_OPERATOR_SOURCES})
 target_include_directories(ersa_operator PUBLIC ${CMAKE_SOURCE_DIR}/sim)
 target_link_libraries(ersa_operator PUBLIC ersa_core ersa_robot ersa_world yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
-if(TARGET ersa_cell)
-  target_link_libraries(ersa_operator PUBLIC ersa_cell)
-  target_compile_definitions(ersa_operator PUBLIC ERSA_HAVE_CELL=1)
-endif()
+target_link_libraries(ersa_operator PUBLIC ersa_cell ersa_config)

@@ -5,8 +5,32 @@
 
 namespace ersa::op {
 
+GestureLimits gesture_limits(const RecognizerConfig& r, const GestureMargins& m) {
+  constexpr double kTurn = 2.0 * M_PI;
+  const double lo = 1.0 + m.inside, hi = 1.0 - m.inside;
+  GestureLimits g{};
+  g.pin_depth[0] = lo * r.pin_min_depth_m, g.pin_depth[1] = hi * r.pin_max_depth_m;
+  // A pin's duration is out and back: each way is half of it.
+  g.pin_time_each_way[0] = 0.5 * lo * r.pin_min_duration_s, g.pin_time_each_way[1] = 0.5 * hi * r.pin_max_duration_s;
+  g.twist_angle[0] = lo * r.twist_min_angle_rad, g.twist_angle[1] = hi * r.twist_max_angle_rad;
+  g.twist_time_each_way[0] = 0.5 * lo * r.twist_min_duration_s, g.twist_time_each_way[1] = 0.5 * hi * r.twist_max_duration_s;
+  g.circle_radius[0] = lo * r.circle_min_radius_m, g.circle_radius[1] = hi * r.circle_max_radius_m;
+  g.circle_time[0] = lo * r.circle_min_duration_s, g.circle_time[1] = hi * r.circle_max_duration_s;
+  g.circle_turns[0] = (1.0 + m.inside_coverage) * r.circle_min_coverage_rad / kTurn;
+  g.circle_turns[1] = (1.0 - m.inside_coverage) * r.circle_max_coverage_rad / kTurn;
+  // A window too narrow for the margins collapses to its middle (never an inverted clamp).
+  for (double* w : {g.pin_depth, g.pin_time_each_way, g.twist_angle, g.twist_time_each_way, g.circle_radius, g.circle_time, g.circle_turns})
+    if (w[0] > w[1]) w[0] = w[1] = 0.5 * (w[0] + w[1]);
+  for (int i = 0; i < 2; ++i) {
+    g.botch_pin_depth[i] = m.botch_pin_depth[i] * r.pin_min_depth_m;
+    g.botch_twist_angle[i] = m.botch_twist_angle[i] * r.twist_min_angle_rad;
+    g.botch_circle_turns[i] = m.botch_circle_coverage[i] * r.circle_min_coverage_rad / kTurn;
+  }
+  return g;
+}
+
 PerformedGesture append_gesture(HandPath& path, GestureKind kind, const GestureStyle& st, Rng& rng,
-                                const Eigen::Vector3d& circle_center, bool botch) {
+                                const Eigen::Vector3d& circle_center, bool botch, const GestureLimits& lim) {
   PerformedGesture g;
   g.kind = kind;
   g.t_start = path.end_time();
@@ -17,12 +41,13 @@ PerformedGesture append_gesture(HandPath& path, GestureKind kind, const GestureS
   switch (kind) {
     case GestureKind::PinDown:
     case GestureKind::PinUp: {
-      double depth = std::clamp(amp(st.pin_depth_m), 0.014, 0.09);
+      double depth = std::clamp(amp(st.pin_depth_m), lim.pin_depth[0], lim.pin_depth[1]);
       if (botch) {
         g.botch = "too shallow";
-        depth = rng.uniform(0.003, 0.006);
+        depth = rng.uniform(lim.botch_pin_depth[0], lim.botch_pin_depth[1]);
       }
-      const double t_out = std::clamp(tim(st.pin_time_s), 0.18, 0.9), t_back = std::clamp(tim(st.pin_time_s), 0.18, 0.9);
+      const double t_out = std::clamp(tim(st.pin_time_s), lim.pin_time_each_way[0], lim.pin_time_each_way[1]),
+                   t_back = std::clamp(tim(st.pin_time_s), lim.pin_time_each_way[0], lim.pin_time_each_way[1]);
       const double dwell = rng.uniform(0.0, 0.06);
       const double ang = rng.uniform(0.0, 2.0 * M_PI);
       const Eigen::Vector3d lateral = sl * rng.uniform(0.0, 0.12) * depth * Eigen::Vector3d(std::cos(ang), std::sin(ang), 0);
@@ -34,25 +59,27 @@ PerformedGesture append_gesture(HandPath& path, GestureKind kind, const GestureS
     }
     case GestureKind::TwistCw:
     case GestureKind::TwistCcw: {
-      double angle = std::clamp(amp(st.twist_angle_rad), 0.38, 1.2);
+      double angle = std::clamp(amp(st.twist_angle_rad), lim.twist_angle[0], lim.twist_angle[1]);
       if (botch) {
         g.botch = "too small";
-        angle = rng.uniform(0.08, 0.14);
+        angle = rng.uniform(lim.botch_twist_angle[0], lim.botch_twist_angle[1]);
       }
-      const double t_out = std::clamp(tim(st.twist_time_s), 0.2, 1.0), t_back = std::clamp(tim(st.twist_time_s), 0.2, 1.0);
+      const double t_out = std::clamp(tim(st.twist_time_s), lim.twist_time_each_way[0], lim.twist_time_each_way[1]),
+                   t_back = std::clamp(tim(st.twist_time_s), lim.twist_time_each_way[0], lim.twist_time_each_way[1]);
       const double ret = sl * rng.uniform(-0.10, 0.10);
       path.twist(kind == GestureKind::TwistCw ? angle : -angle, t_out, rng.uniform(0.0, 0.06), t_back, ret);
       g.amplitude = angle;
       break;
     }
     case GestureKind::Circle: {
-      const double r = std::clamp(amp(st.circle_radius_m), 0.035, 0.10);
-      double turns = std::clamp(rng.spread(st.circle_turns, 0.025), 0.97, 1.07);
+      const double r = std::clamp(amp(st.circle_radius_m), lim.circle_radius[0], lim.circle_radius[1]);
+      // Turns: the profile's mean with a 2.5 % spread, kept inside the coverage limits.
+      double turns = std::clamp(rng.spread(st.circle_turns, 0.025), lim.circle_turns[0], lim.circle_turns[1]);
       if (botch) {
         g.botch = "not closed";
-        turns = rng.uniform(0.55, 0.68);
+        turns = rng.uniform(lim.botch_circle_turns[0], lim.botch_circle_turns[1]);
       }
-      const double T = std::clamp(tim(st.circle_time_s), 1.0, 4.0);
+      const double T = std::clamp(tim(st.circle_time_s), lim.circle_time[0], lim.circle_time[1]);
       // Move out to the rim first (part of the gesture's motion: the hand is over the target).
       const Eigen::Vector3d p0 = path.end_target().p_world_tcp;
       const double a0 = rng.uniform(0.0, 2.0 * M_PI);

@@ -2,6 +2,7 @@
 // rates and how the participant notices and recovers. YAML, versioned.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "ersa/expected.hpp"
@@ -9,27 +10,84 @@
 
 namespace ersa::op {
 
+using Range = std::array<double, 2>;  // [min, max], drawn uniformly
+
+// Per opportunity, the probability of each error type; the names are the error types counted in
+// teach.json's `errors` (one name per thing).
 struct ErrorRates {
-  double forget_save = 0.0;    // per save step: the twist is left out
-  double wrong_link = 0.0;     // per link: the circle is drawn over the wrong state
-  double forget_branch = 0.0;  // per BRANCH step: the button is not pressed
-  double botch_gesture = 0.0;  // per gesture attempt: too small to be recognized
+  double forgot_save = 0.0;      // per save step: the twist is left out
+  double wrong_link = 0.0;       // per link: the circle is drawn over the wrong state
+  double forgot_branch = 0.0;    // per BRANCH step: the button is not pressed
+  double botched_gesture = 0.0;  // per gesture attempt: made outside the recognizer's limits
+  template <class V>
+  void describe(V& v) {
+    v("forgot_save", forgot_save, {.min = 0, .max = 1, .doc = "per save step: the twist is left out (the study's most frequent error)"});
+    v("wrong_link", wrong_link, {.min = 0, .max = 1, .doc = "per link: the circle is drawn over another state's place"});
+    v("forgot_branch", forgot_branch, {.min = 0, .max = 1, .doc = "per BRANCH step: not pressed"});
+    v("botched_gesture", botched_gesture, {.min = 0, .max = 1, .doc = "per gesture attempt: made outside the recognizer's limits (GestureMargins)"});
+  }
 };
 
-struct Profile {
-  std::string name = "typical";
-  double reach_speed_min = 0.25, reach_speed_max = 0.45;  // m/s peak hand speed of a reach
-  double pause_min = 0.7, pause_max = 1.1;  // s of rest before and after a gesture (recognizer: >= 0.3 s)
-  double think_min = 0.3, think_max = 1.2;  // s before each step
-  double hesitation_probability = 0.1;      // a reach stops half-way for a moment
-  double position_sd_m = 0.0015;            // where the hand puts the TCP vs where it meant to (per axis)
-  GestureStyle gestures;
-  ErrorRates errors;
+struct SpeedStyle {
+  Range reach_peak_speed{0.25, 0.45};  // m/s peak hand speed of a reach
+  Range pause{0.7, 1.1};               // s of rest before and after a gesture (recognizer: >= 0.3 s)
+  Range think{0.3, 1.2};               // s before each step
+  double hesitation_probability = 0.1; // a reach stops half-way for a moment
+  template <class V>
+  void describe(V& v) {
+    v("reach_peak_speed", reach_peak_speed, {.unit = "m/s", .min = 0.02, .min_open = true, .max = 1.5, .doc = "[min, max] peak hand speed of a reach"});
+    v("pause", pause, {.unit = "s", .min = 0.5, .max = 60, .doc = "[min, max] rest before and after a gesture (the recognizer needs a 0.3 s standstill plus settling)"});
+    v("think", think, {.unit = "s", .min = 0, .max = 600, .doc = "[min, max] time before each step"});
+    v("hesitation_probability", hesitation_probability, {.min = 0, .max = 1, .doc = "a reach longer than 10 cm stops half-way for 0.2-0.8 s"});
+  }
+};
+
+struct Precision {
+  double position_sd_m = 0.0015;  // where the hand puts the TCP vs where it meant to (per axis)
+  template <class V>
+  void describe(V& v) {
+    v("position_sd_m", position_sd_m, {.unit = "m", .min = 0, .max = 0.02, .doc = "per-axis error of where the hand puts the TCP (z: half)"});
+  }
+};
+
+struct Recovery {
   double notice_probability = 0.9;    // notices a feedback event that contradicts the intent
   bool test_run_after_teaching = true;  // runs the program once more after the last case
   int hint_after_failures = 3;        // asks the researcher after this many failed attempts at a step
   int max_attempts = 8;               // then gives up on the step (the session always ends)
+  template <class V>
+  void describe(V& v) {
+    v("notice_probability", notice_probability, {.min = 0, .max = 1, .doc = "notices a feedback event that contradicts the intent (then UNDO and redo)"});
+    v("test_run_after_teaching", test_run_after_teaching, {.doc = "RUN once more after the last case"});
+    v("hint_after_failures", hint_after_failures, {.min = 1, .max = 1000, .doc = "failed attempts at a step before asking the researcher"});
+    v("max_attempts", max_attempts, {.min = 1, .max = 1000, .doc = "then the step is given up and the session ends (must exceed hint_after_failures)"});
+  }
 };
+
+struct Profile {
+  int version = 1;
+  std::string name = "typical";
+  std::string description;
+  SpeedStyle speed;
+  Precision precision;
+  GestureStyle gestures;
+  ErrorRates errors;
+  Recovery recovery;
+  template <class V>
+  void describe(V& v) {
+    v("version", version, {.min = 1, .max = 1, .doc = "format version"});
+    v("name", name, {.doc = "profile name (teach.json, rows)"});
+    v("description", description, {.doc = "free text"});
+    v("speed", speed, {.doc = "how fast the participant moves and thinks"});
+    v("precision", precision, {.doc = "how precisely the hand places the TCP"});
+    v("gestures", gestures, {.doc = "how the haptic gestures are made"});
+    v("errors", errors, {.doc = "error rates per opportunity"});
+    v("recovery", recovery, {.doc = "noticing, hints, giving up"});
+  }
+};
+
+// Checks how fields relate (min <= max, max_attempts > hint_after_failures): "field: problem" or "".
+std::string check_profile(const Profile& p);
 
 Expected<Profile> load_profile_file(const std::string& path);
 Expected<Profile> load_profile_string(const std::string& text, const std::string& file_name);

@@ -12,16 +12,17 @@
 
 namespace ersa::op {
 
-Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario) {
+Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario,
+                                      const SessionSettings& settings) {
   if (log.samples.empty()) return Error{"session has no samples"};
   auto created = world::World::create(scenario);
   if (!created) return created.error();
   world::World& world = **created;
-  world::CellRobotPort port(world);
-  cell::CellPerceptionConfig pc;
+  world::CellRobotPort port(world, settings.motion);
+  cell::CellPerceptionConfig pc = settings.perception;
   pc.seed = log.header.seed;
   cell::CellPerception perception(world, pc);
-  ProgrammingSession session(port, perception, world.robot_model(), world.X_world_base());
+  ProgrammingSession session(port, perception, world.robot_model(), world.X_world_base(), settings.session);
 
   auto q_of = [](const session::Sample& s) {
     robot::Vector7d q;

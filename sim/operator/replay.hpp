@@ -10,6 +10,7 @@
 #include "ersa/program.hpp"
 #include "ersa/programmer.hpp"
 #include "ersa/session_log.hpp"
+#include "operator/session_settings.hpp"
 #include "world/scenario.hpp"
 
 namespace ersa::op {
@@ -21,7 +22,8 @@ struct ReplayResult {
   double sim_time_s = 0;
 };
 
-Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario);
+Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario,
+                                      const SessionSettings& settings = {});
 
 // Writes program.json, program.dot and feedback.jsonl into dir (created if missing).
 Expected<bool> write_program_outputs(const std::string& dir, const Program& program,

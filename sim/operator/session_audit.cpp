@@ -60,10 +60,11 @@ nlohmann::json to_json(const GestureAudit& a) {
           {"false_gestures", a.false_gestures}, {"confusion", a.confusion}};
 }
 
-nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base) {
+nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base,
+                                  const RecognizerConfig& config) {
   try {
     const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
-    return to_json(audit_gestures(log, model, X_world_base));
+    return to_json(audit_gestures(log, model, X_world_base, config));
   } catch (const std::exception& e) {
     return {{"error", e.what()}};
   }

@@ -37,7 +37,8 @@ nlohmann::json to_json(const GestureAudit& audit);
 
 // audit_gestures with the shipped robot model, as teach.json's "gestures" section; a model that
 // cannot be loaded gives {"error": message}.
-nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base);
+nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base,
+                                  const RecognizerConfig& config = {});
 
 // Error annotations ({"intent": "error", "error": TYPE}) by type.
 std::map<std::string, int> logged_errors(const session::SessionLog& log);

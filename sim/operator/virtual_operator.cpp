@@ -106,13 +106,15 @@ class Session {
     auto w = world::World::create(teaching_scenario(scenario, plan));
     if (!w) throw std::runtime_error(w.error().message);
     world_ = std::move(*w);
-    port_ = std::make_unique<world::CellRobotPort>(*world_);
-    cell::CellPerceptionConfig pc;
+    port_ = std::make_unique<world::CellRobotPort>(*world_, opt.settings.motion);
+    cell::CellPerceptionConfig pc = opt.settings.perception;
     pc.seed = opt.seed;
     renderer_ = nullptr;
     perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
     live_ = std::make_unique<LivePort>(*world_, *port_, hand_);
-    session_ = std::make_unique<ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base());
+    session_ = std::make_unique<ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base(),
+                                                    opt.settings.session);
+    gesture_limits_ = gesture_limits(opt.settings.session.recognizer);
     driver_ = std::make_unique<GuidingDriver>(*world_, hand_, 1.0 / opt.sample_rate_hz);
     if (!opt.out_dir.empty()) {
       std::filesystem::create_directories(opt.out_dir);
@@ -137,7 +139,7 @@ class Session {
     bool ok = true;
     for (std::size_t ci = 0; ci < plan_.cases.size() && ok; ++ci) ok = teach_case(plan_.cases[ci]);
     stats_.finished = ok;
-    if (ok && prof_.test_run_after_teaching) final_test_run();
+    if (ok && prof_.recovery.test_run_after_teaching) final_test_run();
     hands_off(0.5);
     session_->finish();
     stats_.teach_time_s = world_->time();
@@ -221,17 +223,17 @@ class Session {
     hand_.release();
     driver_->run_until(world_->time() + seconds, nullptr, [this](const world::World& w) { on_sample(w); });
   }
-  double pause() { return rng_.uniform(prof_.pause_min, prof_.pause_max); }
+  double pause() { return rng_.uniform(prof_.speed.pause[0], prof_.speed.pause[1]); }
 
   // Guides the TCP to p with the gripper heading yaw (precision noise of the profile).
   void guide_to(const Eigen::Vector3d& p_goal, double yaw) {
     HandPath path = new_path();
-    path.hold(rng_.uniform(prof_.think_min, prof_.think_max));
-    const Eigen::Vector3d p = p_goal + Eigen::Vector3d(rng_.normal(0, prof_.position_sd_m), rng_.normal(0, prof_.position_sd_m),
-                                                       rng_.normal(0, 0.5 * prof_.position_sd_m));
+    path.hold(rng_.uniform(prof_.speed.think[0], prof_.speed.think[1]));
+    const Eigen::Vector3d p = p_goal + Eigen::Vector3d(rng_.normal(0, prof_.precision.position_sd_m), rng_.normal(0, prof_.precision.position_sd_m),
+                                                       rng_.normal(0, 0.5 * prof_.precision.position_sd_m));
     const Eigen::Vector3d p0 = path.end_target().p_world_tcp;
-    const double speed = rng_.uniform(prof_.reach_speed_min, prof_.reach_speed_max);
-    if ((p - p0).norm() > 0.1 && rng_.chance(prof_.hesitation_probability)) {
+    const double speed = rng_.uniform(prof_.speed.reach_peak_speed[0], prof_.speed.reach_peak_speed[1]);
+    if ((p - p0).norm() > 0.1 && rng_.chance(prof_.speed.hesitation_probability)) {
       const Eigen::Vector3d mid = p0 + rng_.uniform(0.4, 0.7) * (p - p0);
       path.reach(mid, yaw, HandPath::reach_duration((mid - p0).norm(), speed));
       path.hold(rng_.uniform(0.2, 0.8));  // hesitation
@@ -245,7 +247,7 @@ class Session {
 
   void gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label) {
     HandPath path = new_path();
-    PerformedGesture g = append_gesture(path, kind, prof_.gestures, rng_, circle_center, botch);
+    PerformedGesture g = append_gesture(path, kind, prof_.gestures, rng_, circle_center, botch, gesture_limits_);
     path.hold(pause());
     run(path);
     ++stats_.gestures_performed;
@@ -325,7 +327,7 @@ class Session {
   std::string data_str(const FeedbackEvent& e, const char* key) const {
     return e.data.contains(key) && e.data[key].is_string() ? e.data[key].get<std::string>() : std::string();
   }
-  bool notices() { return rng_.chance(prof_.notice_probability); }
+  bool notices() { return rng_.chance(prof_.recovery.notice_probability); }
   bool draw_error(const char* type, double p) {
     ++stats_.opportunities[type];
     if (!err_rng_.chance(p)) return false;
@@ -353,16 +355,16 @@ class Session {
   // ---------------------------------------------------------------- one plan step
   StepOutcome do_step(const PlanCase& pc, int j, bool allow_errors) {
     const PlanStep& st = pc.steps[j];
-    if (st.action == Action::Save && allow_errors && draw_error("forgot_save", prof_.errors.forget_save)) return StepOutcome::Done;
-    if (st.action == Action::Branch && allow_errors && draw_error("forgot_branch", prof_.errors.forget_branch)) {
+    if (st.action == Action::Save && allow_errors && draw_error("forgot_save", prof_.errors.forgot_save)) return StepOutcome::Done;
+    if (st.action == Action::Branch && allow_errors && draw_error("forgot_branch", prof_.errors.forgot_branch)) {
       branch_forgotten_ = true;
       forgotten_branch_place_ = world_->X_world_tcp().translation();  // where it should have been pressed
       return StepOutcome::Done;
     }
     int failures = 0;
     bool hinted = false;
-    for (int attempt = 0; attempt < prof_.max_attempts; ++attempt) {
-      if (failures >= prof_.hint_after_failures && !hinted) {
+    for (int attempt = 0; attempt < prof_.recovery.max_attempts; ++attempt) {
+      if (failures >= prof_.recovery.hint_after_failures && !hinted) {
         hinted = true;
         ++stats_.hints;
         annotate(world_->time(), world_->time(), "hint", {{"step", st.label}, {"answer", std::string(to_string(st.action))}});
@@ -403,7 +405,7 @@ class Session {
       const Eigen::Vector3d p_arm = world_->X_world_tcp().translation();
       bool botch = false;
       if (auto g = gesture_of(st.action)) {
-        if (errors_ok) botch = draw_error("botched_gesture", prof_.errors.botch_gesture);
+        if (errors_ok) botch = draw_error("botched_gesture", prof_.errors.botched_gesture);
         gesture(*g, circle_center, botch, st.label);
       } else if (st.action == Action::ObjectMove) {
         press("OBJECT", st.label);
@@ -571,6 +573,7 @@ class Session {
   std::unique_ptr<cell::WorldScene> scene_;
   std::unique_ptr<cell::CellCamera> study_;
   std::unique_ptr<ProgrammingSession> session_;
+  GestureLimits gesture_limits_{};
   Hand hand_;
   std::unique_ptr<GuidingDriver> driver_;
   std::unique_ptr<session::SessionWriter> writer_;

@@ -15,6 +15,7 @@
 #include "operator/plan.hpp"
 #include "operator/program_compare.hpp"
 #include "operator/profile.hpp"
+#include "operator/session_settings.hpp"
 #include "world/scenario.hpp"
 
 namespace ersa::op {
@@ -25,6 +26,7 @@ struct TeachOptions {
   std::string scenario_name;       // for the session header
   double sample_rate_hz = 200.0;   // joint-state stream
   bool keyframes = true;           // study-camera PNG at each applied command (when out_dir is set)
+  SessionSettings settings;        // the system being programmed (recognizer, programmer, motion, perception)
 };
 
 struct TeachStats {

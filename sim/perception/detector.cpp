@@ -74,7 +74,7 @@ double polygon_iou(const std::vector<cv::Point2f>& a, const std::vector<cv::Poin
 
 // Minimises f over R^n from x0 with initial steps; small, dependency-free Nelder-Mead.
 Eigen::VectorXd nelder_mead(const std::function<double(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& x0,
-                            const Eigen::VectorXd& step, int max_iter, double& fbest) {
+                            const Eigen::VectorXd& step, int max_iter, double& fbest, double tolerance) {
   const int n = static_cast<int>(x0.size());
   std::vector<Eigen::VectorXd> s(n + 1, x0);
   std::vector<double> fs(n + 1);
@@ -87,7 +87,7 @@ Eigen::VectorXd nelder_mead(const std::function<double(const Eigen::VectorXd&)>&
     const int best = idx[0], worst = idx[n], second = idx[n - 1];
     double size = 0;
     for (int i = 1; i <= n; ++i) size = std::max(size, ((s[idx[i]] - s[best]).cwiseQuotient(step)).cwiseAbs().maxCoeff());
-    if (size < 1e-3) break;
+    if (size < tolerance) break;  // simplex smaller than this fraction of the initial step
     Eigen::VectorXd c = Eigen::VectorXd::Zero(n);
     for (int i = 0; i < n; ++i) c += s[idx[i]];
     c /= n;
@@ -245,17 +245,17 @@ ersa::PerceptionResult detect_objects(const RgbdFrame& frame, const ObjectDataba
       const Eigen::Vector3d p_top_depth =
           frame.X_world_depth.inverse(Eigen::Isometry) * Eigen::Vector3d(xy0.x(), xy0.y(), cfg.table_z + cls.height());
       const bool top_measurable = p_top_depth.z() > cfg.depth_min_range + cfg.depth_range_margin;
-      if (top_measurable && b.points_world.size() >= 20) {
+      if (top_measurable && b.points_world.size() >= std::size_t(cfg.min_top_points)) {
         std::vector<double> zs;
         for (const auto& p : b.points_world) zs.push_back(p.z());
-        const auto k90 = static_cast<std::size_t>(0.9 * static_cast<double>(zs.size() - 1));
+        const auto k90 = static_cast<std::size_t>(cfg.top_quantile * static_cast<double>(zs.size() - 1));
         std::nth_element(zs.begin(), zs.begin() + static_cast<long>(k90), zs.end());
         const double z_top = zs[k90];
         top_height = z_top - cfg.table_z;
         Eigen::Vector2d s = Eigen::Vector2d::Zero();
         int k = 0;
         for (const auto& p : b.points_world)
-          if (p.z() > z_top - 0.005) {
+          if (p.z() > z_top - cfg.top_band) {
             s += p.head<2>();
             ++k;
           }
@@ -270,7 +270,7 @@ ersa::PerceptionResult detect_objects(const RgbdFrame& frame, const ObjectDataba
         proj.reserve(model.size());
         for (const auto& p : model) {
           const Eigen::Vector3d pc = X_colour_world * (t + R * p);
-          if (pc.z() < 1e-3) return 1.0;
+          if (pc.z() < cfg.min_projection_depth) return 1.0;
           const auto uv = render::project(Kc, pc);
           proj.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
         }
@@ -289,15 +289,15 @@ ersa::PerceptionResult detect_objects(const RgbdFrame& frame, const ObjectDataba
         Eigen::VectorXd x0(has_yaw ? 3 : 2), step(has_yaw ? 3 : 2);
         x0[0] = xy0.x();
         x0[1] = xy0.y();
-        step[0] = step[1] = 0.004;
+        step[0] = step[1] = cfg.fit_step_m;
         if (has_yaw) {
           x0[2] = -0.5 * period + period * (s + 0.5) / starts;
-          step[2] = 0.1;
+          step[2] = cfg.fit_step_rad;
         }
         double c = 0;
-        Eigen::VectorXd x = nelder_mead(cost, x0, step, 300, c);
+        Eigen::VectorXd x = nelder_mead(cost, x0, step, cfg.fit_iterations, c, cfg.fit_tolerance);
         // A restart from the optimum shakes Nelder-Mead out of a collapsed simplex.
-        x = nelder_mead(cost, x, 0.25 * step, 200, c);
+        x = nelder_mead(cost, x, cfg.fit_restart_scale * step, cfg.fit_restart_iterations, c, cfg.fit_tolerance);
         if (c < best_cost) {
           best_cost = c;
           best = x;

@@ -12,6 +12,7 @@
 // 5. Confidence: the outline IoU, times agreement of the measured top height with the class.
 #pragma once
 
+#include "ersa/fields.hpp"
 #include "ersa/detection.hpp"
 #include "perception/object_db.hpp"
 #include "render/camera.hpp"
@@ -44,6 +45,46 @@ struct DetectorConfig {
   double depth_min_range = 0.11;    // m, the depth camera's minimum range (D435)
   double depth_range_margin = 0.01; // top faces closer than min range + this: depth not used
   bool report_partial = false;      // true: cut objects are reported with partial = true (pose unreliable)
+  // The top face from depth: the quantile of the blob's point heights taken as the top, and the
+  // band below it whose points give the top's centre (sides seen obliquely are left out).
+  int min_top_points = 20;
+  double top_quantile = 0.9;
+  double top_band = 0.005;          // m
+  // The outline fit (Nelder-Mead over x, y and, for finite symmetry, yaw): initial steps, iterations,
+  // the restart from the optimum with smaller steps, and the relative simplex size that ends it.
+  double fit_step_m = 0.004;
+  double fit_step_rad = 0.1;
+  int fit_iterations = 300;
+  double fit_restart_scale = 0.25;
+  int fit_restart_iterations = 200;
+  double fit_tolerance = 1e-3;
+  // Points this close to the camera plane are not projected (behind or at the lens).
+  double min_projection_depth = 1e-3;  // m
+
+  template <class V>
+  void describe(V& v) {
+    v("table_z", table_z, {.unit = "m", .doc = "table top height in the world"});
+    v("hue_tolerance_deg", hue_tolerance_deg, {.unit = "deg", .min = 0, .max = 180, .doc = "half-width of the hue window around the class colour"});
+    v("min_saturation", min_saturation, {.min = 0, .max = 1, .doc = "rejects table, black markers, grey robot"});
+    v("min_value", min_value, {.min = 0, .max = 1, .doc = "rejects shadows and black"});
+    v("min_blob_pixels", min_blob_pixels, {.unit = "px", .min = 1, .doc = "smaller blobs are ignored"});
+    v("border_margin_px", border_margin_px, {.unit = "px", .min = 0, .doc = "a blob this close to the image border is cut: rejected"});
+    v("min_iou", min_iou, {.min = 0, .max = 1, .doc = "outline fit below this is rejected (e.g. two touching objects)"});
+    v("max_height_error", max_height_error, {.unit = "m", .min = 0, .doc = "measured top height vs class height, when depth is valid"});
+    v("depth_min_range", depth_min_range, {.unit = "m", .min = 0, .doc = "the depth camera's minimum range (D435)"});
+    v("depth_range_margin", depth_range_margin, {.unit = "m", .min = 0, .doc = "top faces closer than min range + this: depth not used"});
+    v("report_partial", report_partial, {.doc = "report cut objects (partial = true, pose unreliable)"});
+    v("min_top_points", min_top_points, {.min = 1, .doc = "depth points a blob needs for its top face to be measured"});
+    v("top_quantile", top_quantile, {.min = 0, .max = 1, .doc = "quantile of the blob's point heights taken as its top"});
+    v("top_band", top_band, {.unit = "m", .min = 0, .doc = "points this far below the top give the top face's centre"});
+    v("fit_step_m", fit_step_m, {.unit = "m", .min = 0, .min_open = true, .max = 0.1, .doc = "outline fit: initial step in x and y"});
+    v("fit_step_rad", fit_step_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 3.2, .doc = "outline fit: initial step in yaw"});
+    v("fit_iterations", fit_iterations, {.min = 1, .max = 100000, .doc = "outline fit: iterations of the first run"});
+    v("fit_restart_scale", fit_restart_scale, {.min = 0, .min_open = true, .max = 1, .doc = "outline fit: steps of the restart as a fraction of the first"});
+    v("fit_restart_iterations", fit_restart_iterations, {.min = 0, .max = 100000, .doc = "outline fit: iterations of the restart"});
+    v("fit_tolerance", fit_tolerance, {.min = 0, .min_open = true, .max = 1, .doc = "outline fit: stop when the simplex is this fraction of the initial step"});
+    v("min_projection_depth", min_projection_depth, {.unit = "m", .min = 0, .min_open = true, .doc = "points closer to the camera plane are not projected"});
+  }
 };
 
 // Detections in the world frame. X_world_object: origin at the object's centre (half its height

@@ -2,7 +2,4 @@
 file(GLOB ERSA_WORLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*.cpp)
 add_library(ersa_world STATIC ${ERSA_WORLD_SOURCES})
 target_include_directories(ersa_world PUBLIC ${CMAKE_SOURCE_DIR}/sim)
-target_link_libraries(ersa_world PUBLIC ersa_core PkgConfig::BULLET yaml-cpp Eigen3::Eigen)
-if(TARGET ersa_robot)
-  target_link_libraries(ersa_world PUBLIC ersa_robot)
-endif()
+target_link_libraries(ersa_world PUBLIC ersa_core ersa_config ersa_robot PkgConfig::BULLET yaml-cpp Eigen3::Eigen)

@@ -38,6 +38,21 @@ struct CellRobotPortConfig {
   double contact_stop_distance = 0.006;     // m
   double contact_xy_tolerance = 0.002;      // m
   MoveOptions move;                         // tolerances, settle timeout, collision force
+
+  template <class V>
+  void describe(V& v) {
+    v("approach_distance", approach_distance, {.unit = "m", .min = 0, .max = 0.5, .doc = "straight vertical line at the low end of a move"});
+    v("vertical_xy_tolerance", vertical_xy_tolerance, {.unit = "m", .min = 0, .doc = "a move with less horizontal travel is all straight line"});
+    v("vertical_rotation_tolerance", vertical_rotation_tolerance, {.unit = "rad", .min = 0, .doc = "... and less rotation"});
+    v("line_speed", line_speed, {.unit = "m/s", .min = 0, .min_open = true, .max = 2, .doc = "peak TCP speed on straight lines"});
+    v("transfer_speed_fraction", transfer_speed_fraction, {.min = 0, .min_open = true, .max = 1, .doc = "of the joint velocity limits, joint-space segments"});
+    v("skip_distance", skip_distance, {.unit = "m", .min = 0, .doc = "closer than this (and skip_angle) the arm does not move"});
+    v("skip_angle", skip_angle, {.unit = "rad", .min = 0, .doc = "see skip_distance"});
+    v("gripper_timeout", gripper_timeout, {.unit = "s", .min = 0, .min_open = true, .max = 60, .doc = "time to wait for the fingers to stop"});
+    v("contact_stop_distance", contact_stop_distance, {.unit = "m", .min = 0, .max = 0.05, .doc = "guarded set-down: stopping against the surface this far above the target counts as reached"});
+    v("contact_xy_tolerance", contact_xy_tolerance, {.unit = "m", .min = 0, .max = 0.05, .doc = "guarded set-down: ... and within this sideways"});
+    v("move", move, {.doc = "tolerances, settle timeout, collision force of every move"});
+  }
 };
 
 class CellRobotPort : public ersa::RobotPort {

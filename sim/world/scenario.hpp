@@ -1,5 +1,6 @@
 // The immutable description of a study cell (Drake-style config structs; defaults are the study
-// cell of the paper as laid out in DESIGN.md). Loaded from YAML by scenario_yaml.hpp.
+// cell of the paper as laid out in DESIGN.md). Every field is declared once in describe() (name,
+// unit, range, doc; ersa/fields.hpp); scenario_yaml.hpp reads and writes them from that.
 #pragma once
 
 #include <array>
@@ -7,6 +8,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "ersa/fields.hpp"
 
 namespace world {
 
@@ -19,6 +22,11 @@ struct PoseConfig {
   Vec3 xyz{0.0, 0.0, 0.0};
   Vec3 rpy{0.0, 0.0, 0.0};
   bool operator==(const PoseConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("xyz", xyz, {.unit = "m", .doc = "translation"});
+    v("rpy", rpy, {.unit = "rad", .doc = "roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)"});
+  }
 };
 
 struct TableConfig {
@@ -28,6 +36,14 @@ struct TableConfig {
   double friction = 0.5;
   Rgb colour{0.75, 0.70, 0.62};
   bool operator==(const TableConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("center", center, {.unit = "m", .doc = "xy of the table top's centre in the world frame"});
+    v("size", size, {.unit = "m", .min = 0, .min_open = true, .doc = "extent along x and y"});
+    v("thickness", thickness, {.unit = "m", .min = 0, .min_open = true, .doc = "slab thickness (the top is at z = 0)"});
+    v("friction", friction, {.min = 0, .doc = "Coulomb friction of the top"});
+    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
+  }
 };
 
 struct RobotConfig {
@@ -41,6 +57,16 @@ struct RobotConfig {
   double grip_force = 30.0;      // N, the closing force cap (FACTS: 20-40 N works)
   double finger_speed = 0.05;    // m/s per finger, within the 2F-85's 20-150 mm/s (closing speed)
   bool operator==(const RobotConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("urdf", urdf, {.doc = "robot URDF; relative paths are taken from the data directory's assets/"});
+    v("base", base, {.doc = "X_world_base"});
+    v("initial_q", initial_q, {.unit = "rad", .doc = "start configuration of the 7 arm joints"});
+    v("pad_friction", pad_friction, {.min = 0, .doc = "friction of the gripper pads"});
+    v("link_friction", link_friction, {.min = 0, .doc = "friction of the other robot links"});
+    v("grip_force", grip_force, {.unit = "N", .min = 1, .max = 235, .doc = "closing force cap (2F-85: 20-235 N)"});
+    v("finger_speed", finger_speed, {.unit = "m/s", .min = 0, .min_open = true, .max = 0.15, .doc = "closing speed per finger"});
+  }
 };
 
 struct RectangleConfig {
@@ -48,6 +74,12 @@ struct RectangleConfig {
   Vec2 size{0.16, 0.12};
   Rgb colour{0.05, 0.05, 0.05};
   bool operator==(const RectangleConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("center", center, {.unit = "m", .doc = "xy of the rectangle's centre"});
+    v("size", size, {.unit = "m", .min = 0, .min_open = true, .doc = "extent along x and y"});
+    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB of the outline"});
+  }
 };
 
 struct ContainerConfig {
@@ -59,6 +91,16 @@ struct ContainerConfig {
   double dip_depth = 0.03;       // how far below the rim an object's bottom must go to count as dipped
   Rgb colour{0.10, 0.65, 0.20};
   bool operator==(const ContainerConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("center", center, {.unit = "m", .doc = "xy of the container's centre"});
+    v("inner_size", inner_size, {.unit = "m", .min = 0, .min_open = true, .doc = "inner extent along x and y"});
+    v("rim_height", rim_height, {.unit = "m", .min = 0, .min_open = true, .doc = "top of the walls above the table"});
+    v("wall_thickness", wall_thickness, {.unit = "m", .min = 0, .min_open = true, .doc = "wall thickness"});
+    v("bottom_thickness", bottom_thickness, {.unit = "m", .min = 0, .min_open = true, .doc = "bottom thickness"});
+    v("dip_depth", dip_depth, {.unit = "m", .min = 0, .min_open = true, .doc = "how far below the rim an object's bottom must go to count as dipped"});
+    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
+  }
 };
 
 struct CrossesConfig {
@@ -70,16 +112,32 @@ struct CrossesConfig {
   std::string occupied_class = "place";
   Rgb colour{0.05, 0.05, 0.05};
   bool operator==(const CrossesConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("positions", positions, {.unit = "m", .doc = "xy of each cross, right to left (index 0 is the rightmost)"});
+    v("size", size, {.unit = "m", .min = 0, .min_open = true, .doc = "arm length of a cross"});
+    v("line_width", line_width, {.unit = "m", .min = 0, .min_open = true, .doc = "line width of a cross"});
+    v("occupied", occupied, {.doc = "indices of crosses that carry an object at the start"});
+    v("occupied_class", occupied_class, {.doc = "class of the objects on the occupied crosses"});
+    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
+  }
 };
 
 enum class Shape { Box, Cylinder };
 enum class Role { Dip, Place };
+constexpr auto enum_table(Shape) { return std::array{std::pair{Shape::Box, "box"}, std::pair{Shape::Cylinder, "cylinder"}}; }
+constexpr auto enum_table(Role) { return std::array{std::pair{Role::Dip, "dip"}, std::pair{Role::Place, "place"}}; }
 
 // Yaw symmetry of a class: a cube looks the same every 90 deg, a cylinder at every angle.
 struct SymmetryConfig {
   bool continuous = false;
   double period = 2.0 * 3.14159265358979323846;  // radians, used when not continuous
   bool operator==(const SymmetryConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("continuous", continuous, {.doc = "looks the same at every yaw (a cylinder)"});
+    v("period", period, {.unit = "rad", .min = 0, .max = 2.0 * 3.14159265358979323846 + 1e-9, .doc = "yaw period when not continuous"});
+  }
 };
 
 struct ObjectClassConfig {
@@ -93,6 +151,23 @@ struct ObjectClassConfig {
   double friction = 0.8;
   SymmetryConfig symmetry;
   bool operator==(const ObjectClassConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("name", name, {.required = true, .doc = "class name (arrivals and programs refer to it)"});
+    v("role", role, {.doc = "what the task does with it"});
+    v("shape", shape, {.doc = "collision and visual shape"});
+    // A class may give only its shape: size and symmetry default by shape.
+    v.hook([this] { apply_shape_defaults(); });
+    v("size", size, {.unit = "m", .min = 0, .min_open = true, .max = 0.085, .doc = "box: [x, y, z]; cylinder: [diameter, height] (within the gripper stroke)"});
+    v("mass", mass, {.unit = "kg", .min = 0, .min_open = true, .doc = "mass"});
+    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
+    v("friction", friction, {.min = 0, .doc = "Coulomb friction"});
+    v("symmetry", symmetry, {.doc = "yaw symmetry (for object-relative moves)"});
+  }
+  void apply_shape_defaults() {
+    size = shape == Shape::Box ? std::vector<double>{0.04, 0.04, 0.04} : std::vector<double>{0.04, 0.06};
+    if (shape == Shape::Cylinder) symmetry = {true, 0.0};
+  }
 
   double height() const { return shape == Shape::Box ? size[2] : size[1]; }
   // Radius of the circle that encloses the footprint (for "inside the rectangle" checks).
@@ -101,6 +176,7 @@ struct ObjectClassConfig {
 
 struct ArrivalsConfig {
   enum class Mode { List, Random };
+  friend constexpr auto enum_table(Mode) { return std::array{std::pair{Mode::List, "list"}, std::pair{Mode::Random, "random"}}; }
   Mode mode = Mode::List;
   std::vector<std::string> sequence{"dip", "place", "dip", "place"};  // Mode::List
   std::uint64_t seed = 1;        // Mode::Random: classes drawn uniformly from the object classes
@@ -110,6 +186,17 @@ struct ArrivalsConfig {
   double first_delay = 0.5;      // s after the start until the first object appears
   double delay = 1.0;            // s the rectangle must have been clear before the next object
   bool operator==(const ArrivalsConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("mode", mode, {.doc = "list: the classes of `sequence` in order; random: `count` classes drawn with `seed`"});
+    v("sequence", sequence, {.doc = "classes in order of arrival (mode list)"});
+    v("seed", seed, {.doc = "random stream of the classes and poses (mode random)"});
+    v("count", count, {.min = 0, .max = 10000, .doc = "number of arrivals (mode random)"});
+    v("position_range", position_range, {.unit = "m", .min = 0, .doc = "half-widths of the uniform offset from the rectangle's centre"});
+    v("yaw_range", yaw_range, {.unit = "rad", .doc = "[min, max] yaw of an arriving object"});
+    v("first_delay", first_delay, {.unit = "s", .min = 0, .doc = "time from the start until the first object appears"});
+    v("delay", delay, {.unit = "s", .min = 0, .doc = "time the rectangle must have been clear before the next object"});
+  }
 };
 
 struct AttendantConfig {
@@ -119,6 +206,14 @@ struct AttendantConfig {
   double settle_time = 0.3;      // s the returned object must rest before it is taken away
   double rest_speed = 0.005;     // m/s below which an object counts as at rest
   bool operator==(const AttendantConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("remove_returned_dip", remove_returned_dip, {.doc = "take a dip object away once it was put back and released"});
+    v("gripper_clear_distance", gripper_clear_distance, {.unit = "m", .min = 0, .doc = "distance of the TCP from the object before it is taken away"});
+    v("lift_height", lift_height, {.unit = "m", .min = 0, .min_open = true, .doc = "an object counts as picked once it rose this far above its rest"});
+    v("settle_time", settle_time, {.unit = "s", .min = 0, .doc = "time a returned object must rest before it is taken away"});
+    v("rest_speed", rest_speed, {.unit = "m/s", .min = 0, .min_open = true, .doc = "below this an object counts as at rest"});
+  }
 };
 
 struct PhysicsConfig {
@@ -136,6 +231,32 @@ struct PhysicsConfig {
   bool friction_anchors = true;
   Vec3 gravity{0.0, 0.0, -9.81};
   bool operator==(const PhysicsConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("dt", dt, {.unit = "s", .min = 1e-5, .max = 0.01, .doc = "fixed physics step"});
+    v("solver_iterations", solver_iterations, {.min = 1, .max = 1000, .doc = "Bullet sequential-impulse iterations per step"});
+    v("erp2", erp2, {.min = 0, .max = 1, .doc = "contact error reduction (Bullet erp2)"});
+    v("friction_erp", friction_erp, {.min = 0, .max = 1, .doc = "friction error reduction"});
+    v("collision_margin", collision_margin, {.unit = "m", .min = 0, .min_open = true, .max = 0.01, .doc = "Bullet collision margin (its 0.04 m default is far too large for a gripper)"});
+    v("restitution", restitution, {.min = 0, .max = 1, .doc = "coefficient of restitution"});
+    v("rolling_friction", rolling_friction, {.unit = "m", .min = 0, .doc = "rolling resistance of the objects (without it a set-down cylinder wobbles for seconds)"});
+    v("spinning_friction", spinning_friction, {.unit = "m", .min = 0, .doc = "spinning resistance of the objects"});
+    v("warm_starting", warm_starting, {.doc = "Bullet solver warm starting"});
+    v("friction_anchors", friction_anchors, {.doc = "Bullet friction anchors"});
+    v("gravity", gravity, {.unit = "m/s^2", .min = -100, .max = 100, .doc = "gravity in the world frame"});
+  }
+};
+
+// A camera on a robot link: pose is X_link_camera.
+struct CameraMount {
+  std::string link;
+  PoseConfig pose;
+  bool operator==(const CameraMount&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("link", link, {.required = true, .doc = "robot link the camera is fixed to"});
+    v("pose", pose, {.doc = "X_link_camera"});
+  }
 };
 
 struct CameraConfig {
@@ -143,11 +264,22 @@ struct CameraConfig {
   int width = 640;
   int height = 480;
   double fx = 382.6, fy = 382.6, cx = 319.0, cy = 246.3;
-  // Exactly one of: a fixed world pose, or a mount on a robot link (pose relative to that link).
+  // Exactly one of: a fixed world pose, or a mount on a robot link.
   std::optional<PoseConfig> pose;
-  std::string mount_link;        // non-empty: mounted; pose_in_link is X_link_camera
-  PoseConfig pose_in_link;
+  std::optional<CameraMount> mount;
   bool operator==(const CameraConfig&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("name", name, {.required = true, .doc = "camera name (study, top, wrist, ...)"});
+    v("width", width, {.unit = "px", .min = 1, .max = 8192, .doc = "image width"});
+    v("height", height, {.unit = "px", .min = 1, .max = 8192, .doc = "image height"});
+    v("fx", fx, {.unit = "px", .min = 0, .min_open = true, .doc = "focal length x"});
+    v("fy", fy, {.unit = "px", .min = 0, .min_open = true, .doc = "focal length y"});
+    v("cx", cx, {.unit = "px", .doc = "principal point x"});
+    v("cy", cy, {.unit = "px", .doc = "principal point y"});
+    v("pose", pose, {.doc = "X_world_camera of a fixed camera (optical frame: z forward, x right, y down)"});
+    v("mount", mount, {.doc = "or: the link the camera is mounted on"});
+  }
 };
 
 struct Scenario {
@@ -165,6 +297,22 @@ struct Scenario {
   PhysicsConfig physics;
   std::vector<CameraConfig> cameras;
   bool operator==(const Scenario&) const = default;
+  template <class V>
+  void describe(V& v) {
+    v("version", version, {.min = 1, .max = 1, .doc = "format version"});
+    v("name", name, {.doc = "scenario name (the reference program scenarios/programs/NAME.json)"});
+    v("random_seed", random_seed, {.doc = "seed of the scenario's random streams"});
+    v("table", table, {.doc = "the table"});
+    v("robot", robot, {.doc = "the robot and gripper"});
+    v("arrival_rectangle", arrival_rectangle, {.doc = "where objects arrive"});
+    v("container", container, {.doc = "the container dip objects are dipped into"});
+    v("crosses", crosses, {.doc = "the crosses place objects are put on"});
+    v("object_classes", object_classes, {.doc = "the kinds of object"});
+    v("arrivals", arrivals, {.doc = "which objects arrive when"});
+    v("attendant", attendant, {.doc = "the simulated person who removes returned dip objects"});
+    v("physics", physics, {.doc = "Bullet settings"});
+    v("cameras", cameras, {.doc = "extra or replaced cameras (the built-in study, top and wrist cameras otherwise)"});
+  }
 
   static std::vector<ObjectClassConfig> default_object_classes();
   const ObjectClassConfig* find_class(const std::string& name) const;

@@ -1,5 +1,7 @@
-// Scenario <-> YAML. The loader checks every key it reads (unknown keys, types, ranges and the
-// cell's geometry); every error names the file, line and column of the offending node.
+// Scenario <-> YAML, through the field declarations in scenario.hpp. The loader checks every key
+// (unknown keys, types, ranges and the cell's geometry); every error names the file, line and
+// column of the offending node. A top-level `system:` section is left to the run configuration
+// (study/configuration.hpp), which reads both.
 #pragma once
 
 #include <string>
@@ -7,7 +9,19 @@
 #include "ersa/expected.hpp"
 #include "world/scenario.hpp"
 
+namespace ersa::config {
+class YamlReader;
+}
+namespace YAML {
+class Node;
+}
+
 namespace world {
+
+// The pieces of the loader, for readers of files that embed a scenario (study/configuration.hpp):
+// reads every declared field (errors name file:line:col), then checks how fields relate.
+void read_scenario(ersa::config::YamlReader& reader, const YAML::Node& root, Scenario& out);
+void check_scenario_or_throw(ersa::config::YamlReader& reader, const Scenario& s);
 
 // `file_name` is used in error messages only.
 ersa::Expected<Scenario> load_scenario_string(const std::string& yaml_text, const std::string& file_name);

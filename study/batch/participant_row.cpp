@@ -2,6 +2,9 @@
 
 #include <charconv>
 #include <set>
+#include <stdexcept>
+
+#include "ersa/fields_json.hpp"
 
 namespace ersa::batch {
 
@@ -12,15 +15,6 @@ std::string format_double(double v) {
 }
 
 namespace {
-template <class T>
-void put_opt(nlohmann::json& j, const char* k, const std::optional<T>& v) {
-  j[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-template <class T>
-std::optional<T> get_opt(const nlohmann::json& j, const char* k) {
-  if (!j.contains(k) || j[k].is_null()) return std::nullopt;
-  return j[k].get<T>();
-}
 
 std::string csv_cell(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -39,49 +33,14 @@ std::string cell(const std::optional<T>& v) {
 }
 }  // namespace
 
-nlohmann::json to_json(const ParticipantRow& r) {
-  nlohmann::json j;
-  j["participant"] = r.participant;
-  j["profile"] = r.profile;
-  j["seed"] = r.seed;
-  j["test_seed"] = r.test_seed;
-  j["status"] = r.status;
-  j["reason"] = r.reason;
-  j["failed_stage"] = r.failed_stage;
-  put_opt(j, "pacu_level", r.pacu_level);
-  j["program_quality"] = r.program_quality;
-  put_opt(j, "hints", r.hints);
-  put_opt(j, "undos", r.undos);
-  put_opt(j, "teach_time_s", r.teach_time_s);
-  put_opt(j, "objects_total", r.objects_total);
-  put_opt(j, "objects_correct", r.objects_correct);
-  j["end_reason"] = r.end_reason;
-  j["errors"] = r.errors;
-  j["session"] = r.session;
-  return j;
-}
+nlohmann::json to_json(const ParticipantRow& r) { return nlohmann::json::parse(fields::JsonWriter::write(r).dump()); }
 
 ParticipantRow row_from_json(const nlohmann::json& j) {
-  ParticipantRow r;
-  r.participant = j.at("participant").get<int>();
-  r.profile = j.value("profile", "");
-  r.seed = j.value("seed", std::uint64_t{0});
-  r.test_seed = j.value("test_seed", std::uint64_t{0});
-  r.status = j.value("status", "");
-  r.reason = j.value("reason", "");
-  r.failed_stage = j.value("failed_stage", "");
-  r.pacu_level = get_opt<int>(j, "pacu_level");
-  r.program_quality = j.value("program_quality", "");
-  r.hints = get_opt<int>(j, "hints");
-  r.undos = get_opt<int>(j, "undos");
-  r.teach_time_s = get_opt<double>(j, "teach_time_s");
-  r.objects_total = get_opt<int>(j, "objects_total");
-  r.objects_correct = get_opt<int>(j, "objects_correct");
-  r.end_reason = j.value("end_reason", "");
-  if (j.contains("errors") && j["errors"].is_object())
-    for (auto it = j["errors"].begin(); it != j["errors"].end(); ++it) r.errors[it.key()] = it.value().get<int>();
-  r.session = j.value("session", "");
-  return r;
+  try {
+    return fields::JsonReader::read<ParticipantRow>(j);
+  } catch (const fields::JsonFieldError& e) {
+    throw std::runtime_error(std::string("participant.json: ") + e.what());
+  }
 }
 
 std::string participants_csv(const std::vector<ParticipantRow>& rows) {
@@ -89,7 +48,7 @@ std::string participants_csv(const std::vector<ParticipantRow>& rows) {
   for (const auto& r : rows)
     for (const auto& [k, v] : r.errors) types.insert(k);
   std::string out =
-      "participant,profile,seed,test_seed,status,reason,pacu_level,program_quality,hints,undos,teach_time_s,"
+      "participant,profile,condition,seed,test_seed,status,reason,pacu_level,program_quality,hints,undos,teach_time_s,"
       "objects_total,objects_correct,end_reason,errors_total";
   for (const auto& t : types) out += ",errors_" + csv_cell(t);
   out += ",session\n";
@@ -100,7 +59,7 @@ std::string participants_csv(const std::vector<ParticipantRow>& rows) {
       for (const auto& [k, v] : r.errors) n += v;
       if (r.status == "ok") total = n;
     }
-    out += std::to_string(r.participant) + "," + csv_cell(r.profile) + "," + std::to_string(r.seed) + "," +
+    out += std::to_string(r.participant) + "," + csv_cell(r.profile) + "," + csv_cell(r.condition) + "," + std::to_string(r.seed) + "," +
            std::to_string(r.test_seed) + "," + r.status + "," + csv_cell(r.reason) + "," + cell(r.pacu_level) + "," +
            r.program_quality + "," + cell(r.hints) + "," + cell(r.undos) + "," + cell(r.teach_time_s) + "," +
            cell(r.objects_total) + "," + cell(r.objects_correct) + "," + csv_cell(r.end_reason) + "," + cell(total);

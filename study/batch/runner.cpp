@@ -81,6 +81,7 @@ struct Plan {
   int p = 0;
   std::string profile;        // name (row)
   const ProfileSpec* spec = nullptr;
+  const ConditionSpec* condition = nullptr;  // between-groups designs
   std::uint64_t seed = 0, test_seed = 0;
   fs::path session;           // --replay
   bool crash = false, hang = false;
@@ -133,6 +134,8 @@ Expected<std::string> write_varied_profile(const StudySpec& s, const Plan& plan,
     set_dotted(root, key, v);
     drawn[key] = v;
   }
+  if (plan.condition)
+    for (const auto& [key, v] : plan.condition->profile) set_dotted(root, key, v), drawn[key] = v;
   YAML::Emitter e;
   e << root;
   const fs::path out = dir / "profile.yaml";
@@ -371,6 +374,8 @@ int run_study(const StudyOptions& opt) {
       plan.profile = plan.spec->name;
       plan.seed = participant_seed(s.base_seed, p);
     }
+    // Groups in turn (balanced, crossed with the profile assignment).
+    if (!s.conditions.empty()) plan.condition = &s.conditions[static_cast<std::size_t>(p - 1) % s.conditions.size()];
     plan.test_seed = test_seed(s.base_seed, p, s.test_seed == "shared");
     plan.crash = std::find(s.crash_participants.begin(), s.crash_participants.end(), p) != s.crash_participants.end();
     plan.hang = std::find(s.hang_participants.begin(), s.hang_participants.end(), p) != s.hang_participants.end();
@@ -404,7 +409,7 @@ int run_study(const StudyOptions& opt) {
         spec.argv = {opt.exe, "program", t.plan.session.string(), "--scenario", s.scenario, "--out", (t.tmp / "teach").string()};
       } else {
         std::string profile_arg = t.plan.spec->name;
-        if (!t.plan.spec->vary.empty()) {
+        if (!t.plan.spec->vary.empty() || (t.plan.condition && !t.plan.condition->profile.empty())) {
           nlohmann::json drawn;
           auto path = write_varied_profile(s, t.plan, t.tmp, drawn);
           if (!path) {
@@ -416,6 +421,8 @@ int run_study(const StudyOptions& opt) {
         spec.argv = {opt.exe, "teach", s.scenario, "--profile", profile_arg, "--seed", std::to_string(t.plan.seed),
                      "--out", (t.tmp / "teach").string()};
       }
+      if (t.plan.condition)
+        for (const auto& [k, v] : t.plan.condition->set) spec.argv.insert(spec.argv.end(), {"--set", k + "=" + v});
     } else {
       spec.argv = {opt.exe, "run", s.scenario, "--program", (t.tmp / "teach" / "program.json").string(), "--out",
                    (t.tmp / "run").string(), "--seed", std::to_string(t.plan.test_seed)};
@@ -431,6 +438,8 @@ int run_study(const StudyOptions& opt) {
         spec.argv.push_back("--time-limit");
         spec.argv.push_back(format_double(*s.run_time_limit_s));
       }
+      if (t.plan.condition)
+        for (const auto& [k, v] : t.plan.condition->set) spec.argv.insert(spec.argv.end(), {"--set", k + "=" + v});
     }
     std::string err;
     t.pid = spawn_process(spec, err);
@@ -450,6 +459,10 @@ int run_study(const StudyOptions& opt) {
   auto finalize = [&](Task& t, bool ok) {
     t.row.participant = t.plan.p;
     t.row.profile = t.plan.profile;
+    if (t.plan.condition) {
+      t.row.condition = t.plan.condition->name;
+      for (const auto& [k, v] : t.plan.condition->set) t.row.settings[k] = v;
+    }
     t.row.seed = t.plan.seed;
     t.row.test_seed = t.plan.test_seed;
     t.row.session = replay ? t.plan.session.filename().string() : std::string();

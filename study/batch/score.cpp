@@ -1,5 +1,8 @@
 #include "batch/score.hpp"
 
+#include "ersa/fields_json.hpp"
+#include "study/teach_report.hpp"
+
 #include <fstream>
 #include <map>
 
@@ -16,16 +19,6 @@ Expected<nlohmann::json> read_json(const std::string& path) {
   }
 }
 
-// A count given as a number or as a list of events.
-std::optional<int> count_of(const nlohmann::json& j, const char* key) {
-  if (!j.contains(key)) return std::nullopt;
-  const auto& v = j[key];
-  if (v.is_number()) return v.get<int>();
-  if (v.is_array()) return static_cast<int>(v.size());
-  if (v.is_object() && v.contains("count") && v["count"].is_number()) return v["count"].get<int>();
-  return std::nullopt;
-}
-
 }  // namespace
 
 Expected<bool> read_teach_json(const std::string& path, ParticipantRow& row) {
@@ -34,22 +27,12 @@ Expected<bool> read_teach_json(const std::string& path, ParticipantRow& row) {
   auto j = read_json(path);
   if (!j) return j.error();
   try {
-    row.hints = count_of(*j, "hints");
-    row.undos = count_of(*j, "undos");
-    if (j->contains("teach_time_s") && (*j)["teach_time_s"].is_number())
-      row.teach_time_s = (*j)["teach_time_s"].get<double>();
-    if (j->contains("errors")) {
-      const auto& e = (*j)["errors"];
-      if (e.is_object()) {
-        for (auto it = e.begin(); it != e.end(); ++it)
-          if (it.value().is_number()) row.errors[it.key()] = it.value().get<int>();
-          else if (it.value().is_array()) row.errors[it.key()] = static_cast<int>(it.value().size());
-      } else if (e.is_array()) {  // a list of {type: ...} events
-        for (const auto& ev : e)
-          if (ev.is_object() && ev.contains("type")) ++row.errors[ev["type"].get<std::string>()];
-      }
-    }
-  } catch (const nlohmann::json::exception& e) {
+    const auto t = fields::JsonReader::read<study::TeachReport>(*j);
+    row.hints = t.hints;
+    row.undos = t.undos;
+    row.teach_time_s = t.teach_time_s;
+    if (t.errors) row.errors = *t.errors;
+  } catch (const fields::JsonFieldError& e) {
     return make_error(path + ": " + e.what());
   }
   return true;

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,20 @@ struct ProfileSpec {
   std::map<std::string, Distribution> vary;
 };
 
+// One group of a between-groups design: every participant of it runs with these settings.
+struct ConditionSpec {
+  std::string name;
+  // KEY=VALUE overrides of the run configuration (`system.programmer.warn_restore_before_save=false`,
+  // passed as --set to teach and run), checked against the declarations at load.
+  std::vector<std::pair<std::string, std::string>> set;
+  // Fixed values of profile fields (dotted keys as in `vary`), applied after `vary`.
+  std::map<std::string, double> profile;
+};
+
+struct StudyFile;  // the file as written (its declarations, study_spec.cpp)
+
 struct StudySpec {
+  std::shared_ptr<const StudyFile> as_written;
   int version = 1;
   std::string name;
   std::string file;             // the study file as given (for messages)
@@ -38,6 +52,7 @@ struct StudySpec {
   std::uint64_t base_seed = 0;
   std::string assignment = "quota";  // quota | random
   std::vector<ProfileSpec> profiles;
+  std::vector<ConditionSpec> conditions;  // empty: one group; else participant p is in conditions[(p-1) % n]
   std::string profile_dir;       // where `vary` finds base profiles NAME.yaml (absolute; may be empty)
   std::string schedule;          // absolute path or empty (the scenario's own arrivals)
   std::string schedule_as_written;

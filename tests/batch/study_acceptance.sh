@@ -5,14 +5,10 @@
 #     uninterrupted run, and the participants finished before the kill are not run again;
 #  3. a participant forced to crash is reported failed and the others complete;
 #  4. 2 shards through GNU parallel, merged, equal the unsharded run.
-# Usage: study_acceptance.sh ERSA SOURCE_DIR WORK_DIR. Exit 77 (skipped) while teach/run are missing.
+# Usage: study_acceptance.sh ERSA SOURCE_DIR WORK_DIR.
 set -euo pipefail
 ersa=$1 src=$2 work=$3
 py=/usr/bin/python3
-if ! "$ersa" teach --help > /dev/null 2>&1 || ! "$ersa" run --help > /dev/null 2>&1; then
-  echo "SKIP: this ersa has no teach/run subcommand yet"
-  exit 77
-fi
 rm -rf "$work"
 mkdir -p "$work"
 study=$src/tests/batch/data/accept.yaml

@@ -8,7 +8,5 @@ target_compile_definitions(cell_tests PRIVATE
 # llvmpipe's thread count fixed for reproducible pixels (docs/rendering.md).
 gtest_discover_tests(cell_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cell." PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 
-if(TARGET ersa)
-  add_test(NAME cell.snapshot_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/snapshot_cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(cell.snapshot_cli PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2" TIMEOUT 120)
-endif()
+add_test(NAME cell.snapshot_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/snapshot_cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cell.snapshot_cli PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2" TIMEOUT 120)

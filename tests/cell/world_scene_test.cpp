@@ -181,8 +181,8 @@ TEST(Cameras, ScenarioSectionReplacesAndAdds) {
   study.pose = world::PoseConfig{{1.2, 0, 0.8}, {0, 0, 0}};
   world::CameraConfig side;
   side.name = "flange";
-  side.mount_link = "lwr_link7";
-  side.pose_in_link.xyz = {0, 0, 0.2};
+  side.mount = world::CameraMount{"lwr_link7", {}};
+  side.mount->pose.xyz = {0, 0, 0.2};
   world::CameraConfig wrist;
   wrist.name = "wrist";
   wrist.width = 1280;
@@ -191,7 +191,7 @@ TEST(Cameras, ScenarioSectionReplacesAndAdds) {
   wrist.fy = 920.8;
   wrist.cx = 635.6;
   wrist.cy = 373.1;
-  wrist.mount_link = "wrist_camera_optical";
+  wrist.mount = world::CameraMount{"wrist_camera_optical", {}};
   s.cameras = {study, side, wrist};
   auto w = make_world(s);
   WorldScene scene(*w);
@@ -208,7 +208,7 @@ TEST(Cameras, ScenarioSectionReplacesAndAdds) {
   EXPECT_EQ(wr->K.width, 1280);
   EXPECT_DOUBLE_EQ(wr->K_depth.fx, 637.6);  // the measured depth preset for 1280x720
   s.cameras = {side};
-  s.cameras[0].mount_link = "no_such_link";
+  s.cameras[0].mount->link = "no_such_link";
   try {
     cell_cameras(s, w->robot_model());
     FAIL() << "unknown link accepted";

@@ -18,11 +18,9 @@
 #include "operator/virtual_operator.hpp"
 #include "robot/robot_model.hpp"
 #include "world/scenario_yaml.hpp"
-#ifdef ERSA_HAVE_STUDY
 #include "ersa/program_json.hpp"
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
-#endif
 
 namespace ersa::op {
 namespace {
@@ -94,7 +92,6 @@ TEST(ExpertTeach, SeedsTeachTheReferenceStructureWithoutHints) {
   }
 }
 
-#ifdef ERSA_HAVE_STUDY
 // What an expert taught, run in the cell on the 8-object test schedule with the wrist camera.
 TEST(ExpertTeach, TaughtProgramHandlesEveryObjectOfTheTestSchedule) {
   TeachOptions opt;
@@ -114,7 +111,6 @@ TEST(ExpertTeach, TaughtProgramHandlesEveryObjectOfTheTestSchedule) {
   EXPECT_EQ(out->report.objects_total, 8);
   EXPECT_EQ(out->report.objects_correct, 8);
 }
-#endif
 
 TEST(TypicalTeach, GesturesAreRecognizedAsMeant) {
   const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
@@ -138,10 +134,10 @@ TEST(TypicalTeach, GesturesAreRecognizedAsMeant) {
 
 TEST(NoviceTeach, ErrorsOccurAtTheirConfiguredRatesAndSessionsEnd) {
   const Profile novice = profile("novice");
-  const std::map<std::string, double> rate = {{"forgot_save", novice.errors.forget_save},
+  const std::map<std::string, double> rate = {{"forgot_save", novice.errors.forgot_save},
                                               {"wrong_link", novice.errors.wrong_link},
-                                              {"forgot_branch", novice.errors.forget_branch},
-                                              {"botched_gesture", novice.errors.botch_gesture}};
+                                              {"forgot_branch", novice.errors.forgot_branch},
+                                              {"botched_gesture", novice.errors.botched_gesture}};
   std::map<std::string, int> k, n;
   int hints = 0;
   for (std::uint64_t seed : {1, 2, 3, 4}) {

@@ -28,10 +28,10 @@ TEST(OperatorFiles, ShippedPlanAndProfilesLoad) {
 }
 
 TEST(OperatorFiles, ErrorsNameLineAndField) {
-  auto p = load_profile_string("version: 1\nerrors: {forget_save: 1.5}\n", "p.yaml");
+  auto p = load_profile_string("version: 1\nerrors: {forgot_save: 1.5}\n", "p.yaml");
   ASSERT_FALSE(p);
   EXPECT_NE(p.error().message.find("p.yaml:2"), std::string::npos) << p.error().message;
-  EXPECT_NE(p.error().message.find("errors.forget_save"), std::string::npos) << p.error().message;
+  EXPECT_NE(p.error().message.find("errors.forgot_save"), std::string::npos) << p.error().message;
   auto q = load_plan_string("version: 1\ncases:\n  - name: a\n    teach_when: {state: start}\n    steps:\n      - {do: link, to: nowhere}\n", "x.plan.yaml");
   ASSERT_FALSE(q);
   EXPECT_NE(q.error().message.find("x.plan.yaml:6"), std::string::npos) << q.error().message;
@@ -55,7 +55,7 @@ TEST(TeachReplay, ReplayedSessionRebuildsTheSameProgram) {
   opt.out_dir = (std::filesystem::temp_directory_path() / "ersa_operator_test_replay").string();
   std::filesystem::remove_all(opt.out_dir);
   Profile prof = *profile;
-  prof.test_run_after_teaching = false;
+  prof.recovery.test_run_after_teaching = false;
   auto taught = teach(*scenario, short_plan, prof, opt);
   ASSERT_TRUE(taught) << taught.error().message;
   EXPECT_TRUE(taught->stats.finished);

@@ -177,7 +177,6 @@ TEST(StudyRun, SameSeedTwiceGivesIdenticalResultJson) {
   EXPECT_EQ(trace_to_jsonl(p, a.run), trace_to_jsonl(p, b.run));
 }
 
-#if ERSA_HAVE_CELL
 #include "study/cell_views.hpp"
 
 // The acceptance case of the execution issue with the real eye-in-hand camera and detector (not
@@ -193,4 +192,3 @@ TEST(StudyRun, ReferenceProgramWithTheWristCameraHandlesEveryObject) {
   EXPECT_EQ(out->report.objects_total, 8);
   EXPECT_EQ(out->report.objects_correct, 8);
 }
-#endif

@@ -53,8 +53,8 @@ TEST(Scenario, RoundTrip) {
   changed.crosses.occupied = {0, 2};
   CameraConfig wrist;
   wrist.name = "wrist";
-  wrist.mount_link = "camera_link";
-  wrist.pose_in_link.rpy = {0.1, -0.2, 0.3};
+  wrist.mount = world::CameraMount{"camera_link", {}};
+  wrist.mount->pose.rpy = {0.1, -0.2, 0.3};
   CameraConfig study;
   study.name = "study";
   study.width = 1280;

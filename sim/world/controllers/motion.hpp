@@ -3,6 +3,7 @@
 // velocity/acceleration limits, tracked by computed torque, then a check that the TCP arrived.
 #pragma once
 
+#include "ersa/fields.hpp"
 #include <Eigen/Geometry>
 #include <functional>
 #include <string>
@@ -27,6 +28,19 @@ struct MoveOptions {
   // move_linear only: peak angular TCP speed (rad/s) and waypoint spacing of the IK path.
   double max_tcp_angular_speed = 0.5;
   double linear_waypoint_spacing = 0.002;  // m (and 0.01 rad)
+
+  template <class V>
+  void describe(V& v) {
+    v("speed_fraction", speed_fraction, {.min = 0, .min_open = true, .max = 1, .doc = "of each joint's velocity limit"});
+    v("max_tcp_speed", max_tcp_speed, {.unit = "m/s", .min = 0, .max = 2, .doc = "peak speed along a straight line; 0: no Cartesian limit"});
+    v("position_tolerance", position_tolerance, {.unit = "m", .min = 0, .min_open = true, .max = 0.1, .doc = "a move has reached its target within this"});
+    v("orientation_tolerance", orientation_tolerance, {.unit = "rad", .min = 0, .min_open = true, .max = 0.5, .doc = "... and within this angle"});
+    v("settle_timeout", settle_timeout, {.unit = "s", .min = 0, .max = 60, .doc = "time after the planned end before giving up (timeout)"});
+    v("collision_force", collision_force, {.unit = "N", .min = 0, .min_open = true, .doc = "contact with table/container, or a non-pad contact with an object, above this is a collision"});
+    v("stop_on_collision", stop_on_collision, {.doc = "a collision ends the move"});
+    v("max_tcp_angular_speed", max_tcp_angular_speed, {.unit = "rad/s", .min = 0, .min_open = true, .max = 10, .doc = "straight lines: peak angular TCP speed"});
+    v("linear_waypoint_spacing", linear_waypoint_spacing, {.unit = "m", .min = 1e-4, .max = 0.1, .doc = "straight lines: IK waypoint spacing"});
+  }
 };
 
 struct MoveResult {

@@ -1,0 +1,120 @@
+#include "study/configuration.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "config/fields_doc.hpp"
+#include "config/fields_yaml.hpp"
+#include "world/scenario_yaml.hpp"
+
+namespace study {
+namespace {
+
+using ersa::config::ConfigError;
+using ersa::config::YamlReader;
+
+// Cross-field checks of the system section (the recognizer's hysteresis and min <= max pairs).
+void check_system(const SystemConfig& s, const YamlReader& r) {
+  if (auto v = ersa::validated(s.recognizer); !v) {
+    std::string m = v.error().message;
+    if (m.rfind("recognizer config: ", 0) == 0) m = m.substr(19);
+    r.fail(r.mark_of("system.recognizer"), "system.recognizer", m);
+  }
+  if (s.programmer.range_min_factor >= s.programmer.range_max_factor)
+    r.fail(r.mark_of("system.programmer.range_min_factor"), "system.programmer.range_min_factor", "must be below range_max_factor");
+}
+
+void apply_override(RunConfiguration& c, const std::string& o) {
+  const auto eq = o.find('=');
+  if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + o + ": expected KEY=VALUE");
+  const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
+  YamlReader r("--set " + key);
+  YAML::Node v;
+  try {
+    v = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--set " + key + ": cannot read the value '" + value + "': " + e.msg);
+  }
+  if (!v || v.IsNull()) throw ConfigError("--set " + key + ": missing value");
+  r.read_path(c, key, v);
+}
+
+RunConfiguration load(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  YamlReader r(file);
+  r.ignore_top_level_key("system");
+  RunConfiguration c;
+  const YAML::Node root = ersa::config::parse_yaml(text, file);
+  world::read_scenario(r, root, c.scenario);
+  if (const YAML::Node sys = root.IsMap() ? root["system"] : YAML::Node(); sys) r.read_value(sys, "system", c.system, {});
+  for (const auto& o : overrides) apply_override(c, o);
+  world::check_scenario_or_throw(r, c.scenario);
+  check_system(c.system, r);
+  return c;
+}
+
+}  // namespace
+
+CellRunConfig RunConfiguration::cell_run_config() const {
+  CellRunConfig out = system.run;
+  out.robot = system.motion;
+  out.checker = system.checker;
+  return out;
+}
+
+ersa::Expected<RunConfiguration> load_run_configuration_string(const std::string& text, const std::string& file_name,
+                                                               const std::vector<std::string>& overrides) {
+  try {
+    return load(text, file_name, overrides);
+  } catch (const ConfigError& e) {
+    return ersa::make_error(e.what());
+  }
+}
+
+ersa::Expected<RunConfiguration> load_run_configuration(const std::string& path, const std::vector<std::string>& overrides) {
+  try {
+    return load(ersa::config::read_text_file(path, "scenario"), path, overrides);
+  } catch (const ConfigError& e) {
+    return ersa::make_error(e.what());
+  }
+}
+
+ersa::Expected<bool> apply_overrides(RunConfiguration& c, const std::vector<std::string>& overrides) {
+  try {
+    for (const auto& o : overrides) apply_override(c, o);
+    YamlReader r("--set");
+    if (const std::string p = world::check_scenario(c.scenario); !p.empty()) throw ConfigError("--set: " + p);
+    check_system(c.system, r);
+    return true;
+  } catch (const ConfigError& e) {
+    return ersa::make_error(e.what());
+  }
+}
+
+std::string to_yaml(const RunConfiguration& c) { return ersa::config::emit(ersa::config::YamlWriter::write(c)); }
+
+ersa::Expected<bool> save_configuration(const RunConfiguration& c, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path final_path = fs::path(dir) / "config.yaml", tmp = fs::path(dir) / ".config.yaml.tmp";
+  {
+    std::ofstream out(tmp);
+    out << "# The fully resolved configuration of this result (scenario + system settings).\n"
+           "# Reproduce with: ersa <command> " << final_path.filename().string() << " ...\n"
+        << to_yaml(c);
+    if (!out) return ersa::make_error(tmp.string() + ": cannot write");
+  }
+  fs::rename(tmp, final_path, ec);
+  if (ec) return ersa::make_error(final_path.string() + ": cannot write: " + ec.message());
+  return true;
+}
+
+std::string configuration_reference() {
+  RunConfiguration defaults;
+  std::string out;
+  out += "## Scenario (top level)\n\n" + ersa::config::markdown_table(ersa::config::list_settings(defaults.scenario)) + "\n";
+  out += "## System (`system:`)\n\n" + ersa::config::markdown_table(ersa::config::list_settings(defaults.system, "system")) + "\n";
+  return out;
+}
+
+}  // namespace study

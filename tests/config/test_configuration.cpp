@@ -1,0 +1,128 @@
+// The typed configuration: one declaration per setting reads, writes, checks and documents it.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "batch/participant_row.hpp"
+#include "config/fields_doc.hpp"
+#include "config/fields_yaml.hpp"
+#include "ersa/fields_json.hpp"
+#include "ersa_source_dir.hpp"
+#include "operator/profile.hpp"
+#include "study/configuration.hpp"
+
+namespace {
+
+using study::load_run_configuration_string;
+
+std::string error_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  auto c = load_run_configuration_string(yaml, "s.yaml", sets);
+  return c ? std::string("(loaded)") : c.error().message;
+}
+
+TEST(Configuration, ErrorsNameFileLineColumnAndField) {
+  EXPECT_EQ(error_of("version: 1\nphysics:\n  dtt: 0.001\n"), "s.yaml:3:3: physics.dtt: unknown key");
+  EXPECT_EQ(error_of("version: 1\nphysics: {dt: fast}\n"), "s.yaml:2:15: physics.dt: expected a number, got 'fast'");
+  EXPECT_EQ(error_of("version: 1\nphysics: {dt: 1.0e-12}\n"), "s.yaml:2:15: physics.dt: must lie in [1e-05, 0.01] s, got 1e-12");
+  EXPECT_EQ(error_of("version: 1\nsystem:\n  recognizer: {pin_min_depth_m: -1}\n"),
+            "s.yaml:3:33: system.recognizer.pin_min_depth_m: must be > 0 m, got -1");
+  EXPECT_EQ(error_of("version: 1\nsystem: {programmer: {colour: 1}}\n"), "s.yaml:2:23: system.programmer.colour: unknown key");
+  // yaml-cpp keeps both values of a duplicated key; the first would win silently.
+  EXPECT_EQ(error_of("version: 1\nname: a\nname: b\n"), "s.yaml:3:1: name: duplicated key");
+  EXPECT_EQ(error_of("version: 1\nphysics: {dt: 1e400}\n").substr(0, 23), "s.yaml:2:15: physics.dt");
+  EXPECT_EQ(error_of("version: 4294967297\n"), "s.yaml:1:10: version: integer 4294967297 out of range [-2147483648, 2147483647]");
+  EXPECT_EQ(error_of("version: 1\narrivals: {count: 2000000000}\n"), "s.yaml:2:19: arrivals.count: must lie in [0, 10000], got 2000000000");
+  EXPECT_EQ(error_of("version: 1\nobject_classes: [{shape: box}]\n"), "s.yaml:2:18: object_classes[0].name: missing (required)");
+  // Cross-field checks still point at the field.
+  EXPECT_EQ(error_of("version: 1\nsystem:\n  recognizer: {standstill_leave_speed_mps: 0.005}\n"),
+            "s.yaml:3:15: system.recognizer: standstill_leave_speed_mps must be >= standstill_enter_speed_mps (hysteresis)");
+}
+
+TEST(Configuration, SetOverridesAnySettingAndIsChecked) {
+  auto c = load_run_configuration_string("version: 1\n", "s.yaml",
+                                         {"system.recognizer.pin_min_depth_m=0.02", "physics.dt=0.002",
+                                          "object_classes[1].mass=0.1", "system.programmer.warn_restore_before_save=false"});
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->system.recognizer.pin_min_depth_m, 0.02);
+  EXPECT_EQ(c->scenario.physics.dt, 0.002);
+  EXPECT_EQ(c->scenario.object_classes[1].mass, 0.1);
+  EXPECT_FALSE(c->system.programmer.warn_restore_before_save);
+  EXPECT_EQ(error_of("version: 1\n", {"system.recognizer.pin_depth=1"}), "--set system.recognizer.pin_depth: system.recognizer.pin_depth: no such setting");
+  EXPECT_EQ(error_of("version: 1\n", {"physics.dt=abc"}), "--set physics.dt:1:1: physics.dt: expected a number, got 'abc'");
+  EXPECT_EQ(error_of("version: 1\n", {"object_classes[5].mass=1"}),
+            "--set object_classes[5].mass: object_classes: index 5 out of range (2 entries)");
+  EXPECT_EQ(error_of("version: 1\n", {"physics"}), "--set physics: expected KEY=VALUE");
+}
+
+TEST(Configuration, ResolvedYamlLoadsBackToTheSameConfiguration) {
+  auto c = load_run_configuration_string("version: 1\nsystem: {recognizer: {pin_min_depth_m: 0.012}}\n", "s.yaml",
+                                         {"system.run.time_limit=123.25"});
+  ASSERT_TRUE(c) << c.error().message;
+  const std::string text = study::to_yaml(*c);
+  auto back = load_run_configuration_string(text, "config.yaml");
+  ASSERT_TRUE(back) << back.error().message << "\n" << text;
+  EXPECT_TRUE(back->scenario == c->scenario);
+  EXPECT_EQ(study::to_yaml(*back), text);
+  EXPECT_EQ(back->system.recognizer.pin_min_depth_m, 0.012);
+  EXPECT_EQ(back->system.run.time_limit, 123.25);
+  // Every setting appears: e.g. the programmer's RUN limit, which is +inf-capable.
+  EXPECT_NE(text.find("stop_when_stuck"), std::string::npos);
+}
+
+TEST(Configuration, EveryShippedScenarioLoads) {
+  for (const char* f : {"/scenarios/dip_or_place.yaml"}) {
+    auto c = study::load_run_configuration(std::string(ERSA_SOURCE_DIR) + f);
+    EXPECT_TRUE(c) << c.error().message;
+  }
+}
+
+TEST(Configuration, OneDefaultPerSetting) {
+  // The taught cone's half-angle has one default (DESIGN.md's 20 deg and the programmer's 15 deg
+  // used to disagree).
+  EXPECT_EQ(ersa::ConeRegion{}.half_angle, ersa::ProgrammerConfig{}.cone_half_angle_rad);
+}
+
+TEST(Configuration, ReferenceDocumentsEverySetting) {
+  const std::string doc = study::configuration_reference();
+  for (const char* key : {"`physics.dt`", "`system.recognizer.pin_min_depth_m`", "`system.checker.release_steps`",
+                          "`system.perception.detector.min_top_points`", "`system.programmer.run.time_limit`",
+                          "`object_classes[].mass`"})
+    EXPECT_NE(doc.find(key), std::string::npos) << key;
+  // Each row has its default, unit and range from the declaration.
+  EXPECT_NE(doc.find("| `physics.dt` | number | `0.001` | s | [1e-05, 0.01] |"), std::string::npos) << doc.substr(0, 2000);
+}
+
+TEST(Configuration, ProfileErrorsNameTheField) {
+  auto p = ersa::op::load_profile_string("version: 1\nerrors: {forgot_save: 1.5}\n", "p.yaml");
+  ASSERT_FALSE(p);
+  EXPECT_EQ(p.error().message, "p.yaml:2:23: errors.forgot_save: must lie in [0, 1], got 1.5");
+  auto q = ersa::op::load_profile_string("version: 1\nspeed: {pause: [2.0, 1.0]}\n", "p.yaml");
+  ASSERT_FALSE(q);
+  EXPECT_EQ(q.error().message, "p.yaml:2:16: speed.pause: the minimum exceeds the maximum");
+  for (const char* name : {"expert", "typical", "novice"}) {
+    auto shipped = ersa::op::load_profile_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/profiles/" + name + ".yaml");
+    EXPECT_TRUE(shipped) << shipped.error().message;
+  }
+}
+
+TEST(ResultFiles, ParticipantRowReadsBackWhatWasWrittenAndValidatesItsSchema) {
+  ersa::batch::ParticipantRow r;
+  r.participant = 7;
+  r.profile = "novice";
+  r.condition = "warning_off";
+  r.settings = {{"system.programmer.warn_restore_before_save", "false"}};
+  r.status = "ok";
+  r.pacu_level = 3;
+  r.teach_time_s = 812.5;
+  r.errors = {{"forgot_save", 2}, {"wrong_link", 1}};
+  const nlohmann::json j = ersa::batch::to_json(r);
+  const auto back = ersa::batch::row_from_json(j);
+  EXPECT_EQ(ersa::batch::to_json(back), j);
+  EXPECT_FALSE(j.contains("hints"));  // absent, not 0
+  EXPECT_THROW(ersa::batch::row_from_json(nlohmann::json{{"participant", 1}, {"level", 3}}), std::runtime_error);
+  const auto schema = ersa::fields::JsonSchemaWriter::schema<ersa::batch::ParticipantRow>("participant.json");
+  EXPECT_EQ(schema["properties"]["pacu_level"]["anyOf"][0]["maximum"], 5);
+  EXPECT_EQ(schema["additionalProperties"], false);
+}
+
+}  // namespace
