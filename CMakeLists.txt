@@ -36,7 +36,7 @@ include(cmake/Dependencies.cmake)
 # share/ersa whose entries link to the sources, laid out as an install's share/ersa.
 set(ERSA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/ersa)
-foreach(entry assets scenarios study/report docs)
+foreach(entry assets scenarios study/report docs web)
   get_filename_component(_name ${entry} NAME)
   if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/ersa/${_name})
     file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${entry} ${CMAKE_BINARY_DIR}/share/ersa/${_name} SYMBOLIC)
@@ -48,7 +48,7 @@ configure_file(cmake/ersa_source_dir.hpp.in ${CMAKE_BINARY_DIR}/generated/ersa_s
 # Dependencies point one way: headless -> study -> operator -> (world, render, perception)
 # -> robot -> ersa. Each directory owns its CMakeLists.txt; a missing one is skipped so that
 # parts can land one at a time.
-foreach(dir sim/ersa sim/data sim/robot sim/world sim/render sim/perception sim/cell sim/operator study study/batch headless)
+foreach(dir sim/ersa sim/data sim/robot sim/world sim/render sim/perception sim/cell sim/operator sim/train study study/batch headless)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -58,7 +58,7 @@ include_directories(${CMAKE_BINARY_DIR}/generated)  # tests and benchmarks only
 if(ERSA_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
-  foreach(dir ersa robot world render perception cell operator study batch headless)
+  foreach(dir ersa robot world render perception cell operator train study batch headless)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
       add_subdirectory(tests/${dir})
     endif()

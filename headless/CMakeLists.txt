@@ -3,7 +3,7 @@
 file(GLOB ERSA_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(ersa main.cpp cli_common.cpp ${ERSA_CLI_COMMANDS})
 target_link_libraries(ersa PRIVATE ersa_core CLI11::CLI11)
-foreach(lib ersa_robot ersa_world ersa_render ersa_perception ersa_cell ersa_operator ersa_study ersa_batch)
+foreach(lib ersa_robot ersa_world ersa_render ersa_perception ersa_cell ersa_operator ersa_train ersa_train_server ersa_study ersa_batch)
   if(TARGET ${lib})
     target_link_libraries(ersa PRIVATE ${lib})
   endif()

@@ -20,6 +20,9 @@ PACKAGES=(
   python3 python3-matplotlib python3-numpy  # study report figures
   python3-jsonschema                  # checks shipped files against docs/*.schema.json
   parallel                            # cluster/shard runs (docs/running-on-a-cluster.md)
+  libboost-dev                        # ersa train: HTTP + WebSocket (Boost.Beast, header-only)
+  libjs-three                         # ersa train: the page's 3D view (three.js, served by the command)
+  chromium                            # ersa train's browser test (headless, driven by Playwright)
 )
 
 missing=()

@@ -1,0 +1,70 @@
+// train_bench [--seconds S]: the training server's per-step work without the network, on the
+// shipped scenario, while a hand drags the gripper in a circle (the busiest guiding case):
+// - step loop margin over real time: simulated seconds per wall second of the loop as the
+//   server runs it (physics + hand + joint-state sample + recognizer/programmer + state messages
+//   at 50 Hz + the wrist image at 2 Hz); the server needs >= 1 to keep up, issue 12 asks >= 2;
+// - state messages per second the session can build (each with every drawable's pose), and their size.
+// The input-to-motion latency is measured in the browser test (tests/train/browser_test.mjs,
+// WORK/browser_figures.json). Figures: docs/performance.md, "Training server".
+#include "ersa_source_dir.hpp"
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "train/train_session.hpp"
+#include "world/scenario_yaml.hpp"
+#include "world/world.hpp"
+
+int main(int argc, char** argv) {
+  double seconds = 10.0;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::atof(argv[++i]);
+    else return std::fprintf(stderr, "usage: train_bench [--seconds S]\n"), 2;
+  }
+  auto scenario = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  if (!scenario) return std::fprintf(stderr, "train_bench: %s\n", scenario.error().message.c_str()), 2;
+  using clock = std::chrono::steady_clock;
+  ersa::train::TrainConfig cfg;
+  cfg.diagram_svg = false;
+  ersa::train::TrainSession s(*scenario, cfg);
+  const int client = s.connect();
+  s.take_outbox();
+  std::int64_t seq = 0;
+  auto msg = [&](const std::string& body) { s.receive(client, "{\"seq\":" + std::to_string(++seq) + "," + body + "}"); };
+  const Eigen::Vector3d p = s.world().X_world_tcp().translation() + Eigen::Vector3d(0, 0, 0.06);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "\"type\":\"grab\",\"point\":[%g,%g,%g]", p.x(), p.y(), p.z());
+  msg(buf);
+  std::size_t bytes = 0, state_msgs = 0, wrist = 0;
+  const auto t0 = clock::now();
+  const int steps = static_cast<int>(seconds / s.dt());
+  for (int k = 0; k < steps; ++k) {
+    if (k % 16 == 0) {  // a mouse event every 16 ms: a 6 cm circle every 3 s
+      const double a = 2 * M_PI * s.time() / 3.0;
+      std::snprintf(buf, sizeof buf, "\"type\":\"drag\",\"offset\":[%g,%g,0],\"twist\":0", 0.06 * std::cos(a) - 0.06,
+                    0.06 * std::sin(a));
+      msg(buf);
+    }
+    s.step();
+    s.publish_due(false);
+    for (auto& o : s.take_outbox()) {
+      if (o.binary) ++wrist;
+      else if (o.data.rfind("{\"d\"", 0) == 0 || o.data.find("\"type\":\"state\"") != std::string::npos) ++state_msgs, bytes += o.data.size();
+    }
+  }
+  const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+  std::printf("step loop: %.1f s simulated in %.2f s wall: margin over real time %.1fx (%d steps, %.1f us/step)\n",
+              s.time(), wall, s.time() / wall, steps, 1e6 * wall / steps);
+  std::printf("  with %zu state messages (%.0f/s simulated) and %zu wrist images\n", state_msgs, state_msgs / s.time(), wrist);
+  // Message building alone.
+  const int n = 2000;
+  const auto t1 = clock::now();
+  std::size_t size = 0;
+  for (int i = 0; i < n; ++i) size += s.state_message(false).size();
+  const double w1 = std::chrono::duration<double>(clock::now() - t1).count();
+  std::printf("state messages: %.0f/s can be built (%.0f us each, %.1f kB each); the page gets 50/s\n", n / w1, 1e6 * w1 / n,
+              size / double(n) / 1024.0);
+  return 0;
+}

@@ -1,0 +1,156 @@
+// ersa train SCENARIO.yaml [--port 8080] [--bind 127.0.0.1] [--out DIR] [--tutorial] [--seed N]
+//            [--schedule FILE] [--quit-after S]
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "data/data_dir.hpp"
+#include "operator/plan.hpp"
+#include "operator/virtual_operator.hpp"
+#include "study/cell_run.hpp"
+#include "study/cell_views.hpp"
+#include "study/pacu.hpp"
+#include "study/result_json.hpp"
+#include "study/schedule.hpp"
+#include "train/server.hpp"
+#include "train/train_session.hpp"
+#include "train/tutorial.hpp"
+#include "world/scenario_yaml.hpp"
+
+namespace ersa::cli {
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+void add_train(CLI::App& root, Command& cmd) {
+  auto* app = root.add_subcommand(
+      "train",
+      "Training mode: a person guides the simulated arm with the mouse in a web page, makes the haptic\n"
+      "gestures and presses the gripper's buttons, with the same recognizer and programmer as `ersa teach`.\n"
+      "Serves the page and a WebSocket on --bind:--port (127.0.0.1 by default: this machine only) and prints\n"
+      "the URL. Writes DIR/session.jsonl (source trainee; `ersa program` replays it), program.json, .dot,\n"
+      "feedback.jsonl, teach.json, result.json (after Score), scenario.yaml. Ctrl-C ends the session.");
+  struct Options {
+    std::string scenario, out = "train-session", bind = "127.0.0.1", plan, schedule, tutorial_file, web_root;
+    int port = 8080;
+    std::uint64_t seed = 1;
+    bool tutorial = false;
+    double quit_after = 0;
+  };
+  auto o = std::make_shared<Options>();
+  app->add_option("scenario", o->scenario, "scenario YAML")->required();
+  app->add_option("--port", o->port, "TCP port (0: any free port)")->capture_default_str();
+  app->add_option("--bind", o->bind, "address to listen on (0.0.0.0: every interface)")->capture_default_str();
+  app->add_option("--out", o->out, "output directory")->capture_default_str();
+  app->add_flag("--tutorial", o->tutorial, "start with the tutorial (also a button in the page)");
+  app->add_option("--seed", o->seed, "perception seed (session header)")->capture_default_str();
+  app->add_option("--plan", o->plan, "teaching plan for the hints (default: SCENARIO.plan.yaml beside the scenario)");
+  app->add_option("--schedule", o->schedule, "test schedule of Score (default: scenarios/schedules/mixed8_cross1_occupied.yaml)");
+  app->add_option("--tutorial-file", o->tutorial_file, "tutorial steps (default: scenarios/tutorial.yaml)");
+  app->add_option("--web-root", o->web_root, "the page's files (default: the installed web/)");
+  app->add_option("--quit-after", o->quit_after, "end the session after this many wall-clock seconds (0: run until Ctrl-C)");
+  cmd.app = app;
+  cmd.run = [o]() {
+    const char* me = "ersa train: ";
+    if (o->port < 0 || o->port > 65535) return std::cerr << me << "--port must be 0..65535\n", kExitUsage;
+    auto scenario = world::load_scenario_file(o->scenario);
+    if (!scenario) return std::cerr << me << scenario.error().message << "\n", kExitUsage;
+    std::optional<op::Plan> plan;
+    const std::string plan_path = o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan;
+    if (std::filesystem::exists(plan_path) || !o->plan.empty()) {
+      auto p = op::load_plan_file(plan_path);
+      if (!p) return std::cerr << me << p.error().message << "\n", kExitUsage;
+      plan = *p;
+    }
+    const std::string tut_path = o->tutorial_file.empty() ? ersa::data::path("scenarios/tutorial.yaml") : o->tutorial_file;
+    auto tutorial = train::load_tutorial_file(tut_path);
+    if (!tutorial) return std::cerr << me << tutorial.error().message << "\n", kExitUsage;
+    world::Scenario test = *scenario;
+    const std::string schedule =
+        o->schedule.empty() ? ersa::data::path("scenarios/schedules/mixed8_cross1_occupied.yaml") : o->schedule;
+    if (auto r = study::apply_schedule_file(test, schedule); !r) return std::cerr << me << r.error().message << "\n", kExitUsage;
+    const std::string web_root = o->web_root.empty() ? ersa::data::path("web") : o->web_root;
+    if (!std::filesystem::exists(web_root + "/index.html"))
+      return std::cerr << me << web_root << "/index.html: the page is missing\n", kExitUsage;
+
+    std::error_code ec;
+    std::filesystem::create_directories(o->out, ec);
+    if (ec) return std::cerr << me << "cannot create " << o->out << ": " << ec.message() << "\n", kExitUsage;
+    const world::Scenario used = plan ? op::teaching_scenario(*scenario, *plan) : *scenario;
+    if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(used))) return kExitUsage;
+
+    train::TrainConfig cfg;
+    cfg.seed = o->seed;
+    cfg.out_dir = o->out;
+    cfg.scenario_name = o->out + "/scenario.yaml";
+    train::TrainSession session(used, cfg, plan ? &*plan : nullptr, &*tutorial);
+    const std::string out = o->out;
+    session.set_score_fn([test, schedule, out](const Program& program, int hints, int undos) {
+      auto run = study::run_in_cell(test, program, study::wrist_camera_perception_factory(test.random_seed));
+      if (!run) return nlohmann::json{{"error", run.error().message}};
+      study::ResultMeta meta;
+      meta.scenario_file = out + "/scenario.yaml";
+      meta.program_file = out + "/program.json";
+      meta.schedule = schedule;
+      meta.seed = test.random_seed;
+      meta.perception = "wrist_camera";
+      const study::Rubric rubric = study::Rubric::default_rubric();
+      nlohmann::json j = study::result_to_json(*run, meta, rubric);
+      study::PacuInput in;
+      in.program = study::program_quality(run->report);
+      in.hints = hints;
+      in.self_corrections = undos;
+      j["pacu"] = {{"level", study::pacu_level(rubric, in)}, {"program", study::to_string(in.program)}, {"hints", hints},
+                   {"self_corrections", undos}, {"note", "hints counted from the page's 'Ask for a hint' button"},
+                   {"assumption", rubric.label}};
+      return j;
+    });
+    if (o->tutorial) session.start_tutorial();
+
+    train::ServerConfig sc;
+    sc.bind = o->bind;
+    sc.port = static_cast<unsigned short>(o->port);
+    sc.web_root = web_root;
+    train::Server server(sc, session);
+    unsigned short port = 0;
+    try {
+      port = server.listen();
+    } catch (const std::exception& e) {
+      return std::cerr << me << e.what() << "\n", kExitUsage;
+    }
+    const bool loopback = o->bind == "127.0.0.1" || o->bind == "::1";
+    std::cout << "ersa train: open http://" << (o->bind == "0.0.0.0" ? "127.0.0.1" : o->bind) << ":" << port << "/\n"
+              << "ersa train: listening on " << o->bind << ":" << port
+              << (loopback ? " (this machine only; --bind 0.0.0.0 to allow others)" : " (reachable from other machines)") << "\n"
+              << "ersa train: writing " << o->out << "/ ; Ctrl-C ends the session" << std::endl;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::atomic<bool> stop{false};
+    const auto t0 = std::chrono::steady_clock::now();
+    std::thread watch([&] {
+      while (!stop) {
+        if (g_stop || (o->quit_after > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o->quit_after))
+          stop = true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    });
+    server.run(stop, [](const std::string& line) { std::cout << "ersa train: " << line << std::endl; });
+    watch.join();
+    session.finish();
+    const auto& st = server.stats();
+    std::cout << "ersa train: session ended after " << session.time() << " s simulated; step loop busy "
+              << (st.wall_s > 0 ? 100.0 * st.step_busy_s / st.wall_s : 0) << "% of wall time, " << st.state_messages
+              << " state messages -> " << o->out << std::endl;
+    return kExitOk;
+  };
+}
+
+ERSA_REGISTER_COMMAND(65, add_train);
+
+}  // namespace ersa::cli

@@ -1,0 +1,503 @@
+#include "train/train_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "cell/cameras.hpp"
+#include "cell/cell_perception.hpp"
+#include "cell/world_scene.hpp"
+#include "ersa/dot.hpp"
+#include "ersa/program_json.hpp"
+#include "ersa/session_log.hpp"
+#include "operator/guiding_driver.hpp"
+#include "operator/programming_session.hpp"
+#include "render/renderer.hpp"
+#include "world/cell_robot_port.hpp"
+#include "world/world.hpp"
+
+namespace ersa::train {
+
+using nlohmann::json;
+
+op::HandConfig mouse_hand_config() {
+  op::HandConfig h;
+  h.max_force = 60.0;
+  h.max_torque = 15.0;
+  return h;
+}
+
+namespace {
+
+// The cell's robot port while the robot moves by itself (restore, gripper, RUN): the hand lets go
+// and the arm leaves guiding mode for position control, then goes back (as the virtual operator).
+class LivePort : public ersa::RobotPort {
+ public:
+  LivePort(world::World& w, ersa::RobotPort& inner, op::Hand& hand, bool& released)
+      : w_(w), inner_(inner), hand_(hand), released_(released) {}
+  ersa::Pose current_pose() const override { return inner_.current_pose(); }
+  ersa::MoveOutcome move_to(const ersa::Pose& target) override {
+    hand_.release();
+    released_ = true;
+    w_.arm_hold();
+    const ersa::MoveOutcome m = inner_.move_to(target);
+    w_.arm_guiding();
+    return m;
+  }
+  double now() const override { return inner_.now(); }
+  void wait(double s) override {
+    w_.arm_hold();
+    inner_.wait(s);
+    w_.arm_guiding();
+  }
+
+ private:
+  world::World& w_;
+  ersa::RobotPort& inner_;
+  op::Hand& hand_;
+  bool& released_;
+};
+
+json vec(const Eigen::Vector3d& v, double scale = 1e4) {
+  return json::array({std::round(v.x() * scale) / scale, std::round(v.y() * scale) / scale, std::round(v.z() * scale) / scale});
+}
+double r4(double v) { return std::round(v * 1e4) / 1e4; }
+
+std::string run_dot_svg(const std::string& dot_text, const std::string& tmp_path) {
+  {
+    std::ofstream f(tmp_path);
+    f << dot_text;
+  }
+  std::string cmd = "dot -Tsvg '" + tmp_path + "' 2>/dev/null";
+  std::string svg;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) svg.append(buf, n);
+    if (pclose(p) != 0) svg.clear();
+  }
+  return svg;
+}
+
+}  // namespace
+
+TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, const op::Plan* plan,
+                           const Tutorial* tutorial)
+    : scenario_(scenario), cfg_(std::move(config)), plan_(plan), tutorial_(tutorial), hand_(cfg_.hand),
+      tutorial_progress_(tutorial) {
+  auto w = world::World::create(scenario_);
+  if (!w) throw std::runtime_error(w.error().message);
+  world_ = std::move(*w);
+  port_ = std::make_unique<world::CellRobotPort>(*world_);
+  port_->set_step_observer([this](const world::World&) {
+    if (blocking_hook_) blocking_hook_();
+  });
+  cell::CellPerceptionConfig pc;
+  pc.seed = cfg_.seed;
+  perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
+  live_ = std::make_unique<LivePort>(*world_, *port_, hand_, in_blocking_);
+  session_ = std::make_unique<op::ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base());
+  steps_per_sample_ = std::max(1, static_cast<int>(std::lround(1.0 / (cfg_.sample_rate_hz * world_->dt()))));
+  scene_ = std::make_unique<cell::WorldScene>(*world_);
+
+  if (!cfg_.out_dir.empty()) {
+    std::filesystem::create_directories(cfg_.out_dir);
+    session::Header h;
+    h.rate_hz = cfg_.sample_rate_hz;
+    h.scenario = cfg_.scenario_name;
+    h.seed = cfg_.seed;
+    h.source = "trainee";
+    auto wr = session::SessionWriter::open(cfg_.out_dir + "/session.jsonl", h);
+    if (!wr) throw std::runtime_error(wr.error().message);
+    writer_ = std::make_unique<session::SessionWriter>(std::move(*wr));
+    feedback_out_.open(cfg_.out_dir + "/feedback.jsonl", std::ios::trunc);
+    if (!feedback_out_) throw std::runtime_error(cfg_.out_dir + "/feedback.jsonl: cannot open");
+  }
+  // The arm starts at the plan's home, gripper down, resting in guiding mode.
+  const Eigen::Vector3d home = plan_ ? plan_->home : cfg_.home;
+  if (auto q = op::guiding_posture(world_->robot_model(), world_->X_world_base(), home, cfg_.home_yaw)) world_->reset_arm(*q);
+  world_->arm_guiding();
+  target_ = target_prev_ = op::target_at(world_->X_world_tcp());
+}
+
+TrainSession::~TrainSession() = default;
+
+double TrainSession::time() const { return world_->time(); }
+double TrainSession::dt() const { return world_->dt(); }
+const std::vector<ersa::FeedbackEvent>& TrainSession::feedback() const { return session_->feedback(); }
+
+int TrainSession::connect() {
+  const int id = next_client_++;
+  last_seq_[id] = 0;
+  if (hand_client_ < 0) hand_client_ = id;
+  json hello = {{"type", "hello"},
+                {"client", id},
+                {"role", is_hand(id) ? "hand" : "viewer"},
+                {"scenario", scenario_.name},
+                {"dt", world_->dt()},
+                {"buttons", session::known_buttons()},
+                {"tutorial", tutorial_json()}};
+  send(id, hello);
+  outbox_.push_back({id, scene_message(), false});
+  program_changed();  // the diagram so far, to everyone
+  return id;
+}
+
+void TrainSession::disconnect(int client) {
+  last_seq_.erase(client);
+  if (client != hand_client_) return;
+  if (grabbed_) {
+    hand_.release();
+    grabbed_ = false;
+  }
+  hand_client_ = last_seq_.empty() ? -1 : last_seq_.begin()->first;
+  if (hand_client_ > 0) send(hand_client_, {{"type", "role"}, {"role", "hand"}});
+}
+
+void TrainSession::send(int client, const json& j) { outbox_.push_back({client, j.dump(), false}); }
+
+void TrainSession::drop(int client, const std::string& why) {
+  ++dropped_;
+  log_.push_back("client " + std::to_string(client) + ": dropped message: " + why);
+  send(client, {{"type", "dropped"}, {"reason", why}});
+}
+
+void TrainSession::receive(int client, std::string_view text) {
+  auto it = last_seq_.find(client);
+  if (it == last_seq_.end()) return;  // not connected
+  Parsed p = parse_client_message(text, it->second, cfg_.protocol);
+  if (!p.message) return drop(client, p.drop_reason);
+  const auto& m = *p.message;
+  // Only the hand guides and presses; a viewer may ping.
+  if (!is_hand(client) && !std::holds_alternative<Ping>(m.payload))
+    return drop(client, std::string("viewer may not send '") + std::string(type_name(m.payload)) + "' (another page has the hand)");
+  handle(client, m);
+}
+
+void TrainSession::handle(int client, const ClientMessage& m) {
+  applied_seq_ = m.seq;
+  if (const auto* g = std::get_if<Grab>(&m.payload)) {
+    const Eigen::Vector3d tcp = world_->X_world_tcp().translation();
+    const Eigen::Vector3d pt(g->point[0], g->point[1], g->point[2]);
+    if ((pt - tcp).norm() > cfg_.grab_radius_m) return drop(client, "grab: the point is not on the gripper");
+    grabbed_ = true;
+    hand_.release();
+    target_ = op::target_at(world_->X_world_tcp());
+    target_prev_ = target_;
+    grab_tcp_ = target_.p_world_tcp;
+    grab_yaw_ = target_.yaw;
+    offset_.setZero();
+    twist_ = 0;
+    if (tutorial_progress_.on_event("grab")) send(-1, {{"type", "tutorial"}, {"state", tutorial_json()}});
+  } else if (const auto* d = std::get_if<Drag>(&m.payload)) {
+    if (!grabbed_) return drop(client, "drag without a grab");
+    offset_ = Eigen::Vector3d(d->offset[0], d->offset[1], d->offset[2]);
+    twist_ = d->twist;
+  } else if (std::holds_alternative<Release>(m.payload)) {
+    grabbed_ = false;
+    hand_.release();
+  } else if (const auto* b = std::get_if<Button>(&m.payload)) {
+    press(b->button);
+  } else if (std::holds_alternative<HintRequest>(m.payload)) {
+    ++hints_;
+    const std::string h = hint_text();
+    if (writer_) {
+      session::Event ev;
+      ev.t = std::max(world_->time(), last_event_t_);
+      last_event_t_ = ev.t;
+      ev.kind = "hint";
+      ev.data = {{"answer", h}};
+      writer_->write(ev);
+    }
+    send(-1, {{"type", "hint"}, {"hints", hints_}, {"answer", h}});
+    write_outputs();
+  } else if (const auto* a = std::get_if<TutorialAction>(&m.payload)) {
+    if (a->action == "start") tutorial_progress_.start();
+    else if (a->action == "skip") tutorial_progress_.skip();
+    else tutorial_progress_.stop();
+    send(-1, {{"type", "tutorial"}, {"state", tutorial_json()}});
+  } else if (std::holds_alternative<ScoreRequest>(m.payload)) {
+    if (!score_fn_) return drop(client, "score: this server has no test schedule");
+    send(-1, {{"type", "scoring"}});
+    grabbed_ = false;
+    hand_.release();
+    last_result_ = score_fn_(session_->started() ? session_->programmer().program() : ersa::Program{}, hints_, undos_);
+    send(-1, {{"type", "score"}, {"result", last_result_}});
+    write_outputs();
+  } else if (const auto* p = std::get_if<Ping>(&m.payload)) {
+    send(client, {{"type", "pong"}, {"t", p->client_time}, {"sim_t", world_->time()}});
+  }
+}
+
+void TrainSession::press(const std::string& button) {
+  if (!session_->started()) on_sample();  // the programmer starts at the first sample
+  const double t = world_->time();
+  if (writer_) writer_->write(session::ButtonPress{t, button});
+  ++buttons_;
+  if (button == "UNDO") ++undos_;
+  if (button == "RUN") ++runs_;
+  // A person takes the hand off the gripper to press a button.
+  grabbed_ = false;
+  hand_.release();
+  for (auto& e : session_->on_button(button, t)) heard(e);
+  world_->arm_guiding();
+  target_ = target_prev_ = op::target_at(world_->X_world_tcp());
+  write_outputs();
+}
+
+void TrainSession::step() {
+  if (grabbed_) {
+    op::HandTarget raw;
+    raw.p_world_tcp = grab_tcp_ + offset_;
+    raw.yaw = grab_yaw_;
+    raw.twist = twist_;
+    // The mouse target arrives in jumps: a first-order low-pass makes the hand's feed-forward
+    // velocity finite; the reach limit (with the force cap) keeps a wild drag from yanking the arm.
+    const double a = world_->dt() / (cfg_.target_tau_s + world_->dt());
+    target_prev_ = target_;
+    target_.p_world_tcp += a * (raw.p_world_tcp - target_.p_world_tcp);
+    target_.yaw = raw.yaw;
+    target_.twist += a * (raw.twist - target_.twist);
+    const Eigen::Vector3d tcp = world_->X_world_tcp().translation();
+    const Eigen::Vector3d d = target_.p_world_tcp - tcp;
+    if (d.norm() > cfg_.max_reach_m) target_.p_world_tcp = tcp + d * (cfg_.max_reach_m / d.norm());
+    hand_.apply(*world_, target_, target_prev_);
+  }
+  world_->step();
+  if (++step_counter_ % steps_per_sample_ == 0) on_sample();
+}
+
+void TrainSession::on_sample() {
+  session::Sample s;
+  s.t = world_->time();
+  for (int i = 0; i < 7; ++i) s.q[i] = world_->q()[i];
+  s.gripper = world_->finger_opening();
+  if (writer_) writer_->write(s);
+  for (auto& e : session_->on_sample(s)) heard(e);
+}
+
+void TrainSession::heard(const ersa::FeedbackEvent& e) {
+  if (e.kind == ersa::FeedbackKind::Applied) {
+    if (e.code == "undo") {
+      if (!applied_steps_.empty()) applied_steps_.pop_back();
+    } else if (e.code != "variable") {
+      ++commands_applied_;
+      applied_steps_.push_back(commands_applied_);
+    }
+  }
+  if (e.kind == ersa::FeedbackKind::Gesture && e.data.value("verdict", "") == "gesture") ++gestures_recognized_;
+  if (writer_) {
+    session::Event ev;
+    ev.t = std::max(world_->time(), last_event_t_);
+    last_event_t_ = ev.t;
+    ev.kind = "feedback";
+    ev.data = {{"feedback", std::string(to_string(e.kind))}, {"code", e.code}, {"message", e.message}};
+    writer_->write(ev);
+  }
+  if (feedback_out_.is_open()) feedback_out_ << ersa::to_json(e).dump() << "\n" << std::flush;
+  log_.push_back(std::string(to_string(e.kind)) + " " + e.code + ": " + e.message);
+  send(-1, {{"type", "feedback"}, {"event", ersa::to_json(e)}});
+  if (tutorial_progress_.on_feedback(e)) send(-1, {{"type", "tutorial"}, {"state", tutorial_json()}});
+  if (e.kind == ersa::FeedbackKind::Applied || e.kind == ersa::FeedbackKind::Run) program_changed();
+}
+
+void TrainSession::program_changed() {
+  if (!session_->started()) {
+    send(-1, {{"type", "program"}, {"states", 0}, {"svg", ""}});
+    return;
+  }
+  const ersa::Program& p = session_->programmer().program();
+  const int cur = session_->programmer().current_state();
+  std::string dot = ersa::program_to_dot(p);
+  if (!cfg_.out_dir.empty()) {
+    (void)ersa::save_program_file(p, cfg_.out_dir + "/program.json");
+    std::ofstream(cfg_.out_dir + "/program.dot") << dot;
+  }
+  // The current state highlighted (the page's diagram only).
+  const auto close = dot.rfind('}');
+  if (close != std::string::npos && cur >= 0)
+    dot.insert(close, "  s" + std::to_string(cur) + " [style=filled, fillcolor=\"#ffd54f\"];\n");
+  std::string svg;
+  if (cfg_.diagram_svg) {
+    const std::string tmp = (cfg_.out_dir.empty() ? std::filesystem::temp_directory_path().string() : cfg_.out_dir) + "/.live.dot";
+    svg = run_dot_svg(dot, tmp);
+  }
+  const auto& spec = session_->programmer().spec();
+  send(-1, {{"type", "program"},
+            {"states", p.states().size()},
+            {"transitions", p.transitions().size()},
+            {"current", cur >= 0 && cur < int(spec.states.size()) ? spec.states[cur].name : ""},
+            {"svg", svg}});
+}
+
+std::string TrainSession::hint_text() {
+  if (!plan_) return "Ask the trainer: no teaching plan for this scenario.";
+  // The researcher's answer: the plan's next command after the ones applied so far (net of undos).
+  std::vector<const op::PlanStep*> steps;
+  for (const auto& c : plan_->cases)
+    for (const auto& s : c.steps)
+      if (s.action != op::Action::Guide) steps.push_back(&s);
+  const std::size_t k = applied_steps_.size();
+  if (k >= steps.size()) return "The program is complete: press RUN, then Score.";
+  const op::PlanStep& s = *steps[k];
+  std::ostringstream o;
+  o << "Next: " << op::to_string(s.action);
+  if (s.at) {
+    if (s.at->frame == op::PlaceRef::Frame::World)
+      o << " with the gripper at (" << s.at->xyz.x() << ", " << s.at->xyz.y() << ", " << s.at->xyz.z() << ") m";
+    else if (s.at->frame == op::PlaceRef::Frame::Object)
+      o << " with the gripper " << s.at->xyz.z() * 100 << " cm above the object's centre";
+    else
+      o << " with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->cross + 1 << " from the right";
+  }
+  if (!s.link_to.empty()) o << " back to the state '" << s.link_to << "' (circle where it was taught)";
+  if (!s.label.empty()) o << " [" << s.label << "]";
+  return o.str();
+}
+
+json TrainSession::tutorial_json() const {
+  if (!tutorial_) return nullptr;
+  json steps = json::array();
+  for (const auto& s : tutorial_->steps) steps.push_back({{"id", s.id}, {"title", s.title}, {"text", s.text}});
+  return {{"title", tutorial_->title},
+          {"active", tutorial_progress_.active()},
+          {"step", tutorial_progress_.step()},
+          {"passed", tutorial_progress_.passed()},
+          {"finished", tutorial_progress_.finished()},
+          {"steps", steps}};
+}
+
+std::string TrainSession::scene_message() const {
+  const auto& rs = scene_->scene();
+  json meshes = json::array();
+  for (const auto& m : rs.meshes()) {
+    json p = json::array(), n = json::array(), i = json::array();
+    for (const auto& v : m->positions)
+      for (int k = 0; k < 3; ++k) p.push_back(std::round(v[k] * 1e5) / 1e5);
+    for (const auto& v : m->normals)
+      for (int k = 0; k < 3; ++k) n.push_back(std::round(v[k] * 1e3) / 1e3);
+    for (auto idx : m->indices) i.push_back(idx);
+    meshes.push_back({{"p", p}, {"n", n}, {"i", i}});
+  }
+  return json{{"type", "scene"},
+              {"meshes", meshes},
+              {"static_count", scene_->static_drawable_count()},
+              {"robot_count", scene_->robot_drawable_count()}}
+      .dump();
+}
+
+std::string TrainSession::state_message(bool behind) {
+  scene_->update(*world_);
+  json d = json::array();
+  for (const auto& dr : scene_->scene().drawables) {
+    const Eigen::Vector3d& t = dr.X_world_drawable.translation();
+    const Eigen::Quaterniond q(dr.X_world_drawable.linear());
+    d.push_back({dr.mesh, r4(t.x()), r4(t.y()), r4(t.z()), r4(q.x()), r4(q.y()), r4(q.z()), r4(q.w()), r4(dr.scale.x()),
+                 r4(dr.scale.y()), r4(dr.scale.z()), r4(dr.rgba[0]), r4(dr.rgba[1]), r4(dr.rgba[2]), r4(dr.rgba[3])});
+  }
+  const Eigen::Isometry3d X = world_->X_world_tcp();
+  json q = json::array();
+  for (int i = 0; i < 7; ++i) q.push_back(r4(world_->q()[i]));
+  ++state_messages_;
+  return json{{"type", "state"},
+              {"t", r4(world_->time())},
+              {"seq", applied_seq_},
+              {"tcp", vec(X.translation())},
+              {"grip", vec(X * cfg_.hand.p_tcp_grip)},
+              {"q", q},
+              {"grabbed", grabbed_},
+              {"force", vec(hand_.last_force(), 10)},
+              {"target", vec(target_.p_world_tcp)},
+              {"behind", behind},
+              {"running", in_blocking_},
+              {"d", d}}
+      .dump();
+}
+
+void TrainSession::publish_due(bool behind) {
+  const double t = world_->time();
+  if (t - last_state_t_ >= 1.0 / cfg_.state_rate_hz - 1e-9) {
+    last_state_t_ = t;
+    outbox_.push_back({-1, state_message(behind), false});
+  }
+  if (cfg_.render_wrist && t - last_wrist_t_ >= 1.0 / cfg_.wrist_rate_hz - 1e-9) {
+    last_wrist_t_ = t;
+    publish_wrist();
+  }
+}
+
+void TrainSession::publish_wrist() {
+  try {
+    if (!renderer_) {
+      renderer_ = std::make_shared<render::Renderer>();
+      auto cams = cell::cell_cameras(world_->scenario(), world_->robot_model());
+      const auto* c = cell::find_camera(cams, "wrist");
+      if (!c) throw std::runtime_error("no wrist camera");
+      wrist_ = std::make_unique<cell::CellCamera>(*c);
+    }
+    scene_->update(*world_);
+    cell::CameraFrame frame;
+    cell::render_camera(*renderer_, *scene_, *wrist_, false, cfg_.seed, frame);
+    cv::Mat small;
+    cv::resize(frame.colour, small, cv::Size(cfg_.wrist_width, cfg_.wrist_height), 0, 0, cv::INTER_AREA);
+    std::vector<unsigned char> jpg;
+    cv::imencode(".jpg", small, jpg, {cv::IMWRITE_JPEG_QUALITY, 80});
+    outbox_.push_back({-1, std::string(jpg.begin(), jpg.end()), true});
+  } catch (const std::exception& e) {
+    log_.push_back(std::string("wrist camera off: ") + e.what());
+    cfg_.render_wrist = false;
+  }
+}
+
+std::vector<Outgoing> TrainSession::take_outbox() {
+  std::vector<Outgoing> out;
+  out.swap(outbox_);
+  return out;
+}
+
+json TrainSession::teach_json() const {
+  json j;
+  j["source"] = "trainee";
+  j["teach_time_s"] = world_->time();
+  j["hints"] = hints_;
+  j["undos"] = undos_;
+  j["buttons"] = buttons_;
+  j["runs"] = runs_;
+  j["commands_applied"] = commands_applied_;
+  j["gestures_recognized"] = gestures_recognized_;
+  j["messages_dropped"] = dropped_;
+  j["seed"] = cfg_.seed;
+  j["tutorial"] = {{"passed", tutorial_progress_.passed()}, {"finished", tutorial_progress_.finished()}};
+  if (session_->started()) {
+    j["states"] = session_->programmer().program().states().size();
+    j["transitions"] = session_->programmer().program().transitions().size();
+  }
+  return j;
+}
+
+void TrainSession::write_outputs() {
+  if (cfg_.out_dir.empty()) return;
+  auto atomic = [](const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    {
+      std::ofstream f(tmp, std::ios::trunc);
+      f << text;
+      if (!f) return;
+    }
+    std::filesystem::rename(tmp, path);
+  };
+  atomic(cfg_.out_dir + "/teach.json", teach_json().dump(2) + "\n");
+  if (!last_result_.is_null()) atomic(cfg_.out_dir + "/result.json", last_result_.dump(2) + "\n");
+}
+
+void TrainSession::finish() {
+  for (auto& e : session_->finish()) heard(e);
+  program_changed();
+  write_outputs();
+}
+
+}  // namespace ersa::train

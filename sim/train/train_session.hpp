@@ -1,0 +1,190 @@
+// The live training session (docs/training.md): a person's mouse takes the virtual operator's
+// place. The same World, guiding mode, hand (operator/hand.hpp), recognizer, programmer and
+// session pipeline (operator/programming_session.hpp) as `ersa teach`; the hand's target comes
+// from the page's drag messages instead of a plan. No sockets here: the server feeds text
+// messages in, calls step() paced to the wall clock and sends what take_outbox() returns, so the
+// logic is tested without a network.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ersa/program.hpp"
+#include "ersa/programmer.hpp"
+#include "operator/hand.hpp"
+#include "operator/plan.hpp"
+#include "train/protocol.hpp"
+#include "train/tutorial.hpp"
+#include "world/scenario.hpp"
+
+namespace world {
+class World;
+class CellRobotPort;
+}  // namespace world
+namespace ersa::session {
+class SessionWriter;
+}
+namespace ersa::cell {
+class CellPerception;
+class WorldScene;
+struct CellCamera;
+}  // namespace ersa::cell
+namespace ersa::render {
+class Renderer;
+}
+
+namespace ersa::op {
+class ProgrammingSession;
+class GuidingDriver;
+}  // namespace ersa::op
+
+namespace ersa::train {
+
+// The mouse hand: the virtual operator's spring-damper with a lower force cap (a wild drag must
+// not throw the arm around; 60 N still moves the guided arm briskly).
+op::HandConfig mouse_hand_config();
+
+struct TrainConfig {
+  std::uint64_t seed = 1;             // perception noise; the session header
+  std::string out_dir;                // empty: nothing is written
+  std::string scenario_name;          // for the session header (the scenario file as used)
+  double sample_rate_hz = 200.0;      // joint-state stream, as `ersa teach`
+  op::HandConfig hand = mouse_hand_config();
+  double target_tau_s = 0.03;         // low-pass of the mouse target (the page sends it in 16 ms jumps)
+  double max_reach_m = 0.12;          // the hand's target is kept this close to the grip point (with the force cap)
+  double state_rate_hz = 50.0;        // pose stream to the page (>= 30 Hz)
+  double wrist_rate_hz = 2.0;         // server-rendered wrist camera image
+  int wrist_width = 320, wrist_height = 240;
+  double grab_radius_m = 0.25;        // a press this far from the TCP grabs nothing (not the gripper)
+  bool render_wrist = true;           // off in unit tests without OSMesa
+  bool diagram_svg = true;            // run Graphviz `dot` for the page's diagram
+  ProtocolConfig protocol;
+  Eigen::Vector3d home{0.40, 0.0, 0.60};  // plan home: where the arm starts, gripper down
+  double home_yaw = M_PI;                 // the participant's heading (docs/operator.md)
+};
+
+struct Outgoing {
+  int client = -1;      // -1: every client
+  std::string data;
+  bool binary = false;  // wrist image (JPEG bytes)
+};
+
+// What "Score" does (cmd_train.cpp binds it to the study's cell run on the test schedule): the
+// result.json object for the program, with the hints asked so far.
+using ScoreFn = std::function<nlohmann::json(const ersa::Program& program, int hints, int undos)>;
+
+class TrainSession {
+ public:
+  // Throws std::runtime_error when the world cannot be built or the outputs not opened.
+  TrainSession(const world::Scenario& scenario, TrainConfig config, const op::Plan* plan = nullptr,
+               const Tutorial* tutorial = nullptr);
+  ~TrainSession();
+
+  // Connections. The first is the hand; later ones view only (a viewer becomes the hand when
+  // the hand leaves). Returns the client id.
+  int connect();
+  void disconnect(int client);
+  bool is_hand(int client) const { return client == hand_client_; }
+
+  // One text message from a client. Dropped messages are logged (log()) with the reason and
+  // answered with a "dropped" message to that client; the session goes on.
+  void receive(int client, std::string_view text);
+
+  // One physics step with the hand's wrench; a joint-state sample every sample period.
+  void step();
+  double time() const;
+  double dt() const;
+
+  // State/wrist messages when due (by simulated time); called by the server after its steps.
+  void publish_due(bool behind);
+  std::vector<Outgoing> take_outbox();
+
+  // Called after every physics step of a blocking robot motion (RUN, restore, gripper): the
+  // server paces it and sends the state, so the view follows the run.
+  void set_blocking_hook(std::function<void()> hook) { blocking_hook_ = std::move(hook); }
+  void set_score_fn(ScoreFn f) { score_fn_ = std::move(f); }
+  void start_tutorial() { tutorial_progress_.start(); }
+
+  // Ends the stream (a motion still running is plain guiding), writes the final outputs.
+  void finish();
+
+  // Introspection (tests, bench).
+  const world::World& world() const { return *world_; }
+  const op::ProgrammingSession& session() const { return *session_; }
+  const std::vector<ersa::FeedbackEvent>& feedback() const;
+  const std::vector<std::string>& log() const { return log_; }
+  bool grabbed() const { return grabbed_; }
+  const Eigen::Vector3d& hand_force() const { return hand_.last_force(); }
+  int hints() const { return hints_; }
+  std::int64_t state_messages() const { return state_messages_; }
+  std::int64_t last_applied_seq() const { return applied_seq_; }
+  const TutorialProgress& tutorial() const { return tutorial_progress_; }
+  std::string scene_message() const;   // meshes and drawables, sent once per connection
+  std::string state_message(bool behind);
+  nlohmann::json teach_json() const;
+
+ private:
+  void handle(int client, const ClientMessage& m);
+  void press(const std::string& button);
+  void on_sample();
+  void heard(const ersa::FeedbackEvent& e);
+  void program_changed();
+  void send(int client, const nlohmann::json& j);
+  void drop(int client, const std::string& why);
+  void write_outputs();
+  std::string hint_text();
+  nlohmann::json tutorial_json() const;
+  void publish_wrist();
+
+  world::Scenario scenario_;
+  TrainConfig cfg_;
+  const op::Plan* plan_;
+  const Tutorial* tutorial_;
+  std::unique_ptr<world::World> world_;
+  std::unique_ptr<world::CellRobotPort> port_;
+  std::unique_ptr<ersa::RobotPort> live_;
+  std::unique_ptr<cell::CellPerception> perception_;
+  std::unique_ptr<op::ProgrammingSession> session_;
+  std::unique_ptr<cell::WorldScene> scene_;
+  std::shared_ptr<render::Renderer> renderer_;
+  std::unique_ptr<cell::CellCamera> wrist_;
+  op::Hand hand_;
+  std::unique_ptr<session::SessionWriter> writer_;
+  std::ofstream feedback_out_;
+
+  std::map<int, std::int64_t> last_seq_;  // per client
+  int next_client_ = 1, hand_client_ = -1;
+  std::vector<Outgoing> outbox_;
+  std::vector<std::string> log_;
+  std::function<void()> blocking_hook_;
+  ScoreFn score_fn_;
+
+  bool grabbed_ = false;
+  Eigen::Vector3d grab_tcp_ = Eigen::Vector3d::Zero();
+  double grab_yaw_ = 0;
+  Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();  // latest from the page
+  double twist_ = 0;
+  op::HandTarget target_, target_prev_;  // filtered
+  int steps_per_sample_ = 5;
+  std::int64_t step_counter_ = 0;
+  double last_state_t_ = -1e9, last_wrist_t_ = -1e9;
+  std::int64_t applied_seq_ = 0, state_messages_ = 0;
+  double last_event_t_ = 0;
+  bool in_blocking_ = false;
+
+  int hints_ = 0, undos_ = 0, buttons_ = 0, commands_applied_ = 0, gestures_recognized_ = 0, runs_ = 0, dropped_ = 0;
+  std::vector<int> applied_steps_;  // net applied commands (hint index into the plan)
+  TutorialProgress tutorial_progress_;
+  nlohmann::json last_result_;
+};
+
+}  // namespace ersa::train

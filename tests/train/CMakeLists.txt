@@ -1,0 +1,20 @@
+# The training mode: session logic without sockets (unit tests), then the real server and page in
+# headless Chromium driven by Playwright (browser test; npm ci from the committed lockfile).
+add_executable(train_tests test_protocol.cpp test_pacer_tutorial.cpp test_train_session.cpp)
+target_link_libraries(train_tests PRIVATE ersa_train GTest::gtest_main)
+gtest_discover_tests(train_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT "LP_NUM_THREADS=1")
+
+find_program(ERSA_NPM npm)
+find_program(ERSA_NODE node)
+set(ERSA_CHROMIUM /usr/bin/chromium)
+set(_node_dir ${CMAKE_BINARY_DIR}/tests/train/node)
+add_test(NAME train_browser_npm_ci
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.sh ${CMAKE_CURRENT_SOURCE_DIR}/node ${_node_dir})
+set_tests_properties(train_browser_npm_ci PROPERTIES FIXTURES_SETUP train_node TIMEOUT 600)
+add_test(NAME train_browser
+         COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
+                 --ersa $<TARGET_FILE:ersa> --node-modules ${_node_dir}/node_modules --chromium ${ERSA_CHROMIUM}
+                 --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
+                 --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/initial_view.png
+                 --work ${CMAKE_BINARY_DIR}/tests/train/browser_out)
+set_tests_properties(train_browser PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1200 ENVIRONMENT "LP_NUM_THREADS=1")

@@ -1,0 +1,254 @@
+// End-to-end test of `ersa train` (docs/training.md): the real server and page in Debian's
+// headless chromium, driven by Playwright (playwright-core, pinned by node/package-lock.json).
+// A scripted trainee grabs the gripper with the mouse and makes gestures; the server's log must
+// show them recognized. Also: twist, circle, buttons by key and click, the tutorial's first
+// steps, a viewer page that cannot guide, junk messages dropped, a screenshot against a golden
+// image, and the written session replayed by `ersa program` into the same program.
+// Figures (input-to-motion latency, state messages/s) go to WORK/browser_figures.json.
+import { spawn, spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+
+const args = {};
+for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
+for (const k of ['ersa', 'node-modules', 'chromium', 'scenario', 'golden', 'work'])
+  if (!args[k]) { console.error(`browser_test: missing --${k}`); process.exit(2); }
+const require = createRequire(path.join(args['node-modules'], 'x.js'));
+const { chromium } = require('playwright-core');
+
+const work = args.work;
+fs.rmSync(work, { recursive: true, force: true });
+fs.mkdirSync(work, { recursive: true });
+const out = path.join(work, 'session');
+let failures = 0;
+function check(cond, what) {
+  console.log(`${cond ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!cond) failures++;
+}
+const sleep = ms => new Promise(r => setTimeout(r, ms));
+
+// ------------------------------------------------------------------ the server
+const serverLog = [];
+const server = spawn(args.ersa, ['train', args.scenario, '--port', '0', '--out', out, '--quit-after', '1500'],
+                     { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, LP_NUM_THREADS: '1' } });
+let url = null;
+const onLine = buf => {
+  for (const line of buf.toString().split('\n')) {
+    if (!line) continue;
+    serverLog.push(line);
+    const m = line.match(/open (http:\/\/[0-9.]+:\d+\/)/);
+    if (m) url = m[1];
+  }
+};
+server.stdout.on('data', onLine);
+server.stderr.on('data', onLine);
+const serverExit = new Promise(r => server.on('exit', (code, sig) => r({ code, sig })));
+for (let i = 0; i < 600 && !url; ++i) await sleep(100);
+if (!url) { console.error('browser_test: the server printed no URL:\n' + serverLog.join('\n')); server.kill('SIGKILL'); process.exit(1); }
+check(serverLog.some(l => l.includes('listening on 127.0.0.1') && l.includes('this machine only')), 'binds 127.0.0.1 by default and says so');
+const logHas = (s, from = 0) => serverLog.slice(from).some(l => l.includes(s));
+async function waitLog(s, ms, from = 0) {
+  for (let t = 0; t < ms; t += 50) { if (logHas(s, from)) return true; await sleep(50); }
+  return false;
+}
+
+// ------------------------------------------------------------------ the browser
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ersa-chromium-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: args.chromium,
+  headless: true,
+  viewport: { width: 1280, height: 800 },
+  deviceScaleFactor: 1,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+         '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+let exitCode = 1;
+try {
+  const page = context.pages()[0] || await context.newPage();
+  const pageErrors = [];
+  page.on('pageerror', e => pageErrors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.ersa && window.ersa.ready && window.ersa.stateCount > 5 && window.ersa.wristCount > 0,
+                             null, { timeout: 60000 });
+  check(await page.evaluate(() => window.ersa.role) === 'hand', 'the first page has the hand');
+  const E = expr => page.evaluate(expr);
+
+  // The view at rest, compared with the golden image (a mean colour difference and a count of
+  // strongly different pixels, so antialiasing and llvmpipe/swiftshader rounding pass).
+  await sleep(1500);
+  const shot = await page.locator('#view').screenshot();
+  fs.writeFileSync(path.join(work, 'initial_view.png'), shot);
+  if (process.env.ERSA_UPDATE_GOLDEN === '1') fs.copyFileSync(path.join(work, 'initial_view.png'), args.golden);
+  if (!fs.existsSync(args.golden)) {
+    check(false, `golden image ${args.golden} exists (ERSA_UPDATE_GOLDEN=1 writes it)`);
+  } else {
+    const diff = await page.evaluate(async ([a, b]) => {
+      const load = src => new Promise((res, rej) => { const i = new Image(); i.onload = () => res(i); i.onerror = rej; i.src = src; });
+      const [ia, ib] = await Promise.all([load(a), load(b)]);
+      if (ia.width !== ib.width || ia.height !== ib.height) return { size: false, w: ia.width, h: ia.height, gw: ib.width, gh: ib.height };
+      const px = img => { const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
+        const g = c.getContext('2d'); g.drawImage(img, 0, 0); return g.getImageData(0, 0, img.width, img.height).data; };
+      const da = px(ia), db = px(ib);
+      let sum = 0, strong = 0;
+      for (let k = 0; k < da.length; k += 4) {
+        const d = Math.max(Math.abs(da[k] - db[k]), Math.abs(da[k + 1] - db[k + 1]), Math.abs(da[k + 2] - db[k + 2]));
+        sum += d; if (d > 48) strong++;
+      }
+      const n = da.length / 4;
+      return { size: true, mean: sum / n, strong_fraction: strong / n };
+    }, ['data:image/png;base64,' + shot.toString('base64'), 'data:image/png;base64,' + fs.readFileSync(args.golden).toString('base64')]);
+    console.log('screenshot vs golden:', JSON.stringify(diff));
+    check(diff.size && diff.mean < 4.0 && diff.strong_fraction < 0.02, 'screenshot matches the golden image within tolerance');
+  }
+
+  // A second browser is a viewer, not a second hand.
+  const viewer = await context.newPage();
+  await viewer.goto(url);
+  await viewer.waitForFunction(() => window.ersa && window.ersa.ready, null, { timeout: 60000 });
+  check(await viewer.evaluate(() => window.ersa.role) === 'viewer', 'a second page is a viewer');
+  let mark = serverLog.length;
+  await viewer.click('#btn-VARIABLE');
+  check(await waitLog('viewer may not send', 5000, mark), 'a viewer pressing a button is refused (logged)');
+  await viewer.close();
+
+  // Junk on the socket: dropped with a logged reason, the session goes on.
+  mark = serverLog.length;
+  await E(() => window.ersa.sendRaw('{not json'));
+  await E(() => window.ersa.sendRaw(JSON.stringify({ type: 'drag', seq: 1, offset: [0, 0, 0] })));
+  await E(() => window.ersa.sendRaw('x'.repeat(20000)));
+  check(await waitLog('dropped message: malformed JSON', 5000, mark), 'malformed message dropped with a reason');
+  check(await waitLog('dropped message: out-of-order', 5000, mark), 'out-of-order message dropped with a reason');
+  check(await waitLog('dropped message: oversized', 5000, mark), 'oversized message dropped with a reason');
+
+  // ---------------------------------------------------------------- guiding helpers
+  async function grab() {
+    const s = await E(() => window.ersa.gripperScreen());
+    await page.mouse.move(s.x, s.y);
+    await page.mouse.down();
+    await sleep(50);
+    const g = await E(() => window.ersa.grabPoint());
+    if (!g) throw new Error('the press did not grab the gripper');
+    return g;
+  }
+  // The hand's point through world positions (horizontal drags land exactly on them; with
+  // Shift, the vertical component), one mouse event per 16 ms.
+  async function moveThrough(points, ms) {
+    const n = points.length;
+    for (let k = 0; k < n; ++k) {
+      const s = await page.evaluate(p => window.ersa.screenOf(p), points[k]);
+      await page.mouse.move(s.x, s.y);
+      await sleep(Math.max(1, ms / n));
+    }
+  }
+  const line = (a, b, n) => Array.from({ length: n }, (_, k) => a.map((v, i) => v + (b[i] - v) * (k + 1) / n));
+  async function release() { await page.mouse.up(); await sleep(300); }
+  const fb = () => E(() => window.ersa.feedback.map(f => `${f.kind}:${f.code}:${f.data && f.data.verdict || ''}`));
+  async function waitFeedback(s, ms) {
+    for (let t = 0; t < ms; t += 100) { if ((await fb()).includes(s)) return true; await sleep(100); }
+    return false;
+  }
+
+  // ---------------------------------------------------------------- tutorial + pin down
+  await page.click('#tutorial-start');
+  await page.waitForFunction(() => window.ersa.tutorial && window.ersa.tutorial.active, null, { timeout: 5000 });
+  check(await E(() => window.ersa.tutorial.step) === 0, 'the tutorial starts at its first step');
+  mark = serverLog.length;
+  let g = await grab();
+  await sleep(1000);                                   // standstill
+  await page.keyboard.down('Shift');
+  const down = [g[0], g[1], g[2] - 0.045];
+  await moveThrough(line(g, down, 22), 350);
+  await moveThrough(line(down, g, 22), 350);
+  await sleep(1300);                                   // standstill
+  await page.keyboard.up('Shift');
+  await release();
+  check(await waitLog('gesture pin_down: gesture: pin down', 5000, mark), "the server's log shows a recognized pin_down");
+  check(await waitFeedback('applied:absolute_move:', 3000), 'the page shows the absolute move applied');
+  const tut = await E(() => window.ersa.tutorial);
+  check(tut.passed >= 2 && tut.step >= 2, `the tutorial's first steps passed (grab, pin down): passed ${tut.passed}`);
+  const lat = await E(() => window.ersa.latencies.slice());
+  check(lat.length >= 1, `input-to-motion latency measured (${lat.map(x => x.toFixed(0)).join(', ')} ms)`);
+
+  // ---------------------------------------------------------------- twist clockwise (save)
+  mark = serverLog.length;
+  g = await grab();
+  await moveThrough(line(g, [g[0] + 0.05, g[1], g[2]], 20), 500);
+  await sleep(1000);
+  for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, 100); await sleep(60); }
+  for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, -100); await sleep(60); }
+  await sleep(1300);
+  await release();
+  check(await waitLog('gesture twist_cw: gesture: twist', 5000, mark), "the server's log shows a recognized twist_cw");
+  check(await waitFeedback('applied:save:', 3000), 'the twist saved a pose');
+
+  // ---------------------------------------------------------------- buttons by key and by click
+  await page.keyboard.press('4');
+  check(await waitFeedback('applied:variable:', 3000), 'key 4 pressed VARIABLE');
+  await page.click('#btn-UNDO');
+  check(await waitFeedback('applied:undo:', 3000), 'the UNDO button undid the last command');
+  await page.keyboard.press('7');
+  await page.waitForFunction(() => window.ersa.hint, null, { timeout: 5000 });
+  check((await E(() => window.ersa.hint.answer)).length > 0, 'Ask for a hint shows the researcher\'s answer');
+
+  // ---------------------------------------------------------------- circle (link)
+  mark = serverLog.length;
+  g = await grab();
+  await sleep(1000);
+  const r = 0.055, c = [g[0] - r, g[1], g[2]];
+  const circle = Array.from({ length: 70 }, (_, k) => { const a = 2 * Math.PI * 1.08 * (k + 1) / 70; return [c[0] + r * Math.cos(a), c[1] + r * Math.sin(a), c[2]]; });
+  await moveThrough(circle, 2600);
+  await sleep(1300);
+  await release();
+  check(await waitLog('gesture circle: gesture: circle', 6000, mark), "the server's log shows a recognized circle");
+
+  const figures = {
+    latency_ms: lat, latency_median_ms: lat.slice().sort((a, b) => a - b)[Math.floor(lat.length / 2)],
+    state_messages: await E(() => window.ersa.stateCount),
+  };
+  const all = await E(() => window.ersa.latencies.slice());
+  figures.latency_ms = all;
+  figures.latency_median_ms = all.slice().sort((a, b) => a - b)[Math.floor(all.length / 2)];
+  figures.latency_max_ms = Math.max(...all);
+  fs.writeFileSync(path.join(work, 'browser_figures.json'), JSON.stringify(figures, null, 2) + '\n');
+  console.log('figures:', JSON.stringify(figures));
+  await page.screenshot({ path: path.join(work, 'after_gestures.png') });
+  check(pageErrors.length === 0, 'no errors in the page' + (pageErrors.length ? ': ' + pageErrors.join('; ') : ''));
+  exitCode = 0;
+} catch (e) {
+  console.error('browser_test: ' + (e && e.stack || e));
+  failures++;
+} finally {
+  await context.close().catch(() => {});
+  fs.rmSync(profile, { recursive: true, force: true });
+  server.kill('SIGINT');
+}
+const ex = await Promise.race([serverExit, sleep(30000).then(() => null)]);
+if (!ex) server.kill('SIGKILL');
+check(ex && ex.code === 0, 'the server ends cleanly on Ctrl-C');
+fs.writeFileSync(path.join(work, 'server.log'), serverLog.join('\n') + '\n');
+
+// ------------------------------------------------------------------ the outputs; the replay
+for (const f of ['session.jsonl', 'program.json', 'program.dot', 'feedback.jsonl', 'teach.json', 'scenario.yaml'])
+  check(fs.existsSync(path.join(out, f)), `${f} written`);
+const header = JSON.parse(fs.readFileSync(path.join(out, 'session.jsonl'), 'utf8').split('\n')[0]);
+check(header.source === 'trainee', 'session header source is trainee');
+const rep = spawnSync(args.ersa, ['program', path.join(out, 'session.jsonl'), '--scenario', path.join(out, 'scenario.yaml'),
+                                  '--out', path.join(work, 'replay')], { encoding: 'utf8', env: { ...process.env, LP_NUM_THREADS: '1' } });
+check(rep.status === 0, 'ersa program replays the session' + (rep.status ? ': ' + rep.stderr : ''));
+if (rep.status === 0) {
+  const a = JSON.parse(fs.readFileSync(path.join(out, 'program.json'), 'utf8'));
+  const b = JSON.parse(fs.readFileSync(path.join(work, 'replay', 'program.json'), 'utf8'));
+  const same = (x, y) => {
+    if (typeof x === 'number' && typeof y === 'number') return Math.abs(x - y) <= 1e-6;
+    if (Array.isArray(x)) return Array.isArray(y) && x.length === y.length && x.every((v, i) => same(v, y[i]));
+    if (x && typeof x === 'object') return y && typeof y === 'object' && Object.keys(x).length === Object.keys(y).length &&
+      Object.keys(x).every(k => same(x[k], y[k]));
+    return x === y;
+  };
+  check(a.transitions.length >= 2, `the live program has ${a.transitions.length} transitions`);
+  check(same(a, b), 'the replayed session gives the same program');
+}
+console.log(failures ? `browser_test: ${failures} check(s) failed` : 'browser_test: all checks passed');
+process.exit(failures || exitCode ? 1 : 0);

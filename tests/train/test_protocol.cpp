@@ -1,0 +1,62 @@
+// The page's messages: what is accepted, and every kind of junk dropped with a reason.
+#include <gtest/gtest.h>
+
+#include "train/protocol.hpp"
+
+namespace ersa::train {
+namespace {
+
+TEST(TrainProtocol, AcceptsEachTypeAndAdvancesTheSequence) {
+  std::int64_t last = 0;
+  auto p = parse_client_message(R"({"type":"grab","seq":1,"point":[0.4,0.0,0.5]})", last);
+  ASSERT_TRUE(p.message) << p.drop_reason;
+  EXPECT_EQ(last, 1);
+  EXPECT_DOUBLE_EQ(std::get<Grab>(p.message->payload).point[2], 0.5);
+  p = parse_client_message(R"({"type":"drag","seq":2,"offset":[0,0,-0.03],"twist":0.2})", last);
+  ASSERT_TRUE(p.message) << p.drop_reason;
+  EXPECT_DOUBLE_EQ(std::get<Drag>(p.message->payload).offset[2], -0.03);
+  EXPECT_DOUBLE_EQ(std::get<Drag>(p.message->payload).twist, 0.2);
+  for (const char* m : {R"({"type":"release","seq":3})", R"({"type":"button","seq":4,"button":"VARIABLE"})",
+                        R"({"type":"hint","seq":5})", R"({"type":"tutorial","seq":6,"action":"start"})",
+                        R"({"type":"score","seq":7})", R"({"type":"ping","seq":8,"t":12.5})"}) {
+    auto q = parse_client_message(m, last);
+    EXPECT_TRUE(q.message) << m << ": " << q.drop_reason;
+  }
+  EXPECT_EQ(last, 8);
+}
+
+TEST(TrainProtocol, DropsJunkWithAReasonAndKeepsTheSequence) {
+  std::int64_t last = 10;
+  struct Case {
+    std::string text, reason_part;
+  };
+  const std::vector<Case> cases = {
+      {"{not json", "malformed JSON"},
+      {"[1,2,3]", "not a JSON object"},
+      {R"({"seq":11})", "'type'"},
+      {R"({"type":"drag","offset":[0,0,0]})", "'seq'"},
+      {R"({"type":"drag","seq":5,"offset":[0,0,0]})", "out-of-order"},
+      {R"({"type":"drag","seq":10,"offset":[0,0,0]})", "out-of-order"},
+      {R"({"type":"drag","seq":11,"offset":[0,0]})", "offset"},
+      {R"({"type":"drag","seq":11,"offset":[0,"x",0]})", "offset"},
+      {R"({"type":"drag","seq":11,"offset":[0,0,50]})", "too large"},
+      {R"({"type":"drag","seq":11,"offset":[0,0,0],"twist":9})", "twist"},
+      {R"({"type":"grab","seq":11,"point":[0,0,1e300]})", "point"},
+      {R"({"type":"button","seq":11,"button":"LAUNCH"})", "unknown button"},
+      {R"({"type":"tutorial","seq":11,"action":"jump"})", "unknown action"},
+      {R"({"type":"teleport","seq":11})", "unknown message type"},
+      {std::string(5000, ' '), "oversized"},
+  };
+  for (const auto& c : cases) {
+    auto p = parse_client_message(c.text, last);
+    EXPECT_FALSE(p.message) << c.text.substr(0, 60);
+    EXPECT_NE(p.drop_reason.find(c.reason_part), std::string::npos) << c.text.substr(0, 60) << " -> " << p.drop_reason;
+    EXPECT_EQ(last, 10) << "a dropped message must not move the sequence";
+  }
+  auto ok = parse_client_message(R"({"type":"release","seq":11})", last);
+  EXPECT_TRUE(ok.message);
+  EXPECT_EQ(last, 11);
+}
+
+}  // namespace
+}  // namespace ersa::train

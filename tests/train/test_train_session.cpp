@@ -1,0 +1,230 @@
+// The training session without a socket: messages in as the page sends them, physics stepped as
+// the server would (as fast as possible here), what the page would receive out. The mouse hand
+// moves the arm; gestures made through drag messages are recognized by the same recognizer as
+// `ersa teach`; the written session.jsonl replays (`ersa program`) into the same program.
+#include "ersa_source_dir.hpp"
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "ersa/program_json.hpp"
+#include "ersa/session_log.hpp"
+#include "operator/program_compare.hpp"
+#include "operator/replay.hpp"
+#include "train/train_session.hpp"
+#include "world/scenario_yaml.hpp"
+#include "world/world.hpp"
+
+namespace ersa::train {
+namespace {
+
+using nlohmann::json;
+
+world::Scenario study() {
+  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  if (!s) throw std::runtime_error(s.error().message);
+  return *s;
+}
+
+TrainConfig test_config(const std::string& out = "") {
+  TrainConfig c;
+  c.out_dir = out;
+  c.render_wrist = false;
+  c.diagram_svg = false;
+  return c;
+}
+
+// A page: sends messages with increasing seq, steps the session like the server's loop.
+struct Page {
+  TrainSession& s;
+  int client;
+  std::int64_t seq = 0;
+  std::vector<json> got;
+  Page(TrainSession& session) : s(session), client(session.connect()) {}
+  void send(json j) {
+    j["seq"] = ++seq;
+    s.receive(client, j.dump());
+  }
+  void run(double seconds) {
+    const int n = static_cast<int>(std::lround(seconds / s.dt()));
+    for (int i = 0; i < n; ++i) s.step();
+    collect();
+  }
+  void collect() {
+    for (auto& o : s.take_outbox())
+      if (!o.binary && (o.client < 0 || o.client == client)) got.push_back(json::parse(o.data));
+  }
+  // The hand's offset moves linearly to `to` over `seconds`, as mouse events every 16 ms.
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  double twist = 0;
+  void drag_to(const Eigen::Vector3d& to, double to_twist, double seconds) {
+    const int n = std::max(1, static_cast<int>(seconds / 0.016));
+    const Eigen::Vector3d from = offset;
+    const double tw0 = twist;
+    for (int k = 1; k <= n; ++k) {
+      const double u = double(k) / n;
+      offset = from + u * (to - from);
+      twist = tw0 + u * (to_twist - tw0);
+      send({{"type", "drag"}, {"offset", {offset.x(), offset.y(), offset.z()}}, {"twist", twist}});
+      run(0.016);
+    }
+  }
+  void grab() {
+    const Eigen::Vector3d p = s.world().X_world_tcp().translation() + Eigen::Vector3d(0, 0, 0.06);
+    send({{"type", "grab"}, {"point", {p.x(), p.y(), p.z()}}});
+    offset.setZero();
+    twist = 0;
+  }
+  int count(const std::string& type, const std::string& code = "") const {
+    int n = 0;
+    for (const auto& j : got)
+      if (j["type"] == type && (code.empty() || (j.contains("event") && j["event"]["code"] == code) ||
+                                (j.contains("reason") && j["reason"].get<std::string>().find(code) != std::string::npos)))
+        ++n;
+    return n;
+  }
+  int recognized(const std::string& gesture) const {
+    int n = 0;
+    for (const auto& j : got)
+      if (j["type"] == "feedback" && j["event"]["kind"] == "gesture" && j["event"]["code"] == gesture &&
+          j["event"]["data"]["verdict"] == "gesture")
+        ++n;
+    return n;
+  }
+};
+
+TEST(TrainSession, FirstPageIsTheHandOthersViewAndJunkIsDroppedWithAReason) {
+  TrainSession s(study(), test_config());
+  Page hand(s), viewer(s);
+  hand.collect();
+  viewer.collect();
+  EXPECT_TRUE(s.is_hand(hand.client));
+  EXPECT_FALSE(s.is_hand(viewer.client));
+  ASSERT_GE(hand.got.size(), 2u);
+  EXPECT_EQ(hand.got[0]["type"], "hello");
+  EXPECT_EQ(hand.got[0]["role"], "hand");
+  EXPECT_EQ(hand.got[1]["type"], "scene");
+  EXPECT_GT(hand.got[1]["meshes"].size(), 4u);
+  EXPECT_EQ(viewer.got[0]["role"], "viewer");
+
+  viewer.send({{"type", "button"}, {"button", "VARIABLE"}});
+  s.receive(hand.client, "{oops");
+  s.receive(hand.client, std::string(100000, 'x'));
+  hand.send({{"type", "drag"}, {"offset", {0, 0, 0}}});  // no grab
+  s.receive(hand.client, R"({"type":"release","seq":1})");  // seq already used
+  hand.run(0.05);
+  viewer.collect();
+  EXPECT_EQ(viewer.count("dropped", "viewer"), 1);
+  EXPECT_EQ(hand.count("dropped", "malformed"), 1);
+  EXPECT_EQ(hand.count("dropped", "oversized"), 1);
+  EXPECT_EQ(hand.count("dropped", "without a grab"), 1);
+  EXPECT_EQ(hand.count("dropped", "out-of-order"), 1);
+  EXPECT_EQ(s.log().size(), 5u);
+  EXPECT_GE(hand.count("state"), 2);  // the session goes on
+  // The hand leaves: the viewer becomes the hand.
+  s.disconnect(hand.client);
+  EXPECT_TRUE(s.is_hand(viewer.client));
+}
+
+TEST(TrainSession, DraggingMovesTheArmWithinTheForceCap) {
+  TrainSession s(study(), test_config());
+  Page page(s);
+  page.run(0.5);
+  const Eigen::Vector3d p0 = s.world().X_world_tcp().translation();
+  page.grab();
+  double f_max = 0;
+  page.drag_to({0.0, 0.10, 0.0}, 0.0, 0.8);
+  for (int i = 0; i < 50; ++i) {
+    page.run(0.02);
+    f_max = std::max(f_max, s.hand_force().norm());
+  }
+  const Eigen::Vector3d p1 = s.world().X_world_tcp().translation();
+  EXPECT_NEAR(p1.y() - p0.y(), 0.10, 0.02) << "the arm follows the hand sideways";
+  EXPECT_NEAR(p1.z(), p0.z(), 0.02) << "and stays at its height";
+  EXPECT_LE(f_max, mouse_hand_config().max_force + 1e-9);
+  // A wild drag (the whole cell away in one event) is capped: no explosion, the arm stays on the table.
+  page.send({{"type", "drag"}, {"offset", {0.0, -0.9, 0.0}}, {"twist", 0}});
+  for (int i = 0; i < 25; ++i) {
+    page.run(0.02);
+    EXPECT_LE(s.hand_force().norm(), mouse_hand_config().max_force + 1e-9);
+  }
+  const Eigen::Vector3d p2 = s.world().X_world_tcp().translation();
+  EXPECT_TRUE(p2.allFinite());
+  EXPECT_GT(p2.z(), 0.05);
+  page.send({{"type", "release"}});
+  page.run(1.0);
+  const Eigen::Vector3d p3 = s.world().X_world_tcp().translation();
+  page.run(1.0);
+  EXPECT_LT((s.world().X_world_tcp().translation() - p3).norm(), 0.01) << "released, the arm rests";
+}
+
+TEST(TrainSession, GesturesThroughDragMessagesAreRecognizedAndTheSessionReplaysToTheSameProgram) {
+  const std::string out = (std::filesystem::current_path() / "train_session_out").string();
+  std::filesystem::remove_all(out);
+  const world::Scenario sc = study();
+  Tutorial tut;
+  tut.steps.push_back({"g", "G", "t", "", "", "grab"});
+  tut.steps.push_back({"p", "P", "t", "gesture", "pin_down", ""});
+  {
+    TrainSession s(sc, test_config(out), nullptr, &tut);
+    s.start_tutorial();
+    Page page(s);
+    page.run(0.5);
+    // Pin down: still, down 4 cm and back up, still.
+    page.grab();
+    page.run(1.0);
+    page.drag_to({0, 0, -0.04}, 0, 0.35);
+    page.drag_to({0, 0, 0.0}, 0, 0.35);
+    page.run(1.2);
+    page.send({{"type", "release"}});
+    page.run(0.5);
+    EXPECT_EQ(page.recognized("pin_down"), 1) << "log:\n" << [&] { std::string a; for (auto& l : s.log()) a += l + "\n"; return a; }();
+    EXPECT_EQ(page.count("feedback", "absolute_move"), 1);
+    EXPECT_TRUE(s.tutorial().finished()) << "grab, then pin down passed the two steps";
+    // Twist clockwise and back (save), after moving sideways.
+    page.grab();
+    page.drag_to({0.06, 0.0, 0}, 0, 0.6);
+    page.run(1.0);
+    page.drag_to({0.06, 0.0, 0}, 0.6, 0.4);
+    page.drag_to({0.06, 0.0, 0}, 0.0, 0.4);
+    page.run(1.2);
+    page.send({{"type", "release"}});
+    page.run(0.5);
+    EXPECT_EQ(page.recognized("twist_cw"), 1);
+    EXPECT_EQ(page.count("feedback", "save"), 1);
+    page.send({{"type", "button"}, {"button", "VARIABLE"}});
+    page.run(0.5);
+    EXPECT_EQ(page.count("feedback", "variable"), 1);
+    page.send({{"type", "hint"}});
+    page.collect();
+    EXPECT_EQ(s.hints(), 1);
+    s.finish();
+    EXPECT_EQ(s.session().programmer().program().transitions().size(), 2u);
+  }
+  // Everything written, the session header says trainee, the replay rebuilds the same program.
+  for (const char* f : {"session.jsonl", "program.json", "program.dot", "feedback.jsonl", "teach.json"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  auto log = session::read_session_file(out + "/session.jsonl");
+  ASSERT_TRUE(log) << log.error().message;
+  EXPECT_EQ(log->header.source, "trainee");
+  auto live = ersa::load_program_file(out + "/program.json");
+  ASSERT_TRUE(live) << live.error().message;
+  auto replayed = op::replay_session(*log, sc);
+  ASSERT_TRUE(replayed) << replayed.error().message;
+  op::CompareTolerance tol;
+  tol.position_m = 1e-6;
+  tol.angle_rad = 1e-6;
+  const auto c = op::compare_programs(replayed->program, *live, tol);
+  EXPECT_TRUE(c.same_structure);
+  EXPECT_TRUE(c.poses_within_tolerance) << c.max_position_error_m;
+  std::ifstream tj(out + "/teach.json");
+  const json teach = json::parse(tj);
+  EXPECT_EQ(teach["hints"], 1);
+  EXPECT_EQ(teach["source"], "trainee");
+  EXPECT_GE(teach["gestures_recognized"].get<int>(), 2);
+}
+
+}  // namespace
+}  // namespace ersa::train

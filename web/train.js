@@ -1,0 +1,328 @@
+// The training page (docs/training.md): draws the cell from the server's streamed poses, turns
+// mouse drags on the gripper into the hand's target, sends buttons, shows feedback, the program
+// diagram, the tutorial, hints and the score. All physics and programming happen on the server.
+'use strict';
+(function () {
+  const BUTTONS = [
+    { name: 'OBJECT', icon: '◎', key: '1' },
+    { name: 'GRIPPER', icon: '⊐⊏', key: '2' },
+    { name: 'BRANCH', icon: '⑂', key: '3' },
+    { name: 'VARIABLE', icon: 'x₁', key: '4' },
+    { name: 'UNDO', icon: '↶', key: '5' },
+    { name: 'RUN', icon: '▶', key: '6' },
+    { name: 'HINT', icon: '?', key: '7', label: 'Ask for a hint' },
+    { name: 'SCORE', icon: '★', key: '8', label: 'Score' },
+  ];
+  const TWIST_PER_WHEEL = 0.0015;  // rad per wheel delta unit (one notch = 100 -> 0.15 rad)
+  const TWIST_PER_KEY = 0.12;      // rad per Q/E press
+  const TWIST_MAX = 1.5;
+  const GRAB_RADIUS = 0.2;         // m from the TCP: a press farther away is not on the gripper
+
+  // ---------------------------------------------------------------- state shared with tests
+  const E = window.ersa = {
+    ready: false, role: null, state: null, feedback: [], log: [], tutorial: null, program: null,
+    score: null, hint: null, latencies: [], stateCount: 0, wristCount: 0, grabbed: false,
+  };
+
+  // ---------------------------------------------------------------- three.js view
+  const view = document.getElementById('view');
+  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setClearColor(0xb8c4d0);
+  view.insertBefore(renderer.domElement, view.firstChild);
+  const scene = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.02, 20);
+  camera.up.set(0, 0, 1);
+  camera.position.set(1.75, 0.55, 1.05);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 0.75));
+  const sun = new THREE.DirectionalLight(0xffffff, 0.6);
+  sun.position.set(1.5, 1.0, 2.5);
+  scene.add(sun);
+  const marker = new THREE.Mesh(new THREE.SphereGeometry(0.008, 12, 8), new THREE.MeshBasicMaterial({ color: 0xff3030 }));
+  marker.visible = false;
+  scene.add(marker);
+
+  let geometries = [], objects = [], staticCount = 0, robotCount = 0;
+  function buildMeshes(msg) {
+    geometries = msg.meshes.map(m => {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(m.p, 3));
+      g.setAttribute('normal', new THREE.Float32BufferAttribute(m.n, 3));
+      g.setIndex(m.i);
+      return g;
+    });
+    staticCount = msg.static_count;
+    robotCount = msg.robot_count;
+  }
+  function applyDrawables(d) {
+    for (let k = 0; k < d.length; ++k) {
+      const e = d[k];
+      let o = objects[k];
+      if (!o || o.userData.mesh !== e[0]) {
+        if (o) scene.remove(o);
+        const mat = new THREE.MeshLambertMaterial({ color: new THREE.Color(e[11], e[12], e[13]) });
+        if (e[14] < 1) { mat.transparent = true; mat.opacity = e[14]; }
+        o = new THREE.Mesh(geometries[e[0]], mat);
+        o.userData.mesh = e[0];
+        o.userData.robot = k >= staticCount && k < staticCount + robotCount;
+        objects[k] = o;
+        scene.add(o);
+      }
+      o.position.set(e[1], e[2], e[3]);
+      o.quaternion.set(e[4], e[5], e[6], e[7]);
+      o.scale.set(e[8], e[9], e[10]);
+      o.material.color.setRGB(e[11], e[12], e[13]);
+    }
+    for (let k = d.length; k < objects.length; ++k) if (objects[k]) scene.remove(objects[k]);
+    objects.length = d.length;
+  }
+
+  function resize() {
+    const w = view.clientWidth, h = view.clientHeight;
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  }
+  window.addEventListener('resize', resize);
+
+  // ---------------------------------------------------------------- connection
+  let ws = null, seq = 0;
+  function send(obj) {
+    if (!ws || ws.readyState !== 1) return false;
+    obj.seq = ++seq;
+    ws.send(JSON.stringify(obj));
+    return true;
+  }
+  E.sendRaw = text => ws && ws.send(text);  // tests: malformed input
+  E.send = send;
+
+  function connect() {
+    ws = new WebSocket((location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws');
+    ws.binaryType = 'blob';
+    ws.onmessage = ev => {
+      if (typeof ev.data !== 'string') return showWrist(ev.data);
+      const m = JSON.parse(ev.data);
+      const h = HANDLERS[m.type];
+      if (h) h(m);
+    };
+    ws.onclose = () => { setStatus('disconnected from the server'); E.ready = false; };
+  }
+
+  let wristUrl = null;
+  function showWrist(blob) {
+    if (wristUrl) URL.revokeObjectURL(wristUrl);
+    wristUrl = URL.createObjectURL(blob);
+    document.getElementById('wrist').src = wristUrl;
+    E.wristCount++;
+  }
+
+  const statusEl = document.getElementById('status');
+  function setStatus(s) { statusEl.textContent = s; }
+
+  // Latency: from the first mouse event that moves a still hand to the first state showing the TCP moved.
+  let pendingMotion = null;  // {t0, tcp}
+
+  const HANDLERS = {
+    hello(m) { E.role = m.role; E.scenario = m.scenario; showTutorial(m.tutorial); },
+    role(m) { E.role = m.role; },
+    scene(m) { buildMeshes(m); },
+    state(m) {
+      E.state = m;
+      E.stateCount++;
+      applyDrawables(m.d);
+      if (pendingMotion) {
+        const d = Math.hypot(m.tcp[0] - pendingMotion.tcp[0], m.tcp[1] - pendingMotion.tcp[1], m.tcp[2] - pendingMotion.tcp[2]);
+        if (d > 0.0005) { E.latencies.push(performance.now() - pendingMotion.t0); pendingMotion = null; }
+      }
+      const warn = document.getElementById('warn');
+      if (m.behind) { warn.style.display = 'block'; warn.textContent = 'the simulation cannot keep up with real time'; }
+      else if (m.running) { warn.style.display = 'block'; warn.textContent = 'the robot is moving by itself'; }
+      else warn.style.display = 'none';
+      setStatus(`t = ${m.t.toFixed(1)} s · ${E.role === 'hand' ? 'you guide the arm' : 'viewer only (another page has the hand)'}` +
+                (m.grabbed ? ` · hand force ${Math.hypot(...m.force).toFixed(0)} N` : ''));
+      E.ready = true;
+    },
+    feedback(m) { addFeedback(m.event.kind, m.event.code, m.event.message); E.feedback.push(m.event); },
+    dropped(m) { addFeedback('log', 'dropped', 'message dropped: ' + m.reason); E.log.push(m.reason); },
+    program(m) {
+      E.program = m;
+      document.getElementById('diagram').innerHTML = m.svg || '';
+      document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions, current: ${m.current}` : '';
+    },
+    tutorial(m) { showTutorial(m.state); },
+    hint(m) { E.hint = m; document.getElementById('hint').textContent = `Hint ${m.hints}: ${m.answer}`; },
+    scoring() { document.getElementById('score').textContent = 'running the program on the test schedule…'; },
+    score(m) { E.score = m.result; showScore(m.result); },
+    pong(m) { E.rtt = performance.now() - m.t; },
+  };
+
+  function addFeedback(kind, code, message) {
+    const li = document.createElement('li');
+    li.className = kind;
+    li.textContent = `${kind}: ${message}`;
+    const ol = document.getElementById('feedback');
+    ol.appendChild(li);
+    ol.scrollTop = ol.scrollHeight;
+  }
+
+  function showTutorial(t) {
+    E.tutorial = t;
+    const el = document.getElementById('tutorial');
+    if (!t) { el.textContent = 'no tutorial'; return; }
+    if (t.finished) { el.innerHTML = '<span class="done">Tutorial complete: now teach the task (dip or place).</span>'; return; }
+    if (!t.active) { el.innerHTML = `<em>${t.title}: press start (${t.steps.length} steps).</em>`; return; }
+    const s = t.steps[t.step];
+    el.innerHTML = '';
+    const h = document.createElement('b');
+    h.textContent = `Step ${t.step + 1}/${t.steps.length}: ${s.title}`;
+    const p = document.createElement('div');
+    p.textContent = s.text;
+    el.append(h, p);
+    if (t.passed > 0) { const d = document.createElement('div'); d.className = 'done'; d.textContent = `${t.passed} passed`; el.append(d); }
+  }
+
+  function showScore(r) {
+    const el = document.getElementById('score');
+    if (r.error) { el.textContent = 'score failed: ' + r.error; return; }
+    const rows = (r.objects || []).map(o => `<tr><td>${o.index ?? ''}</td><td>${o.class ?? ''}</td><td>${o.outcome ?? ''}</td></tr>`).join('');
+    el.innerHTML = `<div>PAC-U-style level <b>${r.pacu.level}</b> of 5 (${r.pacu.program}, ${r.pacu.hints} hints; the project's own rubric)</div>` +
+      `<table><tr><th>#</th><th>object</th><th>outcome</th></tr>${rows}</table>`;
+  }
+
+  // ---------------------------------------------------------------- buttons
+  const bdiv = document.getElementById('buttons');
+  for (const b of BUTTONS) {
+    const el = document.createElement('button');
+    el.id = 'btn-' + b.name;
+    el.innerHTML = `<span class="icon">${b.icon}</span>${b.label || b.name} <span class="key">${b.key}</span>`;
+    el.addEventListener('click', () => pressButton(b.name));
+    bdiv.appendChild(el);
+  }
+  function pressButton(name) {
+    const el = document.getElementById('btn-' + name);
+    el.classList.add('pressed');
+    setTimeout(() => el.classList.remove('pressed'), 200);
+    if (grab) endGrab();
+    if (name === 'HINT') return send({ type: 'hint' });
+    if (name === 'SCORE') return send({ type: 'score' });
+    send({ type: 'button', button: name });
+  }
+  document.getElementById('tutorial-start').onclick = () => send({ type: 'tutorial', action: 'start' });
+  document.getElementById('tutorial-skip').onclick = () => send({ type: 'tutorial', action: 'skip' });
+
+  // ---------------------------------------------------------------- guiding with the mouse
+  const raycaster = new THREE.Raycaster();
+  let grab = null;  // {h0: grabbed point, g: current hand point, twist, lastSend}
+  function ray(ev) {
+    const r = renderer.domElement.getBoundingClientRect();
+    const ndc = new THREE.Vector2(((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
+    raycaster.setFromCamera(ndc, camera);
+    return raycaster.ray;
+  }
+  function pickGripper(ev) {
+    if (!E.state) return null;
+    ray(ev);
+    const hits = raycaster.intersectObjects(objects.filter(o => o && o.userData.robot));
+    const tcp = new THREE.Vector3(...E.state.tcp);
+    for (const h of hits) if (h.point.distanceTo(tcp) < GRAB_RADIUS) return h.point.clone();
+    return null;
+  }
+  function sendDrag(force) {
+    const now = performance.now();
+    if (!force && now - grab.lastSend < 10) return;
+    grab.lastSend = now;
+    const o = grab.g.clone().sub(grab.h0);
+    send({ type: 'drag', offset: [o.x, o.y, o.z], twist: grab.twist });
+  }
+  function beginMotionTimer(ev) {
+    if (!pendingMotion && E.state && !grab.moved) { pendingMotion = { t0: ev.timeStamp || performance.now(), tcp: E.state.tcp.slice() }; grab.moved = true; }
+  }
+  function endGrab() {
+    send({ type: 'release' });
+    grab = null;
+    E.grabbed = false;
+    marker.visible = false;
+    if (orbit) orbit.enabled = true;
+  }
+  renderer.domElement.addEventListener('mousedown', ev => {
+    if (ev.button !== 0 || E.role !== 'hand') return;
+    const p = pickGripper(ev);
+    if (!p) return;
+    ev.stopImmediatePropagation();
+    ev.preventDefault();
+    if (orbit) orbit.enabled = false;
+    grab = { h0: p.clone(), g: p.clone(), twist: 0, lastSend: 0, moved: false };
+    E.grabbed = true;
+    marker.position.copy(p);
+    marker.visible = true;
+    send({ type: 'grab', point: [p.x, p.y, p.z] });
+  });
+  document.addEventListener('mousemove', ev => {
+    if (!grab) return;
+    const r = ray(ev);
+    if (ev.shiftKey) {
+      // Vertical: a plane through the hand point containing world z, facing the camera.
+      const n = new THREE.Vector3().subVectors(camera.position, grab.g); n.z = 0;
+      if (n.lengthSq() < 1e-9) return;
+      n.normalize();
+      const hit = r.intersectPlane(new THREE.Plane().setFromNormalAndCoplanarPoint(n, grab.g), new THREE.Vector3());
+      if (!hit) return;
+      grab.g.z = hit.z;
+    } else {
+      const hit = r.intersectPlane(new THREE.Plane(new THREE.Vector3(0, 0, 1), -grab.g.z), new THREE.Vector3());
+      if (!hit) return;
+      grab.g.x = hit.x; grab.g.y = hit.y;
+    }
+    // Keep the hand within reach of the grabbed point (the server caps the force as well).
+    const o = grab.g.clone().sub(grab.h0);
+    if (o.length() > 0.9) grab.g.copy(grab.h0).add(o.setLength(0.9));
+    marker.position.copy(grab.g);
+    beginMotionTimer(ev);
+    sendDrag(false);
+  });
+  document.addEventListener('mouseup', ev => { if (grab && ev.button === 0) { sendDrag(true); endGrab(); } });
+  renderer.domElement.addEventListener('wheel', ev => {
+    if (!grab) return;
+    ev.stopImmediatePropagation();
+    ev.preventDefault();
+    grab.twist = Math.max(-TWIST_MAX, Math.min(TWIST_MAX, grab.twist + ev.deltaY * TWIST_PER_WHEEL));
+    sendDrag(true);
+  }, { passive: false });
+  document.addEventListener('keydown', ev => {
+    if (ev.target && ev.target.tagName === 'INPUT') return;
+    const b = BUTTONS.find(b => b.key === ev.key);
+    if (b) { pressButton(b.name); ev.preventDefault(); return; }
+    if (grab && (ev.key === 'q' || ev.key === 'Q' || ev.key === 'e' || ev.key === 'E')) {
+      const s = (ev.key === 'e' || ev.key === 'E') ? 1 : -1;
+      grab.twist = Math.max(-TWIST_MAX, Math.min(TWIST_MAX, grab.twist + s * TWIST_PER_KEY));
+      sendDrag(true);
+    }
+  });
+
+  const orbit = new THREE.OrbitControls(camera, renderer.domElement);
+  orbit.target.set(0.35, 0.0, 0.25);
+  orbit.enableDamping = false;
+  orbit.update();  // created after the grab listeners, so a press on the gripper never orbits
+
+  // Test helpers: where on the screen the gripper is (CSS pixels), and the camera.
+  E.screenOf = function (p) {
+    const v = new THREE.Vector3(p[0], p[1], p[2]).project(camera);
+    const r = renderer.domElement.getBoundingClientRect();
+    return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
+  };
+  E.grabPoint = () => grab && grab.h0.toArray();
+  E.gripperScreen = function () {
+    // A point on the gripper housing: halfway between the TCP and the grip point, then the nearest robot hit.
+    const s = E.state;
+    const p = [0, 1, 2].map(i => 0.5 * (s.tcp[i] + s.grip[i]));
+    return E.screenOf(p);
+  };
+
+  function frame() {
+    renderer.render(scene, camera);
+    requestAnimationFrame(frame);
+  }
+  resize();
+  connect();
+  requestAnimationFrame(frame);
+})();
