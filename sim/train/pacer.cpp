@@ -22,7 +22,7 @@ std::int64_t Pacer::steps_due(double wall, double sim) {
     // Give up on the backlog beyond one batch: simulated time slips against the wall clock.
     ++dropped_;
     behind_ = true;
-    sim0_ += lag_ - cfg_.max_catch_up_s;
+    sim0_ -= lag_ - cfg_.max_catch_up_s;
     lag_ = cfg_.max_catch_up_s;
   } else {
     behind_ = lag_ > cfg_.behind_report_s;

@@ -12,6 +12,7 @@
 #include "ersa/program_json.hpp"
 #include "ersa/session_log.hpp"
 #include "operator/program_compare.hpp"
+#include "operator/programming_session.hpp"
 #include "operator/replay.hpp"
 #include "train/train_session.hpp"
 #include "world/scenario_yaml.hpp"
@@ -36,25 +37,33 @@ TrainConfig test_config(const std::string& out = "") {
   return c;
 }
 
-// A page: sends messages with increasing seq, steps the session like the server's loop.
+// A page: sends messages with increasing seq, steps the session like the server's loop. The
+// session's outbox is shared: collect() hands each message to the pages it is for.
+struct Page;
+std::vector<Page*> g_pages;
 struct Page {
   TrainSession& s;
   int client;
   std::int64_t seq = 0;
   std::vector<json> got;
-  Page(TrainSession& session) : s(session), client(session.connect()) {}
+  Page(TrainSession& session) : s(session), client(session.connect()) { g_pages.push_back(this); }
+  ~Page() { std::erase(g_pages, this); }
   void send(json j) {
     j["seq"] = ++seq;
     s.receive(client, j.dump());
   }
   void run(double seconds) {
     const int n = static_cast<int>(std::lround(seconds / s.dt()));
-    for (int i = 0; i < n; ++i) s.step();
+    for (int i = 0; i < n; ++i) {
+      s.step();
+      s.publish_due(false);
+    }
     collect();
   }
   void collect() {
     for (auto& o : s.take_outbox())
-      if (!o.binary && (o.client < 0 || o.client == client)) got.push_back(json::parse(o.data));
+      for (Page* p : g_pages)
+        if (!o.binary && (o.client < 0 || o.client == p->client)) p->got.push_back(json::parse(o.data));
   }
   // The hand's offset moves linearly to `to` over `seconds`, as mouse events every 16 ms.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
@@ -107,7 +116,11 @@ TEST(TrainSession, FirstPageIsTheHandOthersViewAndJunkIsDroppedWithAReason) {
   EXPECT_EQ(hand.got[0]["role"], "hand");
   EXPECT_EQ(hand.got[1]["type"], "scene");
   EXPECT_GT(hand.got[1]["meshes"].size(), 4u);
-  EXPECT_EQ(viewer.got[0]["role"], "viewer");
+  const json* vh = nullptr;
+  for (const auto& j : viewer.got)
+    if (j["type"] == "hello") vh = &j;
+  ASSERT_TRUE(vh);
+  EXPECT_EQ((*vh)["role"], "viewer");
 
   viewer.send({{"type", "button"}, {"button", "VARIABLE"}});
   s.receive(hand.client, "{oops");
