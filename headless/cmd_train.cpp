@@ -146,7 +146,7 @@ void add_train(CLI::App& root, Command& cmd) {
     const auto& st = server.stats();
     std::cout << "ersa train: session ended after " << session.time() << " s simulated; step loop busy "
               << (st.wall_s > 0 ? 100.0 * st.step_busy_s / st.wall_s : 0) << "% of wall time, " << st.state_messages
-              << " state messages -> " << o->out << std::endl;
+              << " state messages, " << st.behind_batches << " stalls over 0.1 s dropped -> " << o->out << std::endl;
     return kExitOk;
   };
 }

@@ -6,11 +6,11 @@
   const BUTTONS = [
     { name: 'OBJECT', icon: '◎', key: '1' },
     { name: 'GRIPPER', icon: '⊐⊏', key: '2' },
-    { name: 'BRANCH', icon: '⑂', key: '3' },
+    { name: 'BRANCH', icon: '◇', key: '3' },
     { name: 'VARIABLE', icon: 'x₁', key: '4' },
     { name: 'UNDO', icon: '↶', key: '5' },
     { name: 'RUN', icon: '▶', key: '6' },
-    { name: 'HINT', icon: '?', key: '7', label: 'Ask for a hint' },
+    { name: 'HINT', icon: '?', key: '7', label: 'Ask for a hint', short: 'Hint?' },
     { name: 'SCORE', icon: '★', key: '8', label: 'Score' },
   ];
   const TWIST_PER_WHEEL = 0.0015;  // rad per wheel delta unit (one notch = 100 -> 0.15 rad)
@@ -42,6 +42,7 @@
   marker.visible = false;
   scene.add(marker);
 
+  let dirty = true;
   let geometries = [], objects = [], staticCount = 0, robotCount = 0;
   function buildMeshes(msg) {
     geometries = msg.meshes.map(m => {
@@ -80,8 +81,10 @@
   function resize() {
     const w = view.clientWidth, h = view.clientHeight;
     renderer.setSize(w, h);
+    layoutHud(w, h);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
+    dirty = true;
   }
   window.addEventListener('resize', resize);
 
@@ -108,12 +111,38 @@
     ws.onclose = () => { setStatus('disconnected from the server'); E.ready = false; };
   }
 
-  let wristUrl = null;
+  // The wrist image (JPEG in a binary frame), drawn in the view's bottom-left corner as a
+  // textured quad of a second, screen-space scene (an HTML element over the WebGL canvas is
+  // mis-composited by headless chromium's software GL).
+  const hud = new THREE.Scene();
+  const hudCamera = new THREE.OrthographicCamera(0, 1, 1, 0, -1, 1);
+  const wristTexture = new THREE.Texture();
+  wristTexture.minFilter = THREE.LinearFilter;
+  wristTexture.generateMipmaps = false;
+  const WRIST_W = 240, WRIST_H = 180, MARGIN = 8;
+  const wristFrame = new THREE.Mesh(new THREE.PlaneBufferGeometry(1, 1), new THREE.MeshBasicMaterial({ color: 0x444444 }));
+  const wristQuad = new THREE.Mesh(new THREE.PlaneBufferGeometry(1, 1), new THREE.MeshBasicMaterial({ map: wristTexture }));
+  wristQuad.visible = wristFrame.visible = false;
+  hud.add(wristFrame, wristQuad);
+  function layoutHud(w, h) {
+    hudCamera.right = w; hudCamera.top = h; hudCamera.updateProjectionMatrix();
+    wristQuad.scale.set(WRIST_W, WRIST_H, 1);
+    wristQuad.position.set(MARGIN + WRIST_W / 2, MARGIN + WRIST_H / 2, 0);
+    wristFrame.scale.set(WRIST_W + 4, WRIST_H + 4, 1);
+    wristFrame.position.set(MARGIN + WRIST_W / 2, MARGIN + WRIST_H / 2, -0.5);
+  }
   function showWrist(blob) {
-    if (wristUrl) URL.revokeObjectURL(wristUrl);
-    wristUrl = URL.createObjectURL(blob);
-    document.getElementById('wrist').src = wristUrl;
-    E.wristCount++;
+    const img = new Image();
+    const url = URL.createObjectURL(blob);
+    img.onload = () => {
+      URL.revokeObjectURL(url);
+      wristTexture.image = img;
+      wristTexture.needsUpdate = true;
+      wristQuad.visible = wristFrame.visible = true;
+      dirty = true;
+      E.wristCount++;
+    };
+    img.src = url;
   }
 
   const statusEl = document.getElementById('status');
@@ -127,9 +156,11 @@
     role(m) { E.role = m.role; },
     scene(m) { buildMeshes(m); },
     state(m) {
+      if (!geometries.length) return;  // the scene message comes first
       E.state = m;
       E.stateCount++;
       applyDrawables(m.d);
+      dirty = true;
       if (pendingMotion) {
         const d = Math.hypot(m.tcp[0] - pendingMotion.tcp[0], m.tcp[1] - pendingMotion.tcp[1], m.tcp[2] - pendingMotion.tcp[2]);
         if (d > 0.0005) { E.latencies.push(performance.now() - pendingMotion.t0); pendingMotion = null; }
@@ -194,7 +225,8 @@
   for (const b of BUTTONS) {
     const el = document.createElement('button');
     el.id = 'btn-' + b.name;
-    el.innerHTML = `<span class="icon">${b.icon}</span>${b.label || b.name} <span class="key">${b.key}</span>`;
+    el.title = b.label || b.name;
+    el.innerHTML = `<span class="icon">${b.icon}</span>${b.short || b.label || b.name} <span class="key">${b.key}</span>`;
     el.addEventListener('click', () => pressButton(b.name));
     bdiv.appendChild(el);
   }
@@ -277,6 +309,7 @@
     const o = grab.g.clone().sub(grab.h0);
     if (o.length() > 0.9) grab.g.copy(grab.h0).add(o.setLength(0.9));
     marker.position.copy(grab.g);
+    dirty = true;
     beginMotionTimer(ev);
     sendDrag(false);
   });
@@ -302,6 +335,7 @@
   const orbit = new THREE.OrbitControls(camera, renderer.domElement);
   orbit.target.set(0.35, 0.0, 0.25);
   orbit.enableDamping = false;
+  orbit.addEventListener('change', () => { dirty = true; });
   orbit.update();  // created after the grab listeners, so a press on the gripper never orbits
 
   // Test helpers: where on the screen the gripper is (CSS pixels), and the camera.
@@ -319,8 +353,14 @@
   };
 
   function frame() {
-    renderer.render(scene, camera);
     requestAnimationFrame(frame);
+    if (!dirty) return;  // draw only when something changed (a software-GL browser needs the CPU less)
+    dirty = false;
+    renderer.autoClear = true;
+    renderer.render(scene, camera);
+    renderer.autoClear = false;
+    renderer.clearDepth();
+    renderer.render(hud, hudCamera);
   }
   resize();
   connect();

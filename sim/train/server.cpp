@@ -223,22 +223,21 @@ void Server::run(const std::atomic<bool>& stop, const std::function<void(const s
   pacer.start(wall(), I.session.time());
   std::map<int, int> client_of;  // connection -> session client
   std::size_t log_seen = 0;
+  std::int64_t dropped_seen = 0;
+  double last_drop_wall = -1e9;
 
   auto flush = [&] {
     for (auto& o : I.session.take_outbox()) {
       auto msg = std::make_shared<const std::string>(std::move(o.data));
-      int conn = -1;
-      if (o.client >= 0) {
-        for (auto& [c, cl] : client_of)
-          if (cl == o.client) conn = c;
-        if (conn < 0) continue;
-      }
-      asio::post(I.io, [&I, msg, conn, bin = o.binary] {
-        if (conn >= 0) {
-          if (auto it = I.sockets.find(conn); it != I.sockets.end()) it->second->send(msg, bin);
-        } else {
-          for (auto& [c, s] : I.sockets) s->send(msg, bin);
-        }
+      // Only to connections the session knows (a page connected a moment ago gets its hello and
+      // scene before any broadcast).
+      std::vector<int> conns;
+      for (auto& [c, cl] : client_of)
+        if (o.client < 0 || cl == o.client) conns.push_back(c);
+      if (conns.empty()) continue;
+      asio::post(I.io, [&I, msg, conns = std::move(conns), bin = o.binary] {
+        for (int c : conns)
+          if (auto it = I.sockets.find(c); it != I.sockets.end()) it->second->send(msg, bin);
       });
     }
     const auto& L = I.session.log();
@@ -285,8 +284,13 @@ void Server::run(const std::atomic<bool>& stop, const std::function<void(const s
     for (std::int64_t k = 0; k < n; ++k) I.session.step();
     stats_.step_busy_s += std::chrono::duration<double>(clock::now() - t0).count();
     stats_.steps += n;
-    if (pacer.behind()) ++stats_.behind_batches;
-    I.session.publish_due(pacer.behind());
+    // "Cannot keep up" is a backlog dropped within the last second (a short catch-up is not).
+    if (pacer.dropped_batches() != dropped_seen) {
+      dropped_seen = pacer.dropped_batches();
+      last_drop_wall = wall();
+      ++stats_.behind_batches;
+    }
+    I.session.publish_due(wall() - last_drop_wall < 1.0);
     flush();
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

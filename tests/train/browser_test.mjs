@@ -15,7 +15,7 @@ const args = {};
 for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
 for (const k of ['ersa', 'node-modules', 'chromium', 'scenario', 'golden', 'work'])
   if (!args[k]) { console.error(`browser_test: missing --${k}`); process.exit(2); }
-const require = createRequire(path.join(args['node-modules'], 'x.js'));
+const require = createRequire(path.join(path.resolve(args['node-modules']), 'x.js'));
 const { chromium } = require('playwright-core');
 
 const work = args.work;
@@ -78,7 +78,11 @@ try {
   // The view at rest, compared with the golden image (a mean colour difference and a count of
   // strongly different pixels, so antialiasing and llvmpipe/swiftshader rounding pass).
   await sleep(1500);
+  // The 3D view alone: the status line and the warning (time, load) are hidden for the shot.
+  await E(() => { for (const id of ['status', 'warn']) document.getElementById(id).style.visibility = 'hidden'; });
+  await sleep(100);
   const shot = await page.locator('#view').screenshot();
+  await E(() => { for (const id of ['status', 'warn']) document.getElementById(id).style.visibility = ''; });
   fs.writeFileSync(path.join(work, 'initial_view.png'), shot);
   if (process.env.ERSA_UPDATE_GOLDEN === '1') fs.copyFileSync(path.join(work, 'initial_view.png'), args.golden);
   if (!fs.existsSync(args.golden)) {
@@ -116,7 +120,7 @@ try {
   // Junk on the socket: dropped with a logged reason, the session goes on.
   mark = serverLog.length;
   await E(() => window.ersa.sendRaw('{not json'));
-  await E(() => window.ersa.sendRaw(JSON.stringify({ type: 'drag', seq: 1, offset: [0, 0, 0] })));
+  await E(() => window.ersa.sendRaw(JSON.stringify({ type: 'drag', seq: 0, offset: [0, 0, 0] })));
   await E(() => window.ersa.sendRaw('x'.repeat(20000)));
   check(await waitLog('dropped message: malformed JSON', 5000, mark), 'malformed message dropped with a reason');
   check(await waitLog('dropped message: out-of-order', 5000, mark), 'out-of-order message dropped with a reason');
