@@ -21,12 +21,12 @@
   // ---------------------------------------------------------------- state shared with tests
   const E = window.ersa = {
     ready: false, role: null, state: null, feedback: [], log: [], tutorial: null, program: null,
-    score: null, hint: null, latencies: [], stateCount: 0, wristCount: 0, grabbed: false,
+    score: null, hint: null, latencies: [], ackLatencies: [], stateCount: 0, wristCount: 0, grabbed: false,
   };
 
   // ---------------------------------------------------------------- three.js view
   const view = document.getElementById('view');
-  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: false });
   renderer.setPixelRatio(1);
   renderer.setClearColor(0xb8c4d0);
   view.insertBefore(renderer.domElement, view.firstChild);
@@ -163,7 +163,12 @@
       dirty = true;
       if (pendingMotion) {
         const d = Math.hypot(m.tcp[0] - pendingMotion.tcp[0], m.tcp[1] - pendingMotion.tcp[1], m.tcp[2] - pendingMotion.tcp[2]);
-        if (d > 0.0005) { E.latencies.push(performance.now() - pendingMotion.t0); pendingMotion = null; }
+        if (pendingMotion.seq && m.seq >= pendingMotion.seq && pendingMotion.ack === undefined) pendingMotion.ack = performance.now() - pendingMotion.t0;
+        if (d > 0.0002) {
+          E.latencies.push(performance.now() - pendingMotion.t0);
+          E.ackLatencies.push(pendingMotion.ack === undefined ? NaN : pendingMotion.ack);
+          pendingMotion = null;
+        }
       }
       const warn = document.getElementById('warn');
       if (m.behind) { warn.style.display = 'block'; warn.textContent = 'the simulation cannot keep up with real time'; }
@@ -311,7 +316,8 @@
     marker.position.copy(grab.g);
     dirty = true;
     beginMotionTimer(ev);
-    sendDrag(false);
+    sendDrag(!pendingMotion || pendingMotion.seq === undefined);
+    if (pendingMotion && pendingMotion.seq === undefined) pendingMotion.seq = seq;
   });
   document.addEventListener('mouseup', ev => { if (grab && ev.button === 0) { sendDrag(true); endGrab(); } });
   renderer.domElement.addEventListener('wheel', ev => {
@@ -356,11 +362,14 @@
     requestAnimationFrame(frame);
     if (!dirty) return;  // draw only when something changed (a software-GL browser needs the CPU less)
     dirty = false;
+    const t0 = performance.now();
     renderer.autoClear = true;
     renderer.render(scene, camera);
     renderer.autoClear = false;
     renderer.clearDepth();
     renderer.render(hud, hudCamera);
+    const ms = performance.now() - t0;
+    E.renderMs = E.renderMs === undefined ? ms : 0.9 * E.renderMs + 0.1 * ms;
   }
   resize();
   connect();

@@ -139,11 +139,16 @@ try {
   // The hand's point through world positions (horizontal drags land exactly on them; with
   // Shift, the vertical component), one mouse event per 16 ms.
   async function moveThrough(points, ms) {
-    const n = points.length;
+    // Screen points first (one round trip), then the mouse on a wall-clock schedule: a loaded
+    // machine makes each event slower, never the gesture longer than planned.
+    const screens = await page.evaluate(ps => ps.map(p => window.ersa.screenOf(p)), points);
+    const t0 = Date.now(), n = screens.length;
     for (let k = 0; k < n; ++k) {
-      const s = await page.evaluate(p => window.ersa.screenOf(p), points[k]);
-      await page.mouse.move(s.x, s.y);
-      await sleep(Math.max(1, ms / n));
+      const due = t0 + ms * (k + 1) / n;
+      if (Date.now() > due && k < n - 1) continue;  // behind: skip to the next due point
+      await page.mouse.move(screens[k].x, screens[k].y);
+      const wait = due - Date.now();
+      if (wait > 0) await sleep(wait);
     }
   }
   const line = (a, b, n) => Array.from({ length: n }, (_, k) => a.map((v, i) => v + (b[i] - v) * (k + 1) / n));
@@ -163,8 +168,7 @@ try {
   await sleep(1000);                                   // standstill
   await page.keyboard.down('Shift');
   const down = [g[0], g[1], g[2] - 0.045];
-  await moveThrough(line(g, down, 22), 350);
-  await moveThrough(line(down, g, 22), 350);
+  await moveThrough(line(g, down, 12).concat(line(down, g, 12)), 700);  // one call: no pause at the bottom
   await sleep(1300);                                   // standstill
   await page.keyboard.up('Shift');
   await release();
@@ -201,7 +205,7 @@ try {
   g = await grab();
   await sleep(1000);
   const r = 0.055, c = [g[0] - r, g[1], g[2]];
-  const circle = Array.from({ length: 70 }, (_, k) => { const a = 2 * Math.PI * 1.08 * (k + 1) / 70; return [c[0] + r * Math.cos(a), c[1] + r * Math.sin(a), c[2]]; });
+  const circle = Array.from({ length: 48 }, (_, k) => { const a = 2 * Math.PI * 1.08 * (k + 1) / 48; return [c[0] + r * Math.cos(a), c[1] + r * Math.sin(a), c[2]]; });
   await moveThrough(circle, 2600);
   await sleep(1300);
   await release();
@@ -210,11 +214,14 @@ try {
   const figures = {
     latency_ms: lat, latency_median_ms: lat.slice().sort((a, b) => a - b)[Math.floor(lat.length / 2)],
     state_messages: await E(() => window.ersa.stateCount),
+    render_ms: await E(() => window.ersa.renderMs),
   };
   const all = await E(() => window.ersa.latencies.slice());
   figures.latency_ms = all;
   figures.latency_median_ms = all.slice().sort((a, b) => a - b)[Math.floor(all.length / 2)];
   figures.latency_max_ms = Math.max(...all);
+  // The pipeline alone: mouse event to the first state message that has applied that drag.
+  figures.ack_latency_ms = await E(() => window.ersa.ackLatencies.slice());
   fs.writeFileSync(path.join(work, 'browser_figures.json'), JSON.stringify(figures, null, 2) + '\n');
   console.log('figures:', JSON.stringify(figures));
   await page.screenshot({ path: path.join(work, 'after_gestures.png') });
