@@ -351,6 +351,8 @@
     return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
   };
   E.grabPoint = () => grab && grab.h0.toArray();
+  // The objects' drawables (after the static cell and the robot): centre and colour.
+  E.objects = () => E.state ? E.state.d.slice(staticCount + robotCount).map(e => ({ p: [e[1], e[2], e[3]], rgba: e.slice(11, 15) })) : [];
   E.gripperScreen = function () {
     // A point on the gripper housing: halfway between the TCP and the grip point, then the nearest robot hit.
     const s = E.state;

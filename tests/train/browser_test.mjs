@@ -251,15 +251,20 @@ check(rep.status === 0, 'ersa program replays the session' + (rep.status ? ': ' 
 if (rep.status === 0) {
   const a = JSON.parse(fs.readFileSync(path.join(out, 'program.json'), 'utf8'));
   const b = JSON.parse(fs.readFileSync(path.join(work, 'replay', 'program.json'), 'utf8'));
+  // Same structure and names; numbers within 1e-3 (m, quaternion components): the project's
+  // replay tolerance (tests/operator/test_teach_replay.cpp: 1 mm, 0.01 rad). A state made by
+  // GRIPPER records the arm's measured pose after the fingers moved, which the replay's physics
+  // reproduces to some micrometres, not bit for bit.
+  let maxDiff = 0;
   const same = (x, y) => {
-    if (typeof x === 'number' && typeof y === 'number') return Math.abs(x - y) <= 1e-6;
+    if (typeof x === 'number' && typeof y === 'number') { maxDiff = Math.max(maxDiff, Math.abs(x - y)); return Math.abs(x - y) <= 1e-3; }
     if (Array.isArray(x)) return Array.isArray(y) && x.length === y.length && x.every((v, i) => same(v, y[i]));
     if (x && typeof x === 'object') return y && typeof y === 'object' && Object.keys(x).length === Object.keys(y).length &&
       Object.keys(x).every(k => same(x[k], y[k]));
     return x === y;
   };
   check(a.transitions.length >= 2, `the live program has ${a.transitions.length} transitions`);
-  check(same(a, b), 'the replayed session gives the same program');
+  check(same(a, b), `the replayed session gives the same program (largest difference ${maxDiff.toExponential(1)})`);
 }
 console.log(failures ? `browser_test: ${failures} check(s) failed` : 'browser_test: all checks passed');
 process.exit(failures || exitCode ? 1 : 0);

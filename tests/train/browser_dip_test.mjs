@@ -1,0 +1,206 @@
+// A scripted trainee teaches the dip case of the dip-or-place task through the page (issue 12):
+// the mouse guides the gripper to each place of the teaching plan (scenarios/dip_or_place.plan.yaml,
+// case "dip"), makes the gesture or presses the button of each step, and the program the server
+// built must have the dip case's structure; `ersa program` must replay the written session into
+// the same program. Then Score runs it on the test schedule (result.json, PAC-U-style level).
+// Same arguments as browser_test.mjs (no golden).
+import { spawn, spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+
+const args = {};
+for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
+for (const k of ['ersa', 'node-modules', 'chromium', 'scenario', 'work'])
+  if (!args[k]) { console.error(`browser_dip_test: missing --${k}`); process.exit(2); }
+const require = createRequire(path.join(path.resolve(args['node-modules']), 'x.js'));
+const { chromium } = require('playwright-core');
+const work = args.work;
+fs.rmSync(work, { recursive: true, force: true });
+fs.mkdirSync(work, { recursive: true });
+const out = path.join(work, 'session');
+let failures = 0;
+const check = (c, what) => { console.log(`${c ? 'ok  ' : 'FAIL'} ${what}`); if (!c) failures++; };
+const sleep = ms => new Promise(r => setTimeout(r, ms));
+
+const serverLog = [];
+const server = spawn(args.ersa, ['train', args.scenario, '--port', '0', '--out', out, '--quit-after', '1500'],
+                     { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, LP_NUM_THREADS: '1' } });
+let url = null;
+const onLine = b => { for (const l of b.toString().split('\n')) if (l) { serverLog.push(l); const m = l.match(/open (http:\/\/[0-9.]+:\d+\/)/); if (m) url = m[1]; } };
+server.stdout.on('data', onLine);
+server.stderr.on('data', onLine);
+const serverExit = new Promise(r => server.on('exit', (code, sig) => r({ code, sig })));
+for (let i = 0; i < 600 && !url; ++i) await sleep(100);
+if (!url) { console.error(serverLog.join('\n')); server.kill('SIGKILL'); process.exit(1); }
+
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ersa-chromium-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: args.chromium, headless: true, viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+         '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+let program = null;
+try {
+  const page = context.pages()[0] || await context.newPage();
+  await page.goto(url);
+  await page.waitForFunction(() => window.ersa && window.ersa.ready && window.ersa.stateCount > 5, null, { timeout: 60000 });
+  const E = (f, a) => page.evaluate(f, a);
+  const tcp = () => E(() => window.ersa.state.tcp);
+  const fbCount = () => E(() => window.ersa.feedback.length);
+  const newFeedback = from => E(n => window.ersa.feedback.slice(n).map(f => `${f.kind}:${f.code}`), from);
+
+  async function moveThrough(points, ms) {
+    const screens = await E(ps => ps.map(p => window.ersa.screenOf(p)), points);
+    const t0 = Date.now(), n = screens.length;
+    for (let k = 0; k < n; ++k) {
+      const due = t0 + ms * (k + 1) / n;
+      if (Date.now() > due && k < n - 1) continue;
+      await page.mouse.move(screens[k].x, screens[k].y);
+      const w = due - Date.now();
+      if (w > 0) await sleep(w);
+    }
+  }
+  const line = (a, b, n) => Array.from({ length: n }, (_, k) => a.map((v, i) => v + (b[i] - v) * (k + 1) / n));
+  const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+
+  // Hold the gripper: hand point h (world), TCP when grabbed.
+  let hand = null;
+  async function grab() {
+    const s = await E(() => window.ersa.gripperScreen());
+    await page.mouse.move(s.x, s.y);
+    await page.mouse.down();
+    await sleep(60);
+    const h = await E(() => window.ersa.grabPoint());
+    if (!h) throw new Error('the press did not grab the gripper');
+    hand = { h0: h, g: h.slice(), tcp0: await tcp() };
+  }
+  async function release() { await page.mouse.up(); hand = null; await sleep(400); }
+  // Guide the TCP to P: horizontally first (at the current height), then vertically with Shift,
+  // or the other way round when going up (lift before travelling, as a person does).
+  async function guideTo(P) {
+    if (!hand) await grab();
+    const want = [0, 1, 2].map(i => hand.h0[i] + (P[i] - hand.tcp0[i]));
+    const horiz = async () => {
+      const to = [want[0], want[1], hand.g[2]];
+      const d = dist(hand.g, to);
+      if (d > 1e-4) await moveThrough(line(hand.g, to, Math.max(4, Math.ceil(d / 0.01))), Math.max(300, d / 0.12 * 1000));
+      hand.g = to;
+    };
+    const vert = async () => {
+      const to = [hand.g[0], hand.g[1], want[2]];
+      const d = dist(hand.g, to);
+      await page.keyboard.down('Shift');
+      if (d > 1e-4) await moveThrough(line(hand.g, to, Math.max(4, Math.ceil(d / 0.01))), Math.max(300, d / 0.10 * 1000));
+      await page.keyboard.up('Shift');
+      hand.g = to;
+    };
+    if (want[2] > hand.g[2]) { await vert(); await horiz(); } else { await horiz(); await vert(); }
+    await sleep(1500);  // standstill
+  }
+  async function pin(depth) {  // depth > 0: pin down; < 0: pin up
+    const g = hand.g, to = [g[0], g[1], g[2] - depth];
+    await page.keyboard.down('Shift');
+    await moveThrough(line(g, to, 10).concat(line(to, g, 10)), 650);
+    await page.keyboard.up('Shift');
+    await sleep(1400);
+  }
+  async function twist(sign) {
+    for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, sign * 100); await sleep(60); }
+    for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, -sign * 100); await sleep(60); }
+    await sleep(1400);
+  }
+  async function circleAbout(C, r) {  // C: TCP centre; the hand goes to C + (r, 0, 0) first
+    await guideTo([C[0] + r, C[1], C[2]]);
+    const c = [hand.g[0] - r, hand.g[1], hand.g[2]];
+    const pts = Array.from({ length: 48 }, (_, k) => { const a = 2 * Math.PI * 1.08 * (k + 1) / 48; return [c[0] + r * Math.cos(a), c[1] + r * Math.sin(a), c[2]]; });
+    await moveThrough(pts, 2600);
+    hand.g = pts[pts.length - 1];
+    await sleep(1400);
+  }
+  async function key(k) { if (hand) await release(); await page.keyboard.press(k); await sleep(800); }
+  // One plan step: do it, and read back what the programmer said.
+  async function step(label, want, fn) {
+    const n = await fbCount();
+    await fn();
+    let got = [];
+    for (let t = 0; t < 8000; t += 200) {
+      got = await newFeedback(n);
+      if (got.some(s => s === want || s.startsWith('refused:'))) break;
+      await sleep(200);
+    }
+    check(got.includes(want), `${label}: ${want}` + (got.includes(want) ? '' : ` (heard: ${got.join(', ')})`));
+  }
+
+  // The dip object in the arrival rectangle.
+  let obj = null;
+  for (let t = 0; t < 20000 && !obj; t += 250) {
+    obj = (await E(() => window.ersa.objects())).find(o => o.rgba[0] > 0.5 && o.rgba[1] < 0.3 && Math.abs(o.p[0] - 0.50) < 0.08 && Math.abs(o.p[1] - 0.05) < 0.06);
+    if (!obj) await sleep(250);
+  }
+  check(!!obj, 'a dip object (red cylinder) lies in the arrival rectangle');
+  const O = obj.p;
+  const above = dz => [O[0], O[1], O[2] + dz];
+
+  await step('observe', 'applied:absolute_move', async () => { await guideTo([0.50, 0.05, 0.50]); await pin(0.03); });
+  await step('branch', 'applied:branch', async () => key('3'));
+  await step('dip_above', 'applied:object_relative_move', async () => { await guideTo(above(0.105)); await key('1'); });
+  await step('dip_at', 'applied:relative_move', async () => { await guideTo(above(0.005)); await pin(-0.03); });
+  await step('dip_closed', 'applied:gripper', async () => key('2'));
+  await step('dip_saved', 'applied:save', async () => { await grab(); await sleep(1200); await twist(+1); });
+  await step('dip_lifted', 'applied:relative_move', async () => { await guideTo(above(0.155)); await pin(-0.03); });
+  await step('dip_over_container', 'applied:absolute_move', async () => { await guideTo([0.35, 0.40, 0.25]); await pin(0.03); });
+  await step('dip_in_container', 'applied:absolute_move', async () => { await guideTo([0.35, 0.40, 0.095]); await pin(0.015); });
+  await step('dip_out', 'applied:absolute_move', async () => { await guideTo([0.35, 0.40, 0.25]); await pin(0.03); });
+  await step('dip_via', 'applied:absolute_move', async () => { await guideTo([0.50, 0.05, 0.20]); await pin(0.03); });
+  await step('dip_restored', 'applied:restore', async () => { await twist(-1); });
+  await step('dip_released', 'applied:gripper', async () => key('2'));
+  await step('dip_clear', 'applied:relative_move', async () => { await guideTo(above(0.155)); await pin(-0.03); });
+  await step('dip_home', 'applied:absolute_move', async () => { await guideTo([0.50, 0.05, 0.50]); await pin(0.03); });
+  await step('link to observe', 'applied:link', async () => { await circleAbout([0.50, 0.05, 0.51], 0.05); });
+  if (hand) await release();
+  program = await E(() => window.ersa.program);
+  check(program && program.transitions === 15, `the program has the dip case's 15 transitions (${program && program.transitions})`);
+  await page.screenshot({ path: path.join(work, 'dip_taught.png') });
+
+  // Score: the program on the test schedule, with the hints counted (none asked).
+  await page.keyboard.press('8');
+  await page.waitForFunction(() => window.ersa.score, null, { timeout: 600000 });
+  const score = await E(() => window.ersa.score);
+  check(score && score.pacu && Number.isInteger(score.pacu.level), `Score shows a PAC-U-style level (${score && score.pacu && score.pacu.level}, ${score && score.pacu && score.pacu.program})`);
+  await page.screenshot({ path: path.join(work, 'dip_scored.png') });
+} catch (e) {
+  console.error('browser_dip_test: ' + (e && e.stack || e));
+  failures++;
+} finally {
+  await context.close().catch(() => {});
+  fs.rmSync(profile, { recursive: true, force: true });
+  server.kill('SIGINT');
+}
+const ex = await Promise.race([serverExit, sleep(30000).then(() => null)]);
+if (!ex) server.kill('SIGKILL');
+fs.writeFileSync(path.join(work, 'server.log'), serverLog.join('\n') + '\n');
+check(fs.existsSync(path.join(out, 'result.json')), 'result.json written');
+const rep = spawnSync(args.ersa, ['program', path.join(out, 'session.jsonl'), '--scenario', path.join(out, 'scenario.yaml'),
+                                  '--out', path.join(work, 'replay')], { encoding: 'utf8', env: { ...process.env, LP_NUM_THREADS: '1' } });
+check(rep.status === 0, 'ersa program replays the session' + (rep.status ? ': ' + rep.stderr : ''));
+if (rep.status === 0) {
+  const a = JSON.parse(fs.readFileSync(path.join(out, 'program.json'), 'utf8'));
+  const b = JSON.parse(fs.readFileSync(path.join(work, 'replay', 'program.json'), 'utf8'));
+  // Same structure and names; numbers within 1e-3 (m, quaternion components): the project's
+  // replay tolerance (tests/operator/test_teach_replay.cpp: 1 mm, 0.01 rad). A state made by
+  // GRIPPER records the arm's measured pose after the fingers moved, which the replay's physics
+  // reproduces to some micrometres, not bit for bit.
+  let maxDiff = 0;
+  const same = (x, y) => {
+    if (typeof x === 'number' && typeof y === 'number') { maxDiff = Math.max(maxDiff, Math.abs(x - y)); return Math.abs(x - y) <= 1e-3; }
+    if (Array.isArray(x)) return Array.isArray(y) && x.length === y.length && x.every((v, i) => same(v, y[i]));
+    if (x && typeof x === 'object') return y && typeof y === 'object' && Object.keys(x).length === Object.keys(y).length && Object.keys(x).every(k => same(x[k], y[k]));
+    return x === y;
+  };
+  check(a.transitions.length === 15 && a.inputs.length === 1, `the written program: ${a.transitions.length} transitions, ${a.inputs.length} input`);
+  check(same(a, b), `the replayed session gives the same program (largest difference ${maxDiff.toExponential(1)})`);
+}
+console.log(failures ? `browser_dip_test: ${failures} check(s) failed` : 'browser_dip_test: all checks passed');
+process.exit(failures ? 1 : 0);
