@@ -8,6 +8,7 @@
 // WORK/browser_figures.json). Figures: docs/performance.md, "Training server".
 #include "ersa_source_dir.hpp"
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -26,6 +27,13 @@ int main(int argc, char** argv) {
   auto scenario = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!scenario) return std::fprintf(stderr, "train_bench: %s\n", scenario.error().message.c_str()), 2;
   using clock = std::chrono::steady_clock;
+  // CPU time of the process (llvmpipe renders on its own threads) too: on a shared machine the wall time says how loaded it was, the
+  // CPU time what the loop needs from one core.
+  auto cpu = [] {
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
   ersa::train::TrainConfig cfg;
   cfg.diagram_svg = false;
   ersa::train::TrainSession s(*scenario, cfg);
@@ -39,6 +47,7 @@ int main(int argc, char** argv) {
   msg(buf);
   std::size_t bytes = 0, state_msgs = 0, wrist = 0;
   const auto t0 = clock::now();
+  const double c0 = cpu();
   const int steps = static_cast<int>(seconds / s.dt());
   for (int k = 0; k < steps; ++k) {
     if (k % 16 == 0) {  // a mouse event every 16 ms: a 6 cm circle every 3 s
@@ -55,16 +64,18 @@ int main(int argc, char** argv) {
     }
   }
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-  std::printf("step loop: %.1f s simulated in %.2f s wall: margin over real time %.1fx (%d steps, %.1f us/step)\n",
-              s.time(), wall, s.time() / wall, steps, 1e6 * wall / steps);
+  const double busy = cpu() - c0;
+  std::printf("step loop: %.1f s simulated in %.2f s wall (%.2f s CPU): margin over real time %.1fx wall, %.1fx CPU "
+              "(%d steps, %.1f us CPU/step)\n",
+              s.time(), wall, busy, s.time() / wall, s.time() / busy, steps, 1e6 * busy / steps);
   std::printf("  with %zu state messages (%.0f/s simulated) and %zu wrist images\n", state_msgs, state_msgs / s.time(), wrist);
   // Message building alone.
   const int n = 2000;
-  const auto t1 = clock::now();
+  const double c1 = cpu();
   std::size_t size = 0;
   for (int i = 0; i < n; ++i) size += s.state_message(false).size();
-  const double w1 = std::chrono::duration<double>(clock::now() - t1).count();
-  std::printf("state messages: %.0f/s can be built (%.0f us each, %.1f kB each); the page gets 50/s\n", n / w1, 1e6 * w1 / n,
+  const double w1 = cpu() - c1;
+  std::printf("state messages: %.0f/s can be built per CPU second (%.0f us each, %.1f kB each); the page gets 50/s\n", n / w1, 1e6 * w1 / n,
               size / double(n) / 1024.0);
   return 0;
 }

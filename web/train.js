@@ -182,7 +182,11 @@
     dropped(m) { addFeedback('log', 'dropped', 'message dropped: ' + m.reason); E.log.push(m.reason); },
     program(m) {
       E.program = m;
-      document.getElementById('diagram').innerHTML = m.svg || '';
+      const dia = document.getElementById('diagram');
+      dia.innerHTML = m.svg || '';
+      // Keep the current (highlighted) state in sight in a long program.
+      const cur = dia.querySelector('[fill="#ffd54f"]');
+      if (cur) { const r = cur.getBoundingClientRect(), c = dia.getBoundingClientRect(); dia.scrollTop += r.top - c.top - c.height / 2; }
       document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions, current: ${m.current}` : '';
     },
     tutorial(m) { showTutorial(m.state); },
@@ -220,8 +224,9 @@
   function showScore(r) {
     const el = document.getElementById('score');
     if (r.error) { el.textContent = 'score failed: ' + r.error; return; }
-    const rows = (r.objects || []).map(o => `<tr><td>${o.index ?? ''}</td><td>${o.class ?? ''}</td><td>${o.outcome ?? ''}</td></tr>`).join('');
+    const rows = (r.objects || []).map((o, i) => `<tr><td>${o.arrival ?? i + 1}</td><td>${o.class ?? ''}</td><td>${o.outcome ?? ''}</td></tr>`).join('');
     el.innerHTML = `<div>PAC-U-style level <b>${r.pacu.level}</b> of 5 (${r.pacu.program}, ${r.pacu.hints} hints; the project's own rubric)</div>` +
+      `<div>${r.objects_correct} of ${r.objects_total} objects correct; the run ended: ${r.end_message || r.end_reason}</div>` +
       `<table><tr><th>#</th><th>object</th><th>outcome</th></tr>${rows}</table>`;
   }
 

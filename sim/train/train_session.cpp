@@ -37,29 +37,32 @@ namespace {
 // and the arm leaves guiding mode for position control, then goes back (as the virtual operator).
 class LivePort : public ersa::RobotPort {
  public:
-  LivePort(world::World& w, ersa::RobotPort& inner, op::Hand& hand, bool& released)
-      : w_(w), inner_(inner), hand_(hand), released_(released) {}
+  LivePort(world::World& w, ersa::RobotPort& inner, op::Hand& hand, bool& moving)
+      : w_(w), inner_(inner), hand_(hand), moving_(moving) {}
   ersa::Pose current_pose() const override { return inner_.current_pose(); }
   ersa::MoveOutcome move_to(const ersa::Pose& target) override {
     hand_.release();
-    released_ = true;
+    moving_ = true;
     w_.arm_hold();
     const ersa::MoveOutcome m = inner_.move_to(target);
     w_.arm_guiding();
+    moving_ = false;
     return m;
   }
   double now() const override { return inner_.now(); }
   void wait(double s) override {
+    moving_ = true;
     w_.arm_hold();
     inner_.wait(s);
     w_.arm_guiding();
+    moving_ = false;
   }
 
  private:
   world::World& w_;
   ersa::RobotPort& inner_;
   op::Hand& hand_;
-  bool& released_;
+  bool& moving_;
 };
 
 json vec(const Eigen::Vector3d& v, double scale = 1e4) {
@@ -317,7 +320,9 @@ void TrainSession::program_changed() {
     (void)ersa::save_program_file(p, cfg_.out_dir + "/program.json");
     std::ofstream(cfg_.out_dir + "/program.dot") << dot;
   }
-  // The current state highlighted (the page's diagram only).
+  // The page's diagram: top to bottom (it fits the side panel; a long program scrolls) with the
+  // current state highlighted.
+  if (const auto lr = dot.find("rankdir=LR"); lr != std::string::npos) dot.replace(lr, 10, "rankdir=TB");
   const auto close = dot.rfind('}');
   if (close != std::string::npos && cur >= 0)
     dot.insert(close, "  s" + std::to_string(cur) + " [style=filled, fillcolor=\"#ffd54f\"];\n");
