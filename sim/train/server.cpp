@@ -264,6 +264,7 @@ void Server::run(const std::atomic<bool>& stop, const std::function<void(const s
       std::lock_guard<std::mutex> l(I.mu);
       in.swap(I.inbound);
     }
+    const double handle0 = wall();
     for (auto& e : in) {
       if (e.kind == Inbound::Connect) {
         const int c = I.session.connect();
@@ -279,6 +280,8 @@ void Server::run(const std::atomic<bool>& stop, const std::function<void(const s
         I.session.receive(it->second, e.text);
       }
     }
+    // A message that blocked the loop (Score runs a whole test schedule) is a pause, not a lag.
+    if (wall() - handle0 > 0.2) pacer.resync(wall(), I.session.time());
     const std::int64_t n = pacer.steps_due(wall(), I.session.time());
     const auto t0 = clock::now();
     for (std::int64_t k = 0; k < n; ++k) I.session.step();

@@ -169,6 +169,8 @@ try {
   await page.waitForFunction(() => window.ersa.score, null, { timeout: 600000 });
   const score = await E(() => window.ersa.score);
   check(score && score.pacu && Number.isInteger(score.pacu.level), `Score shows a PAC-U-style level (${score && score.pacu && score.pacu.level}, ${score && score.pacu && score.pacu.program})`);
+  await E(() => { document.getElementById('side').scrollTop = 1e6; });
+  await sleep(300);
   await page.screenshot({ path: path.join(work, 'dip_scored.png') });
 } catch (e) {
   console.error('browser_dip_test: ' + (e && e.stack || e));
