@@ -25,3 +25,7 @@ add_test(NAME train_browser_dip
                  --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_dip_out)
 set_tests_properties(train_browser_dip PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1800 ENVIRONMENT "LP_NUM_THREADS=1")
+add_test(NAME train_cli_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
+                 ${CMAKE_BINARY_DIR}/tests/train/cli_out)
+set_tests_properties(train_cli_bad_input PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=1")

@@ -121,11 +121,11 @@ try {
   }
   async function key(k) { if (hand) await release(); await page.keyboard.press(k); await sleep(800); }
   // One plan step: do it, and read back what the programmer said.
-  async function step(label, want, fn) {
+  async function step(label, want, fn, ms = 8000) {
     const n = await fbCount();
     await fn();
     let got = [];
-    for (let t = 0; t < 8000; t += 200) {
+    for (let t = 0; t < ms; t += 200) {
       got = await newFeedback(n);
       if (got.some(s => s === want || s.startsWith('refused:'))) break;
       await sleep(200);
@@ -160,6 +160,12 @@ try {
   await step('dip_home', 'applied:absolute_move', async () => { await guideTo([0.50, 0.05, 0.50]); await pin(0.03); });
   await step('link to observe', 'applied:link', async () => { await circleAbout([0.50, 0.05, 0.51], 0.05); });
   if (hand) await release();
+  // RUN: from the start, the program moves to observe, sees the cube that arrived meanwhile, has
+  // no transition for it and comes back to programming there; the view followed the run.
+  const statesBefore = await E(() => window.ersa.stateCount);
+  await step('RUN', 'run:run', async () => key('6'), 120000);
+  check(await E(() => window.ersa.program.current) === 's1', `after RUN the current state is observe (s1): ${await E(() => window.ersa.program.current)}`);
+  check(await E(() => window.ersa.stateCount) > statesBefore + 10, 'state messages kept coming during the run');
   program = await E(() => window.ersa.program);
   check(program && program.transitions === 15, `the program has the dip case's 15 transitions (${program && program.transitions})`);
   await page.screenshot({ path: path.join(work, 'dip_taught.png') });
