@@ -125,6 +125,7 @@ TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, 
   if (auto q = op::guiding_posture(world_->robot_model(), world_->X_world_base(), home, cfg_.home_yaw)) world_->reset_arm(*q);
   world_->arm_guiding();
   target_ = target_prev_ = op::target_at(world_->X_world_tcp());
+  write_outputs();  // teach.json exists from the start
 }
 
 TrainSession::~TrainSession() = default;
@@ -319,6 +320,7 @@ void TrainSession::program_changed() {
   if (!cfg_.out_dir.empty()) {
     (void)ersa::save_program_file(p, cfg_.out_dir + "/program.json");
     std::ofstream(cfg_.out_dir + "/program.dot") << dot;
+    write_outputs();
   }
   // The page's diagram: top to bottom (it fits the side panel; a long program scrolls) with the
   // current state highlighted.

@@ -11,6 +11,7 @@
 
 #include "ersa/program_json.hpp"
 #include "ersa/session_log.hpp"
+#include "operator/plan.hpp"
 #include "operator/program_compare.hpp"
 #include "operator/programming_session.hpp"
 #include "operator/replay.hpp"
@@ -237,6 +238,26 @@ TEST(TrainSession, GesturesThroughDragMessagesAreRecognizedAndTheSessionReplaysT
   EXPECT_EQ(teach["hints"], 1);
   EXPECT_EQ(teach["source"], "trainee");
   EXPECT_GE(teach["gestures_recognized"].get<int>(), 2);
+}
+
+TEST(TrainSession, TheResearchersHintIsThePlansNextCommand) {
+  auto plan = op::load_plan_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.plan.yaml");
+  ASSERT_TRUE(plan) << plan.error().message;
+  TrainSession s(study(), test_config(), &*plan);
+  Page page(s);
+  page.run(0.2);
+  // The arm starts at the plan's home.
+  EXPECT_LT((s.world().X_world_tcp().translation() - plan->home).norm(), 0.01);
+  page.send({{"type", "hint"}});
+  page.collect();
+  std::string answer;
+  for (const auto& j : page.got)
+    if (j["type"] == "hint") answer = j["answer"];
+  EXPECT_NE(answer.find("absolute_move"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("(0.5, 0.05, 0.5)"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("observe"), std::string::npos) << answer;
+  EXPECT_EQ(s.hints(), 1);
+  EXPECT_EQ(s.teach_json()["hints"], 1);
 }
 
 }  // namespace
