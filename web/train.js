@@ -154,6 +154,10 @@
   const HANDLERS = {
     hello(m) { E.role = m.role; E.scenario = m.scenario; showTutorial(m.tutorial); },
     role(m) { E.role = m.role; },
+    released(m) {  // the robot moved by itself: the hand was taken off the gripper
+      if (grab) { grab = null; E.grabbed = false; marker.visible = false; orbit.enabled = true; dirty = true; }
+      addFeedback('log', 'released', 'hand off: ' + m.reason);
+    },
     scene(m) { buildMeshes(m); },
     state(m) {
       if (!geometries.length) return;  // the scene message comes first

@@ -37,32 +37,30 @@ namespace {
 // and the arm leaves guiding mode for position control, then goes back (as the virtual operator).
 class LivePort : public ersa::RobotPort {
  public:
-  LivePort(world::World& w, ersa::RobotPort& inner, op::Hand& hand, bool& moving)
-      : w_(w), inner_(inner), hand_(hand), moving_(moving) {}
+  LivePort(world::World& w, ersa::RobotPort& inner, std::function<void(bool)> moving)
+      : w_(w), inner_(inner), moving_(std::move(moving)) {}
   ersa::Pose current_pose() const override { return inner_.current_pose(); }
   ersa::MoveOutcome move_to(const ersa::Pose& target) override {
-    hand_.release();
-    moving_ = true;
+    moving_(true);
     w_.arm_hold();
     const ersa::MoveOutcome m = inner_.move_to(target);
     w_.arm_guiding();
-    moving_ = false;
+    moving_(false);
     return m;
   }
   double now() const override { return inner_.now(); }
   void wait(double s) override {
-    moving_ = true;
+    moving_(true);
     w_.arm_hold();
     inner_.wait(s);
     w_.arm_guiding();
-    moving_ = false;
+    moving_(false);
   }
 
  private:
   world::World& w_;
   ersa::RobotPort& inner_;
-  op::Hand& hand_;
-  bool& moving_;
+  std::function<void(bool)> moving_;
 };
 
 json vec(const Eigen::Vector3d& v, double scale = 1e4) {
@@ -102,7 +100,17 @@ TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, 
   cell::CellPerceptionConfig pc;
   pc.seed = cfg_.seed;
   perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
-  live_ = std::make_unique<LivePort>(*world_, *port_, hand_, in_blocking_);
+  // When the robot moves by itself the hand lets go (as the virtual operator's): the page's grab
+  // ends, so the hand does not pull the arm back to where it was.
+  live_ = std::make_unique<LivePort>(*world_, *port_, [this](bool moving) {
+    in_blocking_ = moving;
+    if (moving && grabbed_) {
+      grabbed_ = false;
+      send(hand_client_, {{"type", "released"}, {"reason", "the robot moves by itself"}});
+    }
+    hand_.release();
+    if (!moving) target_ = target_prev_ = op::target_at(world_->X_world_tcp());
+  });
   session_ = std::make_unique<op::ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base());
   steps_per_sample_ = std::max(1, static_cast<int>(std::lround(1.0 / (cfg_.sample_rate_hz * world_->dt()))));
   scene_ = std::make_unique<cell::WorldScene>(*world_);
