@@ -25,6 +25,12 @@ PACKAGES=(
   chromium                            # ersa train's browser test (headless, driven by Playwright)
 )
 
+# Node.js and npm come with the machine (tests/train's browser test installs playwright-core
+# with `npm ci` from its lockfile); say so early when they are absent.
+if ! command -v npm > /dev/null 2>&1; then
+  echo "install-deps: npm not found: the training browser tests (tests/train) need Node.js >= 20 with npm" >&2
+fi
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   # dpkg-query is fast and needs no package lists.
