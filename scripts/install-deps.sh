@@ -20,7 +20,16 @@ PACKAGES=(
   python3 python3-matplotlib python3-numpy  # study report figures
   python3-jsonschema python3-yaml     # checks written files against docs/*.schema.json
   parallel                            # cluster/shard runs (docs/running-on-a-cluster.md)
+  libboost-dev                        # ersa train: HTTP + WebSocket (Boost.Beast, header-only)
+  libjs-three                         # ersa train: the page's 3D view (three.js, served by the command)
+  chromium                            # ersa train's browser test (headless, driven by Playwright)
 )
+
+# Node.js and npm come with the machine (tests/train's browser test installs playwright-core
+# with `npm ci` from its lockfile); say so early when they are absent.
+if ! command -v npm > /dev/null 2>&1; then
+  echo "install-deps: npm not found: the training browser tests (tests/train) need Node.js >= 20 with npm" >&2
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
