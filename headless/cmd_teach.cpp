@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "ersa/program_json.hpp"
+#include "operator/plan_places.hpp"
 #include "operator/program_compare.hpp"
 #include "operator/session_audit.hpp"
 #include "ersa/session_log.hpp"
@@ -37,7 +38,7 @@ void add_teach(CLI::App& root, Command& cmd) {
   app->add_option("--profile", o->profile, "profile name (scenarios/profiles/NAME.yaml) or a .yaml path")->capture_default_str();
   app->add_option("--seed", o->seed, "session seed (everything random comes from it)")->capture_default_str();
   app->add_option("--out", o->out, "output directory")->required();
-  app->add_option("--plan", o->plan, "teaching plan (default: SCENARIO.plan.yaml beside the scenario)");
+  app->add_option("--plan", o->plan, "teaching plan (default: SCENARIO.plan.yaml beside the scenario, else the shipped plan)");
   app->add_option("--reference", o->reference, "reference program to compare with (default: scenarios/programs/NAME.json)");
   app->add_flag("--no-keyframes", o->no_keyframes, "do not render study-camera keyframes");
   cmd.app = app;
@@ -47,7 +48,9 @@ void add_teach(CLI::App& root, Command& cmd) {
       std::cerr << "ersa teach: " << scenario.error().message << "\n";
       return kExitUsage;
     }
-    auto plan = op::load_plan_file(o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan);
+    // No plan beside the scenario: the shipped plan, whose places follow the layout.
+    const std::string plan_file = o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan;
+    auto plan = op::load_plan_file(plan_file);
     if (!plan) {
       std::cerr << "ersa teach: " << plan.error().message << "\n";
       return kExitUsage;
@@ -55,6 +58,17 @@ void add_teach(CLI::App& root, Command& cmd) {
     auto profile = op::load_profile_file(op::profile_path(o->profile));
     if (!profile) {
       std::cerr << "ersa teach: " << profile.error().message << "\n";
+      return kExitUsage;
+    }
+    try {  // a layout the plan cannot reach: said before anything is written
+      const auto model = robot::RobotModel::load(world::resolve_urdf_path(*scenario));
+      const auto reach = op::check_plan_reachable(*plan, op::teaching_scenario(*scenario, *plan), model, plan_file);
+      if (!reach.ok) {
+        std::cerr << "ersa teach: " << reach.message << "\n";
+        return kExitUsage;
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "ersa teach: " << e.what() << "\n";
       return kExitUsage;
     }
     std::filesystem::create_directories(o->out);
@@ -65,6 +79,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     opt.out_dir = o->out;
     opt.scenario_name = o->out + "/scenario.yaml";
     opt.keyframes = !o->no_keyframes;
+    opt.plan_file = plan_file;
     auto r = op::teach(*scenario, *plan, *profile, opt);
     if (!r) {
       std::cerr << "ersa teach: " << r.error().message << "\n";

@@ -48,7 +48,10 @@ void CameraRecorder::write_png(const world::World& world, const std::string& pat
 nlohmann::json top_camera_check(const world::World& w, const std::string& png_path, const ImageCheckConfig& cfg) {
   using nlohmann::json;
   ersa::render::Renderer renderer;
-  ersa::cell::WorldScene scene(w);
+  // Without the robot: the arm in its final pose may hide an object from the top camera (issue 17).
+  ersa::cell::WorldSceneOptions so;
+  so.draw_robot = !cfg.hide_robot;
+  ersa::cell::WorldScene scene(w, so);
   const auto cams = ersa::cell::cell_cameras(w.scenario(), w.robot_model());
   const auto* cam = ersa::cell::find_camera(cams, "top");
   if (!cam) return {{"available", false}, {"reason", "no top camera"}};
@@ -65,19 +68,16 @@ nlohmann::json top_camera_check(const world::World& w, const std::string& png_pa
   const auto db = ersa::cell::object_database(w.scenario());
   const auto seen = ersa::perception::detect_objects(f, db, {});
 
-  // Ground truth: objects resting upright on the table (not held).
+  // Ground truth: objects resting upright on the table by the task checker's own definition
+  // (at rest, released, bottom on the table top, tilt <= its upright tolerance).
   struct Truth {
     int id;
     std::string cls;
     Eigen::Vector3d p;
   };
   std::vector<Truth> truth;
-  const int held = w.held_object();
   for (const auto& o : w.objects()) {
-    const auto* c = w.scenario().find_class(o.class_name);
-    if (o.id == held || !c) continue;
-    if (o.X_world_object.linear()(2, 2) < std::cos(0.35)) continue;
-    if (o.X_world_object.translation().z() > 0.5 * c->height() + 0.01) continue;
+    if (!w.scenario().find_class(o.class_name) || !resting_upright_on_table(w, o.id, cfg.checker)) continue;
     truth.push_back({o.id, o.class_name, o.X_world_object.translation()});
   }
   std::vector<bool> used(seen.detections.size(), false);
@@ -106,6 +106,7 @@ nlohmann::json top_camera_check(const world::World& w, const std::string& png_pa
   }
   return {{"available", true},
           {"camera", "top"},
+          {"robot_drawn", !cfg.hide_robot},
           {"agree", missing.empty() && extra.empty()},
           {"ground_truth", truth.size()},
           {"detected", seen.detections.size()},

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "study/cell_run.hpp"
+#include "study/task_checker.hpp"
 
 namespace study {
 
@@ -30,6 +31,8 @@ class CameraRecorder {
 
 struct ImageCheckConfig {
   double position_tolerance = 0.015;  // m (xy) between a detection and a ground-truth object
+  bool hide_robot = true;             // render the final frame without the arm, which can hide objects
+  CheckerConfig checker;              // the task checker's definitions of resting and upright
 };
 
 // Renders the top camera at the world's current state, detects objects, and matches them with

@@ -35,6 +35,7 @@ nlohmann::json result_to_json(const CellRunOutput& out, const ResultMeta& meta, 
   j["version"] = 1;
   j["objects_total"] = out.report.objects_total;
   j["objects_correct"] = out.report.objects_correct;
+  j["objects_not_counted"] = out.report.objects_not_counted;
   j["end_reason"] = std::string(ersa::to_string(out.run.end));
   j["end_message"] = out.run.message;
   if (out.run.end == ersa::RunEnd::MoveFailed) {
@@ -67,6 +68,9 @@ nlohmann::json result_to_json(const CellRunOutput& out, const ResultMeta& meta, 
     o["released"] = v.released;
     o["upright"] = v.upright;
     o["at_rest"] = v.at_rest;
+    o["counted"] = v.counted;
+    o["touching_robot"] = v.touching_robot;
+    o["rests_on"] = v.rests_on;
     if (v.role == world::Role::Dip) {
       o["dipped"] = v.dipped;
       o["dip_depth_mm"] = round_to(v.dip_depth_mm, 1e-3);

@@ -21,6 +21,8 @@ std::string_view to_string(Outcome o) {
     case Outcome::Unreachable: return "unreachable";
     case Outcome::ProgramError: return "program_error";
     case Outcome::Timeout: return "timeout";
+    case Outcome::OnFloor: return "on_floor";
+    case Outcome::NoFreeCross: return "no_free_cross";
   }
   return "?";
 }
@@ -41,10 +43,41 @@ double tilt_of(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), 
 constexpr int kReleaseSteps = 30;  // not held this many steps in a row = released (pad contact flickers)
 }  // namespace
 
+RestState rest_state(const world::World& w, int id, const CheckerConfig& cfg) {
+  RestState r;
+  const auto o = w.object(id);
+  if (!o) return r;
+  r.slow = o->v_world.norm() < cfg.rest_speed;
+  r.touching_robot = w.touches_robot(id) || w.held_object() == id;
+  world::SurfaceBelow below;
+  r.gap = w.gap_below(id, &below);
+  r.below = below.kind;
+  r.tilt = std::acos(std::clamp(o->X_world_object.linear()(2, 2), -1.0, 1.0));
+  r.at_rest = r.slow && !r.touching_robot && std::abs(r.gap) <= cfg.rest_gap;
+  return r;
+}
+
+bool resting_upright_on_table(const world::World& w, int id, const CheckerConfig& cfg) {
+  const RestState r = rest_state(w, id, cfg);
+  return r.at_rest && r.below == world::BodyKind::Table && r.tilt <= cfg.upright_tolerance;
+}
+
+namespace {
+const char* surface_name(world::BodyKind k) {
+  switch (k) {
+    case world::BodyKind::Table: return "table";
+    case world::BodyKind::Container: return "container";
+    case world::BodyKind::Object: return "object";
+    case world::BodyKind::Floor: return "floor";
+    default: return "none";
+  }
+}
+}  // namespace
+
 bool TaskReport::class_handled(const std::string& class_name) const {
   int n = 0;
   for (const auto& o : objects) {
-    if (o.class_name != class_name) continue;
+    if (o.class_name != class_name || !o.counted) continue;
     if (o.outcome != Outcome::Correct) return false;
     ++n;
   }
@@ -121,7 +154,9 @@ void TaskChecker::observe(const world::World& w) {
       }
     } else if (t.held) {
       if (t.unheld_steps == 0) {  // candidate release: remember where it was let go
-        t.release_bottom = bottom;
+        // Height above whatever is below (table, container, floor), not above z = 0.
+        const double gap = w.gap_below(t.id);
+        t.release_bottom = std::isfinite(gap) ? gap : bottom;
         t.release_cross = t.role == world::Role::Place ? first_free_cross(w, t.id) : -1;
       }
       if (++t.unheld_steps >= kReleaseSteps) {
@@ -129,7 +164,7 @@ void TaskChecker::observe(const world::World& w) {
         t.released_once = true;
         if (t.release_bottom > cfg_.drop_height) {
           t.dropped = true;
-          t.drop_detail = "let go with its bottom " + std::to_string(int(std::lround(t.release_bottom * 1000))) + " mm above the table";
+          t.drop_detail = "let go with its bottom " + std::to_string(int(std::lround(t.release_bottom * 1000))) + " mm above the surface below";
         }
         if (t.role == world::Role::Place) t.expected_cross = t.release_cross;
       }
@@ -177,7 +212,21 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
     v.dipped = t->dipped;
     v.dip_depth_mm = 1000 * t->dip_depth;
     v.released = t->grasped && !still_held;
-    v.at_rest = t->removed || speed < cfg_.rest_speed;
+    // At rest and released only when nothing of the robot touches it and it lies on something
+    // (issue 17: a cylinder carried up on an open finger was once called "at rest, released").
+    world::BodyKind below = world::BodyKind::None;
+    if (t->removed) {
+      v.at_rest = speed < cfg_.rest_speed;
+      below = world::BodyKind::Table;  // the attendant takes objects only from the table
+    } else {
+      const RestState r = rest_state(w, t->id, cfg_);
+      v.touching_robot = r.touching_robot;
+      v.released = v.released && !r.touching_robot;
+      v.at_rest = r.at_rest;
+      below = r.below;
+    }
+    v.rests_on = surface_name(below);
+    const bool on_floor = !t->removed && below == world::BodyKind::Floor && v.at_rest;
     const double tilt = tilt_of(X.linear());
     v.upright = tilt <= cfg_.upright_tolerance;
     v.X_pickup = t->X_pickup;
@@ -199,8 +248,21 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
            v.position_error_mm <= 1000 * cfg_.place_position_tolerance;
     }
     const bool unfinished = !t->grasped || still_held;
-    if (ok) {
+    // Place object with no free cross (at its release; never released: at the end): the study's
+    // rule has no answer, so it is not counted (docs/scoring.md, "When every cross is occupied").
+    int free_cross = t->expected_cross;
+    if (v.role == world::Role::Place && !t->released_once) free_cross = first_free_cross(w, t->id);
+    const bool no_free_cross = v.role == world::Role::Place && free_cross < 0 && (t->released_once || !run_failure);
+    if (no_free_cross) {
+      v.outcome = Outcome::NoFreeCross;
+      v.counted = false;
+      v.detail = "every cross was occupied; ended on the " + v.rests_on + " at (" + std::to_string(X.translation().x()) + ", " +
+                 std::to_string(X.translation().y()) + ", " + std::to_string(X.translation().z()) + ")";
+    } else if (ok) {
       v.outcome = Outcome::Correct;
+    } else if (on_floor) {
+      v.outcome = Outcome::OnFloor;
+      v.detail = "on the floor at (" + std::to_string(X.translation().x()) + ", " + std::to_string(X.translation().y()) + ")";
     } else if (t->dropped) {
       v.outcome = Outcome::Dropped;
       v.detail = t->drop_detail;
@@ -213,9 +275,16 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
     } else if (!t->grasped) {
       v.outcome = Outcome::NotHandled;
       v.detail = "never grasped";
-    } else if (still_held) {
+    } else if (still_held || v.touching_robot) {
       v.outcome = v.role == world::Role::Dip ? Outcome::NotReturned : Outcome::NotPlaced;
-      v.detail = "still held when the run ended";
+      v.detail = still_held ? "still held when the run ended" : "let go but still touching the gripper when the run ended";
+    } else if (!v.at_rest) {
+      v.outcome = v.role == world::Role::Dip ? Outcome::NotReturned : Outcome::NotPlaced;
+      const double gap = w.gap_below(t->id);
+      v.detail = speed >= cfg_.rest_speed ? "still moving when the run ended"
+                 : std::isfinite(gap)     ? "released but not resting on anything (bottom " + std::to_string(int(std::lround(1000 * gap))) +
+                                                " mm above the " + v.rests_on + ")"
+                                          : "released with nothing below it";
     } else if (v.role == world::Role::Dip) {
       v.outcome = t->dipped ? Outcome::NotReturned : Outcome::NotDipped;
       v.detail = t->dipped ? "put down away from its pickup pose"
@@ -225,9 +294,10 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
       v.detail = t->expected_cross >= 0 ? "expected cross " + std::to_string(t->expected_cross) : "no cross was free";
     }
     if (v.outcome == Outcome::Correct) ++rep.objects_correct;
+    if (!v.counted) ++rep.objects_not_counted;
     rep.objects.push_back(v);
   }
-  rep.objects_total = int(rep.objects.size());
+  rep.objects_total = int(rep.objects.size()) - rep.objects_not_counted;
   return rep;
 }
 

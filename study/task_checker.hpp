@@ -15,6 +15,7 @@
 
 #include "ersa/interpreter.hpp"
 #include "world/scenario.hpp"
+#include "world/world.hpp"
 
 namespace world {
 class World;
@@ -35,6 +36,8 @@ enum class Outcome {
   Unreachable,   // unfinished when the run ended on an unreachable move
   ProgramError,  // unfinished when the run ended on a program error
   Timeout,       // unfinished when the run ended on a move timeout or the time limit
+  OnFloor,       // ended on the floor, off the table (put down past the edge, knocked or dropped off)
+  NoFreeCross,   // place object with every cross occupied when it was released (or at the end): not counted
 };
 std::string_view to_string(Outcome o);
 
@@ -46,7 +49,24 @@ struct CheckerConfig {
   double drop_height = 0.015;   // m: released with the bottom higher above the table = dropped
   double rest_speed = 0.005;    // m/s
   double cross_free_radius = 0.03;  // m: a cross with an object centre this close is occupied
+  // Released and at rest only with nothing of the robot touching it and its bottom within this of
+  // the surface straight below its centre (a ray down: table, container, another object, floor).
+  double rest_gap = 0.003;          // m
 };
+
+// An object "at rest, released" by the checker's definition: slower than rest_speed, not held,
+// touching no robot body, its bottom within rest_gap of the surface below. The image cross-check
+// uses it too, with upright_tolerance, so the two cannot disagree on what "resting" means.
+struct RestState {
+  bool at_rest = false;       // all of the below
+  bool slow = false, touching_robot = false;
+  double gap = 0;             // m from the bottom to the surface below (+inf: nothing below)
+  double tilt = 0;            // rad from upright
+  world::BodyKind below = world::BodyKind::None;
+};
+RestState rest_state(const world::World& w, int object_id, const CheckerConfig& cfg = {});
+// Resting upright on the table top (not the floor, not another object, not the container).
+bool resting_upright_on_table(const world::World& w, int object_id, const CheckerConfig& cfg = {});
 
 struct ObjectVerdict {
   int id = -1;                 // world object id (-1 when it never arrived)
@@ -60,6 +80,9 @@ struct ObjectVerdict {
   bool grasped = false, dipped = false, released = false, upright = false, at_rest = false;
   double dip_depth_mm = 0;     // deepest bottom below the rim while inside the footprint and held
   int expected_cross = -1;     // place: first free cross from the right at release
+  bool counted = true;         // false for no_free_cross: neither for nor against the program
+  bool touching_robot = false; // at the end
+  std::string rests_on;        // at the end: table, container, object, floor, none
   std::optional<Eigen::Isometry3d> X_pickup, X_final;
 };
 
@@ -67,6 +90,7 @@ struct TaskReport {
   int objects_total = 0;
   int objects_correct = 0;
   std::vector<ObjectVerdict> objects;
+  int objects_not_counted = 0;  // no_free_cross
   // Per class: how many arrived / correct (for "at least one object type handled correctly").
   bool all_correct() const { return objects_total > 0 && objects_correct == objects_total; }
   bool class_handled(const std::string& class_name) const;  // every object of it correct, at least one

@@ -43,9 +43,17 @@ WorldScene::WorldScene(const world::World& world, WorldSceneOptions options) : o
   const auto& t = s.table;
   scene_.add(render::Primitive::Box, rgba(t.colour), at(t.center[0], t.center[1], -0.5 * t.thickness),
              {t.size[0], t.size[1], t.thickness});
+  // The room: four legs under the slab's corners and the floor at their foot (as world.cpp builds them).
+  const double leg_h = t.height - t.thickness, lw = t.leg_width;
+  for (int sx : {-1, 1})
+    for (int sy : {-1, 1})
+      scene_.add(render::Primitive::Box, rgba(t.colour),
+                 at(t.center[0] + sx * (0.5 * t.size[0] - 0.5 * lw), t.center[1] + sy * (0.5 * t.size[1] - 0.5 * lw), -t.thickness - 0.5 * leg_h),
+                 {lw, lw, leg_h});
+  scene_.add(render::Primitive::Box, rgba(t.floor_colour), at(t.center[0], t.center[1], -t.height - 0.05), {8.0, 8.0, 0.1});
   // Arrival rectangle: black tape whose outer edges bound its size.
   const auto& r = s.arrival_rectangle;
-  render::add_rectangle_outline(scene_, at(r.center[0], r.center[1], 0.0), r.size[0], r.size[1],
+  render::add_rectangle_outline(scene_, at(r.center[0], r.center[1], 0.0, r.yaw), r.size[0], r.size[1],
                                 options_.rectangle_line_width, mt, rgba(r.colour));
   // Crosses: two bars of the scenario's arm length and line width.
   const auto& cr = s.crosses;

@@ -1,9 +1,11 @@
 #include "operator/plan.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "data/data_dir.hpp"
 #include "operator/yaml_read.hpp"
 
 namespace ersa::op {
@@ -23,17 +25,34 @@ const char* to_string(Action a) {
   return "?";
 }
 
+std::string shipped_plan_path() { return ersa::data::path("scenarios/dip_or_place.plan.yaml"); }
+
 std::string plan_path_for_scenario(const std::string& s) {
   const auto dot = s.rfind(".yaml");
-  return (dot == std::string::npos ? s : s.substr(0, dot)) + ".plan.yaml";
+  const std::string beside = (dot == std::string::npos ? s : s.substr(0, dot)) + ".plan.yaml";
+  std::error_code ec;
+  return std::filesystem::exists(beside, ec) ? beside : shipped_plan_path();
 }
 
 namespace {
 PlaceRef read_place(const std::string& f, const YAML::Node& n, const std::string& field) {
   using namespace yaml;
-  check_keys(f, n, field, {"world", "object", "cross", "z"});
+  check_keys(f, n, field, {"world", "object", "cross", "z", "container", "rectangle", "table"});
   PlaceRef p;
-  if (n["world"]) {
+  p.line = n.Mark().line + 1;
+  int forms = 0;
+  for (const char* k : {"world", "object", "cross", "container", "rectangle", "table"}) forms += n[k] ? 1 : 0;
+  if (forms > 1) fail(f, n, field, "give exactly one of world, object, cross, container, rectangle, table");
+  if (n["container"]) {
+    p.frame = PlaceRef::Frame::Container;
+    p.xyz = get_vec3(f, n["container"], field + ".container");
+  } else if (n["rectangle"]) {
+    p.frame = PlaceRef::Frame::Rectangle;
+    p.xyz = get_vec3(f, n["rectangle"], field + ".rectangle");
+  } else if (n["table"]) {
+    p.frame = PlaceRef::Frame::Table;
+    p.xyz = get_vec3(f, n["table"], field + ".table");
+  } else if (n["world"]) {
     p.frame = PlaceRef::Frame::World;
     p.xyz = get_vec3(f, n["world"], field + ".world");
   } else if (n["object"]) {
@@ -46,7 +65,7 @@ PlaceRef read_place(const std::string& f, const YAML::Node& n, const std::string
     if (!n["z"]) fail(f, n, field + ".z", "missing (height of the TCP above the cross)");
     p.xyz.z() = get<double>(f, n, "z", field, 0.0);
   } else {
-    fail(f, n, field, "needs one of world, object, cross");
+    fail(f, n, field, "needs one of world, object, cross, container, rectangle, table");
   }
   return p;
 }
@@ -60,7 +79,16 @@ Expected<Plan> load_plan_string(const std::string& text, const std::string& f) {
     if (get<int>(f, root, "version", "", 0) != 1) fail(f, root["version"] ? root["version"] : root, "version", "must be 1");
     Plan plan;
     plan.scenario = get<std::string>(f, root, "scenario", "", "");
-    if (root["home"]) plan.home = get_vec3(f, root["home"], "home");
+    if (root["home"]) {
+      if (root["home"].IsMap()) {
+        plan.home_place = read_place(f, root["home"], "home");
+        if (plan.home_place.frame == PlaceRef::Frame::Object || plan.home_place.frame == PlaceRef::Frame::Cross)
+          if (plan.home_place.frame == PlaceRef::Frame::Object) fail(f, root["home"], "home", "cannot be relative to an object");
+      } else {
+        plan.home = get_vec3(f, root["home"], "home");
+        plan.home_place = PlaceRef{PlaceRef::Frame::World, plan.home, -1, root["home"].Mark().line + 1};
+      }
+    }
     if (const auto s = root["setup"]) {
       check_keys(f, s, "setup", {"occupied_crosses"});
       if (s["occupied_crosses"]) plan.occupied_crosses = s["occupied_crosses"].as<std::vector<int>>();

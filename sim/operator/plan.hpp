@@ -11,12 +11,17 @@
 
 namespace ersa::op {
 
-// Where the hand puts the TCP (gripper pointing down).
+// Where the hand puts the TCP (gripper pointing down). Every frame but World follows the
+// scenario's layout; resolved against a scenario in operator/plan_places.hpp.
 struct PlaceRef {
-  enum class Frame { World, Object, Cross };
+  enum class Frame { World, Object, Cross, Container, Rectangle, Table };
   Frame frame = Frame::World;
-  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // World: position; Object: offset from the object's centre
+  // World: position. Object: offset from the object's centre. Container: offset from the centre
+  // of its rim opening (z = 0 at the rim). Rectangle: offset in the arrival rectangle's own frame
+  // (turns with its yaw) from its centre on the table top. Table: offset from the table top's centre.
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
   int cross = -1;                                 // Cross: index (0 = rightmost); xyz.z() is the height
+  int line = 0;                                   // in the plan file, for messages
 };
 
 enum class Action { AbsoluteMove, RelativeMove, ObjectMove, Save, Restore, Gripper, Link, Branch, Guide };
@@ -42,6 +47,7 @@ struct PlanCase {
 struct Plan {
   std::string scenario;
   Eigen::Vector3d home{0.40, 0.0, 0.60};
+  PlaceRef home_place{PlaceRef::Frame::World, {0.40, 0.0, 0.60}};  // `home` as a place (either form)
   std::vector<int> occupied_crosses;  // researcher's setup before the session
   double link_circle_height = 0.01;   // the circle is drawn this far above the target's place
   double max_session_time_s = 1800;
@@ -50,7 +56,9 @@ struct Plan {
 
 Expected<Plan> load_plan_file(const std::string& path);
 Expected<Plan> load_plan_string(const std::string& text, const std::string& file_name);
-// Default plan of a scenario file: scenarios/NAME.plan.yaml beside scenarios/NAME.yaml.
+// Default plan of a scenario file: NAME.plan.yaml beside NAME.yaml when it exists, else the
+// shipped plan (ersa::data::path("scenarios/dip_or_place.plan.yaml")), whose places follow the layout.
 std::string plan_path_for_scenario(const std::string& scenario_path);
+std::string shipped_plan_path();
 
 }  // namespace ersa::op

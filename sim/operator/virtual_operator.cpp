@@ -12,6 +12,7 @@
 #include "cell/world_scene.hpp"
 #include "ersa/session_log.hpp"
 #include "operator/guiding_driver.hpp"
+#include "operator/plan_places.hpp"
 #include "operator/programming_session.hpp"
 #include "operator/random.hpp"
 #include "render/frame_io.hpp"
@@ -128,7 +129,7 @@ class Session {
       if (opt.keyframes) std::filesystem::create_directories(opt.out_dir + "/keyframes");
     }
     labels_["start"] = "start";
-    places_["start"] = plan.home;
+    places_["start"] = resolve_place(plan.home_place, world_->scenario());
   }
 
   TeachResult run() {
@@ -296,20 +297,24 @@ class Session {
     const double yaw = std::atan2(o.X.linear()(1, 0), o.X.linear()(0, 0));
     return std::remainder(yaw, c->symmetry.period);
   }
-  Eigen::Vector3d resolve(const PlaceRef& p) const {
-    switch (p.frame) {
-      case PlaceRef::Frame::World: return p.xyz;
-      case PlaceRef::Frame::Object: return object_.translation() + p.xyz;
-      case PlaceRef::Frame::Cross: {
-        const auto& c = world_->scenario().crosses.positions.at(p.cross);
-        return {c[0], c[1], p.xyz.z()};
-      }
-    }
-    return p.xyz;
+  // The held object's bottom not inside the container's inner footprint at least dip_depth below
+  // the rim (the task checker's criterion), or nothing held.
+  bool dip_missed() const {
+    const int id = world_->held_object();
+    if (id < 0) return true;
+    const auto o = world_->object(id);
+    const auto* cls = o ? world_->scenario().find_class(o->class_name) : nullptr;
+    if (!cls) return true;
+    const auto& c = world_->scenario().container;
+    const Eigen::Vector3d p = o->X_world_object.translation();
+    const double bottom = p.z() - 0.5 * cls->height();
+    return std::abs(p.x() - c.center[0]) > 0.5 * c.inner_size[0] || std::abs(p.y() - c.center[1]) > 0.5 * c.inner_size[1] ||
+           c.rim_height - bottom < c.dip_depth;
   }
+  Eigen::Vector3d resolve(const PlaceRef& p) const { return resolve_place(p, world_->scenario(), object_); }
 
   void start_at_home() {
-    auto q = guiding_posture(world_->robot_model(), world_->X_world_base(), plan_.home, kHeading);
+    auto q = guiding_posture(world_->robot_model(), world_->X_world_base(), places_["start"], kHeading);
     if (q) world_->reset_arm(*q);
     else stats_.notes.push_back("home pose unreachable");
     yaw_ = kHeading;
@@ -462,6 +467,17 @@ class Session {
         }
         ++stats_.unnoticed[wrong_input ? "forgot_branch" : "wrong_link"];
       }
+      // A dip into the container: the participant sees (wrist image, the object against the rim)
+      // whether the held object went in deep enough, and notices a miss with its probability.
+      if (!wrong && st.at && st.at->frame == PlaceRef::Frame::Container && st.at->xyz.z() < 0 && dip_missed()) {
+        ++failures;
+        ++stats_.errors["missed_dip"];
+        if (notices()) {
+          undo("saw the object miss the container");
+          continue;
+        }
+        ++stats_.unnoticed["missed_dip"];
+      }
       pending_branch_ = false;
       branch_forgotten_ = false;
       if (st.action != Action::Link && !st.label.empty()) {
@@ -604,6 +620,11 @@ CompareTolerance reference_comparison_tolerance() {
 Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,
                             const TeachOptions& options) {
   try {
+    // A layout the plan cannot reach is said before the session starts, naming the place.
+    const auto model = robot::RobotModel::load(world::resolve_urdf_path(scenario));
+    const ReachCheck reach = check_plan_reachable(plan, teaching_scenario(scenario, plan), model,
+                                                  options.plan_file.empty() ? "plan" : options.plan_file);
+    if (!reach.ok) return Error{reach.message};
     Session s(scenario, plan, profile, options);
     return s.run();
   } catch (const std::exception& e) {

@@ -23,6 +23,7 @@ struct TeachOptions {
   std::uint64_t seed = 1;
   std::string out_dir;             // empty: nothing is written
   std::string scenario_name;       // for the session header
+  std::string plan_file;           // for messages (the reachability check names its lines)
   double sample_rate_hz = 200.0;   // joint-state stream
   bool keyframes = true;           // study-camera PNG at each applied command (when out_dir is set)
 };

@@ -29,9 +29,12 @@ Arrivals::Arrivals(const Scenario& s) : s_(&s) {
   for (const auto& c : classes) {
     PlannedArrival p;
     p.class_name = c;
-    p.x = r.center[0] + uniform(rng, -a.position_range[0], a.position_range[0]);
-    p.y = r.center[1] + uniform(rng, -a.position_range[1], a.position_range[1]);
-    p.yaw = uniform(rng, a.yaw_range[0], a.yaw_range[1]);
+    // Offsets and yaw in the rectangle's own frame (it may be turned by r.yaw).
+    const double dx = uniform(rng, -a.position_range[0], a.position_range[0]);
+    const double dy = uniform(rng, -a.position_range[1], a.position_range[1]);
+    p.x = r.center[0] + std::cos(r.yaw) * dx - std::sin(r.yaw) * dy;
+    p.y = r.center[1] + std::sin(r.yaw) * dx + std::cos(r.yaw) * dy;
+    p.yaw = r.yaw + uniform(rng, a.yaw_range[0], a.yaw_range[1]);
     schedule_.push_back(p);
   }
   clear_since_ = a.first_delay - a.delay;  // so the first arrival comes at first_delay
@@ -48,9 +51,15 @@ void Arrivals::update(World& w) {
 
   // Is anything resting in (or on the edge of) the rectangle?
   bool occupied = false;
+  // A point in the rectangle's own frame.
+  const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
+  auto local = [&](const Eigen::Vector3d& p) {
+    const double dx = p.x() - r.center[0], dy = p.y() - r.center[1];
+    return Eigen::Vector2d(c * dx + sn * dy, -sn * dx + c * dy);
+  };
   w.for_each_object([&](int id, Role, const Eigen::Vector3d& p, double) {
-    if (std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] + 0.02 && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1] + 0.02 &&
-        p.z() < 0.1)
+    const Eigen::Vector2d l = local(p);
+    if (std::abs(l.x()) < 0.5 * r.size[0] + 0.02 && std::abs(l.y()) < 0.5 * r.size[1] + 0.02 && p.z() < 0.1 && p.z() > -0.02)
       occupied = true;
   });
 
@@ -63,7 +72,8 @@ void Arrivals::update(World& w) {
     if (p.z() > tr.rest_z + at.lift_height) tr.lifted = true;
     bool remove = false;
     if (at.remove_returned_dip && o->role == Role::Dip && tr.lifted) {
-      const bool in_rect = std::abs(p.x() - r.center[0]) <= 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) <= 0.5 * r.size[1];
+      const Eigen::Vector2d l = local(p);
+      const bool in_rect = std::abs(l.x()) <= 0.5 * r.size[0] && std::abs(l.y()) <= 0.5 * r.size[1];
       const bool resting = p.z() < tr.rest_z + 0.005 && o->v_world.norm() < at.rest_speed;
       const bool clear = held != tr.id && (p_tcp - p).norm() > at.gripper_clear_distance;
       if (in_rect && resting && clear) {

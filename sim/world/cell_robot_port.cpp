@@ -47,6 +47,17 @@ MoveResult CellRobotPort::segment_joint(const Eigen::Isometry3d& X) {
   return world::move_to(world_, X, o);
 }
 
+void CellRobotPort::settle_released(int id) {
+  // The next move must not start while a finger still touches what was let go (issue 17: the
+  // retreat must not begin before the fingers are clear of the object).
+  const auto n = static_cast<long>(std::llround(cfg_.release_clear_timeout / world_.dt()));
+  for (long i = 0; i < n && world_.touches_robot(id); ++i) {
+    world_.step();
+    if (observer_) observer_(world_);
+  }
+  if (world_.touches_robot(id)) last_.message = "the released object still touches the gripper";
+}
+
 ersa::MoveOutcome CellRobotPort::move_to(const ersa::Pose& target) {
   ++moves_;
   const Eigen::Isometry3d X0 = world_.X_world_tcp();
@@ -87,8 +98,11 @@ ersa::MoveOutcome CellRobotPort::move_to(const ersa::Pose& target) {
     }
   }
   if (last_.status != MoveStatus::Reached) return to_move_outcome(last_.status);
-  if (target.tool != world_.tool_state())
+  if (target.tool != world_.tool_state()) {
+    const int held = world_.held_object();
     actuate_gripper(world_, target.tool == ersa::ToolState::Closed, cfg_.gripper_timeout, observer_);
+    if (target.tool == ersa::ToolState::Open && held >= 0) settle_released(held);
+  }
   return ersa::MoveOutcome::Reached;
 }
 

@@ -37,6 +37,7 @@ struct CellRobotPortConfig {
   // set-down poses are often a few mm low (the hand presses while the pose is taken).
   double contact_stop_distance = 0.006;     // m
   double contact_xy_tolerance = 0.002;      // m
+  double release_clear_timeout = 0.5;       // s to wait after opening until nothing touches the released object
   MoveOptions move;                         // tolerances, settle timeout, collision force
 };
 
@@ -60,6 +61,7 @@ class CellRobotPort : public ersa::RobotPort {
  private:
   MoveResult segment_linear(const Eigen::Isometry3d& X);
   MoveResult segment_joint(const Eigen::Isometry3d& X);
+  void settle_released(int object_id);
 
   World& world_;
   CellRobotPortConfig cfg_;

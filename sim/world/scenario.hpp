@@ -27,6 +27,11 @@ struct TableConfig {
   double thickness = 0.05;      // the top surface is at z = 0 (world origin on the table top)
   double friction = 0.5;
   Rgb colour{0.75, 0.70, 0.62};
+  // The room (issue 17): the slab stands on four legs at its corners, the floor at their foot.
+  double height = 0.72;         // m from the floor to the table top (the floor is at z = -height)
+  double leg_width = 0.05;      // m, square legs inset by nothing from the slab's corners
+  double floor_friction = 0.5;
+  Rgb floor_colour{0.45, 0.45, 0.47};
   bool operator==(const TableConfig&) const = default;
 };
 
@@ -45,7 +50,8 @@ struct RobotConfig {
 
 struct RectangleConfig {
   Vec2 center{0.50, 0.05};
-  Vec2 size{0.16, 0.12};
+  Vec2 size{0.16, 0.12};         // along the rectangle's own x and y
+  double yaw = 0.0;              // rad about world z (issue 17: layouts with a turned rectangle)
   Rgb colour{0.05, 0.05, 0.05};
   bool operator==(const RectangleConfig&) const = default;
 };

@@ -224,6 +224,10 @@ class Reader {
       t.get("thickness", s.table.thickness);
       t.get("friction", s.table.friction);
       t.get("colour", s.table.colour);
+      t.get("height", s.table.height);
+      t.get("leg_width", s.table.leg_width);
+      t.get("floor_friction", s.table.floor_friction);
+      t.get("floor_colour", s.table.floor_colour);
       t.finish();
     }
     if (auto n = m.child("robot")) {
@@ -241,6 +245,7 @@ class Reader {
       Map t(*this, n, "arrival_rectangle");
       t.get("center", s.arrival_rectangle.center);
       t.get("size", s.arrival_rectangle.size);
+      t.get("yaw", s.arrival_rectangle.yaw);
       t.get("colour", s.arrival_rectangle.colour);
       t.finish();
     }
@@ -338,6 +343,11 @@ std::optional<Problem> find_problem(const Scenario& s) {
   if (s.table.thickness <= 0) return Problem{"table.thickness", "must be positive"};
   if (s.table.friction < 0) return Problem{"table.friction", "must not be negative"};
   if (!colour_ok(s.table.colour)) return Problem{"table.colour", "components must lie in [0, 1]"};
+  if (s.table.height <= s.table.thickness) return Problem{"table.height", "must exceed the table's thickness (the floor is at z = -height)"};
+  if (s.table.leg_width <= 0 || 2 * s.table.leg_width > std::min(s.table.size[0], s.table.size[1]))
+    return Problem{"table.leg_width", "must be positive and fit twice under the table"};
+  if (s.table.floor_friction < 0) return Problem{"table.floor_friction", "must not be negative"};
+  if (!colour_ok(s.table.floor_colour)) return Problem{"table.floor_colour", "components must lie in [0, 1]"};
   const Box2 table = box_around(s.table.center, 0.5 * s.table.size[0], 0.5 * s.table.size[1]);
   // robot
   if (s.robot.urdf.empty()) return Problem{"robot.urdf", "must not be empty"};
@@ -351,7 +361,9 @@ std::optional<Problem> find_problem(const Scenario& s) {
   // rectangle
   const auto& r = s.arrival_rectangle;
   if (r.size[0] <= 0 || r.size[1] <= 0) return Problem{"arrival_rectangle.size", "must be positive"};
-  const Box2 rect = box_around(r.center, 0.5 * r.size[0], 0.5 * r.size[1]);
+  // Its axis-aligned bounding box (the rectangle may be turned by yaw).
+  const double cy = std::abs(std::cos(r.yaw)), sy = std::abs(std::sin(r.yaw));
+  const Box2 rect = box_around(r.center, 0.5 * (r.size[0] * cy + r.size[1] * sy), 0.5 * (r.size[0] * sy + r.size[1] * cy));
   if (!rect.inside(table)) return Problem{"arrival_rectangle", "the arrival rectangle lies (partly) off the table"};
   if (!colour_ok(r.colour)) return Problem{"arrival_rectangle.colour", "components must lie in [0, 1]"};
   // container
@@ -535,6 +547,10 @@ std::string scenario_to_yaml(const Scenario& s) {
   put(e, "thickness", s.table.thickness);
   put(e, "friction", s.table.friction);
   put(e, "colour", s.table.colour);
+  put(e, "height", s.table.height);
+  put(e, "leg_width", s.table.leg_width);
+  put(e, "floor_friction", s.table.floor_friction);
+  put(e, "floor_colour", s.table.floor_colour);
   e << YAML::EndMap;
 
   e << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
@@ -550,6 +566,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   e << YAML::Key << "arrival_rectangle" << YAML::Value << YAML::BeginMap;
   put(e, "center", s.arrival_rectangle.center);
   put(e, "size", s.arrival_rectangle.size);
+  e << YAML::Key << "yaw" << YAML::Value << s.arrival_rectangle.yaw;
   put(e, "colour", s.arrival_rectangle.colour);
   e << YAML::EndMap;
 

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace world {
@@ -159,26 +160,30 @@ World::~World() {
 btMultiBodyDynamicsWorld& World::bullet() { return bt_->world; }
 btMultiBody& World::multibody() { return *bt_->mb; }
 
-void World::build_static() {
+btCollisionObject* World::add_static_box(const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind) {
   const auto& ph = scenario_.physics;
+  auto shape = std::make_unique<btBoxShape>(bt(half));
+  shape->setMargin(ph.collision_margin);
+  auto obj = std::make_unique<btCollisionObject>();
+  obj->setCollisionShape(shape.get());
+  btTransform T;
+  T.setIdentity();
+  T.setOrigin(bt(centre));
+  obj->setWorldTransform(T);
+  obj->setFriction(friction);
+  obj->setRestitution(ph.restitution);
+  obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  obj->setUserIndex(int(kind));
+  bt_->world.addCollisionObject(obj.get(), kGroupStatic, kGroupObject | kGroupRobot);
+  btCollisionObject* raw = obj.get();
+  bt_->shapes.push_back(std::move(shape));
+  bt_->statics.push_back(std::move(obj));
+  return raw;
+}
+
+void World::build_static() {
   auto add_box = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind) {
-    auto shape = std::make_unique<btBoxShape>(bt(half));
-    shape->setMargin(ph.collision_margin);
-    auto obj = std::make_unique<btCollisionObject>();
-    obj->setCollisionShape(shape.get());
-    btTransform T;
-    T.setIdentity();
-    T.setOrigin(bt(centre));
-    obj->setWorldTransform(T);
-    obj->setFriction(friction);
-    obj->setRestitution(ph.restitution);
-    obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    obj->setUserIndex(int(kind));
-    bt_->world.addCollisionObject(obj.get(), kGroupStatic, kGroupObject | kGroupRobot);
-    btCollisionObject* raw = obj.get();
-    bt_->shapes.push_back(std::move(shape));
-    bt_->statics.push_back(std::move(obj));
-    return raw;
+    return add_static_box(half, centre, friction, kind);
   };
   const auto& t = scenario_.table;
   bt_->table = add_box({0.5 * t.size[0], 0.5 * t.size[1], 0.5 * t.thickness}, {t.center[0], t.center[1], -0.5 * t.thickness},
@@ -193,6 +198,72 @@ void World::build_static() {
   add_box({hx + wt, 0.5 * wt, 0.5 * h}, {cx, cy - hy - 0.5 * wt, 0.5 * h}, f, BodyKind::Container);
   add_box({0.5 * wt, hy, 0.5 * h}, {cx + hx + 0.5 * wt, cy, 0.5 * h}, f, BodyKind::Container);
   add_box({0.5 * wt, hy, 0.5 * h}, {cx - hx - 0.5 * wt, cy, 0.5 * h}, f, BodyKind::Container);
+  build_room();
+}
+
+// The room around the cell: four legs under the slab's corners and a floor at their foot, so an
+// object put down past the table edge lands somewhere (issue 17).
+void World::build_room() {
+  const auto& t = scenario_.table;
+  const double leg_h = t.height - t.thickness, lw = t.leg_width;
+  const double hx = 0.5 * t.size[0] - 0.5 * lw, hy = 0.5 * t.size[1] - 0.5 * lw;
+  for (int sx : {-1, 1})
+    for (int sy : {-1, 1})
+      add_static_box({0.5 * lw, 0.5 * lw, 0.5 * leg_h}, {t.center[0] + sx * hx, t.center[1] + sy * hy, -t.thickness - 0.5 * leg_h},
+                     t.friction, BodyKind::Table);
+  // A 0.1 m thick floor slab, 8 m square around the table: nothing the arm can throw leaves it.
+  add_static_box({4.0, 4.0, 0.05}, {t.center[0], t.center[1], -t.height - 0.05}, t.floor_friction, BodyKind::Floor);
+}
+
+bool World::touches_robot(int object_id) const {
+  for (const auto& c : contacts_)
+    if (c.other == BodyKind::Object && c.object_id == object_id) return true;
+  return false;
+}
+
+SurfaceBelow World::surface_below(const Eigen::Vector3d& p, int except_id) const {
+  // All hits, nearest first that is neither the robot nor the excepted object.
+  const btVector3 from = bt(p), to = bt(Eigen::Vector3d(p.x(), p.y(), -scenario_.table.height - 1.0));
+  btCollisionWorld::AllHitsRayResultCallback cb(from, to);
+  cb.m_collisionFilterGroup = kGroupObject;
+  cb.m_collisionFilterMask = kGroupStatic | kGroupObject;
+  bt_->world.rayTest(from, to, cb);
+  SurfaceBelow best;
+  double best_f = 2.0;
+  for (int i = 0; i < cb.m_collisionObjects.size(); ++i) {
+    const btCollisionObject* o = cb.m_collisionObjects[i];
+    const auto kind = BodyKind(o->getUserIndex());
+    if (kind == BodyKind::Robot || (kind == BodyKind::Object && o->getUserIndex2() == except_id)) continue;
+    if (cb.m_hitFractions[i] < best_f) {
+      best_f = cb.m_hitFractions[i];
+      best.kind = kind;
+      best.object_id = kind == BodyKind::Object ? o->getUserIndex2() : -1;
+      best.z = cb.m_hitPointWorld[i].z();
+    }
+  }
+  return best;
+}
+
+double World::object_bottom(int id) const {
+  for (const auto& o : objects_) {
+    if (o->id != id) continue;
+    btVector3 lo, hi;
+    o->body->getCollisionShape()->getAabb(o->body->getWorldTransform(), lo, hi);
+    return lo.z();  // box and cylinder shapes keep their margin inside the given extents
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+double World::gap_below(int id, SurfaceBelow* below) const {
+  for (const auto& o : objects_) {
+    if (o->id != id) continue;
+    const SurfaceBelow s = surface_below(eig(o->body->getWorldTransform().getOrigin()), id);
+    if (below) *below = s;
+    if (s.kind == BodyKind::None) return std::numeric_limits<double>::infinity();
+    return object_bottom(id) - s.z;
+  }
+  if (below) *below = SurfaceBelow{};
+  return std::numeric_limits<double>::infinity();
 }
 
 // The URDF -> btMultiBody builder. Bullet puts each link frame at its centre of mass with a

@@ -21,10 +21,11 @@
 
 class btMultiBodyDynamicsWorld;
 class btMultiBody;
+class btCollisionObject;
 
 namespace world {
 
-enum class BodyKind : int { None = 0, Table = 1, Container = 2, Object = 3, Robot = 4 };
+enum class BodyKind : int { None = 0, Table = 1, Container = 2, Object = 3, Robot = 4, Floor = 5 };  // Table: slab and legs
 
 struct ObjectState {
   int id = -1;
@@ -42,6 +43,13 @@ struct ContactEvent {
   Eigen::Vector3d p_world = Eigen::Vector3d::Zero();
   double normal_force = 0.0;        // N, summed over the pair's contact points
   bool pad = false;                 // the robot shape touching is a gripper pad
+};
+
+// What lies under a point: the first non-robot surface straight down (World::surface_below).
+struct SurfaceBelow {
+  BodyKind kind = BodyKind::None;  // None: nothing below
+  int object_id = -1;              // when kind == Object
+  double z = 0.0;                  // height of the surface hit
 };
 
 struct GripperConfig {
@@ -114,6 +122,14 @@ class World {
   template <class F> void for_each_object(F&& f) const;
 
   const std::vector<ContactEvent>& contacts() const { return contacts_; }
+  // Whether any robot body (gripper included) touched the object in the last step.
+  bool touches_robot(int object_id) const;
+  // The surface straight below `p_world` (a ray down, first hit), ignoring the robot and object `except_id`.
+  SurfaceBelow surface_below(const Eigen::Vector3d& p_world, int except_id = -1) const;
+  // Bottom of an object (its lowest point, for boxes and upright or tilted cylinders) and the
+  // gap between it and the surface under its centre; +inf when nothing is below.
+  double object_bottom(int id) const;
+  double gap_below(int id, SurfaceBelow* below = nullptr) const;
   const Arrivals& arrivals() const { return *arrivals_; }
   Arrivals& arrivals() { return *arrivals_; }
 
@@ -127,6 +143,8 @@ class World {
 
  private:
   void build_static();
+  void build_room();  // the table's legs and the floor
+  btCollisionObject* add_static_box(const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind);
   void build_robot();
   void read_state();
   void collect_contacts();

@@ -1,4 +1,4 @@
-add_executable(operator_tests test_hand_gestures.cpp test_teach_replay.cpp)
+add_executable(operator_tests test_hand_gestures.cpp test_teach_replay.cpp test_plan_places.cpp)
 target_link_libraries(operator_tests PRIVATE ersa_operator GTest::gtest_main)
 gtest_discover_tests(operator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -10,3 +10,12 @@ if(TARGET ersa_study)
   target_compile_definitions(operator_acceptance_tests PRIVATE ERSA_HAVE_STUDY=1)
 endif()
 gtest_discover_tests(operator_acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance)
+
+# Issue 17: the shipped plan teaches moved layouts (two whole sessions + runs, ~1 min CPU).
+add_executable(operator_layout_tests test_teach_layouts.cpp)
+target_link_libraries(operator_layout_tests PRIVATE ersa_operator GTest::gtest_main)
+if(TARGET ersa_study)
+  target_link_libraries(operator_layout_tests PRIVATE ersa_study)
+  target_compile_definitions(operator_layout_tests PRIVATE ERSA_HAVE_STUDY=1)
+endif()
+gtest_discover_tests(operator_layout_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)

@@ -15,3 +15,8 @@ if(TARGET ersa)
   add_test(NAME study.run_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
   set_tests_properties(study.run_cli PROPERTIES TIMEOUT 300 LABELS study)
 endif()
+
+# Issue 17: resting and released, the floor, the fifth cube, the image cross-check.
+add_executable(test_study_cell_outcomes test_cell_outcomes.cpp)
+target_link_libraries(test_study_cell_outcomes PRIVATE ersa_study GTest::gtest_main)
+gtest_discover_tests(test_study_cell_outcomes DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT LP_NUM_THREADS=1)

@@ -1,0 +1,94 @@
+#include "operator/plan_places.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "operator/guiding_driver.hpp"
+#include "world/world.hpp"
+
+namespace ersa::op {
+
+Eigen::Isometry3d X_world_rectangle(const world::Scenario& s) {
+  const auto& r = s.arrival_rectangle;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(r.center[0], r.center[1], 0.0);
+  X.linear() = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+Eigen::Vector3d resolve_place(const PlaceRef& p, const world::Scenario& s, const Eigen::Isometry3d& X_world_object) {
+  switch (p.frame) {
+    case PlaceRef::Frame::World: return p.xyz;
+    case PlaceRef::Frame::Object: return X_world_object.translation() + p.xyz;
+    case PlaceRef::Frame::Cross: {
+      const auto& c = s.crosses.positions.at(std::size_t(p.cross));
+      return {c[0], c[1], p.xyz.z()};
+    }
+    case PlaceRef::Frame::Container: {
+      const auto& c = s.container;
+      return Eigen::Vector3d(c.center[0], c.center[1], c.rim_height) + p.xyz;
+    }
+    case PlaceRef::Frame::Rectangle: return X_world_rectangle(s) * p.xyz;
+    case PlaceRef::Frame::Table: return Eigen::Vector3d(s.table.center[0], s.table.center[1], 0.0) + p.xyz;
+  }
+  return p.xyz;
+}
+
+namespace {
+std::string xyz_str(const Eigen::Vector3d& p) {
+  std::ostringstream os;
+  os.precision(3);
+  os << std::fixed << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return os.str();
+}
+}  // namespace
+
+ReachCheck check_plan_reachable(const Plan& plan, const world::Scenario& s, const robot::RobotModel& model,
+                                const std::string& plan_file) {
+  const Eigen::Isometry3d X_world_base = world::pose_of(s.robot.base);
+  constexpr double kHeading = M_PI;  // the participant's gripper heading (virtual_operator.cpp)
+  for (int c : plan.occupied_crosses)
+    if (c < 0 || c >= int(s.crosses.positions.size()))
+      return {false, plan_file + ": setup.occupied_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name + "' (" +
+                         std::to_string(s.crosses.positions.size()) + " crosses)"};
+  auto reachable = [&](const Eigen::Vector3d& p, double yaw) { return guiding_posture(model, X_world_base, p, yaw).has_value(); };
+  auto fail = [&](int line, const std::string& what, const Eigen::Vector3d& p) {
+    return ReachCheck{false, plan_file + ":" + std::to_string(line) + ": " + what + " at " + xyz_str(p) +
+                                 " is out of the arm's reach in scenario '" + s.name +
+                                 "' (the layout puts it there; move that element closer to the robot base)"};
+  };
+  const Eigen::Vector3d home = resolve_place(plan.home_place, s);
+  if (!reachable(home, kHeading)) return fail(plan.home_place.line, "home", home);
+  // Objects may arrive anywhere in the rectangle (within the arrival offsets): check its corners.
+  const auto& a = s.arrivals;
+  const Eigen::Isometry3d X_rect = X_world_rectangle(s);
+  std::vector<Eigen::Isometry3d> objects;
+  for (int sx : {-1, 0, 1})
+    for (int sy : {-1, 0, 1}) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      double h = 0;
+      for (const auto& cls : s.object_classes) h = std::max(h, 0.5 * cls.height());
+      X.translation() = X_rect * Eigen::Vector3d(sx * a.position_range[0], sy * a.position_range[1], h);
+      objects.push_back(X);
+    }
+  for (const auto& pc : plan.cases)
+    for (const auto& st : pc.steps) {
+      if (!st.at) continue;
+      const std::string what = "case '" + pc.name + "' step '" + (st.label.empty() ? to_string(st.action) : st.label) + "'";
+      if (st.at->frame == PlaceRef::Frame::Cross && st.at->cross >= int(s.crosses.positions.size()))
+        return {false, plan_file + ":" + std::to_string(st.line) + ": " + what + ": cross " + std::to_string(st.at->cross) +
+                           " does not exist in scenario '" + s.name + "'"};
+      if (st.at->frame == PlaceRef::Frame::Object) {
+        for (const auto& X : objects) {
+          const Eigen::Vector3d p = resolve_place(*st.at, s, X);
+          if (!reachable(p, kHeading)) return fail(st.line, what + " (object near the rectangle's edge)", p);
+        }
+      } else {
+        const Eigen::Vector3d p = resolve_place(*st.at, s);
+        if (!reachable(p, kHeading)) return fail(st.line, what, p);
+      }
+    }
+  return {};
+}
+
+}  // namespace ersa::op

@@ -1,0 +1,116 @@
+// Plan places resolved against the scenario's layout, the reachability check and the shipped
+// plan as the default (issue 17). Cheap: no teach session.
+#include "ersa_source_dir.hpp"
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "operator/plan.hpp"
+#include "operator/plan_places.hpp"
+#include "operator/virtual_operator.hpp"
+#include "robot/robot_model.hpp"
+#include "world/scenario_yaml.hpp"
+
+namespace ersa::op {
+namespace {
+
+world::Scenario study_scenario() {
+  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  if (!s) throw std::runtime_error(s.error().message);
+  return *s;
+}
+
+const robot::RobotModel& model() {
+  static const auto m = robot::RobotModel::load(world::resolve_urdf_path(study_scenario()));
+  return m;
+}
+
+TEST(PlanPlaces, FollowTheLayout) {
+  world::Scenario s = study_scenario();
+  s.container.center = {0.30, 0.45};
+  s.arrival_rectangle.center = {0.55, 0.0};
+  s.arrival_rectangle.yaw = M_PI / 2;
+  s.crosses.positions[2] = {0.35, -0.45};
+  PlaceRef p;
+  p.frame = PlaceRef::Frame::Container;
+  p.xyz = {0.01, 0, -0.005};
+  EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(0.31, 0.45, s.container.rim_height - 0.005)));
+  p.frame = PlaceRef::Frame::Rectangle;
+  p.xyz = {0.10, 0, 0.5};  // along the rectangle's x, which the quarter turn points along world y
+  EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(0.55, 0.10, 0.5), 1e-12)) << resolve_place(p, s).transpose();
+  p.frame = PlaceRef::Frame::Cross;
+  p.cross = 2;
+  p.xyz = {0, 0, 0.24};
+  EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(0.35, -0.45, 0.24)));
+  p.frame = PlaceRef::Frame::Table;
+  p.xyz = {0, 0, 0.1};
+  EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(s.table.center[0], s.table.center[1], 0.1)));
+  Eigen::Isometry3d X_obj = Eigen::Isometry3d::Identity();
+  X_obj.translation() = Eigen::Vector3d(0.5, 0.1, 0.03);
+  p.frame = PlaceRef::Frame::Object;
+  p.xyz = {0, 0, 0.005};
+  EXPECT_TRUE(resolve_place(p, s, X_obj).isApprox(Eigen::Vector3d(0.5, 0.1, 0.035)));
+}
+
+TEST(PlanPlaces, ShippedPlanHasNoFixedWorldPlaceAndReachesTheStudyLayout) {
+  auto plan = load_plan_file(shipped_plan_path());
+  ASSERT_TRUE(plan) << plan.error().message;
+  EXPECT_NE(plan->home_place.frame, PlaceRef::Frame::World);
+  for (const auto& c : plan->cases)
+    for (const auto& st : c.steps)
+      if (st.at) EXPECT_NE(st.at->frame, PlaceRef::Frame::World) << "line " << st.line << " is a fixed world point";
+  const auto r = check_plan_reachable(*plan, teaching_scenario(study_scenario(), *plan), model());
+  EXPECT_TRUE(r.ok) << r.message;
+}
+
+TEST(PlanPlaces, UnreachableLayoutIsNamedClearly) {
+  auto plan = load_plan_file(shipped_plan_path());
+  ASSERT_TRUE(plan) << plan.error().message;
+  world::Scenario s = study_scenario();
+  s.table.size = {2.4, 2.0};
+  s.container.center = {1.10, 0.40};  // on the (large) table, far beyond the arm
+  const auto r = check_plan_reachable(*plan, s, model(), "the_plan.yaml");
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("the_plan.yaml:"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("dip_over_container"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("out of the arm's reach"), std::string::npos) << r.message;
+  // teach() says the same before any session starts.
+  auto prof = load_profile_file(profile_path("expert"));
+  ASSERT_TRUE(prof);
+  auto t = teach(s, *plan, *prof, TeachOptions{});
+  ASSERT_FALSE(t);
+  EXPECT_NE(t.error().message.find("out of the arm's reach"), std::string::npos) << t.error().message;
+  // A cross the plan needs that the scenario does not have.
+  world::Scenario two = study_scenario();
+  two.crosses.positions.resize(1);
+  const auto r2 = check_plan_reachable(*plan, two, model());
+  ASSERT_FALSE(r2.ok);
+  EXPECT_NE(r2.message.find("does not exist"), std::string::npos) << r2.message;
+}
+
+TEST(PlanPlaces, ScenarioWithoutAPlanBesideItGetsTheShippedPlan) {
+  const auto dir = std::filesystem::temp_directory_path() / "ersa_plan_fallback";
+  std::filesystem::create_directories(dir);
+  const auto scen = (dir / "my_layout.yaml").string();
+  std::filesystem::remove(dir / "my_layout.plan.yaml");
+  std::ofstream(scen) << "version: 1\n";
+  EXPECT_EQ(plan_path_for_scenario(scen), shipped_plan_path());
+  std::ofstream((dir / "my_layout.plan.yaml").string()) << "version: 1\n";
+  EXPECT_EQ(plan_path_for_scenario(scen), (dir / "my_layout.plan.yaml").string());
+}
+
+TEST(PlanPlaces, BadPlaceFormsNameTheField) {
+  auto p = load_plan_string("version: 1\nhome: {container: [0, 0], rectangle: [0, 0, 1]}\ncases: []\n", "p.yaml");
+  ASSERT_FALSE(p);
+  EXPECT_NE(p.error().message.find("p.yaml:2"), std::string::npos) << p.error().message;
+  auto q = load_plan_string(
+      "version: 1\ncases:\n  - name: a\n    teach_when: {state: start}\n    steps:\n"
+      "      - {do: absolute_move, label: x, at: {rectangle: [0, 0]}}\n",
+      "q.yaml");
+  ASSERT_FALSE(q);
+  EXPECT_NE(q.error().message.find("rectangle"), std::string::npos) << q.error().message;
+}
+
+}  // namespace
+}  // namespace ersa::op

@@ -1,0 +1,69 @@
+// The operator adapts to the scenario (issue 17): with the shipped plan, whose places follow the
+// layout, an expert teaches a program that scores every object in layouts other than the shipped
+// one. Whole teach sessions (~20 s CPU each): two variants here (label operator_acceptance), all
+// of tests/operator/layout_variants.hpp in bench/operator_bench --layouts.
+#include "ersa_source_dir.hpp"
+#include <gtest/gtest.h>
+
+#include "layout_variants.hpp"
+#include "operator/plan.hpp"
+#include "operator/profile.hpp"
+#include "operator/virtual_operator.hpp"
+#include "world/scenario_yaml.hpp"
+#ifdef ERSA_HAVE_STUDY
+#include "study/cell_run.hpp"
+#include "study/cell_views.hpp"
+#endif
+
+namespace ersa::op {
+namespace {
+
+const std::string kRoot = ERSA_SOURCE_DIR;
+
+world::Scenario study_scenario() {
+  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+  if (!s) throw std::runtime_error(s.error().message);
+  return *s;
+}
+
+#ifdef ERSA_HAVE_STUDY
+void teach_and_score(const test::LayoutVariant& v) {
+  SCOPED_TRACE(v.name);
+  auto plan = load_plan_file(shipped_plan_path());
+  ASSERT_TRUE(plan) << plan.error().message;
+  auto prof = load_profile_file(profile_path("expert"));
+  ASSERT_TRUE(prof) << prof.error().message;
+  TeachOptions opt;
+  opt.seed = 1;
+  opt.keyframes = false;
+  auto r = teach(v.scenario, *plan, *prof, opt);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_TRUE(r->stats.finished);
+  for (const auto& n : r->stats.notes) std::printf("%s: note: %s\n", v.name.c_str(), n.c_str());
+  world::Scenario s = v.scenario;
+  s.arrivals.sequence = {"dip", "place", "place", "dip"};
+  s.crosses.occupied = {1};
+  auto out = study::run_in_cell(s, r->program, study::wrist_camera_perception_factory(11));
+  ASSERT_TRUE(out) << out.error().message;
+  for (const auto& o : out->report.objects)
+    if (o.outcome != study::Outcome::Correct)
+      ADD_FAILURE() << "arrival " << o.arrival << " (" << o.class_name << "): " << study::to_string(o.outcome) << " " << o.detail;
+  EXPECT_EQ(out->report.objects_total, 4);
+  EXPECT_EQ(out->report.objects_correct, 4);
+  std::printf("%s: taught in %.0f s simulated (%.1f s wall), %d/%d correct\n", v.name.c_str(), r->stats.teach_time_s, r->wall_time_s,
+              out->report.objects_correct, out->report.objects_total);
+}
+
+TEST(LayoutTeach, ContainerMovedExpertProgramScoresEveryObject) {
+  const auto vs = test::layout_variants(study_scenario());
+  teach_and_score(vs[0]);  // container +x
+}
+
+TEST(LayoutTeach, EverythingMovedAndRectangleTurnedExpertProgramScoresEveryObject) {
+  const auto vs = test::layout_variants(study_scenario());
+  teach_and_score(vs.back());
+}
+#endif
+
+}  // namespace
+}  // namespace ersa::op
