@@ -59,7 +59,9 @@ TEST(PlanPlaces, ShippedPlanHasNoFixedWorldPlaceAndReachesTheStudyLayout) {
   EXPECT_NE(plan->home_place.frame, PlaceRef::Frame::World);
   for (const auto& c : plan->cases)
     for (const auto& st : c.steps)
-      if (st.at) EXPECT_NE(st.at->frame, PlaceRef::Frame::World) << "line " << st.line << " is a fixed world point";
+      if (st.at) {
+        EXPECT_NE(st.at->frame, PlaceRef::Frame::World) << "line " << st.line << " is a fixed world point";
+      }
   const auto r = check_plan_reachable(*plan, teaching_scenario(study_scenario(), *plan), model());
   EXPECT_TRUE(r.ok) << r.message;
 }

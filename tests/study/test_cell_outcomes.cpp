@@ -117,6 +117,11 @@ TEST(CellOutcome, FifthCubeWithEveryCrossOccupiedIsNotCounted) {
   EXPECT_FALSE(cube.counted);
   EXPECT_EQ(out.report.objects_not_counted, 1);
   EXPECT_EQ(out.report.objects_total, 1) << "only the dip object counts";
+  // The reference program's behaviour then (documented in docs/scoring.md): past the last cross
+  // (y = -0.70) it sees nothing, puts the cube down beyond the table's edge, and goes on.
+  EXPECT_EQ(cube.rests_on, "floor");
+  EXPECT_EQ(out.report.objects[1].outcome, Outcome::Correct) << "the run goes on with the next arrival";
+  EXPECT_EQ(out.run.end, ersa::RunEnd::Idle);
   std::printf("reference program, fifth cube: run end %s, last move %s, cube rests on %s at (%.3f, %.3f, %.3f); dip object %s\n",
               std::string(ersa::to_string(out.run.end)).c_str(), std::string(ersa::to_string(out.last_move)).c_str(),
               cube.rests_on.c_str(), cube.X_final ? cube.X_final->translation().x() : 0.0,
@@ -128,21 +133,25 @@ TEST(CellOutcome, FifthCubeWithEveryCrossOccupiedIsNotCounted) {
 TEST(ImageCheck, FallenOrTiltedCubesAreNotRestingUprightOnTheTable) {
   auto w = empty_cell();
   w->spawn_object("place", at(0.45, 0.15, 0.0205));  // upright on the table: must be matched
-  // Tilted 15 deg, leaning on a second cube (within the old 20 deg, beyond the checker's 10 deg).
-  w->spawn_object("place", at(0.60, -0.15, 0.0205));
-  Eigen::Isometry3d X_lean = at(0.563, -0.15, 0.025);
-  X_lean.linear() = Eigen::AngleAxisd(15.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  const int leaning = w->spawn_object("place", X_lean);
-  // On the floor, below the table's edge height band the old check had no lower bound for.
-  w->spawn_object("place", at(0.85, 0.0, -w->scenario().table.height + 0.0205));
-  w->step_for(1.0);
-  const auto lean = w->object(leaning);
-  const double tilt = std::acos(lean->X_world_object.linear()(2, 2));
-  ASSERT_GT(tilt, 10.0 * M_PI / 180.0) << "the test needs a cube tilted beyond the checker's 10 deg";
+  w->step_for(0.3);
+  // A cube tilted 15 deg with its lowest edge on the table, motionless (judged at this instant,
+  // before it tips): within the old check's 20 deg, beyond the checker's 10 deg.
+  const double th = 15.0 * M_PI / 180.0;
+  Eigen::Isometry3d X_tilted = at(0.60, -0.15, 0.02 * (std::cos(th) + std::sin(th)) + 2e-4);
+  X_tilted.linear() = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const int tilted = w->spawn_object("place", X_tilted);
+  // On the floor, which the old check (no lower height bound) counted as on the table.
+  const int floored = w->spawn_object("place", at(0.85, 0.0, -w->scenario().table.height + 0.0205));
+  const RestState rt = rest_state(*w, tilted);
+  EXPECT_TRUE(rt.at_rest) << "gap " << rt.gap;
+  EXPECT_NEAR(rt.tilt, th, 1e-6);
   const auto j = top_camera_check(*w);
   ASSERT_TRUE(j["available"].get<bool>()) << j.dump();
-  EXPECT_EQ(j["ground_truth"].get<int>(), 2) << "the upright cube and the one it props up, not the tilted one nor the floor one: " << j.dump();
-  for (const auto& m : j["missing"]) EXPECT_NE(m["id"].get<int>(), leaning) << j.dump();
+  EXPECT_EQ(j["ground_truth"].get<int>(), 1) << "only the upright cube on the table: " << j.dump();
+  ASSERT_EQ(j["matched"].size(), 1u) << j.dump();
+  EXPECT_NE(j["matched"][0]["id"].get<int>(), tilted);
+  EXPECT_NE(j["matched"][0]["id"].get<int>(), floored);
+  for (const auto& m : j["missing"]) ADD_FAILURE() << "missing " << m.dump();
 }
 
 TEST(ImageCheck, TheArmDoesNotHideACubeFromTheFinalFrame) {

@@ -12,4 +12,4 @@ gtest_discover_tests(test_world_arrivals DISCOVERY_TIMEOUT 60)
 
 add_executable(test_world_release test_release.cpp)
 target_link_libraries(test_world_release PRIVATE ersa_world GTest::gtest_main)
-gtest_discover_tests(test_world_release DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_world_release DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
