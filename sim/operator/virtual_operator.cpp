@@ -299,6 +299,7 @@ class Session {
   }
   // The held object's bottom not inside the container's inner footprint at least dip_depth below
   // the rim (the task checker's criterion), or nothing held.
+  static bool is_dip(const PlaceRef& p) { return p.frame == PlaceRef::Frame::Container && p.xyz.z() < 0; }
   bool dip_missed() const {
     const int id = world_->held_object();
     if (id < 0) return true;
@@ -392,7 +393,10 @@ class Session {
         double yaw = kHeading;
         if (st.align_object) yaw = kHeading + object_yaw_;
         else if (st.action == Action::RelativeMove || st.action == Action::Guide || st.action == Action::Gripper) yaw = yaw_;
-        guide_to(resolve(*st.at), yaw);
+        PlaceRef place = *st.at;
+        // After a hint on a dip that kept missing, the researcher points at the container's middle.
+        if (hinted && is_dip(place)) place.xyz.x() = place.xyz.y() = 0.0;
+        guide_to(resolve(place), yaw);
       }
       if (st.action == Action::Guide) return StepOutcome::Done;
       if (st.action == Action::Branch) {
@@ -469,7 +473,7 @@ class Session {
       }
       // A dip into the container: the participant sees (wrist image, the object against the rim)
       // whether the held object went in deep enough, and notices a miss with its probability.
-      if (!wrong && st.at && st.at->frame == PlaceRef::Frame::Container && st.at->xyz.z() < 0 && dip_missed()) {
+      if (!wrong && st.at && is_dip(*st.at) && dip_missed()) {
         ++failures;
         ++stats_.errors["missed_dip"];
         if (notices()) {

@@ -26,6 +26,41 @@ world::Scenario study_scenario() {
   return *s;
 }
 
+// A plan whose dip misses the container (15 cm beside it), dip case only: the participant sees
+// the miss and notices it with the profile's probability (1: undoes and, after the hint, dips
+// into the container; 0: leaves the miss in the program).
+TeachResult teach_missed_dip(double notice_probability) {
+  auto plan = load_plan_file(shipped_plan_path());
+  if (!plan) throw std::runtime_error(plan.error().message);
+  plan->cases.resize(1);
+  for (auto& st : plan->cases[0].steps)
+    if (st.label == "dip_in_container") st.at->xyz.x() = 0.15;
+  auto prof = load_profile_file(profile_path("expert"));
+  if (!prof) throw std::runtime_error(prof.error().message);
+  prof->notice_probability = notice_probability;
+  prof->test_run_after_teaching = false;
+  TeachOptions opt;
+  opt.seed = 3;
+  opt.keyframes = false;
+  auto r = teach(study_scenario(), *plan, *prof, opt);
+  if (!r) throw std::runtime_error(r.error().message);
+  return *r;
+}
+
+TEST(MissedDip, NoticedWithTheProfilesProbability) {
+  const TeachResult sure = teach_missed_dip(1.0);
+  ASSERT_TRUE(sure.stats.errors.count("missed_dip"));
+  EXPECT_GE(sure.stats.errors.at("missed_dip"), 1);
+  EXPECT_FALSE(sure.stats.unnoticed.count("missed_dip")) << "a participant who notices everything leaves no miss";
+  EXPECT_GE(sure.stats.undos, 1);
+  EXPECT_GE(sure.stats.hints, 1) << "the miss repeats at the plan's place until the researcher points at the container";
+  EXPECT_TRUE(sure.stats.finished);
+  const TeachResult never = teach_missed_dip(0.0);
+  ASSERT_TRUE(never.stats.unnoticed.count("missed_dip"));
+  EXPECT_EQ(never.stats.unnoticed.at("missed_dip"), 1);
+  EXPECT_EQ(never.stats.errors.at("missed_dip"), 1);
+}
+
 #ifdef ERSA_HAVE_STUDY
 void teach_and_score(const test::LayoutVariant& v) {
   SCOPED_TRACE(v.name);
