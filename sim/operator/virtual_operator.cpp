@@ -478,6 +478,10 @@ class Session {
         ++stats_.errors["missed_dip"];
         if (notices()) {
           undo("saw the object miss the container");
+          // Out again, clear of the rim, before trying once more.
+          Eigen::Vector3d up = world_->X_world_tcp().translation();
+          up.z() = std::max(up.z(), world_->scenario().container.rim_height + 0.15);
+          guide_to(up, yaw_);
           continue;
         }
         ++stats_.unnoticed["missed_dip"];

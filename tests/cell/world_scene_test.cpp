@@ -34,8 +34,8 @@ TEST(WorldScene, HoldsCellRobotAndObjects) {
   auto w = make_world();
   const int id = w->spawn_object("dip", at(0.5, 0.05, 0.03));
   WorldScene scene(*w);
-  // table 1 + rectangle 4 bars + 4 crosses x 2 bars + container 5 boxes
-  EXPECT_EQ(scene.static_drawable_count(), 1u + 4u + 8u + 5u);
+  // table 1 + 4 legs + floor 1 + rectangle 4 bars + 4 crosses x 2 bars + container 5 boxes
+  EXPECT_EQ(scene.static_drawable_count(), 1u + 4u + 1u + 4u + 8u + 5u);
   EXPECT_EQ(scene.robot_drawable_count(), visual_count(w->robot_model()));
   EXPECT_GE(scene.robot_drawable_count(), 13u);
   ASSERT_EQ(scene.object_drawable_count(), 1u);

@@ -54,7 +54,9 @@ TEST(MissedDip, NoticedWithTheProfilesProbability) {
   EXPECT_FALSE(sure.stats.unnoticed.count("missed_dip")) << "a participant who notices everything leaves no miss";
   EXPECT_GE(sure.stats.undos, 1);
   EXPECT_GE(sure.stats.hints, 1) << "the miss repeats at the plan's place until the researcher points at the container";
-  EXPECT_TRUE(sure.stats.finished);
+  std::string notes;
+  for (const auto& n : sure.stats.notes) notes += n + "; ";
+  EXPECT_TRUE(sure.stats.finished) << notes;
   const TeachResult never = teach_missed_dip(0.0);
   ASSERT_TRUE(never.stats.unnoticed.count("missed_dip"));
   EXPECT_EQ(never.stats.unnoticed.at("missed_dip"), 1);

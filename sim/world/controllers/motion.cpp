@@ -25,7 +25,7 @@ namespace {
 const ContactEvent* colliding(const World& w, double threshold) {
   for (const auto& c : w.contacts()) {
     if (c.normal_force < threshold) continue;
-    if (c.other == BodyKind::Table || c.other == BodyKind::Container) return &c;
+    if (c.other == BodyKind::Table || c.other == BodyKind::Container || c.other == BodyKind::Floor) return &c;
     if (c.other == BodyKind::Object && !c.pad) return &c;
   }
   return nullptr;
@@ -35,7 +35,10 @@ const ContactEvent* colliding(const World& w, double threshold) {
 std::string describe(const World& w, const ContactEvent& c) {
   const auto& bodies = w.body_tree().bodies;
   std::string who = c.robot_body >= 0 && c.robot_body < int(bodies.size()) ? bodies[std::size_t(c.robot_body)].name : "robot base";
-  std::string what = c.other == BodyKind::Table ? "the table" : c.other == BodyKind::Container ? "the container" : "an object";
+  std::string what = c.other == BodyKind::Table       ? "the table"
+                     : c.other == BodyKind::Container ? "the container"
+                     : c.other == BodyKind::Floor     ? "the floor"
+                                                      : "an object";
   if (c.other == BodyKind::Object) {
     if (auto o = w.object(c.object_id)) what = "object " + std::to_string(c.object_id) + " (" + o->class_name + ")";
   }
