@@ -123,7 +123,9 @@ int run_command(const RunArgs& a) {
   meta.schedule = !a.schedule.empty() ? a.schedule : !a.arrivals.empty() ? "--arrivals " + a.arrivals : "scenario";
   meta.seed = scenario->random_seed;
   meta.perception = a.perception;
-  meta.image_check = study::top_camera_check(*final_world, (dir / "top_final.png").string(), conf->system.image_check);
+  study::ImageCheckConfig image_check = conf->system.image_check;
+  image_check.checker = conf->system.checker;  // the checker's own definitions of resting and upright
+  meta.image_check = study::top_camera_check(*final_world, (dir / "top_final.png").string(), image_check);
   nlohmann::json result = study::result_to_json(*out, meta, rubric);
   result["keyframes"] = {{"available", true}, {"directory", "keyframes"}, {"count", out->run.trace.size()}};
   if (a.frames) {

@@ -8,6 +8,7 @@
 
 #include "cell/cell_perception.hpp"
 #include "study/cell_run.hpp"
+#include "study/task_checker.hpp"
 
 namespace study {
 
@@ -28,10 +29,13 @@ class CameraRecorder {
 
 struct ImageCheckConfig {
   double position_tolerance = 0.015;  // m (xy) between a detection and a ground-truth object
+  bool hide_robot = true;             // render the final frame without the arm, which can hide objects
+  CheckerConfig checker;              // the task checker's definitions of resting and upright
 
   template <class V>
   void describe(V& v) {
     v("position_tolerance", position_tolerance, {.unit = "m", .min = 0, .doc = "xy distance between a detection and a ground-truth object that still matches"});
+    v("hide_robot", hide_robot, {.doc = "render the final frame without the arm, which can hide objects"});
   }
 };
 

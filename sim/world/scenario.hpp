@@ -35,6 +35,11 @@ struct TableConfig {
   double thickness = 0.05;      // the top surface is at z = 0 (world origin on the table top)
   double friction = 0.5;
   Rgb colour{0.75, 0.70, 0.62};
+  // The room (issue 17): the slab stands on four legs at its corners, the floor at their foot.
+  double height = 0.72;         // m from the floor to the table top (the floor is at z = -height)
+  double leg_width = 0.05;      // m, square legs inset by nothing from the slab's corners
+  double floor_friction = 0.5;
+  Rgb floor_colour{0.45, 0.45, 0.47};
   bool operator==(const TableConfig&) const = default;
   template <class V>
   void describe(V& v) {
@@ -43,6 +48,10 @@ struct TableConfig {
     v("thickness", thickness, {.unit = "m", .min = 0, .min_open = true, .doc = "slab thickness (the top is at z = 0)"});
     v("friction", friction, {.min = 0, .doc = "Coulomb friction of the top"});
     v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
+    v("height", height, {.unit = "m", .min = 0, .min_open = true, .max = 5, .doc = "from the floor to the table top (the floor is at z = -height)"});
+    v("leg_width", leg_width, {.unit = "m", .min = 0, .min_open = true, .doc = "square legs at the slab's corners"});
+    v("floor_friction", floor_friction, {.min = 0, .doc = "Coulomb friction of the floor"});
+    v("floor_colour", floor_colour, {.min = 0, .max = 1, .doc = "RGB of the floor"});
   }
 };
 
@@ -71,13 +80,15 @@ struct RobotConfig {
 
 struct RectangleConfig {
   Vec2 center{0.50, 0.05};
-  Vec2 size{0.16, 0.12};
+  Vec2 size{0.16, 0.12};         // along the rectangle's own x and y
+  double yaw = 0.0;              // rad about world z (issue 17: layouts with a turned rectangle)
   Rgb colour{0.05, 0.05, 0.05};
   bool operator==(const RectangleConfig&) const = default;
   template <class V>
   void describe(V& v) {
     v("center", center, {.unit = "m", .doc = "xy of the rectangle's centre"});
-    v("size", size, {.unit = "m", .min = 0, .min_open = true, .doc = "extent along x and y"});
+    v("size", size, {.unit = "m", .min = 0, .min_open = true, .doc = "extent along the rectangle's own x and y"});
+    v("yaw", yaw, {.unit = "rad", .min = -3.2, .max = 3.2, .doc = "turn about world z"});
     v("colour", colour, {.min = 0, .max = 1, .doc = "RGB of the outline"});
   }
 };

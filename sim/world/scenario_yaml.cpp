@@ -34,6 +34,9 @@ std::optional<Problem> find_problem(const Scenario& s) {
   // Ranges of single fields come from the declarations (scenario.hpp); what follows relates fields.
   if (auto [field, problem] = ersa::fields::first_range_problem(s); !problem.empty()) return Problem{field, problem};
   // table
+  if (s.table.height <= s.table.thickness) return Problem{"table.height", "must exceed the table's thickness (the floor is at z = -height)"};
+  if (2 * s.table.leg_width > std::min(s.table.size[0], s.table.size[1]))
+    return Problem{"table.leg_width", "must fit twice under the table"};
   const Box2 table = box_around(s.table.center, 0.5 * s.table.size[0], 0.5 * s.table.size[1]);
   // robot
   if (s.robot.urdf.empty()) return Problem{"robot.urdf", "must not be empty"};
@@ -42,7 +45,9 @@ std::optional<Problem> find_problem(const Scenario& s) {
     return Problem{"robot.base", "the robot base lies off the table"};
   // rectangle
   const auto& r = s.arrival_rectangle;
-  const Box2 rect = box_around(r.center, 0.5 * r.size[0], 0.5 * r.size[1]);
+  // Its axis-aligned bounding box (the rectangle may be turned by yaw).
+  const double cy = std::abs(std::cos(r.yaw)), sy = std::abs(std::sin(r.yaw));
+  const Box2 rect = box_around(r.center, 0.5 * (r.size[0] * cy + r.size[1] * sy), 0.5 * (r.size[0] * sy + r.size[1] * cy));
   if (!rect.inside(table)) return Problem{"arrival_rectangle", "the arrival rectangle lies (partly) off the table"};
   // container
   const auto& c = s.container;
