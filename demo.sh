@@ -39,19 +39,17 @@ echo "== 3. The reference program run in the cell ($schedule)"
 "$ersa" run "$scenario" --program "$program" --schedule "$schedule" --out "$out/reference_run"
 summary "$out/reference_run/result.json"
 
-if "$ersa" teach --help >/dev/null 2>&1; then
-  echo "== 4. A simulated expert participant teaches the task, then its program is run"
-  "$ersa" teach "$scenario" --profile expert --seed 1 --out "$out/participant"
-  "$ersa" run "$scenario" --program "$out/participant/program.json" --schedule "$schedule" --out "$out/participant_run"
-  summary "$out/participant_run/result.json"
-fi
+echo "== 4. A simulated expert participant teaches the task, then its program is run"
+"$ersa" teach "$scenario" --profile expert --seed 1 --out "$out/participant"
+"$ersa" run "$scenario" --program "$out/participant/program.json" --schedule "$schedule" --out "$out/participant_run"
+summary "$out/participant_run/result.json"
 
 echo
 echo "Results in $out/:"
 echo "  validation.json, dip_or_place.svg   the reference program's diagnostics and diagram (like the paper's Fig. 2)"
 echo "  cell_study.png, cell_top.png        the study cell from the study and top cameras"
 echo "  reference_run/                      result.json (per-object outcome and errors), trace.jsonl, keyframes/"
-if [ -d "$out/participant" ]; then
-  echo "  participant/                        session.jsonl, program.json/.dot, feedback.jsonl, teach.json, keyframes"
-  echo "  participant_run/                    the taught program run and scored on the same schedule"
-fi
+echo "  participant/                        session.jsonl, program.json/.dot, feedback.jsonl, teach.json, keyframes"
+echo "  participant_run/                    the taught program run and scored on the same schedule"
+echo "  every run directory has config.yaml: the fully resolved configuration it ran with"
+echo "  (reproduce: build/default/headless/ersa run DIR/config.yaml ...; settings: docs/configuration.md)"
