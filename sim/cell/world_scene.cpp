@@ -140,22 +140,20 @@ void WorldScene::update_robot(const world::World& world) {
 }
 
 void WorldScene::update_objects(const world::World& world) {
-  // objects() copies the states; the drawables themselves stay within their reserved capacity.
-  const auto objects = world.objects();
+  // Straight from the world's bodies (no copy of the object states); the drawables stay within
+  // their reserved capacity. classes_ is indexed like scenario().object_classes.
   std::size_t n = 0;
-  for (const auto& o : objects) {
-    const ClassLook* look = nullptr;
-    for (const auto& c : classes_)
-      if (c.name == o.class_name) look = &c;
-    if (!look) continue;
+  world.for_each_object_pose([&](int, int class_index, const Eigen::Isometry3d& X_world_object) {
+    if (class_index < 0 || std::size_t(class_index) >= classes_.size()) return;
+    const ClassLook& look = classes_[std::size_t(class_index)];
     const std::size_t k = objects_begin_ + n++;
     if (k >= scene_.drawables.size()) scene_.drawables.emplace_back();
     auto& d = scene_.drawables[k];
-    d.mesh = look->mesh;
-    d.rgba = look->rgba;
-    d.scale = look->scale;
-    d.X_world_drawable = o.X_world_object;
-  }
+    d.mesh = look.mesh;
+    d.rgba = look.rgba;
+    d.scale = look.scale;
+    d.X_world_drawable = X_world_object;
+  });
   scene_.drawables.resize(objects_begin_ + n);
 }
 

@@ -566,6 +566,12 @@ void World::object_position_speed(const Object& o, int* id, Role* role, Eigen::V
   *speed = o.body->getLinearVelocity().length();
 }
 
+void World::object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X) const {
+  *id = o.id;
+  *class_index = int(o.cls - scenario_.object_classes.data());
+  *X = eig(o.body->getWorldTransform());
+}
+
 std::uint64_t World::state_hash() const {
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&h](double v) {

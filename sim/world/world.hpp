@@ -112,6 +112,8 @@ class World {
   std::size_t object_count() const { return objects_.size(); }
   // Fast ground-truth access for per-step rules: (id, role, position, speed) without allocation.
   template <class F> void for_each_object(F&& f) const;
+  // The same for drawing: (id, index of the class in scenario().object_classes, X_world_object).
+  template <class F> void for_each_object_pose(F&& f) const;
 
   const std::vector<ContactEvent>& contacts() const { return contacts_; }
   const Arrivals& arrivals() const { return *arrivals_; }
@@ -131,6 +133,7 @@ class World {
   void read_state();
   void collect_contacts();
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
+  void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
 
   Scenario scenario_;
   ersa::robot::RobotModel model_;
@@ -167,6 +170,16 @@ void World::for_each_object(F&& f) const {
     double speed;
     object_position_speed(*o, &id, &role, &p, &speed);
     f(id, role, p, speed);
+  }
+}
+
+template <class F>
+void World::for_each_object_pose(F&& f) const {
+  for (const auto& o : objects_) {
+    int id, class_index;
+    Eigen::Isometry3d X;
+    object_pose(*o, &id, &class_index, &X);
+    f(id, class_index, X);
   }
 }
 
