@@ -123,7 +123,7 @@ void render_camera(render::Renderer& renderer, const WorldScene& scene, const Ce
     return;
   }
   renderer.render_depth(scene.scene(), camera.K_depth, frame.X_world_camera, frame.depth);
-  if (camera.d435_depth) frame.depth = render::apply_d435_depth_model(frame.depth, camera.K_depth.fx, seed, camera.depth_model);
+  if (camera.d435_depth) render::apply_d435_depth_model(frame.depth, camera.K_depth.fx, seed, camera.depth_model, frame.depth);
 }
 
 }  // namespace ersa::cell

@@ -19,9 +19,16 @@ double d435_depth_rms(double z_m, double f_px, const D435DepthModel& model) {
 }
 
 cv::Mat apply_d435_depth_model(const cv::Mat& ideal, double f_px, std::uint64_t seed, const D435DepthModel& model) {
+  cv::Mat out;
+  apply_d435_depth_model(ideal, f_px, seed, model, out);
+  return out;
+}
+
+void apply_d435_depth_model(const cv::Mat& ideal, double f_px, std::uint64_t seed, const D435DepthModel& model,
+                            cv::Mat& out) {
   if (ideal.type() != CV_32FC1) throw std::invalid_argument("apply_d435_depth_model: need a CV_32FC1 depth image");
   if (!(f_px > 0.0)) throw std::invalid_argument("apply_d435_depth_model: f_px must be positive");
-  cv::Mat out(ideal.size(), CV_32FC1);
+  out.create(ideal.size(), CV_32FC1);  // a no-op when `out` is `ideal` (in place: each pixel is read before it is written)
   std::mt19937_64 rng(seed);
   // Box-Muller gives two normals per pair of uniforms; keep the spare so each pixel uses one.
   bool have_spare = false;
@@ -52,7 +59,6 @@ cv::Mat apply_d435_depth_model(const cv::Mat& ideal, double f_px, std::uint64_t 
       dst[c] = (zn >= model.min_range_m && zn <= model.max_range_m) ? static_cast<float>(zn) : 0.0f;
     }
   }
-  return out;
 }
 
 }  // namespace ersa::render

@@ -25,5 +25,8 @@ double d435_depth_rms(double z_m, double f_px, const D435DepthModel& model = {})
 // libraries). Invalid pixels stay 0; a noisy value that leaves the range is set invalid too.
 cv::Mat apply_d435_depth_model(const cv::Mat& ideal_depth_m, double f_px, std::uint64_t seed,
                                const D435DepthModel& model = {});
+// The same into `out` (reused when its size fits; `out` may be `ideal_depth_m` itself: in place).
+void apply_d435_depth_model(const cv::Mat& ideal_depth_m, double f_px, std::uint64_t seed, const D435DepthModel& model,
+                            cv::Mat& out);
 
 }  // namespace ersa::render

@@ -4,6 +4,9 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
 #include <stdexcept>
 
 namespace ersa::render {
@@ -12,7 +15,27 @@ struct Renderer::GpuMesh {
   std::shared_ptr<const MeshData> keep;  // holds the key's address stable while uploaded
   GLuint buffers[3] = {0, 0, 0};         // positions, normals, indices
   GLsizei index_count = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // bounding sphere in the mesh frame
+  double radius = 0.0;
 };
+
+namespace {
+
+// The frustum's six planes (a, b, c, d) in eye coordinates from the projection (clip = P eye):
+// a point is inside when row3 +- row_k is non-negative on it; normalised so that the value is a
+// distance.
+void frustum_planes(const Eigen::Matrix4d& P, Eigen::Matrix<double, 6, 4>& planes) {
+  for (int k = 0; k < 3; ++k) {
+    planes.row(2 * k) = P.row(3) + P.row(k);
+    planes.row(2 * k + 1) = P.row(3) - P.row(k);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const double n = planes.row(i).head<3>().norm();
+    if (n > 0) planes.row(i) /= n;
+  }
+}
+
+}  // namespace
 
 Renderer::Renderer(RendererConfig config) : config_(std::move(config)) {
   context_ = std::make_unique<GlContext>(640, 480);
@@ -40,6 +63,15 @@ const Renderer::GpuMesh& Renderer::gpu_mesh(const std::shared_ptr<const MeshData
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh->indices.size() * sizeof(std::uint32_t)),
                mesh->indices.data(), GL_STATIC_DRAW);
   g->index_count = static_cast<GLsizei>(mesh->indices.size());
+  if (!mesh->positions.empty()) {
+    Eigen::Vector3d lo = mesh->positions[0].cast<double>(), hi = lo;
+    for (const auto& p : mesh->positions) {
+      lo = lo.cwiseMin(p.cast<double>());
+      hi = hi.cwiseMax(p.cast<double>());
+    }
+    g->centre = 0.5 * (lo + hi);
+    for (const auto& p : mesh->positions) g->radius = std::max(g->radius, (p.cast<double>() - g->centre).norm());
+  }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   return *gpu_meshes_.emplace(mesh.get(), std::move(g)).first->second;
@@ -96,7 +128,11 @@ void Renderer::begin_frame(const CameraIntrinsics& K, const Eigen::Isometry3d& X
   }
 }
 
-void Renderer::draw(const RenderScene& scene, const Eigen::Matrix4d& view, bool colour) {
+void Renderer::draw(const RenderScene& scene, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection, bool colour) {
+  // Drawables wholly outside the frustum make no fragment: skipping them saves llvmpipe their
+  // vertex work and leaves every pixel as it was (the test is conservative).
+  Eigen::Matrix<double, 6, 4> planes;
+  frustum_planes(projection, planes);
   glEnableClientState(GL_VERTEX_ARRAY);
   if (colour) glEnableClientState(GL_NORMAL_ARRAY);
   // Opaque first, then translucent ones in scene order without depth writes.
@@ -116,6 +152,13 @@ void Renderer::draw(const RenderScene& scene, const Eigen::Matrix4d& view, bool 
       const GpuMesh& g = gpu_mesh(mesh);
       Eigen::Matrix4d M = view * d.X_world_drawable.matrix();
       M.block<4, 3>(0, 0) = M.block<4, 3>(0, 0) * d.scale.asDiagonal();
+      {
+        const Eigen::Vector4d c = M * g.centre.homogeneous();
+        const double r = g.radius * d.scale.cwiseAbs().maxCoeff() * (1.0 + 1e-6) + 1e-6;
+        bool outside = false;
+        for (int i = 0; i < 6 && !outside; ++i) outside = planes.row(i).dot(c) < -r;
+        if (outside) continue;
+      }
       glLoadMatrixd(M.data());
       if (colour) glColor4f(d.rgba.x(), d.rgba.y(), d.rgba.z(), d.rgba.w());
       glBindBuffer(GL_ARRAY_BUFFER, g.buffers[0]);
@@ -153,26 +196,19 @@ cv::Mat Renderer::render_depth(const RenderScene& scene, const CameraIntrinsics&
 void Renderer::render_colour(const RenderScene& scene, const CameraIntrinsics& K,
                              const Eigen::Isometry3d& X_world_camera, cv::Mat& bgr) {
   begin_frame(K, X_world_camera, true);
-  draw(scene, gl_view(X_world_camera), true);
+  draw(scene, gl_view(X_world_camera), gl_projection(K), true);
   glFinish();
   // OSMesa draws straight into our RGBA buffer, bottom row first: flip rows while converting.
   const cv::Mat rgba(K.height, K.width, CV_8UC4, const_cast<std::uint8_t*>(context_->colour_buffer()));
   bgr.create(K.height, K.width, CV_8UC3);
-  for (int r = 0; r < K.height; ++r) {
-    const std::uint8_t* src = rgba.ptr<std::uint8_t>(K.height - 1 - r);
-    std::uint8_t* dst = bgr.ptr<std::uint8_t>(r);
-    for (int c = 0; c < K.width; ++c) {
-      dst[3 * c + 0] = src[4 * c + 2];
-      dst[3 * c + 1] = src[4 * c + 1];
-      dst[3 * c + 2] = src[4 * c + 0];
-    }
-  }
+  cv::cvtColor(rgba, window_bgr_, cv::COLOR_RGBA2BGR);  // SIMD channel shuffle, then the row flip
+  cv::flip(window_bgr_, bgr, 0);
 }
 
 void Renderer::render_depth(const RenderScene& scene, const CameraIntrinsics& K,
                             const Eigen::Isometry3d& X_world_camera, cv::Mat& depth) {
   begin_frame(K, X_world_camera, false);
-  draw(scene, gl_view(X_world_camera), false);
+  draw(scene, gl_view(X_world_camera), gl_projection(K), false);
   window_depth_.create(K.height, K.width, CV_32FC1);
   cv::Mat& window = window_depth_;
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

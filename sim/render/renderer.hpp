@@ -48,13 +48,14 @@ class Renderer {
  private:
   struct GpuMesh;
   void begin_frame(const CameraIntrinsics& K, const Eigen::Isometry3d& X_world_camera, bool colour);
-  void draw(const RenderScene& scene, const Eigen::Matrix4d& view, bool colour);
+  void draw(const RenderScene& scene, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection, bool colour);
   const GpuMesh& gpu_mesh(const std::shared_ptr<const MeshData>& mesh);
 
   RendererConfig config_;
   std::unique_ptr<GlContext> context_;
   std::unordered_map<const MeshData*, std::unique_ptr<GpuMesh>> gpu_meshes_;
   cv::Mat window_depth_;  // scratch for glReadPixels
+  cv::Mat window_bgr_;    // scratch: the colour buffer in BGR, bottom row first
 };
 
 }  // namespace ersa::render
