@@ -135,6 +135,20 @@ struct PhysicsConfig {
   bool warm_starting = true;
   bool friction_anchors = true;
   Vec3 gravity{0.0, 0.0, -9.81};
+  // Quiet-time settings (docs/performance.md); off = every step is a full Bullet step.
+  // Bullet's deactivation for objects at rest: below both speeds for Bullet's 2 s they sleep
+  // (drop out of the solver) until something touches them.
+  bool object_sleeping = false;
+  double sleep_linear_speed = 0.005;   // m/s
+  double sleep_angular_speed = 0.05;   // rad/s
+  // Skip the Bullet step while the scene is at rest and its inputs do not change: every joint
+  // slower than quiet_joint_speed (rad/s or m/s) and every object asleep (or, without
+  // object_sleeping, slower than quiet_object_speed) for quiet_time, the arm holding or guiding,
+  // and the torques and forces of this step bit-identical to those of the first skipped step.
+  bool skip_quiet = false;
+  double quiet_joint_speed = 1e-3;
+  double quiet_object_speed = 1e-3;    // m/s (and rad/s for the spin)
+  double quiet_time = 0.1;             // s
   bool operator==(const PhysicsConfig&) const = default;
 };
 

@@ -300,6 +300,13 @@ class Reader {
       t.get("warm_starting", s.physics.warm_starting);
       t.get("friction_anchors", s.physics.friction_anchors);
       t.get("gravity", s.physics.gravity);
+      t.get("object_sleeping", s.physics.object_sleeping);
+      t.get("sleep_linear_speed", s.physics.sleep_linear_speed);
+      t.get("sleep_angular_speed", s.physics.sleep_angular_speed);
+      t.get("skip_quiet", s.physics.skip_quiet);
+      t.get("quiet_joint_speed", s.physics.quiet_joint_speed);
+      t.get("quiet_object_speed", s.physics.quiet_object_speed);
+      t.get("quiet_time", s.physics.quiet_time);
       t.finish();
     }
     m.get("cameras", s.cameras);
@@ -444,6 +451,11 @@ std::optional<Problem> find_problem(const Scenario& s) {
   if (p.restitution < 0 || p.restitution > 1) return Problem{"physics.restitution", "must lie in [0, 1]"};
   if (p.rolling_friction < 0) return Problem{"physics.rolling_friction", "must not be negative"};
   if (p.spinning_friction < 0) return Problem{"physics.spinning_friction", "must not be negative"};
+  if (p.sleep_linear_speed < 0) return Problem{"physics.sleep_linear_speed", "must not be negative"};
+  if (p.sleep_angular_speed < 0) return Problem{"physics.sleep_angular_speed", "must not be negative"};
+  if (p.quiet_joint_speed < 0) return Problem{"physics.quiet_joint_speed", "must not be negative"};
+  if (p.quiet_object_speed < 0) return Problem{"physics.quiet_object_speed", "must not be negative"};
+  if (p.quiet_time < 0) return Problem{"physics.quiet_time", "must not be negative"};
   // cameras
   std::set<std::string> cams;
   for (std::size_t i = 0; i < s.cameras.size(); ++i) {
@@ -627,6 +639,13 @@ std::string scenario_to_yaml(const Scenario& s) {
   e << YAML::Key << "warm_starting" << YAML::Value << p.warm_starting;
   e << YAML::Key << "friction_anchors" << YAML::Value << p.friction_anchors;
   put(e, "gravity", p.gravity);
+  e << YAML::Key << "object_sleeping" << YAML::Value << p.object_sleeping;
+  put(e, "sleep_linear_speed", p.sleep_linear_speed);
+  put(e, "sleep_angular_speed", p.sleep_angular_speed);
+  e << YAML::Key << "skip_quiet" << YAML::Value << p.skip_quiet;
+  put(e, "quiet_joint_speed", p.quiet_joint_speed);
+  put(e, "quiet_object_speed", p.quiet_object_speed);
+  put(e, "quiet_time", p.quiet_time);
   e << YAML::EndMap;
 
   e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;

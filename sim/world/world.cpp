@@ -325,6 +325,7 @@ void World::build_robot() {
 
 void World::set_joint_friction_enabled(bool on) {
   friction_on_ = on;
+  quiet_steps_ = 0;
   for (std::size_t k = 0; k < bt_->friction_motors.size(); ++k)
     bt_->friction_motors[k]->setMaxAppliedImpulse(on ? bt_->friction_torque[k] * dt() : 0.0);
 }
@@ -350,10 +351,12 @@ void World::reset_arm(const Vector7d& q) {
   read_state();
   arm_.hold(q, time_);
   set_joint_friction_enabled(false);
+  quiet_steps_ = 0;
 }
 
 void World::set_gripper(ersa::ToolState state) {
   gripper_closed_ = state == ersa::ToolState::Closed;
+  quiet_steps_ = 0;
   // Keep driving at the force cap: holding at zero velocity lets the squeeze decay (FACTS).
   const double v = gripper_closed_ ? -gripper_cfg_.speed : gripper_cfg_.speed;
   for (auto* m : bt_->finger_motors) {
@@ -376,13 +379,20 @@ void World::apply_flange_force(const Eigen::Vector3d& f, const Eigen::Vector3d& 
 void World::apply_flange_torque(const Eigen::Vector3d& t) { ext_torque_ += t; }
 
 void World::apply_body_force(int body, const Eigen::Vector3d& f) {
-  if (body >= 0 && body < bt_->mb->getNumLinks()) bt_->mb->addLinkForce(body, bt(f));
+  if (body >= 0 && body < bt_->mb->getNumLinks()) {
+    bt_->mb->addLinkForce(body, bt(f));
+    inputs_ = inputs_ * 31 + std::uint64_t(body + 1);
+    mix_input(f);
+  }
 }
 
 bool World::apply_object_force(int id, const Eigen::Vector3d& f) {
   for (auto& o : objects_)
     if (o->id == id) {
       o->body->applyCentralForce(bt(f));  // cleared by Bullet after the step
+      o->body->activate();                // wakes it when it sleeps (object_sleeping)
+      inputs_ = inputs_ * 31 + std::uint64_t(id);
+      mix_input(f);
       return true;
     }
   return false;
@@ -400,6 +410,11 @@ void World::step() {
   dyn_.update_dynamics(q_);
   arm_.compute(time_, q_, qd_, dyn_, dt(), tau_);
   for (int k = 0; k < 7; ++k) mb->addJointTorque(arm_body_[k], tau_[k]);
+  if (scenario_.physics.skip_quiet) {
+    for (int k = 0; k < 7; ++k) mix_input(Eigen::Vector3d(tau_[k], 0, 0));
+    mix_input(ext_force_);
+    mix_input(ext_torque_);
+  }
   if (ext_force_.squaredNorm() > 0 || ext_torque_.squaredNorm() > 0) {
     mb->addLinkForce(flange_body_, bt(ext_force_));
     mb->addLinkTorque(flange_body_, bt(ext_torque_));
@@ -415,12 +430,23 @@ void World::step() {
       bt_->finger_motors[k]->setVelocityTarget(std::clamp(20.0 * e, -gripper_cfg_.speed, gripper_cfg_.speed));
     }
   }
+  if (skip_if_quiet()) {
+    // Nothing would move: the same state, contacts and (cleared) one-step forces as a real step.
+    bt_->mb->clearForcesAndTorques();
+    for (auto& o : objects_) o->body->clearForces();
+    ++steps_;
+    ++skipped_steps_;
+    time_ = double(steps_) * dt();
+    arrivals_->update(*this);
+    return;
+  }
   // maxSubSteps = 0: exactly one step of dt, no interpolation.
   bt_->world.stepSimulation(dt(), 0, dt());
   ++steps_;
   time_ = double(steps_) * dt();
   read_state();
   collect_contacts();
+  note_quiet_after_step();
   arrivals_->update(*this);
 }
 
@@ -520,7 +546,12 @@ int World::spawn_object(const std::string& class_name, const Eigen::Isometry3d& 
   o->body->setUserIndex(int(BodyKind::Object));
   o->body->setUserIndex2(o->id);
   if (ph.friction_anchors) o->body->setCollisionFlags(o->body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  if (ph.object_sleeping) {
+    o->body->forceActivationState(ACTIVE_TAG);
+    o->body->setSleepingThresholds(ph.sleep_linear_speed, ph.sleep_angular_speed);
+  }
   bt_->world.addRigidBody(o->body.get(), kGroupObject, kGroupStatic | kGroupObject | kGroupRobot);
+  quiet_steps_ = 0;
   const int id = o->id;
   objects_.push_back(std::move(o));
   return id;
@@ -531,6 +562,9 @@ bool World::remove_object(int id) {
     if ((*it)->id != id) continue;
     bt_->world.removeRigidBody((*it)->body.get());
     objects_.erase(it);
+    quiet_steps_ = 0;
+    // Whatever rested on it may fall now.
+    for (auto& o : objects_) o->body->activate();
     return true;
   }
   return false;
@@ -570,6 +604,56 @@ void World::object_pose(const Object& o, int* id, int* class_index, Eigen::Isome
   *id = o.id;
   *class_index = int(o.cls - scenario_.object_classes.data());
   *X = eig(o.body->getWorldTransform());
+}
+
+// ---- quiet time (PhysicsConfig::skip_quiet)
+
+void World::mix_input(const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) {
+    std::uint64_t bits;
+    const double x = v[i];
+    std::memcpy(&bits, &x, sizeof bits);
+    inputs_ = (inputs_ ^ bits) * 1099511628211ull;
+  }
+}
+
+bool World::skip_if_quiet() {
+  const auto& ph = scenario_.physics;
+  const std::uint64_t inputs = inputs_;
+  inputs_ = 1469598103934665603ull;
+  if (!ph.skip_quiet) return false;
+  const bool settled_mode = arm_.mode() == ArmMode::Guiding || arm_.trajectory_done(time_);
+  if (!settled_mode || double(quiet_steps_) * dt() < ph.quiet_time) {
+    skipping_ = false;
+    return false;
+  }
+  if (!skipping_) {
+    // The first skipped step: from now on the state is frozen, so the controllers and the hand
+    // compute the same inputs every step until something outside changes them.
+    skipping_ = true;
+    skip_inputs_ = inputs;
+    return true;
+  }
+  if (inputs == skip_inputs_) return true;
+  skipping_ = false;
+  quiet_steps_ = 0;  // a real step with the new inputs; quiet again only after quiet_time
+  return false;
+}
+
+void World::note_quiet_after_step() {
+  const auto& ph = scenario_.physics;
+  if (!ph.skip_quiet) return;
+  bool quiet = true;
+  const btMultiBody* mb = bt_->mb.get();
+  for (int i = 0; i < mb->getNumLinks() && quiet; ++i) quiet = std::abs(mb->getJointVel(i)) < ph.quiet_joint_speed;
+  for (const auto& o : objects_) {
+    if (!quiet) break;
+    if (ph.object_sleeping) quiet = o->body->getActivationState() == ISLAND_SLEEPING;
+    else
+      quiet = o->body->getLinearVelocity().length() < ph.quiet_object_speed &&
+              o->body->getAngularVelocity().length() < ph.quiet_object_speed;
+  }
+  quiet_steps_ = quiet ? quiet_steps_ + 1 : 0;
 }
 
 std::uint64_t World::state_hash() const {

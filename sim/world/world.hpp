@@ -119,6 +119,9 @@ class World {
   const Arrivals& arrivals() const { return *arrivals_; }
   Arrivals& arrivals() { return *arrivals_; }
 
+  // Steps whose Bullet step was skipped because the scene was quiet (PhysicsConfig::skip_quiet).
+  std::int64_t skipped_step_count() const { return skipped_steps_; }
+
   // FNV-1a over the bits of time, joint positions/velocities and every object's pose/velocity.
   std::uint64_t state_hash() const;
 
@@ -134,6 +137,11 @@ class World {
   void collect_contacts();
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
   void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
+  // Quiet-time skipping (world.cpp, "quiet time"): whether this step may skip Bullet, and the
+  // bookkeeping after a real step.
+  bool skip_if_quiet();
+  void note_quiet_after_step();
+  void mix_input(const Eigen::Vector3d& v);
 
   Scenario scenario_;
   ersa::robot::RobotModel model_;
@@ -159,6 +167,11 @@ class World {
   std::vector<std::unique_ptr<Object>> objects_;
   int next_object_id_ = 1;
   std::vector<ContactEvent> contacts_;
+  // Quiet time: consecutive quiet real steps, whether the last step was skipped, the hash of the
+  // inputs of the first skipped step and of the inputs given since the last step.
+  std::int64_t quiet_steps_ = 0, skipped_steps_ = 0;
+  bool skipping_ = false;
+  std::uint64_t skip_inputs_ = 0, inputs_ = 0;
 };
 
 template <class F>
