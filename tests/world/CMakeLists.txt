@@ -9,3 +9,7 @@ gtest_discover_tests(test_world_cell DISCOVERY_TIMEOUT 60)
 add_executable(test_world_arrivals test_arrivals.cpp)
 target_link_libraries(test_world_arrivals PRIVATE ersa_world GTest::gtest_main)
 gtest_discover_tests(test_world_arrivals DISCOVERY_TIMEOUT 60)
+
+add_executable(test_world_alloc test_world_alloc.cpp)
+target_link_libraries(test_world_alloc PRIVATE ersa_world GTest::gtest_main)
+gtest_discover_tests(test_world_alloc DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,74 @@
+// No allocation in the physics step loop: 1000 steady steps (arm moving between two postures,
+// objects resting, controllers, contacts, arrivals) counted by a global operator new and by
+// Bullet's own allocation hook (Bullet allocates through btAlignedAlloc -> malloc, not new).
+#include <gtest/gtest.h>
+#include <LinearMath/btAlignedAllocator.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "../support/counting_new.hpp"
+#include "cell_helpers.hpp"
+
+using namespace world;
+
+namespace {
+
+std::atomic<long> g_bullet_allocations{0};
+void* bullet_alloc(size_t n) {
+  g_bullet_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(n);
+}
+void bullet_free(void* p) { std::free(p); }
+// Installed before any Bullet object exists (static initialisation of this test binary).
+const bool g_hook = (btAlignedAllocSetCustom(bullet_alloc, bullet_free), true);
+
+long allocations() { return ersa::test::allocation_count() + g_bullet_allocations.load(std::memory_order_relaxed); }
+
+long allocations_in_steady_steps(Scenario s, int steps) {
+  s.arrivals.sequence.clear();
+  s.crosses.occupied = {0, 1, 2};
+  auto wr = World::create(s);
+  if (!wr) throw std::runtime_error(wr.error().message);
+  World& w = **wr;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.50, 0.05, 0.0305);
+  w.spawn_object("dip", X);
+  const Vector7d qa = w.q();
+  Vector7d qb = qa;
+  qb[0] += 0.3;
+  const Vector7d v = 0.5 * w.robot_model().velocity_limits();
+  // Trajectories are planned outside the counted loop (planning is not a step).
+  const JointTrajectory ab = JointTrajectory::plan(qa, qb, v, w.arm().config().a_max, 0.5);
+  w.step_for(0.5);  // settle; Bullet builds its pairs and manifolds here
+  w.arm().follow(ab);
+  w.step_for(0.2);
+  const long before = allocations();
+  for (int i = 0; i < steps; ++i) w.step();
+  return allocations() - before;
+}
+
+}  // namespace
+
+TEST(WorldAllocation, CounterSeesAllocations) {
+  const long before = ersa::test::allocation_count();
+  auto* p = new std::vector<int>(10);
+  delete p;
+  EXPECT_GE(ersa::test::allocation_count() - before, 2);  // the vector and its buffer
+  ASSERT_TRUE(g_hook);
+  const long b0 = g_bullet_allocations.load();
+  void* q = btAlignedAlloc(64, 16);
+  btAlignedFree(q);
+  EXPECT_EQ(g_bullet_allocations.load() - b0, 1);
+}
+
+TEST(WorldAllocation, NoneInThousandSteadySteps) {
+  EXPECT_EQ(allocations_in_steady_steps(world::test::study_scenario(), 1000), 0);
+}
+
+TEST(WorldAllocation, NoneInThousandSteadyStepsWithQuietSettings) {
+  Scenario s = world::test::study_scenario();
+  s.physics.object_sleeping = true;
+  s.physics.skip_quiet = true;
+  EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
+}
