@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "ersa/stage_clock.hpp"
+
 namespace ersa::cell {
 
 perception::ObjectDatabase object_database(const world::Scenario& s) {
@@ -46,9 +48,13 @@ CellPerception::CellPerception(const world::World& world, CellPerceptionConfig c
 }
 
 ersa::PerceptionResult CellPerception::perceive() {
-  scene_.update(world_);
-  render_camera(*renderer_, scene_, camera_, /*with_depth=*/true, config_.seed + frames_, frame_);
+  {
+    ersa::stage::Scope stage(ersa::stage::Stage::Render);
+    scene_.update(world_);
+    render_camera(*renderer_, scene_, camera_, /*with_depth=*/true, config_.seed + frames_, frame_);
+  }
   ++frames_;
+  ersa::stage::Scope stage(ersa::stage::Stage::Perception);
   perception::RgbdFrame f;
   f.colour = frame_.colour;
   f.K_colour = frame_.K;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 
+#include "ersa/stage_clock.hpp"
 #include "world/world.hpp"
 
 namespace ersa::op {
@@ -19,6 +20,7 @@ Eigen::Vector3d clamp_norm(const Eigen::Vector3d& v, double m) {
 }  // namespace
 
 void Hand::apply(world::World& world, const HandTarget& target, const HandTarget& target_prev) {
+  stage::Scope stage(stage::Stage::Operator);
   const double dt = world.dt();
   const Eigen::Isometry3d X = world.X_world_tcp();
   const Eigen::Vector3d p_grip = X * cfg_.p_tcp_grip;

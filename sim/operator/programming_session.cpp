@@ -1,6 +1,7 @@
 #include "operator/programming_session.hpp"
 
 #include "ersa/programmer_gestures.hpp"
+#include "ersa/stage_clock.hpp"
 #include "robot/kinematics.hpp"
 
 namespace ersa::op {
@@ -65,6 +66,7 @@ void ProgrammingSession::after_command(const Command& c, const CommandResult& r)
 }
 
 std::vector<FeedbackEvent> ProgrammingSession::on_sample(const session::Sample& s) {
+  stage::Scope stage(stage::Stage::Recognizer);
   robot::Vector7d q;
   for (int i = 0; i < 7; ++i) q[i] = s.q[i];
   const Eigen::Isometry3d X = X_world_base_ * robot::X_base_tcp(model_, data_, q);
@@ -74,6 +76,7 @@ std::vector<FeedbackEvent> ProgrammingSession::on_sample(const session::Sample& 
     feedback_seen_ = 0;
   }
   for (const GestureEvent& e : recognizer_.push({s.t, X, q[6]})) {
+    stage::Scope programmer(stage::Stage::Programmer);
     gestures_.push_back(e);
     auto cmd = command_for_gesture(e);
     auto r = apply_gesture(*programmer_, e);
@@ -84,6 +87,7 @@ std::vector<FeedbackEvent> ProgrammingSession::on_sample(const session::Sample& 
 
 std::vector<FeedbackEvent> ProgrammingSession::on_button(const std::string& button, double t) {
   if (!programmer_) return {};
+  stage::Scope stage(stage::Stage::Programmer);
   auto cmd = command_for_button(button, t);
   if (!cmd) {
     programmer_->emit({FeedbackKind::Warning, t, "unknown_button", "unknown button " + button, {{"button", button}}});

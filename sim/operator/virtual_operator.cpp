@@ -11,6 +11,7 @@
 #include "cell/cell_perception.hpp"
 #include "cell/world_scene.hpp"
 #include "ersa/session_log.hpp"
+#include "ersa/stage_clock.hpp"
 #include "operator/guiding_driver.hpp"
 #include "operator/programming_session.hpp"
 #include "operator/random.hpp"
@@ -156,7 +157,10 @@ class Session {
     s.t = w.time();
     for (int i = 0; i < 7; ++i) s.q[i] = w.q()[i];
     s.gripper = w.finger_opening();
-    if (writer_) writer_->write(s);
+    if (writer_) {
+      stage::Scope logging(stage::Stage::Logging);
+      writer_->write(s);
+    }
     for (auto& e : session_->on_sample(s)) heard(e);
   }
   void heard(const FeedbackEvent& e) {
@@ -192,11 +196,15 @@ class Session {
         if (!c) return;
         study_ = std::make_unique<cell::CellCamera>(*c);
       }
-      scene_->update(*world_);
       cell::CameraFrame frame;
-      cell::render_camera(*renderer_, *scene_, *study_, false, opt_.seed, frame);
+      {
+        stage::Scope render(stage::Stage::Render);
+        scene_->update(*world_);
+        cell::render_camera(*renderer_, *scene_, *study_, false, opt_.seed, frame);
+      }
       char name[64];
       std::snprintf(name, sizeof name, "/keyframes/%03d_%s.png", stats_.keyframes, code.c_str());
+      stage::Scope logging(stage::Stage::Logging);
       render::write_png(opt_.out_dir + name, frame.colour);
       ++stats_.keyframes;
     } catch (const std::exception& e) {

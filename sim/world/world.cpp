@@ -13,6 +13,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "ersa/stage_clock.hpp"
+
 namespace world {
 
 namespace {
@@ -406,9 +408,13 @@ void World::read_state() {
 }
 
 void World::step() {
+  ersa::stage::Scope stage(ersa::stage::Stage::Physics);
   btMultiBody* mb = bt_->mb.get();
-  dyn_.update_dynamics(q_);
-  arm_.compute(time_, q_, qd_, dyn_, dt(), tau_);
+  {
+    ersa::stage::Scope controllers(ersa::stage::Stage::Controllers);
+    dyn_.update_dynamics(q_);
+    arm_.compute(time_, q_, qd_, dyn_, dt(), tau_);
+  }
   for (int k = 0; k < 7; ++k) mb->addJointTorque(arm_body_[k], tau_[k]);
   if (scenario_.physics.skip_quiet) {
     for (int k = 0; k < 7; ++k) mix_input(Eigen::Vector3d(tau_[k], 0, 0));

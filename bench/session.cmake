@@ -1,0 +1,5 @@
+# Session benchmark: whole teach sessions of every profile, simulated/wall and the settings' effect.
+if(TARGET ersa_operator)
+  add_executable(session_bench ${CMAKE_CURRENT_LIST_DIR}/session_bench.cpp)
+  target_link_libraries(session_bench PRIVATE ersa_operator)
+endif()
