@@ -1,0 +1,90 @@
+// The study cell's frames as a session makes them (wall time and the process's CPU time per
+// frame; llvmpipe rasterizes in a thread of its own): the wrist D435 frame, 640x480 colour + depth with
+// the noise model (CellPerception's frame), its colour alone, a study-camera keyframe (colour
+// only, 1024x768), the scene update, and one whole perceive() (frame + detection) with two objects
+// in the arrival rectangle seen from the observation pose. Run with LP_NUM_THREADS=1.
+#include "ersa_source_dir.hpp"
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <string>
+
+#include "cell/cameras.hpp"
+#include "cell/cell_perception.hpp"
+#include "cell/world_scene.hpp"
+#include "render/renderer.hpp"
+#include "world/controllers/motion.hpp"
+#include "world/scenario_yaml.hpp"
+#include "world/world.hpp"
+
+using namespace ersa;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double process_cpu() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+template <class F>
+void time_it(const char* what, int n, F&& f) {
+  f();  // warm-up: uploads, first-use costs
+  const double c0 = process_cpu();
+  const auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) f();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double cpu = process_cpu() - c0;
+  std::printf("%-44s %8.3f ms wall, %8.3f ms CPU (process, incl. llvmpipe), %d frames\n", what, 1e3 * wall / n, 1e3 * cpu / n, n);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 30;
+  auto sc = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  if (!sc) {
+    std::fprintf(stderr, "%s\n", sc.error().message.c_str());
+    return 2;
+  }
+  world::Scenario s = *sc;
+  s.arrivals.sequence.clear();
+  s.crosses.occupied = {0};
+  auto wr = world::World::create(s);
+  if (!wr) {
+    std::fprintf(stderr, "%s\n", wr.error().message.c_str());
+    return 2;
+  }
+  world::World& w = **wr;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.48, 0.03, 0.0305);
+  w.spawn_object("dip", X);
+  X.translation() = Eigen::Vector3d(0.53, 0.08, 0.0205);
+  w.spawn_object("place", X);
+  // The observation pose: TCP at (0.50, 0.05, 0.50), gripper down.
+  Eigen::Isometry3d obs = Eigen::Isometry3d::Identity();
+  obs.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  obs.translation() = Eigen::Vector3d(0.50, 0.05, 0.50);
+  if (world::move_to(w, obs).status != world::MoveStatus::Reached) std::fprintf(stderr, "observation pose not reached\n");
+  w.step_for(0.3);
+
+  auto renderer = std::make_shared<render::Renderer>();
+  cell::WorldScene scene(w);
+  const auto cams = cell::cell_cameras(w.scenario(), w.robot_model());
+  const cell::CellCamera& wrist = *cell::find_camera(cams, "wrist");
+  const cell::CellCamera& study = *cell::find_camera(cams, "study");
+  cell::CameraFrame frame, key;
+  std::printf("scene: %zu drawables, %zu triangles; %s\n", scene.scene().drawables.size(), scene.scene().triangle_count(),
+              renderer->context().renderer_string().c_str());
+  std::uint64_t seed = 1;
+  time_it("scene update", n * 10, [&] { scene.update(w); });
+  time_it("wrist 640x480 colour + depth + D435 noise", n, [&] { cell::render_camera(*renderer, scene, wrist, true, seed++, frame); });
+  time_it("wrist 640x480 colour only", n, [&] { cell::render_camera(*renderer, scene, wrist, false, seed, frame); });
+  time_it("study keyframe 1024x768 colour", n, [&] { cell::render_camera(*renderer, scene, study, false, seed, key); });
+  cell::CellPerception perception(w, {}, renderer);
+  std::size_t found = 0;
+  time_it("perceive(): wrist frame + detection", n, [&] { found = perception.perceive().detections.size(); });
+  std::printf("detections per perceive: %zu\n", found);
+  return 0;
+}
