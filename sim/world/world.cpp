@@ -55,6 +55,21 @@ Eigen::Isometry3d pose_of(const PoseConfig& p) {
   return X;
 }
 
+namespace {
+// A joint motor that adds no solver rows while its impulse cap is zero (the friction motors
+// outside guiding mode): a row bounded to [0, 0] only ever carries zero impulse, so leaving it out
+// gives the same solution and spares the solver its iterations.
+class CappedJointMotor : public btMultiBodyJointMotor {
+ public:
+  using btMultiBodyJointMotor::btMultiBodyJointMotor;
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (getMaxAppliedImpulse() == 0.0) return;
+    btMultiBodyJointMotor::createConstraintRows(rows, data, info);
+  }
+};
+}  // namespace
+
 struct World::Object {
   int id = -1;
   const ObjectClassConfig* cls = nullptr;
@@ -296,7 +311,7 @@ void World::build_robot() {
     }
   }
   for (int k = 0; k < 7; ++k) {
-    auto m = std::make_unique<btMultiBodyJointMotor>(mb, arm_body_[k], 0.0, 0.0);
+    auto m = std::make_unique<CappedJointMotor>(mb, arm_body_[k], 0.0, 0.0);
     bt_->friction_motors.push_back(m.get());
     bt_->friction_torque.push_back(tree_.bodies[arm_body_[k]].friction);
     bt_->world.addMultiBodyConstraint(m.get());
