@@ -6,6 +6,10 @@
 #include <cstdlib>
 #include <new>
 
+// The replacements below pair operator new with malloc and operator delete with free; GCC cannot
+// see that pairing through the inlined allocators and warns.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace ersa::test {
 inline std::atomic<long> g_allocations{0};
 inline long allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
