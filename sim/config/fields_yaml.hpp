@@ -156,6 +156,15 @@ void YamlReader::read_value(const YAML::Node& n, const std::string& path, T& out
   } else if constexpr (fields::Described<T>) {
     // A struct that names a shorthand field may be given as that field's scalar alone
     // (a profile `expert` for `{name: expert}`).
+    // ... or, naming a sequence shorthand, as that field's list alone (a place `[x, y, z]`).
+    if constexpr (requires { T::sequence_shorthand_field; }) {
+      if (n.IsSequence()) {
+        YAML::Node m(YAML::NodeType::Map);
+        m[T::sequence_shorthand_field] = n;
+        read_struct(m, path, out);
+        return;
+      }
+    }
     if constexpr (requires { T::shorthand_field; }) {
       if (n.IsScalar()) {
         YAML::Node m(YAML::NodeType::Map);

@@ -1,29 +1,18 @@
 #include "operator/plan.hpp"
 
 #include <filesystem>
+#include <array>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "data/data_dir.hpp"
-#include "operator/yaml_read.hpp"
+#include "config/fields_yaml.hpp"
 
 namespace ersa::op {
 
-const char* to_string(Action a) {
-  switch (a) {
-    case Action::AbsoluteMove: return "absolute_move";
-    case Action::RelativeMove: return "relative_move";
-    case Action::ObjectMove: return "object_move";
-    case Action::Save: return "save";
-    case Action::Restore: return "restore";
-    case Action::Gripper: return "gripper";
-    case Action::Link: return "link";
-    case Action::Branch: return "branch";
-    case Action::Guide: return "guide";
-  }
-  return "?";
-}
+const char* to_string(Action a) { return fields::enum_name(a); }
 
 std::string shipped_plan_path() { return ersa::data::path("scenarios/dip_or_place.plan.yaml"); }
 
@@ -35,127 +24,186 @@ std::string plan_path_for_scenario(const std::string& s) {
 }
 
 namespace {
-PlaceRef read_place(const std::string& f, const YAML::Node& n, const std::string& field) {
-  using namespace yaml;
-  check_keys(f, n, field, {"world", "object", "cross", "z", "container", "rectangle", "table"});
-  PlaceRef p;
-  p.line = n.Mark().line + 1;
-  int forms = 0;
-  for (const char* k : {"world", "object", "cross", "container", "rectangle", "table"}) forms += n[k] ? 1 : 0;
-  if (forms > 1) fail(f, n, field, "give exactly one of world, object, cross, container, rectangle, table");
-  if (n["container"]) {
-    p.frame = PlaceRef::Frame::Container;
-    p.xyz = get_vec3(f, n["container"], field + ".container");
-  } else if (n["rectangle"]) {
-    p.frame = PlaceRef::Frame::Rectangle;
-    p.xyz = get_vec3(f, n["rectangle"], field + ".rectangle");
-  } else if (n["table"]) {
-    p.frame = PlaceRef::Frame::Table;
-    p.xyz = get_vec3(f, n["table"], field + ".table");
-  } else if (n["world"]) {
-    p.frame = PlaceRef::Frame::World;
-    p.xyz = get_vec3(f, n["world"], field + ".world");
-  } else if (n["object"]) {
-    p.frame = PlaceRef::Frame::Object;
-    p.xyz = get_vec3(f, n["object"], field + ".object");
-  } else if (n["cross"]) {
-    p.frame = PlaceRef::Frame::Cross;
-    p.cross = get<int>(f, n, "cross", field, -1);
-    if (p.cross < 0) fail(f, n["cross"], field + ".cross", "must be a cross index >= 0");
-    if (!n["z"]) fail(f, n, field + ".z", "missing (height of the TCP above the cross)");
-    p.xyz.z() = get<double>(f, n, "z", field, 0.0);
-  } else {
-    fail(f, n, field, "needs one of world, object, cross, container, rectangle, table");
+
+using Vec3 = std::array<double, 3>;
+
+// The plan file as written (docs/formats/plan.md), declared once; load_plan_string turns it into
+// a Plan and checks what relates fields (labels taught before they are linked to, ...).
+struct PlaceFile {
+  static constexpr const char* sequence_shorthand_field = "world";  // `home: [x, y, z]`
+  std::optional<Vec3> world, object, container, rectangle, table;
+  std::optional<int> cross;
+  std::optional<double> z;
+  template <class V>
+  void describe(V& v) {
+    v("world", world, {.unit = "m", .doc = "a fixed point in the world"});
+    v("object", object, {.unit = "m", .doc = "offset from the seen object's centre"});
+    v("cross", cross, {.min = 0, .doc = "cross index (0 = rightmost), with z"});
+    v("z", z, {.unit = "m", .doc = "height of the TCP above the cross"});
+    v("container", container, {.unit = "m", .doc = "offset from the centre of the container's rim opening (z = 0 at the rim)"});
+    v("rectangle", rectangle, {.unit = "m", .doc = "offset in the arrival rectangle's own frame from its centre on the table top"});
+    v("table", table, {.unit = "m", .doc = "offset from the table top's centre"});
   }
+};
+
+struct StepFile {
+  Action action = Action::Guide;
+  std::string label, to, align, expect;
+  std::optional<PlaceFile> at;
+  template <class V>
+  void describe(V& v) {
+    v("do", action, {.required = true, .doc = "the programming action"});
+    v("label", label, {.doc = "the state this step creates (or the input a branch adds)"});
+    v("at", at, {.doc = "where to guide the arm first"});
+    v("to", to, {.doc = "link: label of the target state"});
+    v("align", align, {.doc = "'object': turn the gripper to the object's (folded) yaw"});
+    v("expect", expect, {.doc = "branch: new_input (a new sigma) or s0"});
+  }
+};
+
+struct TeachWhenFile {
+  std::string state = "start", sees;
+  template <class V>
+  void describe(V& v) {
+    v("state", state, {.doc = "teach when a run is stuck in this state (start: at the beginning)"});
+    v("sees", sees, {.doc = "... with an object of this class in the arrival rectangle"});
+  }
+};
+
+struct CaseFile {
+  std::string name, comment;
+  std::optional<TeachWhenFile> teach_when;
+  std::vector<StepFile> steps;
+  template <class V>
+  void describe(V& v) {
+    v("name", name, {.doc = "case name"});
+    v("teach_when", teach_when, {.doc = "when the case is taught"});
+    v("steps", steps, {.required = true, .doc = "the steps, in order"});
+    v("comment", comment, {.doc = "free text"});
+  }
+};
+
+struct SetupFile {
+  std::vector<int> occupied_crosses;
+  template <class V>
+  void describe(V& v) {
+    v("occupied_crosses", occupied_crosses, {.min = 0, .doc = "crosses the researcher occupies before the session"});
+  }
+};
+
+struct PlanFile {
+  int version = 1;
+  std::string scenario, description;
+  std::optional<PlaceFile> home;
+  SetupFile setup;
+  double link_circle_height = 0.01;
+  double max_session_time_s = 1800;
+  std::vector<CaseFile> cases;
+  template <class V>
+  void describe(V& v) {
+    v("version", version, {.min = 1, .max = 1, .required = true, .doc = "format version"});
+    v("scenario", scenario, {.doc = "the scenario the plan is written for"});
+    v("home", home, {.doc = "where the hand starts (a place, or [x, y, z] in the world)"});
+    v("setup", setup, {.doc = "the researcher's setup before the session"});
+    v("link_circle_height", link_circle_height, {.unit = "m", .min = 0, .max = 0.5, .doc = "the circle is drawn this far above the target's place"});
+    v("max_session_time_s", max_session_time_s, {.unit = "s", .min = 0, .min_open = true, .max = 1e6, .doc = "simulated session limit"});
+    v("cases", cases, {.required = true, .doc = "the cases, taught as objects arrive"});
+    v("description", description, {.doc = "free text"});
+  }
+};
+
+PlaceRef place_of(const config::YamlReader& r, const PlaceFile& f, const std::string& field) {
+  PlaceRef p;
+  p.line = r.mark_of(field).line + 1;
+  int forms = 0;
+  auto take = [&](const std::optional<Vec3>& v, PlaceRef::Frame frame) {
+    if (!v) return;
+    ++forms;
+    p.frame = frame;
+    p.xyz = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+  };
+  take(f.world, PlaceRef::Frame::World);
+  take(f.object, PlaceRef::Frame::Object);
+  take(f.container, PlaceRef::Frame::Container);
+  take(f.rectangle, PlaceRef::Frame::Rectangle);
+  take(f.table, PlaceRef::Frame::Table);
+  if (f.cross) {
+    ++forms;
+    p.frame = PlaceRef::Frame::Cross;
+    p.cross = *f.cross;
+    if (!f.z) r.fail(r.mark_of(field), field + ".z", "missing (height of the TCP above the cross)");
+    p.xyz = Eigen::Vector3d(0, 0, *f.z);
+  } else if (f.z) {
+    r.fail(r.mark_of(field + ".z"), field + ".z", "only with cross");
+  }
+  if (forms != 1) r.fail(r.mark_of(field), field, "give exactly one of world, object, cross, container, rectangle, table");
   return p;
 }
+
 }  // namespace
 
 Expected<Plan> load_plan_string(const std::string& text, const std::string& f) {
-  using namespace yaml;
   try {
-    const YAML::Node root = load(f, text);
-    check_keys(f, root, "", {"version", "scenario", "home", "setup", "link_circle_height", "max_session_time_s", "cases", "description"});
-    if (get<int>(f, root, "version", "", 0) != 1) fail(f, root["version"] ? root["version"] : root, "version", "must be 1");
+    config::YamlReader r(f);
+    PlanFile file;
+    r.read(config::parse_yaml(text, f), file);
     Plan plan;
-    plan.scenario = get<std::string>(f, root, "scenario", "", "");
-    if (root["home"]) {
-      if (root["home"].IsMap()) {
-        plan.home_place = read_place(f, root["home"], "home");
-        if (plan.home_place.frame == PlaceRef::Frame::Object || plan.home_place.frame == PlaceRef::Frame::Cross)
-          if (plan.home_place.frame == PlaceRef::Frame::Object) fail(f, root["home"], "home", "cannot be relative to an object");
-      } else {
-        plan.home = get_vec3(f, root["home"], "home");
-        plan.home_place = PlaceRef{PlaceRef::Frame::World, plan.home, -1, root["home"].Mark().line + 1};
-      }
+    plan.scenario = file.scenario;
+    if (file.home) {
+      plan.home_place = place_of(r, *file.home, "home");
+      if (plan.home_place.frame == PlaceRef::Frame::Object || plan.home_place.frame == PlaceRef::Frame::Cross)
+        r.fail(r.mark_of("home"), "home", "cannot be relative to an object or a cross");
+      if (plan.home_place.frame == PlaceRef::Frame::World) plan.home = plan.home_place.xyz;
     }
-    if (const auto s = root["setup"]) {
-      check_keys(f, s, "setup", {"occupied_crosses"});
-      if (s["occupied_crosses"]) plan.occupied_crosses = s["occupied_crosses"].as<std::vector<int>>();
-    }
-    plan.link_circle_height = get<double>(f, root, "link_circle_height", "", plan.link_circle_height);
-    plan.max_session_time_s = get_pos(f, root, "max_session_time_s", "", plan.max_session_time_s);
-    const auto cases = root["cases"];
-    if (!cases || !cases.IsSequence() || cases.size() == 0) fail(f, cases ? cases : root, "cases", "need a non-empty list");
+    plan.occupied_crosses = file.setup.occupied_crosses;
+    plan.link_circle_height = file.link_circle_height;
+    plan.max_session_time_s = file.max_session_time_s;
+    if (file.cases.empty()) r.fail(r.mark_of("cases"), "cases", "need a non-empty list");
     std::set<std::string> labels{"start"};
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const auto c = cases[i];
+    for (std::size_t i = 0; i < file.cases.size(); ++i) {
+      const CaseFile& c = file.cases[i];
       const std::string ctx = "cases[" + std::to_string(i) + "]";
-      check_keys(f, c, ctx, {"name", "teach_when", "steps", "comment"});
       PlanCase pc;
-      pc.name = get<std::string>(f, c, "name", ctx, "case" + std::to_string(i));
-      const auto w = c["teach_when"];
-      if (!w) fail(f, c, ctx + ".teach_when", "missing");
-      check_keys(f, w, ctx + ".teach_when", {"state", "sees"});
-      pc.when_state = get<std::string>(f, w, "state", ctx + ".teach_when", "start");
-      pc.sees = get<std::string>(f, w, "sees", ctx + ".teach_when", "");
-      if (!labels.count(pc.when_state)) fail(f, w["state"] ? w["state"] : w, ctx + ".teach_when.state", "'" + pc.when_state + "' is not a state taught by an earlier case");
-      const auto steps = c["steps"];
-      if (!steps || !steps.IsSequence()) fail(f, c, ctx + ".steps", "need a list");
-      for (std::size_t k = 0; k < steps.size(); ++k) {
-        const auto s = steps[k];
+      pc.name = c.name.empty() ? "case" + std::to_string(i) : c.name;
+      if (!c.teach_when) r.fail(r.mark_of(ctx), ctx + ".teach_when", "missing");
+      pc.when_state = c.teach_when->state;
+      pc.sees = c.teach_when->sees;
+      if (!labels.count(pc.when_state))
+        r.fail(r.mark_of(ctx + ".teach_when.state"), ctx + ".teach_when.state", "'" + pc.when_state + "' is not a state taught by an earlier case");
+      for (std::size_t k = 0; k < c.steps.size(); ++k) {
+        const StepFile& s = c.steps[k];
         const std::string sc = ctx + ".steps[" + std::to_string(k) + "]";
-        check_keys(f, s, sc, {"do", "label", "at", "to", "align", "expect"});
         PlanStep st;
-        st.line = s.Mark().line + 1;
-        const std::string d = get<std::string>(f, s, "do", sc, "");
-        static const std::pair<const char*, Action> names[] = {
-            {"absolute_move", Action::AbsoluteMove}, {"relative_move", Action::RelativeMove}, {"object_move", Action::ObjectMove},
-            {"save", Action::Save}, {"restore", Action::Restore}, {"gripper", Action::Gripper}, {"link", Action::Link},
-            {"branch", Action::Branch}, {"guide", Action::Guide}};
-        bool found = false;
-        for (const auto& [n, a] : names)
-          if (d == n) st.action = a, found = true;
-        if (!found) fail(f, s["do"] ? s["do"] : s, sc + ".do", "unknown action '" + d + "'");
-        st.label = get<std::string>(f, s, "label", sc, "");
-        if (s["at"]) st.at = read_place(f, s["at"], sc + ".at");
-        st.link_to = get<std::string>(f, s, "to", sc, "");
-        st.align_object = get<std::string>(f, s, "align", sc, "") == "object";
-        st.expect = get<std::string>(f, s, "expect", sc, "");
+        st.line = r.mark_of(sc).line + 1;
+        st.action = s.action;
+        st.label = s.label;
+        if (s.at) st.at = place_of(r, *s.at, sc + ".at");
+        st.link_to = s.to;
+        if (!s.align.empty() && s.align != "object") r.fail(r.mark_of(sc + ".align"), sc + ".align", "expected 'object'");
+        st.align_object = s.align == "object";
+        st.expect = s.expect;
         if (st.action == Action::Link) {
-          if (st.link_to.empty()) fail(f, s, sc + ".to", "a link needs the label of its target state");
-          if (!labels.count(st.link_to)) fail(f, s["to"], sc + ".to", "'" + st.link_to + "' is not taught before this step");
+          if (st.link_to.empty()) r.fail(r.mark_of(sc), sc + ".to", "a link needs the label of its target state");
+          if (!labels.count(st.link_to)) r.fail(r.mark_of(sc + ".to"), sc + ".to", "'" + st.link_to + "' is not taught before this step");
         }
         if (st.action == Action::Branch && !(st.expect == "new_input" || st.expect == "s0"))
-          fail(f, s["expect"] ? s["expect"] : s, sc + ".expect", "a branch expects new_input or s0");
+          r.fail(r.mark_of(sc + ".expect"), sc + ".expect", "a branch expects new_input or s0");
         const bool creates = st.action != Action::Link && st.action != Action::Branch && st.action != Action::Guide;
         if (creates) {
-          if (st.label.empty()) fail(f, s, sc + ".label", "a step that creates a state needs a label");
-          if (labels.count(st.label)) fail(f, s["label"], sc + ".label", "'" + st.label + "' is used twice");
+          if (st.label.empty()) r.fail(r.mark_of(sc), sc + ".label", "a step that creates a state needs a label");
+          if (labels.count(st.label)) r.fail(r.mark_of(sc + ".label"), sc + ".label", "'" + st.label + "' is used twice");
           labels.insert(st.label);
         }
         if ((st.action == Action::AbsoluteMove || st.action == Action::RelativeMove || st.action == Action::ObjectMove ||
              st.action == Action::Guide) && !st.at)
-          fail(f, s, sc + ".at", "a move needs a place");
+          r.fail(r.mark_of(sc), sc + ".at", "a move needs a place");
         pc.steps.push_back(st);
       }
       plan.cases.push_back(pc);
     }
     return plan;
-  } catch (const ReadError& e) {
+  } catch (const config::ConfigError& e) {
     return Error{e.what()};
-  } catch (const YAML::Exception& e) {
-    return Error{f + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg};
   }
 }
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <utility>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,13 @@ struct PlaceRef {
 
 enum class Action { AbsoluteMove, RelativeMove, ObjectMove, Save, Restore, Gripper, Link, Branch, Guide };
 const char* to_string(Action a);
+constexpr auto enum_table(Action) {
+  return std::array{std::pair{Action::AbsoluteMove, "absolute_move"}, std::pair{Action::RelativeMove, "relative_move"},
+                    std::pair{Action::ObjectMove, "object_move"},     std::pair{Action::Save, "save"},
+                    std::pair{Action::Restore, "restore"},            std::pair{Action::Gripper, "gripper"},
+                    std::pair{Action::Link, "link"},                  std::pair{Action::Branch, "branch"},
+                    std::pair{Action::Guide, "guide"}};
+}
 
 struct PlanStep {
   Action action = Action::Guide;

@@ -241,6 +241,20 @@ struct PhysicsConfig {
   bool warm_starting = true;
   bool friction_anchors = true;
   Vec3 gravity{0.0, 0.0, -9.81};
+  // Quiet-time settings (docs/performance.md); off = every step is a full Bullet step.
+  // Bullet's deactivation for objects at rest: below both speeds for Bullet's 2 s they sleep
+  // (drop out of the solver) until something touches them.
+  bool object_sleeping = false;
+  double sleep_linear_speed = 0.005;   // m/s
+  double sleep_angular_speed = 0.05;   // rad/s
+  // Skip the Bullet step while the scene is at rest and its inputs do not change: every joint
+  // slower than quiet_joint_speed (rad/s or m/s) and every object asleep (or, without
+  // object_sleeping, slower than quiet_object_speed) for quiet_time, the arm holding or guiding,
+  // and the torques and forces of this step bit-identical to those of the first skipped step.
+  bool skip_quiet = false;
+  double quiet_joint_speed = 1e-3;
+  double quiet_object_speed = 1e-3;    // m/s (and rad/s for the spin)
+  double quiet_time = 0.1;             // s
   bool operator==(const PhysicsConfig&) const = default;
   template <class V>
   void describe(V& v) {
@@ -255,6 +269,13 @@ struct PhysicsConfig {
     v("warm_starting", warm_starting, {.doc = "Bullet solver warm starting"});
     v("friction_anchors", friction_anchors, {.doc = "Bullet friction anchors"});
     v("gravity", gravity, {.unit = "m/s^2", .min = -100, .max = 100, .doc = "gravity in the world frame"});
+    v("object_sleeping", object_sleeping, {.doc = "Bullet deactivation: objects at rest below both speeds for 2 s sleep until touched (speed; off by default)"});
+    v("sleep_linear_speed", sleep_linear_speed, {.unit = "m/s", .min = 0, .doc = "sleeping: linear speed threshold"});
+    v("sleep_angular_speed", sleep_angular_speed, {.unit = "rad/s", .min = 0, .doc = "sleeping: angular speed threshold"});
+    v("skip_quiet", skip_quiet, {.doc = "skip the Bullet step while the scene rests and its inputs do not change (speed; off by default)"});
+    v("quiet_joint_speed", quiet_joint_speed, {.min = 0, .doc = "quiet: every joint slower than this (rad/s or m/s)"});
+    v("quiet_object_speed", quiet_object_speed, {.unit = "m/s", .min = 0, .doc = "quiet: every object slower than this (without sleeping)"});
+    v("quiet_time", quiet_time, {.unit = "s", .min = 0, .doc = "quiet for this long before steps are skipped"});
   }
 };
 

@@ -120,6 +120,8 @@ class World {
   std::size_t object_count() const { return objects_.size(); }
   // Fast ground-truth access for per-step rules: (id, role, position, speed) without allocation.
   template <class F> void for_each_object(F&& f) const;
+  // The same for drawing: (id, index of the class in scenario().object_classes, X_world_object).
+  template <class F> void for_each_object_pose(F&& f) const;
 
   const std::vector<ContactEvent>& contacts() const { return contacts_; }
   // Whether any robot body (gripper included) touched the object in the last step.
@@ -132,6 +134,9 @@ class World {
   double gap_below(int id, SurfaceBelow* below = nullptr) const;
   const Arrivals& arrivals() const { return *arrivals_; }
   Arrivals& arrivals() { return *arrivals_; }
+
+  // Steps whose Bullet step was skipped because the scene was quiet (PhysicsConfig::skip_quiet).
+  std::int64_t skipped_step_count() const { return skipped_steps_; }
 
   // FNV-1a over the bits of time, joint positions/velocities and every object's pose/velocity.
   std::uint64_t state_hash() const;
@@ -149,6 +154,12 @@ class World {
   void read_state();
   void collect_contacts();
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
+  void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
+  // Quiet-time skipping (world.cpp, "quiet time"): whether this step may skip Bullet, and the
+  // bookkeeping after a real step.
+  bool skip_if_quiet();
+  void note_quiet_after_step();
+  void mix_input(const Eigen::Vector3d& v);
 
   Scenario scenario_;
   ersa::robot::RobotModel model_;
@@ -174,6 +185,11 @@ class World {
   std::vector<std::unique_ptr<Object>> objects_;
   int next_object_id_ = 1;
   std::vector<ContactEvent> contacts_;
+  // Quiet time: consecutive quiet real steps, whether the last step was skipped, the hash of the
+  // inputs of the first skipped step and of the inputs given since the last step.
+  std::int64_t quiet_steps_ = 0, skipped_steps_ = 0;
+  bool skipping_ = false;
+  std::uint64_t skip_inputs_ = 0, inputs_ = 0;
 };
 
 template <class F>
@@ -185,6 +201,16 @@ void World::for_each_object(F&& f) const {
     double speed;
     object_position_speed(*o, &id, &role, &p, &speed);
     f(id, role, p, speed);
+  }
+}
+
+template <class F>
+void World::for_each_object_pose(F&& f) const {
+  for (const auto& o : objects_) {
+    int id, class_index;
+    Eigen::Isometry3d X;
+    object_pose(*o, &id, &class_index, &X);
+    f(id, class_index, X);
   }
 }
 
