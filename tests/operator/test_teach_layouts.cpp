@@ -37,8 +37,8 @@ TeachResult teach_missed_dip(double notice_probability) {
     if (st.label == "dip_in_container") st.at->xyz.x() = 0.15;
   auto prof = load_profile_file(profile_path("expert"));
   if (!prof) throw std::runtime_error(prof.error().message);
-  prof->notice_probability = notice_probability;
-  prof->test_run_after_teaching = false;
+  prof->recovery.notice_probability = notice_probability;
+  prof->recovery.test_run_after_teaching = false;
   TeachOptions opt;
   opt.seed = 3;
   opt.keyframes = false;
