@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "system_settings.hpp"
 #include "data/data_dir.hpp"
 #include "operator/plan.hpp"
 #include "operator/virtual_operator.hpp"
@@ -42,6 +43,7 @@ void add_train(CLI::App& root, Command& cmd) {
     std::uint64_t seed = 1;
     bool tutorial = false;
     double quit_after = 0;
+    std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Options>();
   app->add_option("scenario", o->scenario, "scenario YAML")->required();
@@ -55,12 +57,14 @@ void add_train(CLI::App& root, Command& cmd) {
   app->add_option("--tutorial-file", o->tutorial_file, "tutorial steps (default: scenarios/tutorial.yaml)");
   app->add_option("--web-root", o->web_root, "the page's files (default: the installed web/)");
   app->add_option("--quit-after", o->quit_after, "end the session after this many wall-clock seconds (0: run until Ctrl-C)");
+  add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
     const char* me = "ersa train: ";
     if (o->port < 0 || o->port > 65535) return std::cerr << me << "--port must be 0..65535\n", kExitUsage;
-    auto scenario = world::load_scenario_file(o->scenario);
-    if (!scenario) return std::cerr << me << scenario.error().message << "\n", kExitUsage;
+    auto conf = study::load_run_configuration(o->scenario, o->overrides);
+    if (!conf) return std::cerr << me << conf.error().message << "\n", kExitUsage;
+    const world::Scenario* scenario = &conf->scenario;
     std::optional<op::Plan> plan;
     const std::string plan_path = o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan;
     if (std::filesystem::exists(plan_path) || !o->plan.empty()) {
@@ -84,15 +88,25 @@ void add_train(CLI::App& root, Command& cmd) {
     if (ec) return std::cerr << me << "cannot create " << o->out << ": " << ec.message() << "\n", kExitUsage;
     const world::Scenario used = plan ? op::teaching_scenario(*scenario, *plan) : *scenario;
     if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(used))) return kExitUsage;
+    {
+      study::RunConfiguration resolved = *conf;
+      resolved.scenario = used;
+      if (auto saved = study::save_configuration(resolved, o->out); !saved)
+        return std::cerr << me << saved.error().message << "\n", kExitUsage;
+    }
 
     train::TrainConfig cfg;
     cfg.seed = o->seed;
     cfg.out_dir = o->out;
     cfg.scenario_name = o->out + "/scenario.yaml";
+    cfg.settings = session_settings(conf->system);
     train::TrainSession session(used, cfg, plan ? &*plan : nullptr, &*tutorial);
     const std::string out = o->out;
-    session.set_score_fn([test, schedule, out](const Program& program, int hints, int undos) {
-      auto run = study::run_in_cell(test, program, study::wrist_camera_perception_factory(test.random_seed));
+    const study::CellRunConfig run_config = conf->cell_run_config();
+    const auto perception_config = conf->system.perception;
+    session.set_score_fn([test, schedule, out, run_config, perception_config](const Program& program, int hints, int undos) {
+      auto run = study::run_in_cell(test, program, study::wrist_camera_perception_factory(test.random_seed, perception_config),
+                                    run_config);
       if (!run) return nlohmann::json{{"error", run.error().message}};
       study::ResultMeta meta;
       meta.scenario_file = out + "/scenario.yaml";

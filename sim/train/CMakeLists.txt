@@ -3,7 +3,7 @@
 # plumbing on Boost.Beast (Debian libboost-dev, header-only).
 add_library(ersa_train STATIC protocol.cpp pacer.cpp tutorial.cpp train_session.cpp)
 target_include_directories(ersa_train PUBLIC ${CMAKE_SOURCE_DIR}/sim)
-target_link_libraries(ersa_train PUBLIC ersa_operator ersa_cell yaml-cpp nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(ersa_train PUBLIC ersa_operator ersa_cell ersa_config yaml-cpp nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 
 find_package(Boost 1.74 REQUIRED)
 add_library(ersa_train_server STATIC server.cpp)

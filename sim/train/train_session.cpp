@@ -93,11 +93,11 @@ TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, 
   auto w = world::World::create(scenario_);
   if (!w) throw std::runtime_error(w.error().message);
   world_ = std::move(*w);
-  port_ = std::make_unique<world::CellRobotPort>(*world_);
+  port_ = std::make_unique<world::CellRobotPort>(*world_, cfg_.settings.motion);
   port_->set_step_observer([this](const world::World&) {
     if (blocking_hook_) blocking_hook_();
   });
-  cell::CellPerceptionConfig pc;
+  cell::CellPerceptionConfig pc = cfg_.settings.perception;
   pc.seed = cfg_.seed;
   perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
   // When the robot moves by itself the hand lets go (as the virtual operator's): the page's grab
@@ -111,7 +111,8 @@ TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, 
     hand_.release();
     if (!moving) target_ = target_prev_ = op::target_at(world_->X_world_tcp());
   });
-  session_ = std::make_unique<op::ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base());
+  session_ = std::make_unique<op::ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base(),
+                                                      cfg_.settings.session);
   steps_per_sample_ = std::max(1, static_cast<int>(std::lround(1.0 / (cfg_.sample_rate_hz * world_->dt()))));
   scene_ = std::make_unique<cell::WorldScene>(*world_);
 

@@ -22,6 +22,7 @@
 #include "ersa/programmer.hpp"
 #include "operator/hand.hpp"
 #include "operator/plan.hpp"
+#include "operator/session_settings.hpp"
 #include "train/protocol.hpp"
 #include "train/tutorial.hpp"
 #include "world/scenario.hpp"
@@ -68,6 +69,7 @@ struct TrainConfig {
   bool render_wrist = true;           // off in unit tests without OSMesa
   bool diagram_svg = true;            // run Graphviz `dot` for the page's diagram
   ProtocolConfig protocol;
+  op::SessionSettings settings;       // the system being programmed (the run configuration's system:)
   Eigen::Vector3d home{0.40, 0.0, 0.60};  // plan home: where the arm starts, gripper down
   double home_yaw = M_PI;                 // the participant's heading (docs/operator.md)
 };

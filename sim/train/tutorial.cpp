@@ -2,67 +2,94 @@
 
 #include <fstream>
 #include <sstream>
-#include <yaml-cpp/yaml.h>
+#include <array>
+#include <optional>
+#include <utility>
+
+#include "config/fields_yaml.hpp"
 
 namespace ersa::train {
 namespace {
 
-std::string where(const std::string& file, const YAML::Node& n) {
-  const auto m = n.Mark();
-  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+// The tutorial file as written (docs/training.md), declared once.
+enum class PassFeedback { Applied, Warning, Refused, Run, Gesture };
+constexpr auto enum_table(PassFeedback) {
+  return std::array{std::pair{PassFeedback::Applied, "applied"}, std::pair{PassFeedback::Warning, "warning"},
+                    std::pair{PassFeedback::Refused, "refused"}, std::pair{PassFeedback::Run, "run"},
+                    std::pair{PassFeedback::Gesture, "gesture"}};
 }
+enum class PageEvent { Grab };
+constexpr auto enum_table(PageEvent) { return std::array{std::pair{PageEvent::Grab, "grab"}}; }
+
+struct PassFile {
+  std::optional<PassFeedback> feedback;
+  std::string code;
+  std::optional<PageEvent> event;
+  template <class V>
+  void describe(V& v) {
+    v("feedback", feedback, {.doc = "passed by a feedback event of this kind"});
+    v("code", code, {.doc = "... with this code (empty: any)"});
+    v("event", event, {.doc = "or by this page event"});
+  }
+};
+
+struct StepFile {
+  std::string id, title, text;
+  PassFile pass;
+  template <class V>
+  void describe(V& v) {
+    v("id", id, {.required = true, .doc = "step id"});
+    v("title", title, {.required = true, .doc = "shown as the step's heading"});
+    v("text", text, {.required = true, .doc = "what to do"});
+    v("pass", pass, {.required = true, .doc = "when the step is passed"});
+  }
+};
+
+struct TutorialFile {
+  int version = 1;
+  std::string title;
+  std::vector<StepFile> steps;
+  template <class V>
+  void describe(V& v) {
+    v("version", version, {.min = 1, .max = 1, .required = true, .doc = "format version"});
+    v("title", title, {.doc = "the tutorial's title"});
+    v("steps", steps, {.required = true, .doc = "the steps, in order"});
+  }
+};
 
 }  // namespace
 
 ersa::Expected<Tutorial> load_tutorial_string(const std::string& text, const std::string& file) {
-  YAML::Node root;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return ersa::Error{file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg};
-  }
-  if (!root.IsMap()) return ersa::Error{file + ": the tutorial must be a YAML mapping"};
-  if (!root["version"] || root["version"].as<std::string>("") != "1")
-    return ersa::Error{file + ": field 'version' must be 1"};
-  Tutorial t;
-  if (root["title"]) t.title = root["title"].as<std::string>("");
-  const YAML::Node steps = root["steps"];
-  if (!steps || !steps.IsSequence() || steps.size() == 0)
-    return ersa::Error{file + ": field 'steps' must be a non-empty list"};
-  static const char* kinds[] = {"applied", "warning", "refused", "run", "gesture"};
-  for (const auto& s : steps) {
-    if (!s.IsMap()) return ersa::Error{where(file, s) + ": a step must be a mapping"};
-    TutorialStep st;
-    for (const char* key : {"id", "title", "text"}) {
-      if (!s[key] || !s[key].IsScalar()) return ersa::Error{where(file, s) + ": step field '" + key + "' is missing"};
+    config::YamlReader r(file);
+    TutorialFile f;
+    r.read(config::parse_yaml(text, file), f);
+    if (f.steps.empty()) r.fail(r.mark_of("steps"), "steps", "must be a non-empty list");
+    Tutorial t;
+    t.title = f.title;
+    for (std::size_t i = 0; i < f.steps.size(); ++i) {
+      const StepFile& s = f.steps[i];
+      const std::string field = "steps[" + std::to_string(i) + "].pass";
+      if (s.pass.feedback.has_value() == s.pass.event.has_value())
+        r.fail(r.mark_of(field), field, "give exactly one of 'feedback' or 'event'");
+      TutorialStep st;
+      st.id = s.id, st.title = s.title, st.text = s.text;
+      if (s.pass.event) st.event = fields::enum_name(*s.pass.event);
+      if (s.pass.feedback) st.feedback_kind = fields::enum_name(*s.pass.feedback), st.code = s.pass.code;
+      t.steps.push_back(std::move(st));
     }
-    st.id = s["id"].as<std::string>();
-    st.title = s["title"].as<std::string>();
-    st.text = s["text"].as<std::string>();
-    const YAML::Node pass = s["pass"];
-    if (!pass || !pass.IsMap()) return ersa::Error{where(file, s) + ": step '" + st.id + "' needs a 'pass' mapping"};
-    if (pass["event"]) {
-      st.event = pass["event"].as<std::string>("");
-      if (st.event != "grab") return ersa::Error{where(file, pass["event"]) + ": pass.event must be 'grab'"};
-    } else {
-      if (!pass["feedback"]) return ersa::Error{where(file, pass) + ": pass needs 'feedback' (or 'event')"};
-      st.feedback_kind = pass["feedback"].as<std::string>("");
-      bool ok = false;
-      for (const char* k : kinds) ok = ok || st.feedback_kind == k;
-      if (!ok) return ersa::Error{where(file, pass["feedback"]) + ": pass.feedback must be one of applied, warning, refused, run, gesture"};
-      if (pass["code"]) st.code = pass["code"].as<std::string>("");
-    }
-    t.steps.push_back(std::move(st));
+    return t;
+  } catch (const config::ConfigError& e) {
+    return ersa::Error{e.what()};
   }
-  return t;
 }
 
 ersa::Expected<Tutorial> load_tutorial_file(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) return ersa::Error{path + ": cannot open"};
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return load_tutorial_string(ss.str(), path);
+  try {
+    return load_tutorial_string(config::read_text_file(path, "tutorial"), path);
+  } catch (const config::ConfigError& e) {
+    return ersa::Error{e.what()};
+  }
 }
 
 void TutorialProgress::advance() {

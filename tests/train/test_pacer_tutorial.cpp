@@ -47,7 +47,7 @@ TEST(TrainTutorial, BadFilesNameTheLine) {
   EXPECT_NE(t.error().message.find("tut.yaml:6"), std::string::npos) << t.error().message;
   t = load_tutorial_string("version: 1\nsteps:\n  - id: a\n    text: t\n    pass: {event: grab}\n", "tut.yaml");
   ASSERT_FALSE(t);
-  EXPECT_NE(t.error().message.find("'title'"), std::string::npos) << t.error().message;
+  EXPECT_NE(t.error().message.find("steps[0].title: missing"), std::string::npos) << t.error().message;
   t = load_tutorial_string("version: 2\nsteps: []\n", "tut.yaml");
   ASSERT_FALSE(t);
   t = load_tutorial_string("version: [1\n", "tut.yaml");
