@@ -1,4 +1,4 @@
-# expect: 5:12: object_classes[0].shape: expected 'box' or 'cylinder', got 'sphere'
+# expect: 5:12: object_classes[0].shape: expected 'box', 'cylinder', got 'sphere'
 version: 1
 object_classes:
   - name: ball
