@@ -1,5 +1,7 @@
 #include "train/train_session.hpp"
 
+#include "operator/plan_places.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -363,12 +365,15 @@ std::string TrainSession::hint_text() {
   std::ostringstream o;
   o << "Next: " << op::to_string(s.action);
   if (s.at) {
-    if (s.at->frame == op::PlaceRef::Frame::World)
-      o << " with the gripper at (" << s.at->xyz.x() << ", " << s.at->xyz.y() << ", " << s.at->xyz.z() << ") m";
-    else if (s.at->frame == op::PlaceRef::Frame::Object)
+    if (s.at->frame == op::PlaceRef::Frame::Object) {
       o << " with the gripper " << s.at->xyz.z() * 100 << " cm above the object's centre";
-    else
+    } else if (s.at->frame == op::PlaceRef::Frame::Cross) {
       o << " with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->cross + 1 << " from the right";
+    } else {
+      // Places relative to the layout (container, rectangle, table) resolved in this scenario.
+      const Eigen::Vector3d p = op::resolve_place(*s.at, scenario_);
+      o << " with the gripper at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
+    }
   }
   if (!s.link_to.empty()) o << " back to the state '" << s.link_to << "' (circle where it was taught)";
   if (!s.label.empty()) o << " [" << s.label << "]";

@@ -172,7 +172,7 @@ std::string check_profile_setting(const std::string& key, double value) {
   op::Profile p;
   config::YamlReader r("profile");
   try {
-    r.read_path(p, key, YAML::Node(fields::format_number(value)));
+    r.read_path(p, key, YAML::Node(fields::format_plain(value)));
   } catch (const ConfigError& e) {
     std::string m = e.what();
     if (auto k = m.find(": "); k != std::string::npos) m = m.substr(k + 2);

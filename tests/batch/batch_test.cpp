@@ -166,7 +166,7 @@ TEST(Rows, CsvHasOneColumnPerErrorTypeAndEmptyCellsForFailures) {
   std::istringstream in(csv);
   std::string header, r1, r2;
   std::getline(in, header), std::getline(in, r1), std::getline(in, r2);
-  EXPECT_NE(header.find("participant,profile,seed,"), std::string::npos);
+  EXPECT_NE(header.find("participant,profile,condition,seed,"), std::string::npos);
   EXPECT_NE(header.find(",errors_forgot_save,"), std::string::npos);
   EXPECT_NE(r1.find("ok,,5,"), std::string::npos) << r1;
   EXPECT_NE(r1.find(",12.5,8,8,"), std::string::npos) << r1;

@@ -13,14 +13,16 @@ for key in "physics:" "system:" "recognizer:" "programmer:" "motion:" "perceptio
 done
 "$ersa" config "$tmp/config.yaml" > "$tmp/again.yaml"
 cmp "$tmp/config.yaml" "$tmp/again.yaml" || fail "the resolved configuration does not load back to itself"
-"$ersa" config "$src/scenarios/dip_or_place.yaml" --set system.recognizer.pin_min_depth_m=0.02 | grep -q "pin_min_depth_m: 0.02" \
-  || fail "--set not applied"
+# (outputs go to files first: grep -q closing a pipe early would fail the pipeline under pipefail)
+"$ersa" config "$src/scenarios/dip_or_place.yaml" --set system.recognizer.pin_min_depth_m=0.02 > "$tmp/set.yaml"
+grep -q "pin_min_depth_m: 0.02" "$tmp/set.yaml" || fail "--set not applied"
 set +e
 msg="$("$ersa" config "$src/scenarios/dip_or_place.yaml" --set system.recognizer.pin_depth=1 2>&1)"; rc=$?
 set -e
 [ "$rc" = 2 ] || fail "unknown --set key: exit $rc"
 echo "$msg" | grep -q "system.recognizer.pin_depth: no such setting" || fail "unknown --set key message: $msg"
-"$ersa" config --doc | grep -q '| `system.recognizer.pin_min_depth_m` | number | `0.01` | m |' || fail "--doc row"
+"$ersa" config --doc > "$tmp/doc.md"
+grep -qF '| `system.recognizer.pin_min_depth_m` | number | `0.01` | m |' "$tmp/doc.md" || fail "--doc row"
 
 # 2. A 15-20 mm pin made through the joints: recognized with the defaults (min depth 10 mm), not
 #    once the minimum depth is raised to 40 mm.
