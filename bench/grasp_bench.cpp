@@ -5,6 +5,7 @@
 // and the object's slip relative to the TCP since the lift <= 3 mm. Prints the rate per class,
 // the worst slip and CPU time per grasp. Settings as in session_bench (physics.* keys).
 #include "ersa_source_dir.hpp"
+#include "physics_set.hpp"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -26,21 +27,6 @@ double cpu_now() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-bool set_physics(PhysicsConfig& p, const std::string& kv) {
-  const auto eq = kv.find('=');
-  if (eq == std::string::npos) return false;
-  std::string k = kv.substr(0, eq);
-  if (k.rfind("physics.", 0) == 0) k = k.substr(8);
-  const std::string v = kv.substr(eq + 1);
-  const double x = std::atof(v.c_str());
-  const bool b = v == "1" || v == "true";
-  if (k == "object_sleeping") p.object_sleeping = b;
-  else if (k == "skip_quiet") p.skip_quiet = b;
-  else if (k == "solver_iterations") p.solver_iterations = int(x);
-  else if (k == "quiet_time") p.quiet_time = x;
-  else return false;
-  return true;
-}
 
 Eigen::Isometry3d down(const Eigen::Vector3d& p, double yaw) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -7,6 +7,7 @@
 // --compare   each seed also with the reference stepping (the scenario as shipped), and a line
 //             saying whether structure, commands, hints, gestures and the final run are the same.
 #include "ersa_source_dir.hpp"
+#include "physics_set.hpp"
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -33,25 +34,6 @@ double cpu_now() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-bool set_physics(world::PhysicsConfig& p, const std::string& kv) {
-  const auto eq = kv.find('=');
-  if (eq == std::string::npos) return false;
-  std::string k = kv.substr(0, eq);
-  if (k.rfind("physics.", 0) == 0) k = k.substr(8);
-  const std::string v = kv.substr(eq + 1);
-  const double x = std::atof(v.c_str());
-  const bool b = v == "1" || v == "true";
-  if (k == "object_sleeping") p.object_sleeping = b;
-  else if (k == "skip_quiet") p.skip_quiet = b;
-  else if (k == "solver_iterations") p.solver_iterations = int(x);
-  else if (k == "quiet_time") p.quiet_time = x;
-  else if (k == "quiet_joint_speed") p.quiet_joint_speed = x;
-  else if (k == "quiet_object_speed") p.quiet_object_speed = x;
-  else if (k == "sleep_linear_speed") p.sleep_linear_speed = x;
-  else if (k == "sleep_angular_speed") p.sleep_angular_speed = x;
-  else return false;
-  return true;
-}
 
 struct Run {
   bool ok = false;
