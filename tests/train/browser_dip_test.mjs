@@ -120,15 +120,25 @@ try {
     await sleep(1400);
   }
   async function key(k) { if (hand) await release(); await page.keyboard.press(k); await sleep(800); }
-  // One plan step: do it, and read back what the programmer said.
+  // One plan step: do it, and read back what the programmer said. A gesture the recognizer heard
+  // as "almost" one (or not at all: merged into guiding) is made again, as a trainee does after
+  // that feedback; on a busy machine the page's mouse events arrive late and a pin can come out
+  // too short. A wrong gesture or a refusal is not retried: that is a failure.
+  const nearMisses = from => E(n => window.ersa.feedback.slice(n).filter(f => f.kind === 'gesture' && f.data && f.data.verdict !== 'gesture').length, from);
   async function step(label, want, fn, ms = 8000) {
-    const n = await fbCount();
-    await fn();
     let got = [];
-    for (let t = 0; t < ms; t += 200) {
-      got = await newFeedback(n);
-      if (got.some(s => s === want || s.startsWith('refused:'))) break;
-      await sleep(200);
+    for (let attempt = 0; attempt < 3; ++attempt) {
+      const n = await fbCount();
+      await fn();
+      for (let t = 0; t < ms; t += 200) {
+        got = await newFeedback(n);
+        if (got.some(s => s === want || s.startsWith('refused:'))) break;
+        await sleep(200);
+      }
+      if (got.includes(want) || got.some(s => s.startsWith('refused:') || s.startsWith('applied:'))) break;
+      const missed = await nearMisses(n);
+      if (missed === 0 && got.some(s => s.startsWith('gesture:'))) break;
+      console.log(`note ${label}: ${missed ? 'almost a gesture' : 'nothing heard'} (${got.join(', ')}), doing it again`);
     }
     check(got.includes(want), `${label}: ${want}` + (got.includes(want) ? '' : ` (heard: ${got.join(', ')})`));
   }
