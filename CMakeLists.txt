@@ -54,11 +54,15 @@ foreach(dir sim/ersa sim/data sim/config sim/robot sim/world sim/render sim/perc
   endif()
 endforeach()
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
+
 include_directories(${CMAKE_BINARY_DIR}/generated)  # tests and benchmarks only
 if(ERSA_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
-  foreach(dir ersa robot world render perception cell operator train study batch headless config)
+  foreach(dir ersa robot world render perception cell operator train study batch headless config install python)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
       add_subdirectory(tests/${dir})
     endif()
@@ -68,3 +72,5 @@ endif()
 if(ERSA_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+include(cmake/Install.cmake)

@@ -8,7 +8,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(assimp REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 # Bullet's CMake config is broken on Debian (relative include path): use pkg-config, double precision.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

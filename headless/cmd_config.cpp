@@ -7,6 +7,7 @@
 #include "batch/participant_row.hpp"
 #include "ersa/fields_json.hpp"
 #include "study/configuration.hpp"
+#include "study/run_report.hpp"
 #include "study/teach_report.hpp"
 
 namespace ersa::cli {
@@ -31,8 +32,8 @@ void add_config(CLI::App& root, Command& cmd) {
   app->add_flag("--doc", o->doc, "print the Markdown reference of every setting (defaults, units, ranges)");
   app->add_flag("--list", o->list, "print one line per setting: KEY = VALUE (the keys --set takes)");
   app->add_option("--schema", o->schema, "print the JSON Schema generated from the declarations of a file: "
-                                         "config (scenario + system), teach (teach.json), participant (participant.json)")
-      ->check(CLI::IsMember({"config", "teach", "participant"}));
+                                         "config (scenario + system), teach (teach.json), result (result.json), participant (participant.json)")
+      ->check(CLI::IsMember({"config", "teach", "result", "participant"}));
   cmd.app = app;
   cmd.run = [o]() {
     if (o->doc) {
@@ -48,6 +49,7 @@ void add_config(CLI::App& root, Command& cmd) {
       nlohmann::ordered_json s;
       if (o->schema == "config") s = fields::JsonSchemaWriter::schema<study::RunConfiguration>("ersa run configuration (scenario + system)");
       else if (o->schema == "teach") s = fields::JsonSchemaWriter::schema<study::TeachReport>("teach.json");
+      else if (o->schema == "result") s = fields::JsonSchemaWriter::schema<study::RunReport>("result.json");
       else s = fields::JsonSchemaWriter::schema<batch::ParticipantRow>("participant.json");
       std::cout << s.dump(2) << "\n";
       return kExitOk;

@@ -31,7 +31,7 @@ void add_program(CLI::App& root, Command& cmd) {
   auto o = std::make_shared<Options>();
   app->add_option("session", o->session, "session log (JSON Lines, docs/formats/session.md)")->required();
   app->add_option("--scenario", o->scenario, "scenario YAML the session was recorded in (for `ersa teach`: DIR/scenario.yaml)")->required();
-  app->add_option("--out", o->out, "output directory")->required();
+  app->add_option("-o,--out", o->out, "output directory")->required();
   add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {

@@ -18,6 +18,8 @@
 #include "study/configuration.hpp"
 #include "study/pacu.hpp"
 #include "study/result_json.hpp"
+#include "study/run_video.hpp"
+#include "render/frame_io.hpp"
 #include "study/schedule.hpp"
 #include "world/scenario_yaml.hpp"
 #include "world/world.hpp"
@@ -25,12 +27,11 @@
 namespace ersa::cli {
 
 namespace {
-nlohmann::json json_string(const std::string& s) { return nlohmann::json(s); }
 
 struct RunArgs {
   std::string scenario, program, out, schedule, arrivals, perception = "wrist_camera", rubric;
   std::uint64_t seed = 0;
-  bool seed_given = false, frames = false;
+  bool seed_given = false, frames = false, video = false, video_wrist = false;
   std::optional<double> time_limit, idle_timeout;
   std::vector<std::string> overrides;
 };
@@ -86,14 +87,30 @@ int run_command(const RunArgs& a) {
   // simulated second. Rendering only reads the world, so results do not depend on it.
   fs::create_directories(dir / "keyframes", ec);
   if (a.frames) fs::create_directories(dir / "frames", ec);
-  std::unique_ptr<study::CameraRecorder> keys, film;
+  std::unique_ptr<study::CameraRecorder> keys, film, wrist;
+  std::unique_ptr<study::RunVideo> video;
+  std::string video_error;
   int frame_no = 0;
+  constexpr double kFramePeriod = 0.1;  // s of simulated time: 10 frames per simulated second
+  double next_frame_t = 0.0;
+  if (a.video) video = std::make_unique<study::RunVideo>((dir / "run.mp4").string(), 1.0 / kFramePeriod);
   cfg.on_physics_step = [&](const world::World& w) {
-    if (!a.frames || w.step_count() % 100 != 0) return;
+    if ((!a.frames && !video) || w.time() + 1e-9 < next_frame_t) return;
+    while (next_frame_t <= w.time() + 1e-9) next_frame_t += kFramePeriod;
     if (!film) film = std::make_unique<study::CameraRecorder>(w, "study");
-    char name[32];
-    std::snprintf(name, sizeof name, "%06d.png", frame_no++);
-    film->write_png(w, (dir / "frames" / name).string());
+    const cv::Mat& img = film->render(w);
+    if (a.frames) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06d.png", frame_no++);
+      ersa::render::write_png((dir / "frames" / name).string(), img);
+    }
+    if (video) {
+      if (a.video_wrist && !wrist) wrist = std::make_unique<study::CameraRecorder>(w, "wrist");
+      if (auto added = video->add(img, wrist ? wrist->render(w) : cv::Mat()); !added) {
+        video_error = added.error().message;
+        video.reset();
+      }
+    }
   };
   cfg.on_transition = [&](const StepRecord& r, const world::World& w) {
     if (!keys) keys = std::make_unique<study::CameraRecorder>(w, "study");
@@ -118,37 +135,35 @@ int run_command(const RunArgs& a) {
   fs::remove(dir / "trace.jsonl.partial", ec);
 
   study::ResultMeta meta;
-  meta.scenario_file = a.scenario;
-  meta.program_file = a.program;
+  // Relative to the output folder: the copies written above, so the folder reproduces the run.
+  meta.scenario_file = "scenario.yaml";
+  meta.program_file = "program.json";
   meta.schedule = !a.schedule.empty() ? a.schedule : !a.arrivals.empty() ? "--arrivals " + a.arrivals : "scenario";
   meta.seed = scenario->random_seed;
   meta.perception = a.perception;
   study::ImageCheckConfig image_check = conf->system.image_check;
   image_check.checker = conf->system.checker;  // the checker's own definitions of resting and upright
   meta.image_check = study::top_camera_check(*final_world, (dir / "top_final.png").string(), image_check);
-  nlohmann::json result = study::result_to_json(*out, meta, rubric);
-  result["keyframes"] = {{"available", true}, {"directory", "keyframes"}, {"count", out->run.trace.size()}};
-  if (a.frames) {
-    result["frames"] = {{"available", true}, {"directory", "frames"}, {"count", frame_no}, {"rate_hz", 10}};
-    if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
-      const std::string cmdline = "ffmpeg -loglevel error -y -framerate 10 -i '" + (dir / "frames").string() +
-                                  "/%06d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + (dir / "run.mp4").string() + "'";
-      result["frames"]["mp4"] = std::system(cmdline.c_str()) == 0 ? json_string("run.mp4") : nlohmann::json(nullptr);
-    } else {
-      result["frames"]["mp4"] = nullptr;
-      result["frames"]["mp4_reason"] = "ffmpeg not found";
-    }
+  study::RunReport result = study::run_report(*out, meta, rubric);
+  result.keyframes.emplace();
+  result.keyframes->available = true;
+  result.keyframes->directory = "keyframes";
+  result.keyframes->count = static_cast<int>(out->run.trace.size());
+  if (a.frames) result.frames = study::MediaReport{.available = true, .directory = "frames", .count = frame_no, .rate_hz = 1.0 / kFramePeriod};
+  if (!video_error.empty()) return std::cerr << me << video_error << "\n", kExitUsage;
+  if (video) {
+    video->close();
+    result.video = study::VideoReport{.file = "run.mp4", .cameras = a.video_wrist ? "study+wrist" : "study", .frames = video->frames(),
+                                      .width = video->width(), .height = video->height(), .fps = video->fps()};
   }
-  nlohmann::json diags = nlohmann::json::array();
-  for (const auto& d : validate(*program))
-    diags.push_back({{"code", d.code}, {"severity", std::string(to_string(d.severity))}, {"message", d.message}});
-  result["validator"] = diags;
-  if (!write_file_atomic((dir / "result.json").string(), result.dump(2) + "\n")) return kExitUsage;
+  result.validator.emplace();
+  for (const auto& d : validate(*program)) result.validator->push_back({d.code, std::string(to_string(d.severity)), d.message});
+  if (!write_file_atomic((dir / "result.json").string(), study::to_json(result).dump(2) + "\n")) return kExitUsage;
   std::cout << (dir / "result.json").string() << ": " << out->report.objects_correct << "/" << out->report.objects_total
             << " objects correct, end " << to_string(out->run.end) << " at t=" << out->sim_time << " s, PAC-U-style level "
-            << result["pacu"]["level"].get<int>() << " (project's own rubric)";
-  if (result["image_check"].value("available", false))
-    std::cout << "; top-camera check " << (result["image_check"]["agree"].get<bool>() ? "agrees with" : "DISAGREES with")
+            << result.pacu.level << " (project's own rubric)";
+  if (result.image_check.value("available", false))
+    std::cout << "; top-camera check " << (result.image_check.value("agree", false) ? "agrees with" : "DISAGREES with")
               << " ground truth";
   std::cout << "\n";
   return kExitOk;
@@ -166,11 +181,13 @@ void add_run(CLI::App& root, Command& cmd) {
   auto a = std::make_shared<RunArgs>();
   app->add_option("scenario", a->scenario, "scenario YAML file")->required();
   app->add_option("--program", a->program, "program JSON file")->required();
-  app->add_option("--out", a->out, "output directory (created)")->required();
+  app->add_option("-o,--out", a->out, "output directory (created)")->required();
   app->add_option("--schedule", a->schedule, "schedule YAML (sequence, occupied crosses, ranges, seed)");
   app->add_option("--arrivals", a->arrivals, "arrival classes in order, comma-separated (dip,place,...)");
-  app->add_option("--seed", a->seed, "random seed (the scenario's random_seed)")->each([a](const std::string&) { a->seed_given = true; });
-  app->add_flag("--frames", a->frames, "also write a frame sequence (and an MP4 when ffmpeg exists)");
+  app->add_option("-s,--seed", a->seed, "random seed (the scenario's random_seed)")->each([a](const std::string&) { a->seed_given = true; });
+  app->add_flag("--frames", a->frames, "also write the study camera as PNG frames, 10 per simulated second (DIR/frames/)");
+  app->add_flag("--video", a->video, "write DIR/run.mp4: the study camera, 10 frames per simulated second");
+  app->add_flag("--video-wrist", a->video_wrist, "with --video: the wrist camera beside the study camera")->needs("--video");
   app->add_option("--time-limit", a->time_limit, "simulated seconds before the run is stopped (system.run.time_limit, default 900)");
   app->add_option("--idle-timeout", a->idle_timeout, "simulated seconds without a transition that end the run (system.run.idle_timeout, default 5)");
   add_set_option(app, a->overrides);

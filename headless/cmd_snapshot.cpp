@@ -58,11 +58,11 @@ void add_snapshot(CLI::App& root, Command& cmd) {
   auto a = std::make_shared<Args>();
   app->add_option("scenario", a->scenario, "scenario YAML file")->required();
   app->add_option("--camera", a->camera, "camera name (default: study)");
-  app->add_option("--out", a->out, "colour PNG to write (a .json sidecar is written next to it)")->required();
+  app->add_option("-o,--out", a->out, "colour PNG to write (a .json sidecar is written next to it)")->required();
   app->add_option("--depth", a->depth, "also write depth as 16-bit PNG in millimetres (0 = invalid)");
   add_set_option(app, a->overrides);
   app->add_option("--joints", a->joints, "arm joint angles q1,...,q7 in radians (default: the scenario's initial_q)");
-  app->add_option("--seed", a->seed, "seed of the D435 depth noise (default: the scenario's random_seed)")
+  app->add_option("-s,--seed", a->seed, "seed of the D435 depth noise (default: the scenario's random_seed)")
       ->each([a](const std::string&) { a->seed_given = true; });
   cmd.app = app;
   cmd.run = [a]() {

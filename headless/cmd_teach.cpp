@@ -40,8 +40,8 @@ void add_teach(CLI::App& root, Command& cmd) {
   auto o = std::make_shared<Options>();
   app->add_option("scenario", o->scenario, "scenario YAML")->required();
   app->add_option("--profile", o->profile, "profile name (scenarios/profiles/NAME.yaml) or a .yaml path")->capture_default_str();
-  app->add_option("--seed", o->seed, "session seed (everything random comes from it)")->capture_default_str();
-  app->add_option("--out", o->out, "output directory")->required();
+  app->add_option("-s,--seed", o->seed, "session seed (everything random comes from it)")->capture_default_str();
+  app->add_option("-o,--out", o->out, "output directory")->required();
   app->add_option("--plan", o->plan, "teaching plan (default: SCENARIO.plan.yaml beside the scenario, else the shipped plan)");
   app->add_option("--reference", o->reference, "reference program to compare with (default: scenarios/programs/NAME.json)");
   app->add_flag("--no-keyframes", o->no_keyframes, "do not render study-camera keyframes");

@@ -49,9 +49,9 @@ void add_train(CLI::App& root, Command& cmd) {
   app->add_option("scenario", o->scenario, "scenario YAML")->required();
   app->add_option("--port", o->port, "TCP port (0: any free port)")->capture_default_str();
   app->add_option("--bind", o->bind, "address to listen on (0.0.0.0: every interface)")->capture_default_str();
-  app->add_option("--out", o->out, "output directory")->capture_default_str();
+  app->add_option("-o,--out", o->out, "output directory")->capture_default_str();
   app->add_flag("--tutorial", o->tutorial, "start with the tutorial (also a button in the page)");
-  app->add_option("--seed", o->seed, "perception seed (session header)")->capture_default_str();
+  app->add_option("-s,--seed", o->seed, "perception seed (session header)")->capture_default_str();
   app->add_option("--plan", o->plan, "teaching plan for the hints (default: SCENARIO.plan.yaml beside the scenario)");
   app->add_option("--schedule", o->schedule, "test schedule of Score (default: scenarios/schedules/mixed8_cross1_occupied.yaml)");
   app->add_option("--tutorial-file", o->tutorial_file, "tutorial steps (default: scenarios/tutorial.yaml)");
@@ -109,21 +109,22 @@ void add_train(CLI::App& root, Command& cmd) {
                                     run_config);
       if (!run) return nlohmann::json{{"error", run.error().message}};
       study::ResultMeta meta;
-      meta.scenario_file = out + "/scenario.yaml";
-      meta.program_file = out + "/program.json";
+      meta.scenario_file = "scenario.yaml";  // relative to the output folder, where both are written
+      meta.program_file = "program.json";
       meta.schedule = schedule;
       meta.seed = test.random_seed;
       meta.perception = "wrist_camera";
       const study::Rubric rubric = study::Rubric::default_rubric();
-      nlohmann::json j = study::result_to_json(*run, meta, rubric);
+      study::RunReport r = study::run_report(*run, meta, rubric);
       study::PacuInput in;
-      in.program = study::program_quality(run->report);
+      in.program = r.pacu.program;
       in.hints = hints;
       in.self_corrections = undos;
-      j["pacu"] = {{"level", study::pacu_level(rubric, in)}, {"program", study::to_string(in.program)}, {"hints", hints},
-                   {"self_corrections", undos}, {"note", "hints counted from the page's 'Ask for a hint' button"},
-                   {"assumption", rubric.label}};
-      return j;
+      r.pacu.level = study::pacu_level(rubric, in);
+      r.pacu.hints = hints;
+      r.pacu.self_corrections = undos;
+      r.pacu.note = "hints counted from the page's 'Ask for a hint' button";
+      return nlohmann::json(study::to_json(r));
     });
     if (o->tutorial) session.start_tutorial();
 

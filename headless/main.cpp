@@ -1,6 +1,7 @@
 // ersa: the command line of the ERSA study simulator.
 #include <algorithm>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "cli_common.hpp"
@@ -19,6 +20,19 @@ int main(int argc, char** argv) {
   std::stable_sort(registry.begin(), registry.end(), [](auto& a, auto& b) { return a.order < b.order; });
   std::vector<Command> commands(registry.size());
   for (std::size_t i = 0; i < registry.size(); ++i) registry[i].add(app, commands[i]);
+  // A first word that is no command: say so by name (CLI11 alone reports "arguments were not expected").
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      found = found || sub->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!found) {
+      std::cerr << "ersa: unknown command '" << argv[1] << "' (commands: " << known << "; ersa --help)\n";
+      return kExitUsage;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

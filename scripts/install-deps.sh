@@ -19,6 +19,7 @@ PACKAGES=(
   graphviz                            # program diagrams (dot -> svg)
   python3 python3-matplotlib python3-numpy  # study report figures
   python3-jsonschema python3-yaml     # checks written files against docs/*.schema.json
+  python3-dev pybind11-dev            # the Python binding (import ersa, docs/python.md)
   parallel                            # cluster/shard runs (docs/running-on-a-cluster.md)
   libboost-dev                        # ersa train: HTTP + WebSocket (Boost.Beast, header-only)
   libjs-three                         # ersa train: the page's 3D view (three.js, served by the command)

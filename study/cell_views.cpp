@@ -38,9 +38,13 @@ CameraRecorder::CameraRecorder(const world::World& world, const std::string& cam
 CameraRecorder::~CameraRecorder() = default;
 
 void CameraRecorder::write_png(const world::World& world, const std::string& path) {
+  ersa::render::write_png(path, render(world));
+}
+
+const cv::Mat& CameraRecorder::render(const world::World& world) {
   impl_->scene.update(world);
   ersa::cell::render_camera(impl_->renderer, impl_->scene, impl_->camera, false, 0, impl_->frame);
-  ersa::render::write_png(path, impl_->frame.colour);
+  return impl_->frame.colour;
 }
 
 nlohmann::json top_camera_check(const world::World& w, const std::string& png_path, const ImageCheckConfig& cfg) {

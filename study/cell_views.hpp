@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "cell/cell_perception.hpp"
@@ -21,6 +22,8 @@ class CameraRecorder {
   CameraRecorder(const world::World& world, const std::string& camera = "study");
   ~CameraRecorder();
   void write_png(const world::World& world, const std::string& path);
+  // The colour frame (BGR) of the world as it is now; valid until the next call.
+  const cv::Mat& render(const world::World& world);
 
  private:
   struct Impl;

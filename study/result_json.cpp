@@ -3,6 +3,8 @@
 #include <cmath>
 #include <set>
 
+#include "ersa/fields_json.hpp"
+
 namespace study {
 namespace {
 // Numbers rounded to a fixed resolution so the file is stable and readable.
@@ -11,12 +13,16 @@ double round_to(double v, double q) {
   return std::round(v * inv) / inv;
 }
 
-nlohmann::json pose_json(const Eigen::Isometry3d& X) {
+PoseReport pose_report(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
   const Eigen::Vector3d p = X.translation();
-  return {{"position", {round_to(p.x(), 1e-6), round_to(p.y(), 1e-6), round_to(p.z(), 1e-6)}},
-          {"orientation", {{"w", round_to(q.w(), 1e-6)}, {"x", round_to(q.x(), 1e-6)}, {"y", round_to(q.y(), 1e-6)}, {"z", round_to(q.z(), 1e-6)}}}};
+  PoseReport r;
+  r.position = {round_to(p.x(), 1e-6), round_to(p.y(), 1e-6), round_to(p.z(), 1e-6)};
+  r.orientation = {round_to(q.w(), 1e-6), round_to(q.x(), 1e-6), round_to(q.y(), 1e-6), round_to(q.z(), 1e-6)};
+  return r;
 }
+
+nlohmann::json pose_json(const Eigen::Isometry3d& X) { return ersa::fields::JsonWriter::write(pose_report(X)); }
 }  // namespace
 
 ProgramQuality program_quality(const TaskReport& r) {
@@ -28,72 +34,68 @@ ProgramQuality program_quality(const TaskReport& r) {
   return ProgramQuality::None;
 }
 
-nlohmann::json result_to_json(const CellRunOutput& out, const ResultMeta& meta, const Rubric& rubric) {
-  using nlohmann::json;
-  json j;
-  j["format"] = "ersa-run-result";
-  j["version"] = 1;
-  j["objects_total"] = out.report.objects_total;
-  j["objects_correct"] = out.report.objects_correct;
-  j["objects_not_counted"] = out.report.objects_not_counted;
-  j["end_reason"] = std::string(ersa::to_string(out.run.end));
-  j["end_message"] = out.run.message;
+RunReport run_report(const CellRunOutput& out, const ResultMeta& meta, const Rubric& rubric) {
+  RunReport r;
+  r.objects_total = out.report.objects_total;
+  r.objects_correct = out.report.objects_correct;
+  r.objects_not_counted = out.report.objects_not_counted;
+  r.end_reason = std::string(ersa::to_string(out.run.end));
+  r.end_message = out.run.message;
   if (out.run.end == ersa::RunEnd::MoveFailed) {
-    j["move_outcome"] = std::string(ersa::to_string(out.last_move));
-    j["move_message"] = out.last_move_message;
+    r.move_outcome = std::string(ersa::to_string(out.last_move));
+    r.move_message = out.last_move_message;
   }
-  j["scenario"] = meta.scenario_file;
-  j["program"] = meta.program_file;
-  j["schedule"] = meta.schedule;
-  j["seed"] = meta.seed;
-  j["perception"] = meta.perception;
-  j["sim_time"] = round_to(out.sim_time, 1e-3);
-  j["physics_steps"] = out.physics_steps;
-  j["transitions_fired"] = out.run.trace.size();
+  r.scenario = meta.scenario_file;
+  r.program = meta.program_file;
+  r.schedule = meta.schedule;
+  r.seed = meta.seed;
+  r.perception = meta.perception;
+  r.sim_time = round_to(out.sim_time, 1e-3);
+  r.physics_steps = out.physics_steps;
+  r.transitions_fired = out.run.trace.size();
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(out.final_state_hash));
-  j["final_state_hash"] = hash;
-  json objects = json::array();
+  r.final_state_hash = hash;
   for (const auto& v : out.report.objects) {
-    json o;
-    o["arrival"] = v.arrival;
-    o["id"] = v.id;
-    o["class"] = v.class_name;
-    o["role"] = world::to_string(v.role);
-    o["outcome"] = std::string(to_string(v.outcome));
-    if (!v.detail.empty()) o["detail"] = v.detail;
-    o["errors"] = {{"position_mm", v.position_error_mm < 0 ? json(nullptr) : json(round_to(v.position_error_mm, 1e-3))},
-                   {"rotation_deg", v.rotation_error_deg < 0 ? json(nullptr) : json(round_to(v.rotation_error_deg, 1e-3))}};
-    o["grasped"] = v.grasped;
-    o["released"] = v.released;
-    o["upright"] = v.upright;
-    o["at_rest"] = v.at_rest;
-    o["counted"] = v.counted;
-    o["touching_robot"] = v.touching_robot;
-    o["rests_on"] = v.rests_on;
+    ObjectReport o;
+    o.arrival = v.arrival;
+    o.id = v.id;
+    o.class_name = v.class_name;
+    o.role = v.role;
+    o.outcome = v.outcome;
+    o.detail = v.detail;
+    if (v.position_error_mm >= 0) o.errors.position_mm = round_to(v.position_error_mm, 1e-3);
+    if (v.rotation_error_deg >= 0) o.errors.rotation_deg = round_to(v.rotation_error_deg, 1e-3);
+    o.grasped = v.grasped;
+    o.released = v.released;
+    o.upright = v.upright;
+    o.at_rest = v.at_rest;
+    o.counted = v.counted;
+    o.touching_robot = v.touching_robot;
+    o.rests_on = v.rests_on;
     if (v.role == world::Role::Dip) {
-      o["dipped"] = v.dipped;
-      o["dip_depth_mm"] = round_to(v.dip_depth_mm, 1e-3);
+      o.dipped = v.dipped;
+      o.dip_depth_mm = round_to(v.dip_depth_mm, 1e-3);
     } else {
-      o["expected_cross"] = v.expected_cross;
+      o.expected_cross = v.expected_cross;
     }
-    if (v.X_pickup) o["pickup_pose"] = pose_json(*v.X_pickup);
-    if (v.X_final) o["final_pose"] = pose_json(*v.X_final);
-    objects.push_back(o);
+    if (v.X_pickup) o.pickup_pose = pose_report(*v.X_pickup);
+    if (v.X_final) o.final_pose = pose_report(*v.X_final);
+    r.objects.push_back(std::move(o));
   }
-  j["objects"] = objects;
-  const ProgramQuality q = program_quality(out.report);
   PacuInput in;
-  in.program = q;
-  j["pacu"] = {{"level", pacu_level(rubric, in)},
-               {"program", to_string(q)},
-               {"hints", 0},
-               {"self_corrections", 0},
-               {"note", "no programming session behind this run: hints and self-corrections counted as 0"},
-               {"assumption", rubric.label}};
-  j["image_check"] = meta.image_check;
-  return j;
+  in.program = program_quality(out.report);
+  r.pacu.level = pacu_level(rubric, in);
+  r.pacu.program = in.program;
+  r.pacu.note = "no programming session behind this run: hints and self-corrections counted as 0";
+  r.pacu.assumption = rubric.label;
+  r.image_check = meta.image_check;
+  return r;
 }
+
+nlohmann::ordered_json to_json(const RunReport& r) { return ersa::fields::JsonWriter::write(r); }
+
+RunReport run_report_from_json(const nlohmann::json& j) { return ersa::fields::JsonReader::read<RunReport>(j); }
 
 std::string trace_to_jsonl(const ersa::Program& program, const ersa::RunResult& run) {
   std::string out;

@@ -1,4 +1,5 @@
-// result.json and trace.jsonl of one run (docs/running.md lists every field).
+// result.json and trace.jsonl of one run (docs/running.md lists every field; the fields of
+// result.json are declared in study/run_report.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -7,6 +8,7 @@
 #include "ersa/program.hpp"
 #include "study/cell_run.hpp"
 #include "study/pacu.hpp"
+#include "study/run_report.hpp"
 
 namespace study {
 
@@ -18,7 +20,11 @@ struct ResultMeta {
 };
 
 ProgramQuality program_quality(const TaskReport& report);
-nlohmann::json result_to_json(const CellRunOutput& out, const ResultMeta& meta, const Rubric& rubric);
+RunReport run_report(const CellRunOutput& out, const ResultMeta& meta, const Rubric& rubric);
+nlohmann::ordered_json to_json(const RunReport& r);
+// Strict: unknown keys, wrong types and out-of-range values throw ersa::fields::JsonFieldError
+// naming the JSON path.
+RunReport run_report_from_json(const nlohmann::json& j);
 // One JSON line per fired transition: step, t, from, to, input, update, target, moved, outcome.
 std::string trace_to_jsonl(const ersa::Program& program, const ersa::RunResult& run);
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ersa/fields_json.hpp"
+#include "operator/profile.hpp"
 
 namespace ersa::batch {
 
@@ -43,8 +44,26 @@ ParticipantRow row_from_json(const nlohmann::json& j) {
   }
 }
 
+namespace {
+// The error types a participant can make: the profile's error rates name them (one name per thing).
+struct FieldNames {
+  std::vector<std::string> names;
+  template <class T>
+  void operator()(const char* name, T&, const fields::Meta& = {}) {
+    names.emplace_back(name);
+  }
+  template <class F>
+  void hook(F&&) {}
+};
+}  // namespace
+
 std::string participants_csv(const std::vector<ParticipantRow>& rows) {
+  // Every error type is always a column, so studies concatenate; a type only some rows have is added.
   std::set<std::string> types;
+  FieldNames known;
+  op::ErrorRates rates;
+  rates.describe(known);
+  types.insert(known.names.begin(), known.names.end());
   for (const auto& r : rows)
     for (const auto& [k, v] : r.errors) types.insert(k);
   std::string out =

@@ -13,11 +13,8 @@ namespace ersa::batch {
 // replayed session whose `ersa program` writes none) leaves them empty; a malformed one is an error.
 Expected<bool> read_teach_json(const std::string& path, ParticipantRow& row);
 
-// Fills objects_total/correct, end_reason, program_quality and pacu_level from result.json.
+// Fills objects_total/correct, end_reason, program_quality and pacu_level from result.json, read
+// strictly through its declarations (study/run_report.hpp): a malformed file is an error naming the field.
 Expected<bool> read_result_json(const std::string& path, const study::Rubric& rubric, ParticipantRow& row);
-
-// correct: every test object correct; partial: at least one object class of which every object
-// is correct (DESIGN.md "at least one object type handled correctly"); none otherwise.
-study::ProgramQuality program_quality_of(const nlohmann::json& result);
 
 }  // namespace ersa::batch

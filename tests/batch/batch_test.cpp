@@ -171,6 +171,11 @@ TEST(Rows, CsvHasOneColumnPerErrorTypeAndEmptyCellsForFailures) {
   EXPECT_NE(r1.find("ok,,5,"), std::string::npos) << r1;
   EXPECT_NE(r1.find(",12.5,8,8,"), std::string::npos) << r1;
   EXPECT_NE(r2.find("failed,teach: killed by signal 11 (SIGSEGV),,"), std::string::npos) << r2;
+  // Every error type of the profile is a column whatever happened, so studies concatenate; an
+  // ok row without that error has 0, a failed one an empty cell.
+  for (const char* t : {"forgot_save", "wrong_link", "forgot_branch", "botched_gesture"})
+    EXPECT_NE(header.find(std::string(",errors_") + t + ","), std::string::npos) << t << ": " << header;
+  EXPECT_EQ(participants_csv({b}).substr(0, participants_csv({b}).find('\n')), header);
 }
 
 TEST(Runner, SmallStudyWithStandInParticipantsAndItsSummary) {

@@ -45,9 +45,13 @@ def main():
         prog = json.load(open(arg("--program")))
         total = 6
         correct = total if prog["good"] else 3
-        objects = [{"class": "dip" if i % 2 == 0 else "place",
+        objects = [{"arrival": i, "class": "dip" if i % 2 == 0 else "place",
                     "outcome": "correct" if (prog["good"] or i % 2 == 0) else "wrong_target"} for i in range(total)]
-        res = {"objects_total": total, "objects_correct": correct, "end_reason": "idle", "objects": objects}
+        # Every dip object is correct, so a bad program is "partial"; the runner recomputes the
+        # level from the study's rubric, hints and self-corrections.
+        res = {"format": "ersa-run-result", "version": 1, "objects_total": total, "objects_correct": correct,
+               "end_reason": "idle", "objects": objects,
+               "pacu": {"level": 0, "program": "correct" if prog["good"] else "partial", "note": "fake ersa"}}
         with open(os.path.join(out, "result.json"), "w") as f:
             json.dump(res, f)
         return 0

@@ -10,6 +10,7 @@
 #include "ersa_source_dir.hpp"
 #include "operator/profile.hpp"
 #include "study/configuration.hpp"
+#include "study/result_json.hpp"
 
 namespace {
 
@@ -123,6 +124,56 @@ TEST(ResultFiles, ParticipantRowReadsBackWhatWasWrittenAndValidatesItsSchema) {
   const auto schema = ersa::fields::JsonSchemaWriter::schema<ersa::batch::ParticipantRow>("participant.json");
   EXPECT_EQ(schema["properties"]["pacu_level"]["anyOf"][0]["maximum"], 5);
   EXPECT_EQ(schema["additionalProperties"], false);
+}
+
+// result.json: what run_report() builds from a run is written and read back through the same
+// declarations; the reader is strict (unknown keys, wrong enum names, missing required fields).
+TEST(ResultFiles, RunReportReadsBackWhatWasWrittenAndIsStrict) {
+  study::CellRunOutput out;
+  out.run.end = ersa::RunEnd::Final;
+  out.run.message = "final state reached";
+  out.sim_time = 61.23456;
+  out.physics_steps = 61235;
+  out.final_state_hash = 0xabcdef0123456789ull;
+  study::ObjectVerdict dip;
+  dip.id = 4, dip.arrival = 0, dip.class_name = "cylinder", dip.role = world::Role::Dip;
+  dip.outcome = study::Outcome::Correct, dip.grasped = dip.dipped = dip.released = dip.upright = dip.at_rest = true;
+  dip.position_error_mm = 1.23456, dip.rotation_error_deg = 0.5, dip.dip_depth_mm = 42.0, dip.rests_on = "table";
+  dip.X_pickup = Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.05, 0.8));
+  study::ObjectVerdict place;
+  place.arrival = 1, place.class_name = "box", place.outcome = study::Outcome::NotArrived;  // errors n/a
+  out.report.objects = {dip, place};
+  out.report.objects_total = 2, out.report.objects_correct = 1;
+  study::ResultMeta meta;
+  meta.scenario_file = "s.yaml", meta.program_file = "p.json", meta.schedule = "scenario", meta.seed = 3;
+  meta.perception = "ground_truth";
+  const study::RunReport r = study::run_report(out, meta, study::Rubric::default_rubric());
+  EXPECT_EQ(r.pacu.program, study::ProgramQuality::Partial);
+  const nlohmann::json j = study::to_json(r);
+  EXPECT_EQ(j["final_state_hash"], "abcdef0123456789");
+  EXPECT_EQ(j["objects"][0]["outcome"], "correct");
+  EXPECT_EQ(j["objects"][0]["role"], "dip");
+  EXPECT_DOUBLE_EQ(j["objects"][0]["errors"]["position_mm"].get<double>(), 1.235);
+  EXPECT_FALSE(j["objects"][1]["errors"].contains("position_mm"));  // absent, not -1
+  EXPECT_FALSE(j["objects"][0].contains("expected_cross"));        // a dip object has none
+  EXPECT_EQ(nlohmann::json(study::to_json(study::run_report_from_json(j))), j);
+
+  auto broken = j;
+  broken["objects"][1]["colour"] = "red";
+  EXPECT_THROW(study::run_report_from_json(broken), ersa::fields::JsonFieldError);
+  broken = j;
+  broken["objects"][0]["outcome"] = "fine";
+  try {
+    study::run_report_from_json(broken);
+    ADD_FAILURE() << "an unknown outcome was accepted";
+  } catch (const ersa::fields::JsonFieldError& e) {
+    EXPECT_NE(std::string(e.what()).find("$.objects[0].outcome"), std::string::npos) << e.what();
+  }
+  broken = j;
+  broken.erase("pacu");
+  EXPECT_THROW(study::run_report_from_json(broken), ersa::fields::JsonFieldError);
+  const auto schema = ersa::fields::JsonSchemaWriter::schema<study::RunReport>("result.json");
+  EXPECT_EQ(schema["properties"]["pacu"]["properties"]["level"]["maximum"], 5);
 }
 
 }  // namespace

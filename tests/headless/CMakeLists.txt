@@ -1,3 +1,6 @@
 add_test(NAME cli.validate_and_dot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
 add_test(NAME schema.shipped_programs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.validate_and_dot schema.shipped_programs PROPERTIES LABELS headless TIMEOUT 120)
+add_test(NAME cli.convert COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convert_test.sh $<TARGET_FILE:ersa>
+         $<TARGET_FILE:make_gesture_session> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.convert PROPERTIES LABELS headless TIMEOUT 300)

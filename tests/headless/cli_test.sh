@@ -29,6 +29,16 @@ grep -q "line 3" "$tmp/err" || { echo "FAIL: no line number in: $(cat "$tmp/err"
 expect 2 "missing file" -- "$ersa" validate "$tmp/none.json"
 expect 2 "no arguments" -- "$ersa" validate
 expect 2 "unknown subcommand" -- "$ersa" frobnicate
+grep -q "unknown command 'frobnicate' (commands: validate" "$tmp/err" || { echo "FAIL: unknown command not named: $(cat "$tmp/err")"; fail=1; }
+# The same short options everywhere: -o/--out, -s/--seed, -j/--jobs.
+for c in run teach program snapshot train convert study; do
+  "$ersa" "$c" --help > "$tmp/h" 2>&1 || true
+  grep -q -- "-o,--out" "$tmp/h" || { echo "FAIL: ersa $c has no -o,--out"; fail=1; }
+done
+for c in run teach snapshot train; do
+  "$ersa" "$c" --help > "$tmp/h" 2>&1 || true
+  grep -q -- "-s,--seed" "$tmp/h" || { echo "FAIL: ersa $c has no -s,--seed"; fail=1; }
+done
 expect 0 "help" -- "$ersa" --help
 expect 0 "dot" -- "$ersa" dot "$ref" -o "$tmp/ref.dot"
 grep -q "digraph" "$tmp/ref.dot" || { echo "FAIL: dot output"; fail=1; }

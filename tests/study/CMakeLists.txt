@@ -11,7 +11,9 @@ add_executable(test_study_runs test_runs.cpp)
 target_link_libraries(test_study_runs PRIVATE ersa_study GTest::gtest_main)
 gtest_discover_tests(test_study_runs DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_test(NAME study.run_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+add_executable(video_probe video_probe.cpp)
+target_link_libraries(video_probe PRIVATE opencv_videoio opencv_core)
+add_test(NAME study.run_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR} $<TARGET_FILE:video_probe>)
 set_tests_properties(study.run_cli PROPERTIES TIMEOUT 300 LABELS study)
 
 # Issue 17: resting and released, the floor, the fifth cube, the image cross-check.

@@ -169,8 +169,8 @@ TEST(StudyRun, SameSeedTwiceGivesIdenticalResultJson) {
   ResultMeta meta;
   meta.seed = s.random_seed;
   const auto a = run(s, p), b = run(s, p);
-  const std::string ja = result_to_json(a, meta, Rubric::default_rubric()).dump();
-  const std::string jb = result_to_json(b, meta, Rubric::default_rubric()).dump();
+  const std::string ja = to_json(run_report(a, meta, Rubric::default_rubric())).dump();
+  const std::string jb = to_json(run_report(b, meta, Rubric::default_rubric())).dump();
   EXPECT_EQ(ja, jb);
   EXPECT_EQ(a.final_state_hash, b.final_state_hash);
   EXPECT_EQ(a.report.objects_correct, 1) << describe(a);
