@@ -75,8 +75,14 @@ void add_program(CLI::App& root, Command& cmd) {
     j.annotated = !log->annotations.empty();
     if (!log->annotations.empty()) {
       int hints = 0;
-      for (const auto& a : log->annotations) hints += a.intent == "hint";
+      std::map<std::string, int> by_kind;
+      for (const auto& a : log->annotations)
+        if (a.intent == "hint") {
+          ++hints;
+          if (a.data.contains("kind") && a.data["kind"].is_string()) ++by_kind[a.data["kind"].get<std::string>()];
+        }
       j.hints = hints;
+      if (!by_kind.empty()) j.hints_by_kind = by_kind;
       j.errors = op::logged_errors(*log);
       j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer);
     }

@@ -117,6 +117,11 @@ void add_teach(CLI::App& root, Command& cmd) {
     j.profile = profile->name;
     j.seed = o->seed;
     j.finished = s.finished;
+    j.hints_by_kind = s.hints_by_kind;
+    j.repairs = s.repairs;
+    j.test_runs = s.test_runs;
+    j.outcome = s.outcome;
+    j.gave_up = s.gave_up;
     j.commands_applied = s.commands_applied;
     j.gestures_performed = s.gestures_performed;
     j.buttons = s.buttons;

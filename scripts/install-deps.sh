@@ -18,6 +18,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz                            # program diagrams (dot -> svg)
   python3 python3-matplotlib python3-numpy  # study report figures
+  python3-scipy                       # tests: design-experiment statistics checked against SciPy
   python3-jsonschema python3-yaml     # checks written files against docs/*.schema.json
   parallel                            # cluster/shard runs (docs/running-on-a-cluster.md)
   libboost-dev                        # ersa train: HTTP + WebSocket (Boost.Beast, header-only)

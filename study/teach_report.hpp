@@ -24,7 +24,11 @@ struct TeachReport {
   std::optional<std::map<std::string, int>> errors;       // by type: forgot_save, wrong_link, ...
   std::map<std::string, int> error_opportunities;         // how often each type could have happened
   std::map<std::string, int> errors_unnoticed;            // left in the program
+  std::optional<std::map<std::string, int>> hints_by_kind;  // the researcher's diagnosis kinds
+  std::optional<int> repairs, test_runs;  // simulated: undo-back repairs; test runs after teaching
   std::optional<bool> finished;       // every case taught (simulated)
+  std::string outcome;                // simulated: completed | gave_up | time_limit
+  std::string gave_up;                // why the participant gave up
   std::optional<bool> annotated;      // replay: the log has intent annotations
   int commands_applied = 0, gestures_performed = 0, buttons = 0, runs = 0, keyframes = 0;
   std::optional<int> states, transitions;
@@ -46,7 +50,12 @@ struct TeachReport {
     v("errors", errors, {.min = 0, .doc = "teaching errors by type (absent: unknown)"});
     v("error_opportunities", error_opportunities, {.min = 0, .doc = "how often each error type could have happened"});
     v("errors_unnoticed", errors_unnoticed, {.min = 0, .doc = "errors left in the program"});
+    v("hints_by_kind", hints_by_kind, {.min = 0, .doc = "hints by the kind of the researcher's diagnosis: next_action, missing_case, missing_save, wrong_link, missing_branch, wrong_command, extra, correct (docs/operator.md)"});
+    v("repairs", repairs, {.min = 0, .doc = "repairs: undo back and re-teach, after a failed test run or a hint that points at an earlier error"});
+    v("test_runs", test_runs, {.min = 0, .doc = "test runs after teaching (the first and one after each repair)"});
     v("finished", finished, {.doc = "every case taught (false: gave up on a step or timed out)"});
+    v("outcome", outcome, {.doc = "simulated: completed (every case taught; the test run passed, was not noticed failing, or is not done), gave_up (a step after max_attempts, a case never reached, or the test run still failing after max_repairs) or time_limit"});
+    v("gave_up", gave_up, {.doc = "outcome gave_up: why"});
     v("annotated", annotated, {.doc = "replay: the log has intent annotations"});
     v("commands_applied", commands_applied, {.min = 0, .doc = "programming commands applied"});
     v("gestures_performed", gestures_performed, {.min = 0, .doc = "gestures the participant made"});

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "ersa/expected.hpp"
@@ -52,15 +53,30 @@ struct Precision {
 
 struct Recovery {
   double notice_probability = 0.9;    // notices a feedback event that contradicts the intent
+  // Per kind of feedback (issue 14); absent: notice_probability.
+  std::optional<double> notice_refused_link;     // a link the programmer refused
+  std::optional<double> notice_wrong_state;      // the link's feedback names another state than meant
+  std::optional<double> notice_restore_warning;  // the restore-before-save warning
+  std::optional<double> notice_failed_run;       // the final test run ended with a run error
   bool test_run_after_teaching = true;  // runs the program once more after the last case
   int hint_after_failures = 3;        // asks the researcher after this many failed attempts at a step
   int max_attempts = 8;               // then gives up on the step (the session always ends)
+  int max_repairs = 2;                // repairs after failed test runs before giving up
+  double refused_link() const { return notice_refused_link.value_or(notice_probability); }
+  double wrong_state() const { return notice_wrong_state.value_or(notice_probability); }
+  double restore_warning() const { return notice_restore_warning.value_or(notice_probability); }
+  double failed_run() const { return notice_failed_run.value_or(notice_probability); }
   template <class V>
   void describe(V& v) {
-    v("notice_probability", notice_probability, {.min = 0, .max = 1, .doc = "notices a feedback event that contradicts the intent (then UNDO and redo)"});
+    v("notice_probability", notice_probability, {.min = 0, .max = 1, .doc = "notices a feedback event that contradicts the intent (then UNDO and redo); the default of the notice_* kinds below, and the probability for every other kind (a gesture taken for another, a missed dip, an unexpected input)"});
+    v("notice_refused_link", notice_refused_link, {.min = 0, .max = 1, .doc = "notices that a link was refused (else believes the loop closed); absent: notice_probability"});
+    v("notice_wrong_state", notice_wrong_state, {.min = 0, .max = 1, .doc = "notices that a link's feedback names another state than meant; absent: notice_probability"});
+    v("notice_restore_warning", notice_restore_warning, {.min = 0, .max = 1, .doc = "notices the restore-before-save warning (then rewinds to the save); absent: notice_probability"});
+    v("notice_failed_run", notice_failed_run, {.min = 0, .max = 1, .doc = "notices that the test run after teaching failed (then repairs); absent: notice_probability"});
     v("test_run_after_teaching", test_run_after_teaching, {.doc = "RUN once more after the last case"});
     v("hint_after_failures", hint_after_failures, {.min = 1, .max = 1000, .doc = "failed attempts at a step before asking the researcher"});
     v("max_attempts", max_attempts, {.min = 1, .max = 1000, .doc = "then the step is given up and the session ends (must exceed hint_after_failures)"});
+    v("max_repairs", max_repairs, {.min = 0, .max = 100, .doc = "repairs (undo, re-teach, test again) after failed test runs or researcher's undo-back hints before the participant gives up"});
   }
 };
 

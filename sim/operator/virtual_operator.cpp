@@ -6,12 +6,14 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "cell/cameras.hpp"
 #include "cell/cell_perception.hpp"
 #include "cell/world_scene.hpp"
 #include "ersa/session_log.hpp"
 #include "ersa/stage_clock.hpp"
+#include "operator/diagnosis.hpp"
 #include "operator/guiding_driver.hpp"
 #include "operator/plan_places.hpp"
 #include "operator/programming_session.hpp"
@@ -73,7 +75,8 @@ struct Applied {
   double yaw = 0;
 };
 
-enum class StepOutcome { Done, Rewind, GaveUp };
+enum class StepOutcome { Done, Rewind, GaveUp, Repair };
+enum class CaseOutcome { Done, Failed, Repair };
 
 // The cell's robot port as the live session uses it: when the robot moves by itself the hand lets
 // go and the arm leaves guiding mode (friction motors off, position control), then goes back.
@@ -138,10 +141,10 @@ class Session {
   TeachResult run() {
     const auto wall0 = std::chrono::steady_clock::now();
     start_at_home();
-    bool ok = true;
-    for (std::size_t ci = 0; ci < plan_.cases.size() && ok; ++ci) ok = teach_case(plan_.cases[ci]);
+    const bool ok = teach_from(0, 0, false);
     stats_.finished = ok;
-    if (ok && prof_.recovery.test_run_after_teaching) final_test_run();
+    if (ok && prof_.recovery.test_run_after_teaching) test_and_repair();
+    if (stats_.outcome == "completed" && !stats_.finished) stats_.outcome = "gave_up";
     hands_off(0.5);
     session_->finish();
     stats_.teach_time_s = world_->time();
@@ -342,6 +345,7 @@ class Session {
     return e.data.contains(key) && e.data[key].is_string() ? e.data[key].get<std::string>() : std::string();
   }
   bool notices() { return rng_.chance(prof_.recovery.notice_probability); }
+  bool notices(double p) { return rng_.chance(p); }
   bool draw_error(const char* type, double p) {
     ++stats_.opportunities[type];
     if (!err_rng_.chance(p)) return false;
@@ -380,8 +384,12 @@ class Session {
     for (int attempt = 0; attempt < prof_.recovery.max_attempts; ++attempt) {
       if (failures >= prof_.recovery.hint_after_failures && !hinted) {
         hinted = true;
-        ++stats_.hints;
-        annotate(world_->time(), world_->time(), "hint", {{"step", st.label}, {"answer", std::string(to_string(st.action))}});
+        const Diagnosis d = ask_researcher("step " + (st.label.empty() ? std::string(to_string(st.action)) : st.label) + " failed " +
+                                           std::to_string(failures) + " time(s)");
+        if (!hint_confirms_step(d, pc, j)) {
+          repair_ = d;
+          return StepOutcome::Repair;
+        }
       }
       const bool errors_ok = allow_errors && !hinted;
       // Where to do it.
@@ -444,6 +452,12 @@ class Session {
         else ++stats_.unnoticed["wrong_command"];
         continue;
       }
+      if (!applied && st.action == Action::Link && refused && !notices(prof_.recovery.refused_link())) {
+        // Believes the loop closed: goes on as if it had been.
+        ++stats_.unnoticed["refused_link"];
+        current_label_ = st.link_to;
+        return StepOutcome::Done;
+      }
       if (!applied) {
         ++failures;
         // The refusal says what is missing (no branch with an object; an epsilon beside an input or
@@ -474,7 +488,7 @@ class Session {
       }
       if (wrong) {
         ++failures;
-        if (notices()) {
+        if (notices(wrong_input ? prof_.recovery.notice_probability : prof_.recovery.wrong_state())) {
           undo("feedback contradicts the intent: " + why);
           if (branch_forgotten_) repair_forgotten_branch();
           continue;
@@ -501,6 +515,7 @@ class Session {
       if (st.action != Action::Link && !st.label.empty()) {
         labels_[st.label] = data_str(*applied, "to");
         places_[st.label] = st.action == Action::Restore ? world_->X_world_tcp().translation() : p_arm;
+        yaws_[st.label] = yaw_;
         current_label_ = st.label;
       } else if (st.action == Action::Link) {
         current_label_ = st.link_to;
@@ -509,7 +524,7 @@ class Session {
       // A restore of a variable never saved: the warning says so.
       if (st.action == Action::Restore && (find(inbox_, FeedbackKind::Warning, feedback::kRestoreNotSaved) ||
                                            find(inbox_, FeedbackKind::Warning, feedback::kVariableNotSet))) {
-        if (notices()) {
+        if (notices(prof_.recovery.restore_warning())) {
           undo("warning: restore before save");
           return StepOutcome::Rewind;
         }
@@ -533,43 +548,187 @@ class Session {
     return save;
   }
 
-  bool teach_case(const PlanCase& pc) {
-    if (pc.when_state != "start") {
-      // Run until the program is stuck in the situation this case teaches.
-      bool found = false;
-      for (int r = 0; r < 8 && !found && world_->time() < plan_.max_session_time_s; ++r) {
-        if (!wait_for_object(30.0)) break;
-        inbox_.clear();
-        press("RUN", "run until stuck");
-        const auto obj = object_in_rectangle();
-        const std::string state = session_->programmer().spec().states[session_->programmer().current_state()].name;
-        found = obj && obj->cls == pc.sees && labels_.count(pc.when_state) && labels_[pc.when_state] == state;
+  // ---------------------------------------------------------------- the researcher and repairs
+  // The participant asks; the researcher diagnoses the program taught so far against the task
+  // (operator/diagnosis.hpp) and says the next correct action. Counted by kind.
+  Diagnosis ask_researcher(const std::string& why) {
+    const Programmer& pr = session_->programmer();
+    const Diagnosis d = diagnose(pr.program(), pr.current_state(), pr.pending().has_value(), plan_);
+    ++stats_.hints;
+    ++stats_.hints_by_kind[to_string(d.kind)];
+    annotate(world_->time(), world_->time(), "hint",
+             {{"why", why}, {"kind", to_string(d.kind)}, {"answer", std::string(to_string(d.action))},
+              {"case", d.plan_case >= 0 ? plan_.cases[d.plan_case].name : std::string()}, {"step", d.plan_step},
+              {"label", d.step_label}, {"at", d.at_state}, {"undo_to", d.undo_to}, {"undo_transitions", d.undo_transitions},
+              {"message", d.message}});
+    return d;
+  }
+  // The hint says to do what the participant is trying (at step j of case pc, or the BRANCH just
+  // before it): go on with the step, now without an injected error.
+  bool hint_confirms_step(const Diagnosis& d, const PlanCase& pc, int j) const {
+    if (d.kind == DiagnosisKind::Correct || d.needs_undo() || d.plan_case != case_index_) return d.kind == DiagnosisKind::Correct;
+    if (d.plan_step == j) return true;
+    for (int k = d.plan_step; k >= 0 && k < j; ++k)
+      if (pc.steps[k].action != Action::Branch && pc.steps[k].action != Action::Guide) return false;
+    return d.plan_step >= 0 && d.plan_step < j;
+  }
+  std::string label_of(const std::string& state) const {
+    if (state == "start") return "start";
+    for (const auto& [label, name] : labels_)
+      if (name == state) return label;
+    return {};
+  }
+  // Undo back to where the diagnosis points, forget what was undone, guide the arm back to where
+  // that state was taught, and say where in the plan teaching goes on (resume_).
+  bool rewind(const Diagnosis& first) {
+    const Programmer& pr = session_->programmer();
+    Diagnosis d = first;
+    for (int round = 0; round < 4 && d.needs_undo(); ++round) {
+      for (int guard = 0; int(pr.spec().transitions.size()) > d.keep_transitions && guard < 400; ++guard)
+        press("UNDO", "repair: undo back to " + d.undo_to);
+      d = diagnose(pr.program(), pr.current_state(), pr.pending().has_value(), plan_);
+    }
+    if (pr.pending() && d.action == Action::Branch) {
+      press("UNDO", "repair: branch again");
+      d = diagnose(pr.program(), pr.current_state(), pr.pending().has_value(), plan_);
+    }
+    // What no longer exists is forgotten.
+    std::set<std::string> names;
+    for (const auto& st : pr.spec().states) names.insert(st.name);
+    for (auto it = labels_.begin(); it != labels_.end();) it = names.count(it->second) ? std::next(it) : labels_.erase(it);
+    applied_.clear();
+    branch_forgotten_ = false;
+    pending_branch_ = pr.pending().has_value();
+    if (d.kind == DiagnosisKind::Correct || d.needs_undo() || d.plan_case < 0) {
+      stats_.notes.push_back("repair: nothing to re-teach (" + d.message + ")");
+      return false;
+    }
+    resume_ = d;
+    // The program now continues in at_state; teaching goes on there (a RUN first when the program
+    // is elsewhere, e.g. a case that is not taught yet).
+    const std::string label = label_of(d.at_state);
+    current_label_ = label.empty() ? current_label_ : label;
+    if (d.kind != DiagnosisKind::MissingCase && pr.current_state() < int(pr.spec().states.size()) &&
+        pr.spec().states[pr.current_state()].name == d.at_state) {
+      const auto p = places_.find(current_label_);
+      const auto y = yaws_.find(current_label_);
+      if (p != places_.end()) guide_to(p->second, y != yaws_.end() ? y->second : kHeading);
+      resume_in_place_ = true;
+    } else {
+      resume_in_place_ = false;
+    }
+    stats_.notes.push_back("repair: " + d.message);
+    return true;
+  }
+
+  // The researcher resets the crosses before a case is taught again: cubes the participant put on
+  // crosses are taken away (those of the plan's setup stay).
+  void reset_crosses() {
+    const auto& sc = world_->scenario();
+    for (const auto& o : world_->objects()) {
+      if (world_->held_object() == o.id) continue;
+      for (std::size_t k = 0; k < sc.crosses.positions.size(); ++k) {
+        bool setup = false;
+        for (int c : sc.crosses.occupied) setup = setup || c == int(k);
+        const Eigen::Vector3d p = o.X_world_object.translation();
+        if (!setup && std::hypot(p.x() - sc.crosses.positions[k][0], p.y() - sc.crosses.positions[k][1]) < 0.03 && p.z() < 0.1) {
+          world_->remove_object(o.id);
+          stats_.notes.push_back("researcher cleared cross " + std::to_string(k));
+          break;
+        }
       }
-      if (!found) {
-        stats_.notes.push_back("never stuck at " + pc.when_state + " with a " + pc.sees + " object");
+    }
+  }
+
+  // Teaches the plan from case c, step j (resumed: the program is already where that step goes).
+  bool teach_from(int c, int j, bool resumed) {
+    for (;;) {
+      bool repair = false;
+      for (int ci = c; ci < int(plan_.cases.size()); ++ci) {
+        const CaseOutcome o = teach_case(ci, ci == c ? j : 0, ci == c && resumed);
+        if (o == CaseOutcome::Failed) return false;
+        if (o == CaseOutcome::Repair) {
+          repair = true;
+          break;
+        }
+      }
+      if (!repair) return true;
+      if (stats_.repairs >= prof_.recovery.max_repairs) {
+        give_up("the researcher's hint needs a repair beyond the participant's limit (" + repair_.message + ")");
         return false;
       }
-      current_label_ = pc.when_state;
-      yaw_ = kHeading;
-    } else if (!pc.sees.empty()) {
-      wait_for_object(30.0);
+      ++stats_.repairs;
+      if (!rewind(repair_)) return false;
+      c = resume_.plan_case;
+      j = resume_.plan_step;
+      resumed = resume_in_place_;
     }
-    if (auto o = object_in_rectangle()) {
-      object_ = o->X;
-      object_yaw_ = folded_yaw(*o);
+  }
+  void give_up(const std::string& why) {
+    if (stats_.outcome == "completed") stats_.outcome = "gave_up";
+    if (stats_.gave_up.empty()) stats_.gave_up = why;
+    stats_.notes.push_back("gave up: " + why);
+  }
+
+  CaseOutcome teach_case(int ci, int j0, bool resumed) {
+    const PlanCase& pc = plan_.cases[ci];
+    case_index_ = ci;
+    if (resumed) {
+      if (const auto it = case_object_.find(ci); it != case_object_.end()) object_ = it->second.first, object_yaw_ = it->second.second;
+    } else {
+      if (taught_.count(ci)) reset_crosses();
+      if (pc.when_state != "start") {
+        // Run until the program is stuck in the situation this case teaches.
+        bool found = false;
+        for (int r = 0; r < 8 && !found && world_->time() < plan_.max_session_time_s; ++r) {
+          if (!wait_for_object(30.0)) break;
+          inbox_.clear();
+          press("RUN", "run until stuck");
+          const auto obj = object_in_rectangle();
+          const std::string state = session_->programmer().spec().states[session_->programmer().current_state()].name;
+          found = obj && obj->cls == pc.sees && labels_.count(pc.when_state) && labels_[pc.when_state] == state;
+        }
+        if (!found) {
+          stats_.notes.push_back("never stuck at " + pc.when_state + " with a " + pc.sees + " object");
+          // Lost: ask the researcher; an earlier error to undo is a repair, anything else the end.
+          if (world_->time() < plan_.max_session_time_s) {
+            repair_ = ask_researcher("the program never stops at " + pc.when_state + " with a " + pc.sees + " object");
+            if (repair_.needs_undo() || (repair_.plan_case >= 0 && repair_.plan_case < ci)) return CaseOutcome::Repair;
+          }
+          give_up("never stuck at " + pc.when_state + " with a " + pc.sees + " object");
+          return CaseOutcome::Failed;
+        }
+        current_label_ = pc.when_state;
+        yaw_ = kHeading;
+      } else if (!pc.sees.empty()) {
+        wait_for_object(30.0);
+      }
+      if (auto o = object_in_rectangle()) {
+        object_ = o->X;
+        object_yaw_ = folded_yaw(*o);
+      }
+      case_object_[ci] = {object_, object_yaw_};
+      taught_.insert(ci);
+      j0 = 0;
     }
     case_first_applied_step_ = 0;
-    bool allow_errors = true;
-    for (int j = 0; j < int(pc.steps.size());) {
+    bool allow_errors = !resumed;  // a repaired step is done right
+    for (int j = j0; j < int(pc.steps.size());) {
       if (world_->time() > plan_.max_session_time_s) {
         stats_.notes.push_back("session time limit");
-        return false;
+        stats_.outcome = "time_limit";
+        return CaseOutcome::Failed;
       }
       const StepOutcome o = do_step(pc, j, allow_errors);
-      if (o == StepOutcome::GaveUp) return false;
+      if (o == StepOutcome::GaveUp) {
+        give_up("step " + pc.steps[j].label + " (" + to_string(pc.steps[j].action) + ") after " +
+                std::to_string(prof_.recovery.max_attempts) + " attempts");
+        return CaseOutcome::Failed;
+      }
+      if (o == StepOutcome::Repair) return CaseOutcome::Repair;
       if (o == StepOutcome::Rewind) {
         const int k = rewind_to_save(pc);
-        if (k < 0) return false;
+        if (k < 0) return CaseOutcome::Failed;
         allow_errors = false;  // now remembers the save
         j = k;
         continue;
@@ -578,18 +737,92 @@ class Session {
       ++j;
     }
     applied_.clear();
-    return true;
+    return CaseOutcome::Done;
   }
 
-  void final_test_run() {
-    if (!wait_for_object(30.0)) return;
+  // The test run after teaching: the run's feedback only (a run error warning and its message).
+  // Returns the failure message, empty when the run did not fail.
+  std::string final_test_run() {
+    if (!wait_for_object(30.0)) return {};
     inbox_.clear();
+    ++stats_.test_runs;
     press("RUN", "test run after teaching");
     const FeedbackEvent* r = find(inbox_, FeedbackKind::Run);
     if (r && r->data.contains("end")) stats_.final_run_end = r->data["end"].get<std::string>();
-    if (find(inbox_, FeedbackKind::Warning, feedback::kRunError)) {
-      ++stats_.hints;  // the participant asks what went wrong; repairs after the test run are not modelled
-      stats_.notes.push_back("test run failed: " + find(inbox_, FeedbackKind::Warning, feedback::kRunError)->message);
+    last_run_state_ = r && r->data.contains("state") ? r->data["state"].get<std::string>() : std::string();
+    if (const auto* w = find(inbox_, FeedbackKind::Warning, feedback::kRunError)) {
+      stats_.notes.push_back("test run failed: " + w->message);
+      return w->message.empty() ? std::string("run error") : w->message;
+    }
+    return {};
+  }
+
+  // The participant's own reading of a failed run: "restore of pose variable k which is not set"
+  // in the state where the run stopped means the save of that case was forgotten; undo back to the
+  // state the save belongs after. Anything else: ask the researcher.
+  bool self_diagnose(const std::string& message, Diagnosis& d) const {
+    if (message.find("restore of pose variable") == std::string::npos || message.find("not set") == std::string::npos) return false;
+    const std::string label = label_of(last_run_state_);
+    for (int c = 0; c < int(plan_.cases.size()); ++c) {
+      const auto& steps = plan_.cases[c].steps;
+      int at = -1;
+      for (int k = 0; k < int(steps.size()); ++k)
+        if (steps[k].label == label) at = k;
+      if (at < 0) continue;
+      int save = -1;
+      for (int k = 0; k < int(steps.size()); ++k)
+        if (steps[k].action == Action::Save && (k <= at + 1)) save = k;
+      if (save <= 0) return false;
+      std::string before = c == 0 ? "start" : plan_.cases[c].when_state;
+      for (int k = 0; k < save; ++k)
+        if (!steps[k].label.empty() && steps[k].action != Action::Branch && steps[k].action != Action::Guide) before = steps[k].label;
+      const auto it = labels_.find(before);
+      if (it == labels_.end()) return false;
+      const Program p = session_->programmer().program();
+      const auto q = p.find_state(it->second);
+      if (!q) return false;
+      int keep = int(p.transitions().size());
+      for (TransitionId t : p.transitions_from(*q)) keep = std::min(keep, t);
+      d = Diagnosis{};
+      d.kind = DiagnosisKind::MissingSave;
+      d.plan_case = c, d.plan_step = save, d.action = Action::Save, d.step_label = steps[save].label;
+      d.at_state = d.undo_to = it->second;
+      d.keep_transitions = keep;
+      d.undo_transitions = int(p.transitions().size()) - keep;
+      d.message = "(the participant's own reading of the failed run) the save after " + before + " is missing: undo back to " + it->second;
+      return true;
+    }
+    return false;
+  }
+
+  // Test, and while the test run fails and the participant notices: look at the feedback (or ask),
+  // undo back, re-teach, test again; within max_repairs, then give up.
+  void test_and_repair() {
+    for (;;) {
+      const std::string failure = final_test_run();
+      if (failure.empty()) return;
+      if (!notices(prof_.recovery.failed_run())) {
+        ++stats_.unnoticed["failed_run"];
+        return;
+      }
+      if (stats_.repairs >= prof_.recovery.max_repairs) {
+        give_up("the test run still fails after " + std::to_string(stats_.repairs) + " repair(s): " + failure);
+        return;
+      }
+      Diagnosis d;
+      if (!self_diagnose(failure, d)) {
+        d = ask_researcher("the test run failed: " + failure);
+        if (d.kind == DiagnosisKind::Correct) {
+          give_up("the test run fails but the program's structure is right: " + failure);
+          return;
+        }
+      }
+      ++stats_.repairs;
+      if (!rewind(d)) return;
+      if (!teach_from(resume_.plan_case, resume_.plan_step, resume_in_place_)) {
+        stats_.finished = false;
+        return;
+      }
     }
   }
 
@@ -621,6 +854,13 @@ class Session {
   int case_first_applied_step_ = 0;
   bool pending_branch_ = false, branch_forgotten_ = false;
   Eigen::Vector3d forgotten_branch_place_ = Eigen::Vector3d::Zero();
+  std::map<std::string, double> yaws_;              // plan label -> gripper heading when it was taught
+  std::map<int, std::pair<Eigen::Isometry3d, double>> case_object_;  // case -> the object it was taught with (pose, folded yaw)
+  std::set<int> taught_;                            // cases taught (at least begun) before
+  int case_index_ = 0;
+  Diagnosis repair_, resume_;
+  bool resume_in_place_ = false;
+  std::string last_run_state_;
 };
 
 }  // namespace

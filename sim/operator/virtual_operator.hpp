@@ -36,7 +36,12 @@ struct TeachStats {
   std::map<std::string, int> errors;         // by type: forgot_save, wrong_link, forgot_branch, botched_gesture
   std::map<std::string, int> opportunities;  // how often each error type could have happened
   std::map<std::string, int> unnoticed;      // errors left in the program
+  std::map<std::string, int> hints_by_kind;  // the researcher's diagnosis kinds (operator/diagnosis.hpp)
+  int repairs = 0;                           // undo back + re-teach (after a failed test run or an undo-back hint)
+  int test_runs = 0;                         // test runs after teaching (the first and those after repairs)
   bool finished = true;                      // every case taught (false: gave up on a step or timed out)
+  std::string outcome = "completed";         // completed | gave_up | time_limit
+  std::string gave_up;                       // why the participant gave up (outcome gave_up)
   std::string final_run_end;                 // end of the test run after teaching
   std::vector<std::string> notes;
   int keyframes = 0;

@@ -34,6 +34,9 @@ struct ParticipantRow {
   std::optional<int> objects_correct;
   std::string end_reason;
   std::map<std::string, int> errors;  // teaching errors by type (teach.json "errors")
+  std::map<std::string, int> hints_by_kind;  // teach.json "hints_by_kind"
+  std::optional<int> repairs;      // teach.json "repairs"
+  std::string outcome;             // teach.json "outcome": completed | gave_up | time_limit
   std::string session;             // --replay: the session log's file name
 
   template <class V>
@@ -56,6 +59,9 @@ struct ParticipantRow {
     v("objects_correct", objects_correct, {.min = 0, .doc = "objects handled correctly"});
     v("end_reason", end_reason, {.doc = "how the test run ended"});
     v("errors", errors, {.min = 0, .doc = "teaching errors by type (forgot_save, wrong_link, forgot_branch, botched_gesture)"});
+    v("hints_by_kind", hints_by_kind, {.min = 0, .doc = "hints by the kind of the researcher's diagnosis (teach.json)"});
+    v("repairs", repairs, {.min = 0, .doc = "repairs after failed test runs or undo-back hints (teach.json)"});
+    v("outcome", outcome, {.doc = "how the session ended: completed | gave_up | time_limit (teach.json; empty: unknown)"});
     v("session", session, {.doc = "--replay: the session log's file name"});
   }
 };

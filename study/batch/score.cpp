@@ -32,6 +32,9 @@ Expected<bool> read_teach_json(const std::string& path, ParticipantRow& row) {
     row.undos = t.undos;
     row.teach_time_s = t.teach_time_s;
     if (t.errors) row.errors = *t.errors;
+    if (t.hints_by_kind) row.hints_by_kind = *t.hints_by_kind;
+    row.repairs = t.repairs;
+    row.outcome = t.outcome;
   } catch (const fields::JsonFieldError& e) {
     return make_error(path + ": " + e.what());
   }

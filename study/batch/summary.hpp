@@ -14,6 +14,17 @@ struct SummaryOptions {
   int bootstrap_resamples = 10000;
   std::uint64_t bootstrap_seed = 20210701;  // fixed: the same rows always give the same interval
   double confidence = 0.95;
+  // Design experiments (conditions): the permutation test of the difference in mean level is exact
+  // (every split of the pooled levels) up to this many splits, else Monte Carlo.
+  long permutation_exact_limit = 200000;
+  int permutation_resamples = 20000;
+  std::uint64_t permutation_seed = 20201001;
+  // Power: simulated real studies of n per group, drawn with replacement from the simulated groups,
+  // each analysed with the two-sided Mann-Whitney U test at alpha.
+  std::vector<int> power_n{7, 15, 30, 60};
+  int power_studies = 2000;
+  double power_alpha = 0.05;
+  std::uint64_t power_seed = 20201002;
 };
 
 // Descriptive statistics of one variable: n, mean, sd (n-1), min, q1, median, q3, max and the
@@ -22,6 +33,21 @@ nlohmann::json describe(const std::vector<double>& xs, const SummaryOptions& opt
 
 // Linear-interpolation quantile (type 7, as numpy's default) of sorted data.
 double quantile_sorted(const std::vector<double>& sorted, double q);
+
+// Two groups of a design experiment (a, b): n, means, difference mean(a) - mean(b), its
+// percentile-bootstrap interval (each group resampled on its own), the two-sided permutation test
+// of the difference in means (statistic |mean(a) - mean(b)|; exact or Monte Carlo, see
+// SummaryOptions), the two-sided Mann-Whitney U test (normal approximation with tie and continuity
+// correction, as scipy.stats.mannwhitneyu(method="asymptotic")) and the power table.
+nlohmann::json compare_groups(const std::vector<double>& a, const std::vector<double>& b, const SummaryOptions& opt);
+
+// Two-sided permutation p-value of |mean(a) - mean(b)|; *exact tells which way it was computed.
+double permutation_p(const std::vector<double>& a, const std::vector<double>& b, const SummaryOptions& opt,
+                     bool* exact = nullptr, long* splits = nullptr);
+// Two-sided Mann-Whitney U p-value (asymptotic; 1 when every value is tied).
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b);
+// Probability that a study with n per group, drawn from these groups, gets p < alpha.
+double power_of(const std::vector<double>& a, const std::vector<double>& b, int n, const SummaryOptions& opt);
 
 nlohmann::json make_summary(const std::vector<ParticipantRow>& rows, const std::string& study_name,
                             const std::string& rubric_label, const SummaryOptions& opt = {});

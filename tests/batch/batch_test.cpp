@@ -243,3 +243,100 @@ TEST(Runner, RerunSkipsFinishedParticipantsAndShardsMergeToTheSameStudy) {
   // A study directory is not reused for another study.
   EXPECT_EQ(run_study(options(g, d / "whole")), 2);
 }
+
+// ---------------------------------------------------------------- design experiments (issue 14)
+
+TEST(DesignStats, PermutationTestIsExactForSmallGroups) {
+  // a = {5,5,5}, b = {3,3,3}: of the C(6,3) = 20 splits only the two extreme ones reach |d| = 2.
+  bool exact = false;
+  long splits = 0;
+  EXPECT_DOUBLE_EQ(permutation_p({5, 5, 5}, {3, 3, 3}, {}, &exact, &splits), 2.0 / 20.0);
+  EXPECT_TRUE(exact);
+  EXPECT_EQ(splits, 20);
+  // scipy.stats.permutation_test((a, b), |mean(x) - mean(y)|, permutation_type="independent",
+  // alternative="greater", n_resamples=inf) gives 0.12337662337662338 (= 114 / 924).
+  EXPECT_NEAR(permutation_p({5, 5, 4, 3, 5, 2}, {3, 3, 4, 2, 1, 3}, {}), 114.0 / 924.0, 1e-15);
+  // Monte Carlo beyond the limit: near the exact value, and the same every time.
+  SummaryOptions mc;
+  mc.permutation_exact_limit = 10;
+  const double p = permutation_p({5, 5, 4, 3, 5, 2}, {3, 3, 4, 2, 1, 3}, mc, &exact);
+  EXPECT_FALSE(exact);
+  EXPECT_NEAR(p, 114.0 / 924.0, 0.01);
+  EXPECT_EQ(p, permutation_p({5, 5, 4, 3, 5, 2}, {3, 3, 4, 2, 1, 3}, mc));
+}
+
+TEST(DesignStats, MannWhitneyMatchesScipy) {
+  // scipy.stats.mannwhitneyu(a, b, method="asymptotic").pvalue (SciPy 1.10.1)
+  EXPECT_NEAR(mann_whitney_p({1, 2, 3, 4, 5}, {6, 7, 8, 9, 10}), 0.012185780355344813, 1e-12);
+  EXPECT_NEAR(mann_whitney_p({5, 5, 4, 3, 5, 2}, {3, 3, 4, 2, 1, 3}), 0.09934362025844228, 1e-12);
+  EXPECT_EQ(mann_whitney_p({4, 4}, {4, 4, 4}), 1.0);  // all tied
+}
+
+TEST(DesignStats, BootstrapIntervalAndPower) {
+  const auto c = compare_groups({5, 5, 5, 5}, {3, 3, 3, 3, 3}, {});
+  EXPECT_DOUBLE_EQ(c["difference"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(c["ci"][0].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(c["ci"][1].get<double>(), 2.0);
+  ASSERT_EQ(c["power"].size(), 4u);
+  EXPECT_EQ(c["power"][0]["n_per_group"].get<int>(), 7);
+  EXPECT_DOUBLE_EQ(c["power"][0]["power"].get<double>(), 1.0);  // every draw: 5s against 3s
+  // The same distribution in both groups: detected about alpha of the time, never more than 10 %.
+  const std::vector<double> g = {2, 3, 3, 4, 4, 4, 5, 5, 5, 5};
+  for (int n : {7, 30}) EXPECT_LT(power_of(g, g, n, {}), 0.1) << n;
+  // A real difference: power grows with n.
+  const std::vector<double> lo = {1, 2, 2, 3, 3, 3, 4, 4, 5, 5};
+  const double p7 = power_of(g, lo, 7, {}), p60 = power_of(g, lo, 60, {});
+  EXPECT_LT(p7, p60);
+  EXPECT_GT(p60, 0.9);
+  EXPECT_EQ(compare_groups(g, lo, {}).dump(), compare_groups(g, lo, {}).dump());  // seeded
+}
+
+TEST(DesignStats, ConditionsInTheSummary) {
+  std::vector<ParticipantRow> rows;
+  for (int p = 1; p <= 8; ++p) {
+    ParticipantRow r;
+    r.participant = p, r.profile = "typical", r.status = "ok";
+    r.condition = p % 2 ? "on" : "off";
+    r.pacu_level = p % 2 ? 5 : 3;
+    r.program_quality = "correct";
+    r.hints = p % 2 ? 0 : 2;
+    r.hints_by_kind = {{"missing_save", r.hints.value()}};
+    r.errors = {{"forgot_save", 1}};
+    r.teach_time_s = 100 + p;
+    r.outcome = "completed";
+    rows.push_back(r);
+  }
+  const auto j = make_summary(rows, "design", "rubric");
+  ASSERT_TRUE(j.contains("conditions"));
+  EXPECT_EQ(j["condition_order"], nlohmann::json({"on", "off"}));
+  EXPECT_EQ(j["conditions"]["on"]["participants"].get<int>(), 4);
+  EXPECT_EQ(j["conditions"]["off"]["pacu_level_histogram"], nlohmann::json({0, 0, 0, 4, 0, 0}));
+  EXPECT_EQ(j["conditions"]["off"]["correct_programs"].get<int>(), 4);
+  EXPECT_EQ(j["conditions"]["off"]["hints_by_kind"]["missing_save"].get<int>(), 8);
+  EXPECT_EQ(j["conditions"]["on"]["errors"]["forgot_save"]["total"].get<double>(), 4);
+  ASSERT_EQ(j["comparisons"].size(), 1u);
+  const auto& c = j["comparisons"][0];
+  EXPECT_EQ(c["a"], "on");
+  EXPECT_EQ(c["b"], "off");
+  EXPECT_DOUBLE_EQ(c["difference"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(c["p_permutation"].get<double>(), 2.0 / 70.0);  // C(8,4) = 70 splits, two extreme
+  EXPECT_FALSE(make_summary({}, "none", "r").contains("conditions"));
+}
+
+TEST(DesignStats, StandInStudyWithConditionsAgreesWithScipy) {
+  const fs::path d = tmpdir("design");
+  auto f = write_study(d,
+                       "participants: 12\nbase_seed: 11\npopulation: {profiles: [typical]}\n"
+                       "conditions:\n"
+                       "  - {name: warning_on, set: {system.programmer.warn_restore_before_save: 'true'}}\n"
+                       "  - {name: warning_off, set: {system.programmer.warn_restore_before_save: 'false'}}\n");
+  ASSERT_EQ(run_study(options(f, d / "out")), 0);
+  const auto s = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  ASSERT_TRUE(s.contains("comparisons"));
+  EXPECT_EQ(s["conditions"]["warning_on"]["participants"].get<int>(), 6);
+  EXPECT_EQ(s["comparisons"][0]["a"], "warning_on");
+  EXPECT_NE(s["comparisons"][0]["permutation"].get<std::string>().find("exact"), std::string::npos);
+  if (std::system("/usr/bin/python3 -c 'import scipy' 2> /dev/null") != 0) GTEST_SKIP() << "no SciPy (python3-scipy)";
+  const std::string cmd = std::string("/usr/bin/python3 ") + ERSA_SOURCE_DIR + "/tests/batch/check_design_stats.py " + (d / "out").string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}

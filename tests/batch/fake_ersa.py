@@ -32,8 +32,14 @@ def main():
         if cmd == "program":
             seed = sum(open(sys.argv[2], "rb").read()) % 1000
         hints = seed % 4 if profile != "expert" else 0
+        # A design condition that switches the restore-before-save warning off costs a hint.
+        sets = [sys.argv[i + 1] for i, a in enumerate(sys.argv[:-1]) if a == "--set"]
+        if any(s.endswith("warn_restore_before_save=false") for s in sets):
+            hints += 1
         teach = {"teach_time_s": 100.0 + (seed % 97) + 0.25, "hints": hints, "undos": seed % 3,
-                 "errors": {"forgot_save": seed % 2, "wrong_link": (seed // 2) % 2}}
+                 "errors": {"forgot_save": seed % 2, "wrong_link": (seed // 2) % 2},
+                 "hints_by_kind": {"next_action": hints} if hints else {}, "repairs": seed % 2,
+                 "outcome": "completed"}
         with open(os.path.join(out, "teach.json"), "w") as f:
             json.dump(teach, f)
         with open(os.path.join(out, "program.json"), "w") as f:

@@ -1,4 +1,4 @@
-add_executable(operator_tests test_hand_gestures.cpp test_teach_replay.cpp test_plan_places.cpp)
+add_executable(operator_tests test_hand_gestures.cpp test_teach_replay.cpp test_plan_places.cpp test_diagnosis.cpp)
 target_link_libraries(operator_tests PRIVATE ersa_operator GTest::gtest_main)
 gtest_discover_tests(operator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
