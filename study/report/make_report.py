@@ -254,6 +254,80 @@ def profile_table(summary):
     return "\n".join(out)
 
 
+def group_table(groups, label):
+    out = [f"<table><tr><th>{label}</th><th>n</th><th>failed</th><th>PAC-U-style level<br>mean ± sd</th>"
+           "<th>level histogram<br>0 1 2 3 4 5</th><th>correct programs</th><th>teaching time [s]<br>median [q1, q3]</th>"
+           "<th>hints<br>mean ± sd</th><th>hints by kind</th><th>repairs<br>mean</th><th>outcomes</th>"
+           "<th>teaching errors (total per type)</th></tr>"]
+    for name, a in groups:
+        errs = ", ".join(f"{html.escape(k)}: {int(v['total'])}" for k, v in a.get("errors", {}).items()) or "—"
+        kinds = ", ".join(f"{html.escape(k)}: {v}" for k, v in a.get("hints_by_kind", {}).items()) or "—"
+        outs = ", ".join(f"{html.escape(k)}: {v}" for k, v in a.get("outcomes", {}).items()) or "—"
+        hist = " ".join(str(c) for c in a.get("pacu_level_histogram", []))
+        rep = a.get("repairs")
+        out.append(
+            f"<tr><td>{html.escape(name)}</td><td>{a.get('participants', 0)}</td><td>{a.get('failed', 0)}</td>"
+            f"<td>{stat_cell(a.get('pacu_level'))}</td><td><code>{hist}</code></td><td>{a.get('correct_programs', 0)}</td>"
+            f"<td>{stat_cell(a.get('teach_time_s'), 1, median=True)}</td><td>{stat_cell(a.get('hints'))}</td>"
+            f"<td>{kinds}</td><td>{fmt(rep.get('mean')) if rep and rep.get('n') else '—'}</td><td>{outs}</td><td>{errs}</td></tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def scipy_check(rows, c):
+    """The same two tests recomputed with SciPy (when installed), shown beside the summary's."""
+    try:
+        import numpy as np
+        from scipy import stats
+    except ImportError:
+        return "SciPy not installed (python3-scipy)"
+    def lv(cond):
+        return np.array([int(r["pacu_level"]) for r in rows if r.get("condition") == cond and r["status"] == "ok"
+                         and r["pacu_level"] != ""], dtype=float)
+    a, b = lv(c["a"]), lv(c["b"])
+    if len(a) == 0 or len(b) == 0:
+        return "—"
+    if np.all(np.concatenate([a, b]) == a[0]):
+        mw = 1.0
+    else:
+        mw = stats.mannwhitneyu(a, b, method="asymptotic").pvalue
+    exact = c.get("permutation", "").startswith("exact")
+    perm = stats.permutation_test(
+        (a, b), lambda x, y, axis: np.abs(np.mean(x, axis=axis) - np.mean(y, axis=axis)),
+        permutation_type="independent", alternative="greater", vectorized=True,
+        n_resamples=np.inf if exact else 20000, random_state=1).pvalue
+    return f"permutation p {perm:.4f}{' (exact)' if exact else ''}, Mann-Whitney p {mw:.4f}"
+
+
+def design_section(summary, rows):
+    comps = summary.get("comparisons")
+    if not comps:
+        return ""
+    groups = [(c, summary["conditions"][c]) for c in summary.get("condition_order", [])]
+    out = ["<h2>Design experiment</h2>",
+           "<p>Between groups: participant <i>p</i> is in condition (<i>p</i> − 1) mod <i>k</i> of the study file.</p>",
+           group_table(groups, "condition"),
+           "<table><tr><th>a vs b</th><th>n<sub>a</sub>, n<sub>b</sub></th><th>mean level a − b</th><th>95 % CI</th>"
+           "<th>permutation p</th><th>Mann-Whitney p</th><th>SciPy (same data)</th></tr>"]
+    for c in comps:
+        ci = c.get("ci") or [None, None]
+        out.append(f"<tr><td>{html.escape(c['a'])} vs {html.escape(c['b'])}</td><td>{c.get('n_a')}, {c.get('n_b')}</td>"
+                   f"<td>{fmt(c.get('difference'))}</td><td>{fmt(ci[0])} – {fmt(ci[1])}</td>"
+                   f"<td>{fmt(c.get('p_permutation'), 4)}<br><small>{html.escape(c.get('permutation', ''))}</small></td>"
+                   f"<td>{fmt(c.get('p_mann_whitney'), 4)}</td><td>{html.escape(scipy_check(rows, c))}</td></tr>")
+    out.append("</table>")
+    out.append("<h3>Power of a real study</h3><p>Probability that a real study with <i>n</i> participants per group, "
+               "drawn from the simulated groups, detects the difference (two-sided Mann-Whitney U, α 0.05).</p>")
+    ns = [p["n_per_group"] for p in comps[0].get("power", [])]
+    out.append("<table><tr><th>a vs b</th>" + "".join(f"<th>n = {n}</th>" for n in ns) + "</tr>")
+    for c in comps:
+        out.append(f"<tr><td>{html.escape(c['a'])} vs {html.escape(c['b'])}</td>"
+                   + "".join(f"<td>{fmt(p['power'])}</td>" for p in c.get("power", [])) + "</tr>")
+    out.append("</table>")
+    out.append(f"<p><small>{html.escape(summary.get('comparison_method', ''))}</small></p>")
+    return "\n".join(out)
+
+
 def participant_table(dir_, rows, diagrams):
     err_cols = [c for c in (rows[0].keys() if rows else []) if c.startswith("errors_") and c != "errors_total"]
     head = ("<tr><th>#</th><th>profile</th><th>seed</th><th>status</th><th>level</th><th>hints</th><th>undos</th>"
@@ -336,6 +410,7 @@ Confidence intervals: {html.escape(summary.get('ci_method', ''))}.</p>
 (<a href="figures/profiles.png">PNG</a>, <a href="figures/profiles.svg">SVG</a>)</figcaption></figure>
 <h2>Per profile</h2>
 {profile_table(summary)}
+{design_section(summary, rows)}
 <h2>Participants</h2>
 <p>Rows as in <a href="participants.csv">participants.csv</a>; summary in <a href="summary.json">summary.json</a>.
 Program diagrams and keyframes link into the study directory (keep it together with this file).</p>

@@ -15,3 +15,8 @@ if(TARGET ersa_study)
   target_compile_definitions(operator_layout_tests PRIVATE ERSA_HAVE_STUDY=1)
 endif()
 gtest_discover_tests(operator_layout_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)
+
+# Issue 14: repairs after a failed final test run (two whole sessions, ~1-2 min CPU).
+add_executable(operator_repair_tests test_teach_repair.cpp)
+target_link_libraries(operator_repair_tests PRIVATE ersa_operator GTest::gtest_main)
+gtest_discover_tests(operator_repair_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)

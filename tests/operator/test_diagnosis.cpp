@@ -131,7 +131,7 @@ TEST(Diagnosis, BotchedGestureGivesTheStepAgain) {
 
 TEST(Diagnosis, ForgottenSaveLeftInTheProgramIsUndoBackToTheSave) {
   // The save after dip_closed forgotten and not noticed; the participant taught on to the end.
-  const Built b = teach({{{0, 5}, {Deviation::What::Skip}}});
+  const Built b = teach({{{0, 5}, {Deviation::What::Skip, ""}}});
   const Diagnosis d = diag(b);
   EXPECT_EQ(d.kind, DiagnosisKind::MissingSave) << d.message;
   EXPECT_EQ(d.action, Action::Save);
@@ -143,7 +143,7 @@ TEST(Diagnosis, ForgottenSaveLeftInTheProgramIsUndoBackToTheSave) {
   EXPECT_EQ(d.plan_step, 5);
   EXPECT_EQ(d.path, (std::vector<std::string>{"start", "observe", "dip_above", "dip_at", "dip_closed"}));
   // Just after the forgotten save (the next step taught): undo one transition.
-  const Diagnosis e = diag(teach({{{0, 5}, {Deviation::What::Skip}}}, 5));
+  const Diagnosis e = diag(teach({{{0, 5}, {Deviation::What::Skip, ""}}}, 5));
   EXPECT_EQ(e.kind, DiagnosisKind::MissingSave);
   EXPECT_EQ(e.undo_transitions, 1);
 }
@@ -172,7 +172,7 @@ TEST(Diagnosis, WrongLinkNamesBothStates) {
 
 TEST(Diagnosis, ForgottenBranchIsUndoBackAndBranch) {
   // No BRANCH at cross_check (step 6): cross_next was taught with epsilon.
-  const Built b = teach({{{1, 6}, {Deviation::What::NoBranch}}}, 22);
+  const Built b = teach({{{1, 6}, {Deviation::What::NoBranch, ""}}}, 22);
   const Diagnosis d = diag(b);
   EXPECT_EQ(d.kind, DiagnosisKind::MissingBranch) << d.message;
   EXPECT_EQ(d.action, Action::Branch);

@@ -1,0 +1,87 @@
+// Repairs after a failed final test run (issue 14): a participant who forgets the save and does not
+// notice the restore-before-save warning finds out in the test run after teaching (the run stops
+// with "restore of pose variable 1 which is not set"), reads that feedback, undoes back to the
+// state the save belongs after, saves, re-teaches the rest, tests again, and ends with a correct
+// program. With no repairs allowed, the same participant gives up (an explicit outcome).
+// Whole teach sessions (~30-60 s CPU each; label operator_acceptance).
+#include "ersa_source_dir.hpp"
+#include <gtest/gtest.h>
+
+#include "ersa/program_json.hpp"
+#include "operator/diagnosis.hpp"
+#include "operator/plan.hpp"
+#include "operator/profile.hpp"
+#include "operator/virtual_operator.hpp"
+#include "world/scenario_yaml.hpp"
+
+namespace ersa::op {
+namespace {
+
+const std::string kRoot = ERSA_SOURCE_DIR;
+
+struct Inputs {
+  world::Scenario scenario;
+  Plan plan;
+  Profile profile;
+  Program reference;
+};
+
+Inputs inputs(int max_repairs) {
+  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+  auto p = load_plan_file(shipped_plan_path());
+  auto f = load_profile_file(profile_path("expert"));
+  auto r = load_program_file(kRoot + "/scenarios/programs/dip_or_place.json");
+  if (!s || !p || !f || !r) throw std::runtime_error("cannot load the shipped scenario, plan, profile or reference program");
+  Inputs in{*s, *p, *f, *r};
+  in.profile.errors.forgot_save = 1.0;                // the one save step of the plan is forgotten
+  in.profile.recovery.notice_restore_warning = 0.0;   // ... and the warning goes unnoticed
+  in.profile.recovery.notice_failed_run = 1.0;
+  in.profile.recovery.max_repairs = max_repairs;
+  return in;
+}
+
+std::string notes_of(const TeachStats& s) {
+  std::string n;
+  for (const auto& x : s.notes) n += x + "; ";
+  return n;
+}
+
+}  // namespace
+
+TEST(Repair, ForgottenSaveFoundByTheTestRunIsRepairedIntoACorrectProgram) {
+  const Inputs in = inputs(2);
+  TeachOptions opt;
+  opt.seed = 2;
+  opt.keyframes = false;
+  auto r = teach(in.scenario, in.plan, in.profile, opt);
+  ASSERT_TRUE(r) << r.error().message;
+  const TeachStats& s = r->stats;
+  const std::string notes = notes_of(s);
+  EXPECT_EQ(s.errors.at("forgot_save"), 1) << notes;
+  EXPECT_EQ(s.unnoticed.at("forgot_save"), 1) << notes;
+  EXPECT_EQ(s.repairs, 1) << notes;
+  EXPECT_EQ(s.test_runs, 2) << notes;
+  EXPECT_EQ(s.outcome, "completed") << notes;
+  EXPECT_EQ(s.hints, 0) << "the run's feedback names the restore: the participant needs no hint; " << notes;
+  EXPECT_TRUE(s.finished) << notes;
+  const Diagnosis d = diagnose(r->program, r->program.initial_state(), false, in.plan);
+  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
+  const CompareReport c = compare_programs(r->program, in.reference, reference_comparison_tolerance());
+  EXPECT_TRUE(c.same_structure) << notes;
+  EXPECT_TRUE(c.poses_within_tolerance) << notes;
+}
+
+TEST(Repair, WithoutRepairsTheParticipantGivesUp) {
+  const Inputs in = inputs(0);
+  TeachOptions opt;
+  opt.seed = 2;
+  opt.keyframes = false;
+  auto r = teach(in.scenario, in.plan, in.profile, opt);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->stats.outcome, "gave_up") << notes_of(r->stats);
+  EXPECT_FALSE(r->stats.gave_up.empty());
+  EXPECT_EQ(r->stats.repairs, 0);
+  EXPECT_EQ(r->stats.test_runs, 1);
+}
+
+}  // namespace ersa::op
