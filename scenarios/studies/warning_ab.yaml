@@ -13,9 +13,14 @@ participants: 200
 base_seed: 14
 population:
   assignment: quota
+  # Non-experts, who forget saves: the warning can only matter for them. Each profile is listed
+  # twice so that the quota's round-robin (typical, typical, novice, novice, ...) and the
+  # alternating conditions cross: each condition gets 50 typical and 50 novice participants (two
+  # entries of weight 1 each, not one of weight 2, which would alternate with the conditions).
   profiles:
-    # Non-experts, who forget saves: the warning can only matter for them.
     - {name: typical, weight: 1}
+    - {name: typical, weight: 1}
+    - {name: novice, weight: 1}
     - {name: novice, weight: 1}
 conditions:
   - name: warning_on
