@@ -1,6 +1,6 @@
 # Design experiment (issue 14): the programmer's restore-before-save warning on vs off, between
 # groups. Participant p is in conditions[(p - 1) % 2], so the groups alternate and get the same
-# profiles in the same order (quota assignment): 100 participants per group.
+# population (one profile, varied per participant): 100 participants per group.
 # summary.json "conditions" and "comparisons" (difference in mean PAC-U-style level on - off with
 # a 95 % bootstrap interval, permutation and Mann-Whitney p-values, and the power of a real study
 # with n = 7, 15, 30, 60 per group); the report shows them (docs/study.md "Design experiments").
@@ -12,16 +12,22 @@ scenario: ../dip_or_place.yaml
 participants: 200
 base_seed: 14
 population:
+  # Non-experts, who forget saves (the warning can only matter for them): one profile whose error
+  # rates and noticing are drawn per participant from its seed, so the alternating conditions get
+  # the same population (a quota over two profiles would alternate in step with the conditions and
+  # confound them; a profile may be listed once).
   assignment: quota
-  # Non-experts, who forget saves: the warning can only matter for them. Each profile is listed
-  # twice so that the quota's round-robin (typical, typical, novice, novice, ...) and the
-  # alternating conditions cross: each condition gets 50 typical and 50 novice participants (two
-  # entries of weight 1 each, not one of weight 2, which would alternate with the conditions).
   profiles:
-    - {name: typical, weight: 1}
-    - {name: typical, weight: 1}
-    - {name: novice, weight: 1}
-    - {name: novice, weight: 1}
+    - name: typical
+      weight: 1
+      vary:
+        errors.forgot_save: {uniform: [0.1, 0.6]}
+        errors.wrong_link: {uniform: [0.0, 0.2]}
+        errors.forgot_branch: {uniform: [0.0, 0.15]}
+        errors.botched_gesture: {uniform: [0.02, 0.12]}
+        recovery.notice_restore_warning: {uniform: [0.4, 1.0]}
+        recovery.notice_failed_run: {uniform: [0.5, 1.0]}
+        recovery.hint_after_failures: {choice: [2, 3]}
 conditions:
   - name: warning_on
     set: {system.programmer.warn_restore_before_save: "true"}
