@@ -743,7 +743,10 @@ class Session {
   // The test run after teaching: the run's feedback only (a run error warning and its message).
   // Returns the failure message, empty when the run did not fail.
   std::string final_test_run() {
-    if (!wait_for_object(30.0)) return {};
+    if (!wait_for_object(30.0)) {
+      stats_.notes.push_back("no object arrived for a test run (the arrival schedule is used up)");
+      return {};
+    }
     inbox_.clear();
     ++stats_.test_runs;
     press("RUN", "test run after teaching");
