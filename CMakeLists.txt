@@ -18,6 +18,7 @@ endif()
 option(ERSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ERSA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ERSA_BUILD_BENCH "Build the benchmark programs" ON)
+option(ERSA_FUZZ "Build only the readers of outside input and their libFuzzer targets (clang; the fuzz preset)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(ERSA_SANITIZE)
@@ -28,6 +29,15 @@ if(ERSA_SANITIZE)
   # liborocos-kdl (built without ASan, plain malloc/free) and ASan reports a bad free in KDL's
   # destructors. Keep Eigen's allocation ABI as in the libraries we link.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
+if(ERSA_FUZZ)
+  # libFuzzer's coverage in every reader library, ASan + UBSan everywhere (docs/reliability.md).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  set(ERSA_BUILD_TESTS OFF)
+  set(ERSA_BUILD_BENCH OFF)
 endif()
 
 include(cmake/Dependencies.cmake)
@@ -48,7 +58,11 @@ configure_file(cmake/ersa_source_dir.hpp.in ${CMAKE_BINARY_DIR}/generated/ersa_s
 # Dependencies point one way: headless -> study -> operator -> (world, render, perception)
 # -> robot -> ersa. Each directory owns its CMakeLists.txt; a missing one is skipped so that
 # parts can land one at a time.
-foreach(dir sim/ersa sim/data sim/config sim/robot sim/world sim/render sim/perception sim/cell sim/operator sim/train study study/batch headless)
+set(ERSA_DIRS sim/ersa sim/data sim/config sim/robot sim/world sim/render sim/perception sim/cell sim/operator sim/train study study/batch headless)
+if(ERSA_FUZZ)
+  set(ERSA_DIRS sim/ersa sim/data sim/config)  # the readers; tests/fuzz compiles the YAML ones itself
+endif()
+foreach(dir ${ERSA_DIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -63,6 +77,11 @@ if(ERSA_BUILD_TESTS)
       add_subdirectory(tests/${dir})
     endif()
   endforeach()
+endif()
+
+if(ERSA_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(ERSA_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

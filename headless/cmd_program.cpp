@@ -81,6 +81,7 @@ void add_program(CLI::App& root, Command& cmd) {
       j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer);
     }
     j.gestures_performed = r->gestures;
+    j.physics_faults = r->physics_faults;
     j.states = int(r->program.states().size());
     j.transitions = int(r->program.transitions().size());
     if (!write_file_atomic(o->out + "/teach.json", fields::JsonWriter::write(j).dump(2) + "\n")) {

@@ -122,6 +122,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     j.buttons = s.buttons;
     j.runs = s.runs;
     j.final_run_end = s.final_run_end;
+    j.physics_faults = r->physics_faults;
     j.keyframes = s.keyframes;
     j.wall_time_s = r->wall_time_s;
     j.notes = s.notes;

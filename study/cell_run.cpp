@@ -44,6 +44,7 @@ ersa::Expected<CellRunOutput> run_in_cell(const world::Scenario& scenario, const
   out.physics_steps = w->step_count();
   out.arrival_events = w->arrivals().events();
   out.final_state_hash = w->state_hash();
+  out.physics_faults = w->fault_report();
   if (keep_world) *keep_world = std::move(w);
   return out;
 }

@@ -12,6 +12,7 @@
 #include "study/task_checker.hpp"
 #include "world/arrivals.hpp"
 #include "world/cell_robot_port.hpp"
+#include "world/physics_faults.hpp"
 #include "world/scenario.hpp"
 
 namespace world {
@@ -54,6 +55,7 @@ struct CellRunOutput {
   std::int64_t physics_steps = 0;
   std::vector<world::ArrivalEvent> arrival_events;
   std::uint64_t final_state_hash = 0;
+  std::vector<world::PhysicsFaultEntry> physics_faults;  // one entry per kind that occurred
 };
 
 // Builds the World from the scenario and runs. Errors: the world could not be built.

@@ -24,6 +24,24 @@ void check_system(const SystemConfig& s, const YamlReader& r) {
     r.fail(r.mark_of("system.programmer.range_min_factor"), "system.programmer.range_min_factor", "must be below range_max_factor");
 }
 
+// The physics steps a run may need (issue 19): its time limit over the step. 1e8 steps take
+// about an hour of CPU time; a configuration asking for more is refused before anything runs.
+constexpr double kMaxRunSteps = 1e8;
+
+void check_steps(const RunConfiguration& c, const YamlReader& r) {
+  const double dt = c.scenario.physics.dt;
+  auto check = [&](double limit, const char* field) {
+    const double steps = limit / dt;
+    if (!(steps <= kMaxRunSteps))
+      r.fail(r.mark_of(field), field,
+             ersa::fields::format_plain(limit) + " s at physics.dt = " + ersa::fields::format_plain(dt) + " s needs " +
+                 ersa::fields::format_plain(steps) + " physics steps, beyond the limit of " + ersa::fields::format_plain(kMaxRunSteps) +
+                 " steps a run may need (lower the time limit or raise physics.dt)");
+  };
+  check(c.system.run.time_limit, "system.run.time_limit");
+  check(c.system.programmer.run.time_limit, "system.programmer.run.time_limit");
+}
+
 void apply_override(RunConfiguration& c, const std::string& o) {
   const auto eq = o.find('=');
   if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + o + ": expected KEY=VALUE");
@@ -49,6 +67,7 @@ RunConfiguration load(const std::string& text, const std::string& file, const st
   for (const auto& o : overrides) apply_override(c, o);
   world::check_scenario_or_throw(r, c.scenario);
   check_system(c.system, r);
+  check_steps(c, r);
   return c;
 }
 
@@ -84,6 +103,7 @@ ersa::Expected<bool> apply_overrides(RunConfiguration& c, const std::vector<std:
     YamlReader r("--set");
     if (const std::string p = world::check_scenario(c.scenario); !p.empty()) throw ConfigError("--set: " + p);
     check_system(c.system, r);
+    check_steps(c, r);
     return true;
   } catch (const ConfigError& e) {
     return ersa::make_error(e.what());

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <set>
 
+#include "ersa/fields_json.hpp"
+
 namespace study {
 namespace {
 // Numbers rounded to a fixed resolution so the file is stable and readable.
@@ -41,6 +43,12 @@ nlohmann::json result_to_json(const CellRunOutput& out, const ResultMeta& meta, 
   if (out.run.end == ersa::RunEnd::MoveFailed) {
     j["move_outcome"] = std::string(ersa::to_string(out.last_move));
     j["move_message"] = out.last_move_message;
+  }
+  // Physics faults (docs/physics.md#physics-faults): one entry per kind, [] when none.
+  {
+    json faults = json::array();
+    for (const auto& f : out.physics_faults) faults.push_back(json::parse(ersa::fields::JsonWriter::write(f).dump()));
+    j["physics_faults"] = faults;
   }
   j["scenario"] = meta.scenario_file;
   j["program"] = meta.program_file;

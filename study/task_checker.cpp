@@ -23,6 +23,7 @@ std::string_view to_string(Outcome o) {
     case Outcome::Timeout: return "timeout";
     case Outcome::OnFloor: return "on_floor";
     case Outcome::NoFreeCross: return "no_free_cross";
+    case Outcome::PhysicsFault: return "physics_fault";
   }
   return "?";
 }
@@ -180,6 +181,7 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
   switch (end) {
     case ersa::RunEnd::ProgramError: run_failure = Outcome::ProgramError; break;
     case ersa::RunEnd::TimeLimit: case ersa::RunEnd::StepLimit: run_failure = Outcome::Timeout; break;
+    case ersa::RunEnd::PhysicsFault: run_failure = Outcome::PhysicsFault; break;
     case ersa::RunEnd::MoveFailed:
       run_failure = move == ersa::MoveOutcome::Collision     ? Outcome::Collision
                     : move == ersa::MoveOutcome::Unreachable ? Outcome::Unreachable

@@ -38,6 +38,7 @@ enum class Outcome {
   Timeout,       // unfinished when the run ended on a move timeout or the time limit
   OnFloor,       // ended on the floor, off the table (put down past the edge, knocked or dropped off)
   NoFreeCross,   // place object with every cross occupied when it was released (or at the end): not counted
+  PhysicsFault,  // unfinished when the run ended on a physics fault (docs/physics.md#physics-faults)
 };
 std::string_view to_string(Outcome o);
 

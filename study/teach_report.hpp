@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ersa/fields.hpp"
+#include "world/physics_faults.hpp"
 
 namespace study {
 
@@ -29,6 +30,7 @@ struct TeachReport {
   int commands_applied = 0, gestures_performed = 0, buttons = 0, runs = 0, keyframes = 0;
   std::optional<int> states, transitions;
   std::string final_run_end;
+  std::vector<world::PhysicsFaultEntry> physics_faults;  // of the whole session's world
   double wall_time_s = 0;
   std::vector<std::string> notes;
   nlohmann::json gestures;   // the gesture audit (session_audit.hpp), when annotated
@@ -56,6 +58,7 @@ struct TeachReport {
     v("states", states, {.min = 0, .doc = "states of the taught program"});
     v("transitions", transitions, {.min = 0, .doc = "transitions of the taught program"});
     v("final_run_end", final_run_end, {.doc = "how the test run after teaching ended"});
+    v("physics_faults", physics_faults, {.doc = "physics faults of the session's world, one entry per kind (docs/physics.md#physics-faults)"});
     v("wall_time_s", wall_time_s, {.unit = "s", .min = 0, .doc = "wall-clock time of the session"});
     v("notes", notes, {.doc = "what happened, in words"});
     v("gestures", gestures, {.doc = "gesture audit: intended vs recognized (docs/operator.md)"});

@@ -24,6 +24,7 @@ std::string_view to_string(RunEnd e) {
     case RunEnd::TimeLimit: return "time_limit";
     case RunEnd::ProgramError: return "program_error";
     case RunEnd::MoveFailed: return "move_failed";
+    case RunEnd::PhysicsFault: return "physics_fault";
   }
   return "?";
 }
@@ -152,6 +153,11 @@ RunResult run(const Program& program, ExecutionState& state, RobotPort& robot, P
   double wait_since = t_start;
   int steps = 0;
   for (;;) {
+    if (std::string fault = robot.fault(); !fault.empty()) {
+      result.end = RunEnd::PhysicsFault;
+      result.message = std::move(fault);
+      return result;
+    }
     if (!program.valid_state(state.state)) {
       result.end = RunEnd::ProgramError;
       result.message = "current state #" + std::to_string(state.state) + " does not exist";
@@ -198,6 +204,11 @@ RunResult run(const Program& program, ExecutionState& state, RobotPort& robot, P
     rec->step = steps++;
     result.trace.push_back(*rec);
     if (on_step) on_step(*rec);
+    if (std::string fault = robot.fault(); !fault.empty()) {
+      result.end = RunEnd::PhysicsFault;
+      result.message = program.describe_transition(rec->transition) + ": " + fault;
+      return result;
+    }
     if (rec->moved && rec->outcome != MoveOutcome::Reached) {
       result.end = RunEnd::MoveFailed;
       result.message = program.describe_transition(rec->transition) + ": move " + std::string(to_string(rec->outcome));

@@ -39,7 +39,7 @@ std::optional<int> match_input(const BranchInput& sigma, const PerceptionResult&
 Eigen::Isometry3d fold_object_yaw(const Eigen::Isometry3d& X_world_object, double symmetry_angle,
                                   double reference_yaw);
 
-enum class RunEnd { Final, Idle, Stuck, StepLimit, TimeLimit, ProgramError, MoveFailed };
+enum class RunEnd { Final, Idle, Stuck, StepLimit, TimeLimit, ProgramError, MoveFailed, PhysicsFault };
 std::string_view to_string(RunEnd e);
 
 struct RunOptions {

@@ -13,7 +13,7 @@ static std::string type_name(const nlohmann::json& j) { return j.type_name(); }
 
 void only_keys(const nlohmann::json& j, const std::string& path, std::initializer_list<const char*> allowed) {
   for (auto it = j.begin(); it != j.end(); ++it) {
-    bool ok = it.key() == "comment";
+    bool ok = false;
     for (const char* a : allowed) ok = ok || it.key() == a;
     if (!ok) {
       std::string list;
@@ -47,10 +47,16 @@ double number(const nlohmann::json& j, const std::string& path) {
 }
 
 int integer(const nlohmann::json& j, const std::string& path) {
+  // As JSON Schema's "integer": 2 and 2.0 are the same number (the schema and the reader agree).
+  if (j.is_number_float()) {
+    const double d = j.get<double>();
+    if (!(d == std::floor(d)) || std::abs(d) > 1e9) fail(path, "expected an integer, got " + (std::isfinite(d) ? std::to_string(d) : std::string("a non-finite number")));
+    return static_cast<int>(d);
+  }
   if (!j.is_number_integer()) fail(path, "expected an integer, got " + type_name(j));
-  const auto v = j.get<long long>();
-  if (v < -1000000000LL || v > 1000000000LL) fail(path, "integer out of range");
-  return static_cast<int>(v);
+  if (j.is_number_unsigned() ? j.get<std::uint64_t>() > 1000000000ULL : (j.get<std::int64_t>() < -1000000000LL || j.get<std::int64_t>() > 1000000000LL))
+    fail(path, "integer " + j.dump() + " out of range (|n| <= 1e9)");
+  return static_cast<int>(j.get<std::int64_t>());
 }
 
 std::string string(const nlohmann::json& j, const std::string& path) {
@@ -83,6 +89,27 @@ nlohmann::ordered_json to_json(const Eigen::Quaterniond& q) {
   j["y"] = q.y();
   j["z"] = q.z();
   return j;
+}
+
+std::size_t json_depth_exceeded(std::string_view text, int limit) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') {
+      if (++depth > limit) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::string_view::npos;
 }
 
 std::string line_column(const std::string& text, std::size_t byte_offset) {

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace ersa::json_fields {
 
@@ -16,7 +17,7 @@ struct JsonFieldError : std::runtime_error {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what);
 
-// Rejects keys other than `allowed` (a "comment" key is always allowed).
+// Rejects keys other than `allowed` (list "comment" where the format allows one).
 void only_keys(const nlohmann::json& j, const std::string& path, std::initializer_list<const char*> allowed);
 
 const nlohmann::json& member(const nlohmann::json& j, const std::string& path, const char* key);
@@ -31,6 +32,13 @@ Eigen::Quaterniond quaternion(const nlohmann::json& j, const std::string& path);
 
 nlohmann::ordered_json to_json(const Eigen::Vector3d& v);
 nlohmann::ordered_json to_json(const Eigen::Quaterniond& q);
+
+// Limits of every JSON reader of outside input (docs/formats/): nesting deeper than this is
+// refused before parsing, so nothing recursive (copies, destruction, dumps) can overflow the stack.
+inline constexpr int kMaxJsonDepth = 64;
+// The first byte offset at which `text` nests arrays/objects deeper than `limit` (strings
+// skipped), or npos. Linear, no allocation.
+std::size_t json_depth_exceeded(std::string_view text, int limit = kMaxJsonDepth);
 
 // "line L, column C" of a byte offset in text (for parse errors).
 std::string line_column(const std::string& text, std::size_t byte_offset);

@@ -2,6 +2,7 @@
 // cell; a real robot driver could implement them too.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "ersa/detection.hpp"
@@ -21,6 +22,9 @@ class RobotPort {
   virtual MoveOutcome move_to(const Pose& target) = 0;
   virtual double now() const = 0;                // s
   virtual void wait(double seconds) = 0;         // let time pass (objects may arrive)
+  // Non-empty when the robot (or its simulation) cannot go on: a physics fault in the cell, an
+  // emergency stop on a real robot. The run then ends as physics_fault with this message.
+  virtual std::string fault() const { return {}; }
 };
 
 class PerceptionPort {

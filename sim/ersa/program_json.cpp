@@ -16,6 +16,18 @@ namespace jf = json_fields;
 
 namespace {
 
+// `comment` is allowed where the schema allows it (program, state, input, condition,
+// transition) and must be a string there; everywhere else it is an unknown key.
+void comment(const json& j, const std::string& path) {
+  if (auto it = j.find("comment"); it != j.end() && !it->is_string())
+    jf::fail(path + "/comment", "comment must be a string, got " + std::string(it->type_name()));
+}
+
+void limit(const json& list, const std::string& path, int max, const char* what) {
+  if (list.size() > std::size_t(max))
+    jf::fail(path, std::to_string(list.size()) + " " + what + " exceed the limit of " + std::to_string(max));
+}
+
 Pose read_pose(const json& j, const std::string& path) {
   jf::object(j, path);
   jf::only_keys(j, path, {"position", "orientation", "tool"});
@@ -69,6 +81,9 @@ Update read_update(const json& j, const std::string& path) {
   if (u.kind == UpdateKind::Save || u.kind == UpdateKind::Restore) {
     jf::only_keys(j, path, {"kind", "variable"});
     u.variable = jf::integer(jf::member(j, path, "variable"), path + "/variable");
+    if (u.variable < 1 || u.variable > kMaxProgramVariables)
+      jf::fail(path + "/variable", "pose variable " + std::to_string(u.variable) + " outside 1.." + std::to_string(kMaxProgramVariables) +
+                                       " (variables are numbered from 1; the limit is " + std::to_string(kMaxProgramVariables) + ")");
   } else {
     jf::only_keys(j, path, {"kind", "pose"});
     u.p_bar = read_pose(jf::member(j, path, "pose"), path + "/pose");
@@ -78,8 +93,9 @@ Update read_update(const json& j, const std::string& path) {
 
 Program read_program(const json& root) {
   jf::object(root, "");
-  jf::only_keys(root, "", {"format", "version", "name", "description", "variables", "initial_state", "states",
+  jf::only_keys(root, "", {"comment", "format", "version", "name", "description", "variables", "initial_state", "states",
                            "inputs", "transitions"});
+  comment(root, "");
   const std::string format = jf::string(jf::member(root, "", "format"), "/format");
   if (format != "ersa-program") jf::fail("/format", "expected \"ersa-program\", got \"" + format + "\"");
   const int version = jf::integer(jf::member(root, "", "version"), "/version");
@@ -91,13 +107,17 @@ Program read_program(const json& root) {
   if (root.contains("description")) spec.description = jf::string(root["description"], "/description");
   spec.variables = jf::integer(jf::member(root, "", "variables"), "/variables");
   if (spec.variables < 0) jf::fail("/variables", "must be >= 0");
+  if (spec.variables > kMaxProgramVariables)
+    jf::fail("/variables", std::to_string(spec.variables) + " pose variables exceed the limit of " + std::to_string(kMaxProgramVariables));
 
   std::map<std::string, StateId> state_index;
   const json& states = jf::array(jf::member(root, "", "states"), "/states");
+  limit(states, "/states", kMaxProgramStates, "states");
   for (std::size_t i = 0; i < states.size(); ++i) {
     const std::string path = "/states/" + std::to_string(i);
     jf::object(states[i], path);
-    jf::only_keys(states[i], path, {"name", "taught_position"});
+    jf::only_keys(states[i], path, {"comment", "name", "taught_position"});
+    comment(states[i], path);
     State s;
     s.name = jf::string(jf::member(states[i], path, "name"), path + "/name");
     if (s.name.empty()) jf::fail(path + "/name", "state name must not be empty");
@@ -111,10 +131,12 @@ Program read_program(const json& root) {
   std::map<std::string, int> input_index;
   if (root.contains("inputs")) {
     const json& inputs = jf::array(root["inputs"], "/inputs");
+    limit(inputs, "/inputs", kMaxProgramInputs, "inputs");
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       const std::string path = "/inputs/" + std::to_string(i);
       jf::object(inputs[i], path);
-      jf::only_keys(inputs[i], path, {"name", "conditions"});
+      jf::only_keys(inputs[i], path, {"comment", "name", "conditions"});
+      comment(inputs[i], path);
       BranchInput sigma;
       sigma.name = jf::string(jf::member(inputs[i], path, "name"), path + "/name");
       if (sigma.name.empty() || sigma.name == "epsilon" || sigma.name == "s0")
@@ -122,12 +144,15 @@ Program read_program(const json& root) {
       if (input_index.count(sigma.name)) jf::fail(path + "/name", "duplicate input name \"" + sigma.name + "\"");
       const json& conds = jf::array(jf::member(inputs[i], path, "conditions"), path + "/conditions");
       if (conds.empty()) jf::fail(path + "/conditions", "an input needs at least one (object class, region) pair");
+      limit(conds, path + "/conditions", kMaxInputConditions, "conditions");
       for (std::size_t c = 0; c < conds.size(); ++c) {
         const std::string cpath = path + "/conditions/" + std::to_string(c);
         jf::object(conds[c], cpath);
-        jf::only_keys(conds[c], cpath, {"object_class", "region", "reference_yaw"});
+        jf::only_keys(conds[c], cpath, {"comment", "object_class", "region", "reference_yaw"});
+        comment(conds[c], cpath);
         ObjectCondition oc;
         oc.object_class = jf::string(jf::member(conds[c], cpath, "object_class"), cpath + "/object_class");
+        if (oc.object_class.empty()) jf::fail(cpath + "/object_class", "object class must not be empty");
         oc.region = read_region(jf::member(conds[c], cpath, "region"), cpath + "/region");
         if (conds[c].contains("reference_yaw")) oc.reference_yaw = jf::number(conds[c]["reference_yaw"], cpath + "/reference_yaw");
         sigma.conditions.push_back(std::move(oc));
@@ -138,14 +163,17 @@ Program read_program(const json& root) {
   }
 
   const std::string init = jf::string(jf::member(root, "", "initial_state"), "/initial_state");
+  if (init.empty()) jf::fail("/initial_state", "must not be empty");
   auto init_it = state_index.find(init);
   spec.initial_state = init_it == state_index.end() ? -1 : init_it->second;
 
   const json& transitions = jf::array(jf::member(root, "", "transitions"), "/transitions");
+  limit(transitions, "/transitions", kMaxProgramTransitions, "transitions");
   for (std::size_t i = 0; i < transitions.size(); ++i) {
     const std::string path = "/transitions/" + std::to_string(i);
     const json& tj = jf::object(transitions[i], path);
-    jf::only_keys(tj, path, {"from", "to", "input", "update"});
+    jf::only_keys(tj, path, {"comment", "from", "to", "input", "update"});
+    comment(tj, path);
     Transition t;
     t.from_ref = jf::string(jf::member(tj, path, "from"), path + "/from");
     t.to_ref = jf::string(jf::member(tj, path, "to"), path + "/to");
@@ -177,6 +205,12 @@ std::string state_ref(const Program& p, StateId q, const std::string& ref) {
 }  // namespace
 
 Expected<Program> parse_program_json(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxProgramBytes)
+    return make_error(source + ": " + std::to_string(text.size()) + " bytes exceed the limit of " + std::to_string(kMaxProgramBytes) +
+                      " bytes of a program file");
+  if (auto at = jf::json_depth_exceeded(text); at != std::string::npos)
+    return make_error(source + ": arrays/objects nested deeper than " + std::to_string(jf::kMaxJsonDepth) + " levels at " +
+                      jf::line_column(text, at + 1) + " (the limit of a program file)");
   json root;
   try {
     root = json::parse(text);
@@ -188,6 +222,8 @@ Expected<Program> parse_program_json(const std::string& text, const std::string&
   try {
     return read_program(root);
   } catch (const jf::JsonFieldError& e) {
+    return make_error(source + ": " + e.what());
+  } catch (const json::exception& e) {  // a type nlohmann refuses to convert (should not happen)
     return make_error(source + ": " + e.what());
   }
 }

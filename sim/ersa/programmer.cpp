@@ -629,7 +629,7 @@ void Programmer::run_command(Ctx& c) {
         {{"end", std::string(to_string(r.end))}, {"message", r.message}, {"steps", steps},
          {"state", state_name(current_)}, {"was", state_name(from)}});
   if (r.end == RunEnd::ProgramError || r.end == RunEnd::MoveFailed || r.end == RunEnd::StepLimit ||
-      r.end == RunEnd::TimeLimit)
+      r.end == RunEnd::TimeLimit || r.end == RunEnd::PhysicsFault)
     c.warn(feedback::kRunError, r.message, {{"end", std::string(to_string(r.end))}});
   c.result.run = std::move(r);
 }

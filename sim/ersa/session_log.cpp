@@ -7,6 +7,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "ersa/json_fields.hpp"
+
 namespace ersa::session {
 
 namespace {
@@ -38,6 +40,19 @@ double number_value(const json& v, const std::string& where) {
 double number_field(const json& j, const char* type, const char* key) {
   return number_value(field(j, type, key), std::string(type) + ": field \"" + key + "\"");
 }
+
+// A record's time: finite and within kMaxTime of 0, so that a replay steps a bounded number of times.
+double time_field(const json& j, const char* type, const char* key) {
+  const double t = number_field(j, type, key);
+  if (std::abs(t) > kMaxTime) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%g", t);
+    fail(std::string(type) + ": field \"" + key + "\" is " + buf + " s, beyond the limit of " + std::to_string(int(kMaxTime)) + " s");
+  }
+  return t;
+}
+
+
 
 std::string string_field(const json& j, const char* type, const char* key, bool allow_empty = false) {
   const json& v = field(j, type, key);
@@ -73,13 +88,15 @@ Header parse_header(const json& j) {
   if (format != kFormatName) fail("header: format is \"" + format + "\", expected \"ersa-session\"");
   const json& v = field(j, "header", "version");
   if (!v.is_number_integer()) fail("header: field \"version\" must be an integer");
+  // Compared as written (a 64-bit value), never narrowed first: 4294967297 is not version 1.
+  const bool known = v.is_number_unsigned() ? v.get<std::uint64_t>() >= 1 && v.get<std::uint64_t>() <= std::uint64_t(kFormatVersion)
+                                            : v.get<std::int64_t>() >= 1 && v.get<std::int64_t>() <= kFormatVersion;
+  if (!known) fail("header: unsupported version " + v.dump() + " (this reader knows 1)");
   h.version = v.get<int>();
-  if (h.version < 1 || h.version > kFormatVersion) {
-    fail("header: unsupported version " + std::to_string(h.version) + " (this reader knows 1)");
-  }
   h.robot = string_field(j, "header", "robot");
   h.rate_hz = number_field(j, "header", "rate_hz");
-  if (h.rate_hz <= 0) fail("header: field \"rate_hz\" must be positive");
+  if (h.rate_hz <= 0 || h.rate_hz > kMaxRateHz)
+    fail("header: field \"rate_hz\" must lie in (0, " + std::to_string(int(kMaxRateHz)) + "] Hz");
   h.scenario = string_field(j, "header", "scenario", /*allow_empty=*/true);
   const json& seed = field(j, "header", "seed");
   if (!seed.is_number_integer() || (seed.is_number_integer() && !seed.is_number_unsigned() && seed.get<std::int64_t>() < 0)) {
@@ -93,7 +110,7 @@ Header parse_header(const json& j) {
 
 Sample parse_sample(const json& j) {
   Sample s;
-  s.t = number_field(j, "sample", "t");
+  s.t = time_field(j, "sample", "t");
   const json& q = field(j, "sample", "q");
   if (!q.is_array()) fail("sample: field \"q\" must be an array of 7 numbers");
   if (q.size() != kJointCount) {
@@ -115,7 +132,7 @@ Sample parse_sample(const json& j) {
 
 ButtonPress parse_button(const json& j) {
   ButtonPress b;
-  b.t = number_field(j, "button", "t");
+  b.t = time_field(j, "button", "t");
   b.button = string_field(j, "button", "button");
   if (!is_button_name(b.button)) fail("button: \"" + b.button + "\" is not an upper-case button name");
   return b;
@@ -123,7 +140,7 @@ ButtonPress parse_button(const json& j) {
 
 Event parse_event(const json& j) {
   Event e;
-  e.t = number_field(j, "event", "t");
+  e.t = time_field(j, "event", "t");
   e.kind = string_field(j, "event", "kind");
   e.data = extra_fields(j, {"type", "t", "kind"});
   return e;
@@ -131,8 +148,8 @@ Event parse_event(const json& j) {
 
 Annotation parse_annotation(const json& j) {
   Annotation a;
-  a.t_start = number_field(j, "annotation", "t_start");
-  a.t_end = number_field(j, "annotation", "t_end");
+  a.t_start = time_field(j, "annotation", "t_start");
+  a.t_end = time_field(j, "annotation", "t_end");
   if (a.t_end < a.t_start) fail("annotation: t_end is before t_start");
   a.intent = string_field(j, "annotation", "intent");
   a.data = extra_fields(j, {"type", "t_start", "t_end", "intent"});
@@ -185,6 +202,8 @@ Expected<Header> SessionReader::read_header() {
   std::string line;
   bool complete = true;
   if (!get_line(line, complete)) return error_at(1, "empty file: expected a header line");
+  if (json_fields::json_depth_exceeded(line, kMaxNesting) != std::string_view::npos)
+    return error_at(line_, "arrays/objects nested deeper than " + std::to_string(kMaxNesting) + " levels (the limit of a session line)");
   json j = json::parse(line, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) {
     return error_at(line_, complete ? "header line is not valid JSON" : "truncated line (the file ends inside the header)");
@@ -209,9 +228,13 @@ Expected<std::optional<Record>> SessionReader::next() {
     if (!complete) return std::optional<Record>{};  // a final line without content
     return error_at(line_, "empty line");
   }
+  if (json_fields::json_depth_exceeded(line, kMaxNesting) != std::string_view::npos)
+    return error_at(line_, "arrays/objects nested deeper than " + std::to_string(kMaxNesting) + " levels (the limit of a session line)");
   json j;
   try {
     j = json::parse(line);
+  } catch (const json::out_of_range& e) {  // e.g. 1e400: a number too large for a double
+    return error_at(line_, std::string("number out of range (") + e.what() + ")");
   } catch (const json::parse_error& e) {
     if (!complete) {
       if (options_.tolerate_truncated_last_line) {

@@ -24,6 +24,11 @@ namespace ersa::session {
 inline constexpr std::string_view kFormatName = "ersa-session";
 inline constexpr int kFormatVersion = 1;
 inline constexpr int kJointCount = 7;
+// Limits of the reader (docs/formats/session.md#limits): a line nested deeper, a time farther from
+// 0 or a rate above these is refused with the line number.
+inline constexpr int kMaxNesting = 64;           // arrays/objects in one line (kept extra fields)
+inline constexpr double kMaxTime = 100000.0;     // s: |t| of every record (a replay steps to it)
+inline constexpr double kMaxRateHz = 1000000.0;  // header rate_hz
 
 struct Header {
   int version = kFormatVersion;

@@ -1,6 +1,7 @@
 #include "ersa/validator.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <deque>
 
 namespace ersa {
@@ -52,29 +53,47 @@ std::vector<bool> reachable_states(const Program& p) {
 std::vector<std::vector<bool>> variables_saved_on_entry(const Program& p) {
   const std::size_t n = static_cast<std::size_t>(std::max(0, p.variables()));
   const std::size_t Q = p.states().size();
+  const std::size_t W = (n + 63) / 64;  // 64 variables per word
+  std::vector<std::vector<bool>> result(Q, std::vector<bool>(n, true));
+  if (!p.valid_state(p.initial_state())) return result;
+  const std::vector<bool> reach = reachable_states(p);
   // Top (all saved) everywhere, bottom (nothing saved) at the initial state; iterate to the
   // greatest fixed point: IN[q] = AND over incoming edges of (IN[from] OR saved-by-edge).
-  std::vector<std::vector<bool>> in(Q, std::vector<bool>(n, true));
-  if (!p.valid_state(p.initial_state())) return in;
-  const std::vector<bool> reach = reachable_states(p);
-  in[p.initial_state()].assign(n, false);
+  // Bit sets and per-state incoming lists: a pass costs O(transitions * n / 64), not
+  // O(states * transitions * n) (issue 19: a program may not make the validator run for minutes).
+  const std::uint64_t all = ~std::uint64_t(0);
+  std::vector<std::uint64_t> in(Q * W, all);
+  auto row = [&](std::size_t q) { return in.data() + q * W; };
+  std::fill(row(std::size_t(p.initial_state())), row(std::size_t(p.initial_state())) + W, 0);
+  std::vector<std::vector<TransitionId>> incoming(Q);
+  const auto& ts = p.transitions();
+  for (TransitionId id = 0; id < static_cast<TransitionId>(ts.size()); ++id)
+    if (well_formed(p, ts[id]) && reach[ts[id].from]) incoming[std::size_t(ts[id].to)].push_back(id);
+  std::vector<std::uint64_t> meet(W);
   bool changed = true;
   while (changed) {
     changed = false;
     for (StateId q = 0; q < static_cast<StateId>(Q); ++q) {
       if (!reach[q]) continue;
-      std::vector<bool> meet(n, q != p.initial_state());  // the initial state is also entered from outside
-      for (const Transition& t : p.transitions()) {
-        if (!well_formed(p, t) || t.to != q || !reach[t.from]) continue;
-        for (std::size_t k = 0; k < n; ++k) {
-          bool out = in[t.from][k] || (t.update.kind == UpdateKind::Save && t.update.variable == static_cast<int>(k) + 1);
-          meet[k] = meet[k] && out;
+      std::fill(meet.begin(), meet.end(), q != p.initial_state() ? all : 0);  // the initial state is also entered from outside
+      for (TransitionId id : incoming[std::size_t(q)]) {
+        const Transition& t = ts[id];
+        const std::uint64_t* from = row(std::size_t(t.from));
+        for (std::size_t w = 0; w < W; ++w) {
+          std::uint64_t out = from[w];
+          if (t.update.kind == UpdateKind::Save && t.update.variable >= 1 && std::size_t(t.update.variable) <= n &&
+              std::size_t(t.update.variable - 1) / 64 == w)
+            out |= std::uint64_t(1) << (std::size_t(t.update.variable - 1) % 64);
+          meet[w] &= out;
         }
       }
-      if (meet != in[q]) in[q] = meet, changed = true;
+      std::uint64_t* cur = row(std::size_t(q));
+      if (!std::equal(meet.begin(), meet.end(), cur)) std::copy(meet.begin(), meet.end(), cur), changed = true;
     }
   }
-  return in;
+  for (std::size_t q = 0; q < Q; ++q)
+    for (std::size_t k = 0; k < n; ++k) result[q][k] = (row(q)[k / 64] >> (k % 64)) & 1;
+  return result;
 }
 
 std::vector<Diagnostic> validate(const Program& p) {

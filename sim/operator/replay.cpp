@@ -51,6 +51,7 @@ Expected<ReplayResult> replay_session(const session::SessionLog& log, const worl
   out.feedback = session.feedback();
   for (const auto& g : session.gestures()) out.gestures += g.verdict == SegmentVerdict::Gesture;
   out.sim_time_s = world.time();
+  out.physics_faults = world.fault_report();
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "ersa/programmer.hpp"
 #include "ersa/session_log.hpp"
 #include "operator/session_settings.hpp"
+#include "world/physics_faults.hpp"
 #include "world/scenario.hpp"
 
 namespace ersa::op {
@@ -20,6 +21,7 @@ struct ReplayResult {
   std::vector<FeedbackEvent> feedback;
   int samples = 0, buttons = 0, gestures = 0;
   double sim_time_s = 0;
+  std::vector<world::PhysicsFaultEntry> physics_faults;  // of the replay's world
 };
 
 Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario,

@@ -149,6 +149,7 @@ class Session {
     r.program = session_->programmer().program();
     r.feedback = session_->feedback();
     r.stats = stats_;
+    r.physics_faults = world_->fault_report();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;
   }

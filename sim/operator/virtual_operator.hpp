@@ -16,6 +16,7 @@
 #include "operator/program_compare.hpp"
 #include "operator/profile.hpp"
 #include "operator/session_settings.hpp"
+#include "world/physics_faults.hpp"
 #include "world/scenario.hpp"
 
 namespace ersa::op {
@@ -47,6 +48,7 @@ struct TeachResult {
   std::vector<FeedbackEvent> feedback;
   TeachStats stats;
   double wall_time_s = 0;
+  std::vector<world::PhysicsFaultEntry> physics_faults;  // of the session's world
 };
 
 Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,

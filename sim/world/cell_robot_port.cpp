@@ -26,10 +26,17 @@ double CellRobotPort::now() const { return world_.time(); }
 
 void CellRobotPort::wait(double seconds) {
   const auto n = static_cast<long>(std::llround(seconds / world_.dt()));
-  for (long i = 0; i < n; ++i) {
+  for (long i = 0; i < n && !world_.faulted(); ++i) {
     world_.step();
     if (observer_) observer_(world_);
   }
+}
+
+std::string CellRobotPort::fault() const {
+  if (!world_.faulted()) return {};
+  for (auto k : {PhysicsFaultKind::NonFinite, PhysicsFaultKind::Energy})
+    if (world_.faults()[k].count > 0) return "physics fault: " + world_.describe_fault(k);
+  return "physics fault";
 }
 
 MoveResult CellRobotPort::segment_linear(const Eigen::Isometry3d& X) {

@@ -64,6 +64,8 @@ class CellRobotPort : public ersa::RobotPort {
   ersa::MoveOutcome move_to(const ersa::Pose& target) override;
   double now() const override;
   void wait(double seconds) override;  // the world steps on (arrivals happen), the arm holds
+  // The world's fatal physics fault, in words (empty while there is none).
+  std::string fault() const override;
 
   // Called after every physics step the port makes (the task checker, frame capture).
   void set_step_observer(std::function<void(const World&)> observer);

@@ -170,7 +170,7 @@ struct ObjectClassConfig {
     // A class may give only its shape: size and symmetry default by shape.
     v.hook([this] { apply_shape_defaults(); });
     v("size", size, {.unit = "m", .min = 0, .min_open = true, .max = 0.085, .doc = "box: [x, y, z]; cylinder: [diameter, height] (within the gripper stroke)"});
-    v("mass", mass, {.unit = "kg", .min = 0, .min_open = true, .doc = "mass"});
+    v("mass", mass, {.unit = "kg", .min = 0.001, .max = 5, .doc = "mass (the 2F-85's payload is 5 kg; lighter than 1 g the solver's mass ratio to the arm breaks down)"});
     v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
     v("friction", friction, {.min = 0, .doc = "Coulomb friction"});
     v("symmetry", symmetry, {.doc = "yaw symmetry (for object-relative moves)"});
@@ -255,6 +255,11 @@ struct PhysicsConfig {
   double quiet_joint_speed = 1e-3;
   double quiet_object_speed = 1e-3;    // m/s (and rad/s for the spin)
   double quiet_time = 0.1;             // s
+  // Physics faults (issue 19, docs/physics.md#physics-faults): beyond these the state is garbage.
+  double fault_penetration = 0.01;     // m: two bodies overlapping deeper than this
+  double fault_energy = 50.0;          // J/kg: an object's kinetic energy per kg (50 J/kg = 10 m/s)
+  double fault_joint_speed = 20.0;     // rad/s: an arm joint faster than this (the LWR IV does < 2)
+  double fault_escape_distance = 10.0; // m from the robot base, or below the floor
   bool operator==(const PhysicsConfig&) const = default;
   template <class V>
   void describe(V& v) {
@@ -276,6 +281,10 @@ struct PhysicsConfig {
     v("quiet_joint_speed", quiet_joint_speed, {.min = 0, .doc = "quiet: every joint slower than this (rad/s or m/s)"});
     v("quiet_object_speed", quiet_object_speed, {.unit = "m/s", .min = 0, .doc = "quiet: every object slower than this (without sleeping)"});
     v("quiet_time", quiet_time, {.unit = "s", .min = 0, .doc = "quiet for this long before steps are skipped"});
+    v("fault_penetration", fault_penetration, {.unit = "m", .min = 0.001, .max = 1, .doc = "physics fault: two bodies overlapping deeper than this (counted; docs/physics.md#physics-faults)"});
+    v("fault_energy", fault_energy, {.unit = "J/kg", .min = 1, .max = 1e6, .doc = "physics fault (fatal): an object's kinetic energy per kg above this (50 J/kg = 10 m/s)"});
+    v("fault_joint_speed", fault_joint_speed, {.unit = "rad/s", .min = 1, .max = 1e4, .doc = "physics fault (fatal): an arm joint faster than this"});
+    v("fault_escape_distance", fault_escape_distance, {.unit = "m", .min = 1, .max = 1000, .doc = "physics fault: an object farther than this from the robot base, or below the floor (counted)"});
   }
 };
 

@@ -80,6 +80,24 @@ std::optional<Problem> find_problem(const Scenario& s) {
     if (!b.inside(table)) return Problem{f, "cross " + std::to_string(i) + " lies off the table"};
     if (b.overlaps(rect)) return Problem{f, "cross " + std::to_string(i) + " overlaps the arrival rectangle"};
     if (b.overlaps(cont)) return Problem{f, "cross " + std::to_string(i) + " overlaps the container"};
+    // Objects start on occupied crosses: two crosses closer than a cross would spawn two objects
+    // inside each other (Bullet ejects them, issue 19).
+    for (std::size_t j = 0; j < i; ++j)
+      if (b.overlaps(box_around(x.positions[j], 0.5 * x.size, 0.5 * x.size)))
+        return Problem{f, "cross " + std::to_string(i) + " overlaps cross " + std::to_string(j) + " (objects on them would start inside each other)"};
+  }
+  // An object on an occupied cross must fit on it without touching its neighbours' objects.
+  if (const auto* k = s.find_class(x.occupied_class); k && !x.occupied.empty()) {
+    const double rad = k->footprint_radius();
+    for (std::size_t i = 0; i < x.occupied.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        const int a = x.occupied[i], b = x.occupied[j];
+        if (a < 0 || b < 0 || a >= int(x.positions.size()) || b >= int(x.positions.size())) continue;
+        const double d = std::hypot(x.positions[a][0] - x.positions[b][0], x.positions[a][1] - x.positions[b][1]);
+        if (d < 2 * rad)
+          return Problem{"crosses.occupied[" + std::to_string(i) + "]", "the objects on crosses " + std::to_string(b) + " and " + std::to_string(a) +
+                                                                              " would start inside each other (" + fmt(d) + " m apart)"};
+      }
   }
   std::set<int> occ;
   for (std::size_t i = 0; i < x.occupied.size(); ++i) {

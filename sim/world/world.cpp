@@ -10,6 +10,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -108,6 +110,16 @@ struct World::Bullet {
 ersa::Expected<std::unique_ptr<World>> World::create(const Scenario& scenario) {
   try {
     auto model = ersa::robot::RobotModel::load(resolve_urdf_path(scenario));
+    // A start configuration outside the joint limits would be pushed back by the limit
+    // constraints with the arm through the table on the way (issue 19): refuse it by name.
+    const auto& q0 = scenario.robot.initial_q;
+    for (int i = 0; i < 7 && i < int(q0.size()); ++i) {
+      const double lo = model.q_lower()[i], hi = model.q_upper()[i];
+      if (!(q0[i] >= lo && q0[i] <= hi))
+        return ersa::make_error("robot.initial_q[" + std::to_string(i) + "]: " + ersa::fields::format_plain(q0[i]) +
+                                " rad lies outside the joint limits [" + ersa::fields::format_plain(lo) + ", " +
+                                ersa::fields::format_plain(hi) + "] rad of joint " + std::to_string(i + 1));
+    }
     return std::make_unique<World>(scenario, std::move(model));
   } catch (const std::exception& e) {
     return ersa::make_error(e.what());
@@ -538,6 +550,7 @@ void World::step() {
   time_ = double(steps_) * dt();
   read_state();
   collect_contacts();
+  check_faults();
   note_quiet_after_step();
   arrivals_->update(*this);
 }
@@ -549,6 +562,8 @@ void World::step_for(double seconds) {
 
 void World::collect_contacts() {
   contacts_.clear();
+  std::size_t overflow = 0;
+  const double max_depth = scenario_.physics.fault_penetration;
   auto& d = bt_->dispatcher;
   const int nm = d.getNumManifolds();
   for (int m = 0; m < nm; ++m) {
@@ -556,6 +571,16 @@ void World::collect_contacts() {
     if (pm->getNumContacts() == 0) continue;
     const btCollisionObject* a = pm->getBody0();
     const btCollisionObject* b = pm->getBody1();
+    // Penetration: every pair (robot, objects, statics), deepest point of the manifold.
+    double deepest = 0.0;
+    for (int c = 0; c < pm->getNumContacts(); ++c) deepest = std::min(deepest, double(pm->getContactPoint(c).getDistance()));
+    if (-deepest > max_depth) {
+      auto id_of = [](const btCollisionObject* o) {
+        const int k = o->getUserIndex();
+        return k == int(BodyKind::Object) || k == int(BodyKind::Robot) ? o->getUserIndex2() : -1;
+      };
+      note_fault(PhysicsFaultKind::Penetration, -deepest, BodyKind(a->getUserIndex()), id_of(a), BodyKind(b->getUserIndex()), id_of(b));
+    }
     bool a_robot = a->getUserIndex() == int(BodyKind::Robot);
     if (!a_robot && b->getUserIndex() != int(BodyKind::Robot)) continue;
     if (!a_robot) std::swap(a, b);
@@ -578,8 +603,127 @@ void World::collect_contacts() {
     }
     e.p_world = p / pm->getNumContacts();
     e.normal_force = fn;
-    if (contacts_.size() < contacts_.capacity()) contacts_.push_back(e);
+    if (contacts_.size() < kContactBuffer) contacts_.push_back(e);
+    else ++overflow;
   }
+  if (overflow > 0)
+    note_fault(PhysicsFaultKind::ContactOverflow, double(kContactBuffer + overflow), BodyKind::Robot, -1);
+}
+
+// ---- physics faults (docs/physics.md#physics-faults)
+
+const char* to_string(PhysicsFaultKind k) {
+  switch (k) {
+    case PhysicsFaultKind::NonFinite: return "non_finite";
+    case PhysicsFaultKind::Energy: return "energy";
+    case PhysicsFaultKind::Penetration: return "penetration";
+    case PhysicsFaultKind::ContactOverflow: return "contact_overflow";
+    case PhysicsFaultKind::Escaped: return "escaped";
+  }
+  return "?";
+}
+
+void World::note_fault(PhysicsFaultKind k, double value, BodyKind a, int id_a, BodyKind b, int id_b) {
+  const auto i = std::size_t(k);
+  if (k == PhysicsFaultKind::NonFinite || k == PhysicsFaultKind::Energy) faults_.fatal = true;
+  if (fault_step_mark_[i] == steps_) return;  // once per step and kind
+  fault_step_mark_[i] = steps_;
+  PhysicsFaultRecord& r = faults_.kinds[i];
+  if (r.count++ == 0) {
+    r.first_step = steps_;
+    r.first_time = time_;
+    r.body_a = a, r.id_a = id_a, r.body_b = b, r.id_b = id_b;
+    r.value = value;
+  }
+}
+
+void World::check_faults() {
+  const auto& ph = scenario_.physics;
+  // The arm: non-finite or runaway joints.
+  for (int k = 0; k < 7; ++k) {
+    if (!std::isfinite(q_[k]) || !std::isfinite(qd_[k])) {
+      note_fault(PhysicsFaultKind::NonFinite, qd_[k], BodyKind::Robot, arm_body_[k]);
+      break;
+    }
+    if (std::abs(qd_[k]) > ph.fault_joint_speed) {
+      note_fault(PhysicsFaultKind::Energy, std::abs(qd_[k]), BodyKind::Robot, arm_body_[k]);
+      break;
+    }
+  }
+  const double floor_z = -scenario_.table.height - 0.5;
+  const Eigen::Vector3d base = X_world_base_.translation();
+  for (const auto& o : objects_) {
+    const btTransform& T = o->body->getWorldTransform();
+    const btVector3& v = o->body->getLinearVelocity();
+    const btVector3& w = o->body->getAngularVelocity();
+    const btVector3& p = T.getOrigin();
+    const double sum = p.x() + p.y() + p.z() + v.x() + v.y() + v.z() + w.x() + w.y() + w.z() + T.getBasis()[0][0] +
+                       T.getBasis()[1][1] + T.getBasis()[2][2];
+    if (!std::isfinite(sum)) {
+      note_fault(PhysicsFaultKind::NonFinite, sum, BodyKind::Object, o->id);
+      continue;
+    }
+    // Kinetic energy per kg: translation plus rotation about the centre (a solid of the
+    // object's size: r^2 ~ size^2 / 10 is close enough to tell garbage from motion).
+    const double e = 0.5 * v.length2() + 0.05 * w.length2() * 0.0016;
+    if (e > ph.fault_energy) note_fault(PhysicsFaultKind::Energy, e, BodyKind::Object, o->id);
+    const double dx = p.x() - base.x(), dy = p.y() - base.y(), dz = p.z() - base.z();
+    if (p.z() < floor_z) note_fault(PhysicsFaultKind::Escaped, p.z(), BodyKind::Object, o->id, BodyKind::Floor, -1);
+    else if (dx * dx + dy * dy + dz * dz > ph.fault_escape_distance * ph.fault_escape_distance)
+      note_fault(PhysicsFaultKind::Escaped, std::sqrt(dx * dx + dy * dy + dz * dz), BodyKind::Object, o->id);
+  }
+}
+
+std::string World::fault_bodies(const PhysicsFaultRecord& r) const {
+  auto name = [&](BodyKind k, int id) -> std::string {
+    switch (k) {
+      case BodyKind::None: return "";
+      case BodyKind::Table: return "table";
+      case BodyKind::Container: return "container";
+      case BodyKind::Floor: return "floor";
+      case BodyKind::Robot:
+        if (id >= 0 && id < int(tree_.bodies.size())) return "robot body " + tree_.bodies[std::size_t(id)].name;
+        return "robot";
+      case BodyKind::Object: {
+        for (const auto& o : objects_)
+          if (o->id == id) return "object " + std::to_string(id) + " (" + o->cls->name + ")";
+        return "object " + std::to_string(id);
+      }
+    }
+    return "?";
+  };
+  std::string a = name(r.body_a, r.id_a), b = name(r.body_b, r.id_b);
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return a + " and " + b;
+}
+
+std::string World::describe_fault(PhysicsFaultKind k) const {
+  const PhysicsFaultRecord& r = faults_[k];
+  if (r.count == 0) return "";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s at step %lld (t = %.4g s): value %.6g, ", to_string(k), static_cast<long long>(r.first_step),
+                r.first_time, r.value);
+  return buf + fault_bodies(r) + (r.count > 1 ? " (" + std::to_string(r.count) + " steps)" : "");
+}
+
+std::vector<PhysicsFaultEntry> World::fault_report() const {
+  std::vector<PhysicsFaultEntry> out;
+  for (int i = 0; i < kPhysicsFaultKinds; ++i) {
+    const auto k = PhysicsFaultKind(i);
+    const PhysicsFaultRecord& r = faults_[k];
+    if (r.count == 0) continue;
+    PhysicsFaultEntry e;
+    e.kind = to_string(k);
+    e.count = std::uint64_t(r.count);
+    e.first_step = std::uint64_t(std::max<std::int64_t>(r.first_step, 0));
+    e.first_time = r.first_time;
+    e.bodies = fault_bodies(r);
+    e.value = std::isfinite(r.value) ? r.value : 0.0;
+    e.fatal = k == PhysicsFaultKind::NonFinite || k == PhysicsFaultKind::Energy;
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 int World::held_object() const {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "world/arm_dynamics.hpp"
 #include "world/arrivals.hpp"
 #include "world/body_tree.hpp"
+#include "world/physics_faults.hpp"
 #include "world/controllers/arm_controller.hpp"
 #include "world/scenario.hpp"
 
@@ -25,7 +27,6 @@ class btCollisionObject;
 
 namespace world {
 
-enum class BodyKind : int { None = 0, Table = 1, Container = 2, Object = 3, Robot = 4, Floor = 5 };  // Table: slab and legs
 
 struct ObjectState {
   int id = -1;
@@ -138,6 +139,17 @@ class World {
   // Steps whose Bullet step was skipped because the scene was quiet (PhysicsConfig::skip_quiet).
   std::int64_t skipped_step_count() const { return skipped_steps_; }
 
+  // Physics faults counted so far (docs/physics.md#physics-faults); faulted(): a fatal one
+  // happened and the run cannot go on.
+  const PhysicsFaults& faults() const { return faults_; }
+  bool faulted() const { return faults_.fatal; }
+  // "object 3 (dip) and table", "robot link lwr_link_4 and floor": the bodies of a record.
+  std::string fault_bodies(const PhysicsFaultRecord& r) const;
+  // "penetration at step 12 (t = 0.012 s): 0.021 m, object 1 (place) and object 2 (place)".
+  std::string describe_fault(PhysicsFaultKind k) const;
+  // One entry per kind that occurred (result.json, teach.json).
+  std::vector<PhysicsFaultEntry> fault_report() const;
+
   // FNV-1a over the bits of time, joint positions/velocities and every object's pose/velocity.
   std::uint64_t state_hash() const;
 
@@ -153,6 +165,9 @@ class World {
   void build_robot();
   void read_state();
   void collect_contacts();
+  void check_faults();  // after a real step: non-finite state, energy, escaped objects
+  void note_fault(PhysicsFaultKind k, double value, BodyKind a = BodyKind::None, int id_a = -1,
+                  BodyKind b = BodyKind::None, int id_b = -1);
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
   void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
   // Quiet-time skipping (world.cpp, "quiet time"): whether this step may skip Bullet, and the
@@ -185,6 +200,8 @@ class World {
   std::vector<std::unique_ptr<Object>> objects_;
   int next_object_id_ = 1;
   std::vector<ContactEvent> contacts_;
+  PhysicsFaults faults_;
+  std::int64_t fault_step_mark_[kPhysicsFaultKinds] = {-1, -1, -1, -1, -1};  // count once per step
   // Quiet time: consecutive quiet real steps, whether the last step was skipped, the hash of the
   // inputs of the first skipped step and of the inputs given since the last step.
   std::int64_t quiet_steps_ = 0, skipped_steps_ = 0;

@@ -1,0 +1,2 @@
+version: 1
+arrivals: {mode: random, count: 2000000000}

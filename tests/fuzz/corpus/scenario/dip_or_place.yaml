@@ -1,0 +1,88 @@
+# The study cell of Sauer & Henrich (RAAD 2021): objects of two classes arrive in a black
+# rectangle; a dip object is dipped into the green container and put back where it was picked up,
+# a place object goes to the first free cross counted from the right.
+# Format: docs/formats/scenario.md. World frame: origin at the robot base on the table top,
+# x away from the robot towards the operator, z up; the operator's right is +y. SI units, radians.
+version: 1
+name: dip_or_place
+random_seed: 1
+
+table:
+  center: [0.30, -0.05]
+  size: [1.0, 1.2]
+  thickness: 0.05
+  friction: 0.5
+
+robot:
+  urdf: robot/lwr4_2f85.urdf      # relative to the repository's assets/
+  base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+  initial_q: [0.0, 0.5, 0.0, -1.4, 0.0, 1.24, 0.0]
+  pad_friction: 1.5
+  grip_force: 30.0                # N; FACTS: 20-40 N holds, 100 N makes grasps slip
+  finger_speed: 0.05              # m/s per finger
+
+arrival_rectangle:
+  center: [0.50, 0.05]
+  size: [0.16, 0.12]
+
+container:
+  center: [0.35, 0.40]
+  inner_size: [0.14, 0.14]
+  rim_height: 0.10
+  wall_thickness: 0.01
+  bottom_thickness: 0.01
+  dip_depth: 0.03
+
+crosses:
+  # right to left: index 0 (y = -0.30) is the rightmost cross
+  positions: [[0.30, -0.30], [0.30, -0.40], [0.30, -0.50], [0.30, -0.60]]
+  size: 0.05
+  occupied: []
+  occupied_class: place
+
+object_classes:
+  - name: dip
+    role: dip
+    shape: cylinder
+    size: [0.04, 0.06]            # diameter, height
+    mass: 0.08
+    colour: [0.85, 0.10, 0.10]
+    friction: 0.8
+    symmetry: {continuous: true}
+  - name: place
+    role: place
+    shape: box
+    size: [0.04, 0.04, 0.04]
+    mass: 0.06
+    colour: [0.10, 0.20, 0.90]
+    friction: 0.8
+    symmetry: {continuous: false, period: 1.5707963267948966}   # a cube repeats every 90 deg
+
+arrivals:
+  mode: list
+  sequence: [dip, place, dip, place, place, dip]
+  position_range: [0.02, 0.02]    # half-widths of the offset from the rectangle centre
+  yaw_range: [-0.3, 0.3]
+  first_delay: 0.5
+  delay: 1.0
+
+attendant:
+  remove_returned_dip: true
+  gripper_clear_distance: 0.08
+  lift_height: 0.02
+  settle_time: 0.3
+
+physics:
+  dt: 0.001
+  solver_iterations: 50
+  erp2: 0.2
+  friction_erp: 0.2
+  collision_margin: 0.001
+  restitution: 0.0
+  rolling_friction: 0.002
+  spinning_friction: 0.002
+  warm_starting: true
+  friction_anchors: true
+  gravity: [0, 0, -9.81]
+
+cameras: []

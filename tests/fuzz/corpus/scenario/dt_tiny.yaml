@@ -1,0 +1,2 @@
+version: 1
+physics: {dt: 1.0e-12}

@@ -1,0 +1,3 @@
+version: 1
+physics:
+  dt: 1e400

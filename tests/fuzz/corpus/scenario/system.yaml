@@ -1,0 +1,4 @@
+version: 1
+system:
+  run: {time_limit: 100000}
+  recognizer: {}

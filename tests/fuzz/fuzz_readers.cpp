@@ -1,0 +1,94 @@
+// libFuzzer targets for every reader of outside input (docs/reliability.md). One source, one
+// binary per reader: ERSA_FUZZ_TARGET names which. A reader may refuse an input (an Error, exit 2
+// in the CLI); it may not crash, hang, leak or throw anything else.
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <sstream>
+#include <string>
+
+#include "ersa/program_json.hpp"
+#include "ersa/session_log.hpp"
+#include "ersa/validator.hpp"
+
+#if defined(ERSA_FUZZ_YAML)
+#include "batch/study_spec.hpp"
+#include "operator/plan.hpp"
+#include "operator/profile.hpp"
+#include "study/configuration.hpp"
+#include "study/pacu.hpp"
+#include "study/schedule.hpp"
+#include "world/scenario_yaml.hpp"
+#endif
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace {
+
+[[maybe_unused]] void fuzz_program(const std::string& text) {
+  auto p = ersa::parse_program_json(text, "fuzz.json");
+  if (!p) return;
+  const auto diagnostics = ersa::validate(*p);
+  (void)diagnostics;
+  // What was read writes back and reads again (the writer must not produce what the reader refuses).
+  auto again = ersa::parse_program_json(ersa::program_to_json(*p), "again.json");
+  if (!again) {
+    std::fprintf(stderr, "round trip refused: %s\n", again.error().message.c_str());
+    std::abort();
+  }
+}
+
+[[maybe_unused]] void fuzz_session(const std::string& text) {
+  std::istringstream in(text);
+  auto log = ersa::session::read_session(in, "fuzz.jsonl", {.tolerate_truncated_last_line = true});
+  if (!log) return;
+  // Copies and writes back what was kept (the copy of deep extra fields once overflowed the stack).
+  const ersa::session::SessionLog copy = *log;
+  std::ostringstream out;
+  try {
+    ersa::session::SessionWriter w(out, copy.header);
+    for (const auto& s : copy.samples) w.write(s);
+  } catch (const std::invalid_argument&) {
+  }
+}
+
+#if defined(ERSA_FUZZ_YAML)
+// The YAML readers that go through a file name (study files name other files): a temporary file.
+std::string temp_file(const std::string& text, const char* suffix) {
+  static std::string path = "/tmp/ersa_fuzz_" + std::to_string(::getpid()) + suffix;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+  return path;
+}
+#endif
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+#if ERSA_FUZZ_TARGET == 1
+  fuzz_program(text);
+#elif ERSA_FUZZ_TARGET == 2
+  fuzz_session(text);
+#elif ERSA_FUZZ_TARGET == 3
+  (void)study::load_run_configuration_string(text, "fuzz.yaml");  // scenario + system section
+#elif ERSA_FUZZ_TARGET == 4
+  (void)ersa::op::load_plan_string(text, "fuzz_plan.yaml");
+#elif ERSA_FUZZ_TARGET == 5
+  (void)ersa::op::load_profile_string(text, "fuzz_profile.yaml");
+#elif ERSA_FUZZ_TARGET == 6
+  {
+    world::Scenario s;
+    (void)study::apply_schedule_string(s, text, "fuzz_schedule.yaml");
+  }
+#elif ERSA_FUZZ_TARGET == 7
+  (void)study::load_rubric_string(text, "fuzz_rubric.yaml");
+#elif ERSA_FUZZ_TARGET == 8
+  (void)ersa::batch::load_study_file(temp_file(text, "_study.yaml"));
+#else
+#error "ERSA_FUZZ_TARGET"
+#endif
+  return 0;
+}

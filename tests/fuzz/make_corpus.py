@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora of the fuzz targets (tests/fuzz/corpus/NAME/): the shipped files, the
+tests' broken-file cases and the inputs of issue 19 (small forms of them). Run from the repository
+root; the output is checked in, so rerun it only to add seeds."""
+import json, os, shutil, glob
+
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+out = os.path.join(root, "tests", "fuzz", "corpus")
+
+def put(target, name, text):
+    d = os.path.join(out, target)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, name), "w") as f:
+        f.write(text)
+
+def copy(target, pattern):
+    for p in sorted(glob.glob(os.path.join(root, pattern))):
+        with open(p) as f:
+            put(target, os.path.basename(p), f.read())
+
+# ---- program JSON
+with open(os.path.join(root, "scenarios/programs/dip_or_place.json")) as f:
+    ref = json.load(f)
+put("program", "dip_or_place.json", json.dumps(ref, indent=1))
+small = {"format": "ersa-program", "version": 1, "variables": 1, "initial_state": "a",
+         "states": [{"name": "a"}, {"name": "b", "comment": "c"}],
+         "inputs": [{"name": "cube", "conditions": [{"object_class": "place", "region": {"type": "world_box", "min": [0, 0, 0], "max": [1, 1, 1]}}]}],
+         "transitions": [{"from": "a", "to": "b", "input": "epsilon", "update": {"kind": "save", "variable": 1}},
+                         {"from": "b", "to": "a", "input": "cube", "update": {"kind": "relative_to_object",
+                          "pose": {"position": [0, 0, 0.1], "orientation": {"w": 1, "x": 0, "y": 0, "z": 0}, "tool": "closed"}}}]}
+put("program", "small.json", json.dumps(small))
+def mutated(name, f):
+    p = json.loads(json.dumps(small)); f(p); put("program", name, json.dumps(p))
+mutated("variables_1e9.json", lambda p: p.update(variables=1000000000))
+mutated("comment_in_update.json", lambda p: p["transitions"][0]["update"].update(comment="x"))
+mutated("comment_not_string.json", lambda p: p.update(comment=3))
+mutated("variable_zero.json", lambda p: p["transitions"][0]["update"].update(variable=0))
+mutated("version_big.json", lambda p: p.update(version=4294967297))
+mutated("cone.json", lambda p: p["inputs"][0]["conditions"][0].update(region={"type": "cone", "bearing": [0, 0, 1], "half_angle": 0.3, "range_min": 0.1, "range_max": 0.5}))
+put("program", "huge_number.json", json.dumps(small).replace('"variables": 1', '"variables": 1e400'))
+put("program", "deep.json", '{"format":"ersa-program","comment":' + "[" * 70 + "]" * 70 + "}")
+put("program", "syntax.json", '{"format": "ersa-program", "version": 1,')
+
+# ---- session JSONL
+header = {"type": "header", "format": "ersa-session", "version": 1, "robot": "kuka_lwr4_2f85", "rate_hz": 100,
+          "scenario": "s.yaml", "seed": 3, "source": "recorded", "profile": "expert"}
+def sample(t, g=0.085):
+    return {"type": "sample", "t": t, "q": [0.0, 0.5, 0.0, -1.4, 0.0, 1.24, 0.0], "gripper": g}
+lines = [header, sample(0.0), sample(0.01, "open"), {"type": "button", "t": 0.01, "button": "GRIPPER"},
+         {"type": "event", "t": 0.02, "kind": "object_arrived", "class": "cube", "pose": {"p": [1, 2, 3]}},
+         {"type": "annotation", "t_start": 0.0, "t_end": 0.015, "intent": "pin_down", "place": "p1"}, sample(0.03, "closed")]
+put("session", "small.jsonl", "".join(json.dumps(l) + "\n" for l in lines))
+put("session", "truncated.jsonl", "".join(json.dumps(l) + "\n" for l in lines[:3]) + '{"type":"sample","t":0.0')
+put("session", "version_big.jsonl", json.dumps(dict(header, version=4294967297)) + "\n" + json.dumps(sample(0)) + "\n")
+put("session", "version_negative.jsonl", json.dumps(dict(header, version=-4294967295)) + "\n")
+put("session", "deep_extra.jsonl", json.dumps(header)[:-1] + ',"x":' + "[" * 70 + "]" * 70 + "}\n")
+put("session", "huge_number.jsonl", json.dumps(header) + "\n" + json.dumps(sample(0)).replace("0.0,", "1e400,", 1) + "\n")
+put("session", "far_time.jsonl", json.dumps(header) + "\n" + json.dumps(sample(0)) + "\n" + json.dumps(sample(1e12)) + "\n")
+put("session", "nan.jsonl", json.dumps(header) + "\n" + '{"type":"sample","t":0.5,"q":[NaN,0,0,0,0,0,0],"gripper":0}\n')
+
+# ---- YAML readers: shipped files and the broken-file cases of the tests
+copy("scenario", "scenarios/dip_or_place.yaml")
+copy("scenario", "tests/world/data/*.yaml")
+put("scenario", "dup_key.yaml", "version: 1\nname: a\nname: b\n")
+put("scenario", "huge_number.yaml", "version: 1\nphysics:\n  dt: 1e400\n")
+put("scenario", "arrivals_2e9.yaml", "version: 1\narrivals: {mode: random, count: 2000000000}\n")
+put("scenario", "dt_tiny.yaml", "version: 1\nphysics: {dt: 1.0e-12}\n")
+put("scenario", "camera_huge.yaml", "version: 1\ncameras: [{name: big, width: 60000, height: 60000, pose: {xyz: [0, 0, 1]}}]\n")
+put("scenario", "mass_huge.yaml", "version: 1\nobject_classes: [{name: dip, role: dip, shape: cylinder, mass: 1.0e300}, {name: place, mass: 1.0e-12}]\n")
+put("scenario", "system.yaml", "version: 1\nsystem:\n  run: {time_limit: 100000}\n  recognizer: {}\n")
+put("scenario", "deep.yaml", "version: 1\nname: " + "[" * 60 + "]" * 60 + "\n")
+copy("plan", "scenarios/dip_or_place.plan.yaml")
+copy("profile", "scenarios/profiles/*.yaml")
+copy("schedule", "scenarios/schedules/*.yaml")
+copy("rubric", "scenarios/rubric.yaml")
+copy("study", "scenarios/studies/*.yaml")
+copy("study", "tests/batch/data/*.yaml")
+print("corpora in", out)
