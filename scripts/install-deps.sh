@@ -23,6 +23,7 @@ PACKAGES=(
   libboost-dev                        # ersa train: HTTP + WebSocket (Boost.Beast, header-only)
   libjs-three                         # ersa train: the page's 3D view (three.js, served by the command)
   chromium                            # ersa train's browser test (headless, driven by Playwright)
+  clang                               # the readers' libFuzzer targets (build/fuzz, docs/reliability.md)
 )
 
 # Node.js and npm come with the machine (tests/train's browser test installs playwright-core

@@ -3,7 +3,12 @@
 add_executable(batch_test batch_test.cpp)
 target_link_libraries(batch_test PRIVATE ersa_batch GTest::gtest_main)
 gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT 120)
+# Limited by CPU time, not wall time (issue 19: it timed out at 900 s wall on a busy machine):
+# ERSA_STUDY_ACCEPTANCE_CPU_S of CPU for the whole process tree (measured: docs/reliability.md);
+# the wall TIMEOUT is only a far guard against a hang that sleeps.
+set(ERSA_STUDY_ACCEPTANCE_CPU_S 2400 CACHE STRING "CPU-time budget (s) of batch.study_acceptance")
 add_test(NAME batch.study_acceptance
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_acceptance.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${ERSA_STUDY_ACCEPTANCE_CPU_S} --
+                 ${CMAKE_CURRENT_SOURCE_DIR}/study_acceptance.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/acceptance)
-set_tests_properties(batch.study_acceptance PROPERTIES LABELS batch TIMEOUT 900)
+set_tests_properties(batch.study_acceptance PROPERTIES LABELS batch TIMEOUT 7200)

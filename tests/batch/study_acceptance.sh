@@ -28,7 +28,9 @@ done
 echo "== 2. kill midway, rerun"
 "$ersa" study "$study" --out "$work/killed" --jobs 1 --no-report &
 pid=$!
-for _ in $(seq 1 6000); do  # until the first participant is finished (at most 10 min)
+# Until the first participant is finished: no wall-clock bound here (a busy machine only makes it
+# later); the test's CPU budget (tests/support/cpu_budget.py) bounds it.
+while :; do
   [ -e "$work/killed/participants/p0001/participant.json" ] && break
   kill -0 $pid 2> /dev/null || break
   sleep 0.1

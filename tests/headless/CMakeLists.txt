@@ -1,3 +1,8 @@
 add_test(NAME cli.validate_and_dot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
 add_test(NAME schema.shipped_programs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.validate_and_dot schema.shipped_programs PROPERTIES LABELS headless TIMEOUT 120)
+# Issue 19: the inputs that crashed or hung a command end with exit 2 naming the limit.
+add_test(NAME cli.limits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+# Reader and docs/program.schema.json agree rule by rule.
+add_test(NAME schema.program_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_program_schema_rules.py $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.limits schema.program_rules PROPERTIES LABELS headless TIMEOUT 300)

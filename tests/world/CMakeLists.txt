@@ -17,3 +17,7 @@ gtest_discover_tests(test_world_release DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 add_executable(test_world_alloc test_world_alloc.cpp)
 target_link_libraries(test_world_alloc PRIVATE ersa_world GTest::gtest_main)
 gtest_discover_tests(test_world_alloc DISCOVERY_TIMEOUT 60)
+
+add_executable(test_world_faults test_physics_faults.cpp)
+target_link_libraries(test_world_faults PRIVATE ersa_world GTest::gtest_main)
+gtest_discover_tests(test_world_faults DISCOVERY_TIMEOUT 60)
