@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "ersa/json_fields.hpp"
 #include "ersa/session_log.hpp"
 
 namespace ersa::train {
@@ -32,6 +33,8 @@ std::string_view type_name(const ClientPayload& p) {
 Parsed parse_client_message(std::string_view text, std::int64_t& last_seq, const ProtocolConfig& cfg) {
   if (text.size() > cfg.max_message_bytes)
     return drop("oversized message (" + std::to_string(text.size()) + " bytes > " + std::to_string(cfg.max_message_bytes) + ")");
+  if (json_fields::json_depth_exceeded(text) != std::string_view::npos)
+    return drop("arrays/objects nested deeper than " + std::to_string(json_fields::kMaxJsonDepth) + " levels");
   json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return drop("malformed JSON");
   if (!j.is_object()) return drop("message is not a JSON object");

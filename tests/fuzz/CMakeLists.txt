@@ -13,16 +13,19 @@ add_library(ersa_fuzz_yaml STATIC
   ${CMAKE_SOURCE_DIR}/study/pacu.cpp
   ${CMAKE_SOURCE_DIR}/study/configuration.cpp
   ${CMAKE_SOURCE_DIR}/study/batch/study_spec.cpp
-  ${CMAKE_SOURCE_DIR}/study/batch/seeds.cpp)
+  ${CMAKE_SOURCE_DIR}/study/batch/seeds.cpp
+  ${CMAKE_SOURCE_DIR}/sim/train/protocol.cpp)
 target_include_directories(ersa_fuzz_yaml PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sim ${CMAKE_SOURCE_DIR}/study)
 target_include_directories(ersa_fuzz_yaml SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
 target_link_libraries(ersa_fuzz_yaml PUBLIC ersa_core ersa_config ersa_data yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-set(_targets program session scenario plan profile schedule rubric study)
+set(_targets program session scenario plan profile schedule rubric study train_message)
 set(_i 0)
+set(_fuzz_exes)
 foreach(name ${_targets})
   math(EXPR _i "${_i} + 1")
   add_executable(fuzz_${name} fuzz_readers.cpp)
+  list(APPEND _fuzz_exes fuzz_${name})
   target_compile_definitions(fuzz_${name} PRIVATE ERSA_FUZZ_TARGET=${_i})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   if(_i GREATER 2)
@@ -38,3 +41,7 @@ foreach(name ${_targets})
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/work_${name})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
 endforeach()
+
+# The long run: 10^6 inputs or an hour per target (not part of ctest).
+add_custom_target(fuzz_bench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_bench.sh ${CMAKE_BINARY_DIR} 1000000 3600
+                  DEPENDS ${_fuzz_exes} USES_TERMINAL)

@@ -18,11 +18,13 @@
 #include "study/configuration.hpp"
 #include "study/pacu.hpp"
 #include "study/schedule.hpp"
+#include "train/protocol.hpp"
 #include "world/scenario_yaml.hpp"
 #endif
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -32,8 +34,9 @@ namespace {
   auto p = ersa::parse_program_json(text, "fuzz.json");
   if (!p) return;
   const auto diagnostics = ersa::validate(*p);
-  (void)diagnostics;
-  // What was read writes back and reads again (the writer must not produce what the reader refuses).
+  // A valid program writes back and reads again (the writer must not produce what the reader
+  // refuses). An invalid one may not: an initial state that does not exist is written as "".
+  if (ersa::has_errors(diagnostics)) return;
   auto again = ersa::parse_program_json(ersa::program_to_json(*p), "again.json");
   if (!again) {
     std::fprintf(stderr, "round trip refused: %s\n", again.error().message.c_str());
@@ -87,6 +90,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)study::load_rubric_string(text, "fuzz_rubric.yaml");
 #elif ERSA_FUZZ_TARGET == 8
   (void)ersa::batch::load_study_file(temp_file(text, "_study.yaml"));
+#elif ERSA_FUZZ_TARGET == 9
+  {
+    std::int64_t last_seq = 0;  // a connection's messages: one per line
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t end = std::min(text.find('\n', start), text.size());
+      (void)ersa::train::parse_client_message(std::string_view(text).substr(start, end - start), last_seq);
+      start = end + 1;
+    }
+  }
 #else
 #error "ERSA_FUZZ_TARGET"
 #endif

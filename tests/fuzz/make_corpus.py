@@ -75,4 +75,10 @@ copy("schedule", "scenarios/schedules/*.yaml")
 copy("rubric", "scenarios/rubric.yaml")
 copy("study", "scenarios/studies/*.yaml")
 copy("study", "tests/batch/data/*.yaml")
+# ---- the training server's messages (one per line, one connection)
+msgs = ['{"type":"grab","seq":1,"point":[0.4,0.0,0.5]}', '{"type":"drag","seq":2,"offset":[0,0,-0.03],"twist":0.2}',
+        '{"type":"release","seq":3}', '{"type":"button","seq":4,"button":"VARIABLE"}', '{"type":"hint","seq":5}',
+        '{"type":"tutorial","seq":6,"action":"next"}', '{"type":"score","seq":7}', '{"type":"ping","seq":8,"t":1.5}']
+put("train_message", "session.txt", "\n".join(msgs) + "\n")
+put("train_message", "bad.txt", '{"type":"drag","offset":[0,0,0]}\n{"type":"drag","seq":5,"offset":[0,0,0]}\n{"seq":1e400}\n' + "[" * 70 + "\n")
 print("corpora in", out)
