@@ -60,7 +60,7 @@ namespace {
 
 #if defined(ERSA_FUZZ_YAML)
 // The YAML readers that go through a file name (study files name other files): a temporary file.
-std::string temp_file(const std::string& text, const char* suffix) {
+[[maybe_unused]] std::string temp_file(const std::string& text, const char* suffix) {
   static std::string path = "/tmp/ersa_fuzz_" + std::to_string(::getpid()) + suffix;
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
   return path;

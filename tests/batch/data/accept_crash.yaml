@@ -7,7 +7,8 @@ participants: 3
 base_seed: 8
 population:
   profiles: [expert]
-limits: {teach_s: 600, run_s: 600}
+# Wall-clock stage limits: far guards only (a busy machine stretches wall time; issue 19).
+limits: {teach_s: 3600, run_s: 3600}
 debug:
   crash_participants: [2]
   crash_after_s: 0.5
