@@ -1,5 +1,6 @@
 #include "study/configuration.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -35,7 +36,7 @@ void check_steps(const RunConfiguration& c, const YamlReader& r) {
     if (!(steps <= kMaxRunSteps))
       r.fail(r.mark_of(field), field,
              ersa::fields::format_plain(limit) + " s at physics.dt = " + ersa::fields::format_plain(dt) + " s needs " +
-                 ersa::fields::format_plain(steps) + " physics steps, beyond the limit of " + ersa::fields::format_plain(kMaxRunSteps) +
+                 ersa::fields::format_plain(std::round(steps)) + " physics steps, beyond the limit of " + ersa::fields::format_plain(kMaxRunSteps) +
                  " steps a run may need (lower the time limit or raise physics.dt)");
   };
   check(c.system.run.time_limit, "system.run.time_limit");
