@@ -45,6 +45,7 @@ RunReport run_report(const CellRunOutput& out, const ResultMeta& meta, const Rub
     r.move_outcome = std::string(ersa::to_string(out.last_move));
     r.move_message = out.last_move_message;
   }
+  r.physics_faults = out.physics_faults;  // one entry per kind, [] when none (docs/physics.md#physics-faults)
   r.scenario = meta.scenario_file;
   r.program = meta.program_file;
   r.schedule = meta.schedule;

@@ -14,6 +14,7 @@
 #include "ersa/fields.hpp"
 #include "study/pacu.hpp"
 #include "study/task_checker.hpp"
+#include "world/physics_faults.hpp"
 #include "world/scenario.hpp"
 
 namespace study {
@@ -158,6 +159,7 @@ struct RunReport {
   int objects_total = 0, objects_correct = 0, objects_not_counted = 0;
   std::string end_reason, end_message;
   std::optional<std::string> move_outcome, move_message;
+  std::vector<world::PhysicsFaultEntry> physics_faults;
   std::string scenario, program, schedule;
   std::uint64_t seed = 0;
   std::string perception;
@@ -178,10 +180,11 @@ struct RunReport {
     v("objects_total", objects_total, {.min = 0, .required = true, .doc = "scheduled objects that count (all but no_free_cross)"});
     v("objects_correct", objects_correct, {.min = 0, .required = true, .doc = "of them, handled correctly"});
     v("objects_not_counted", objects_not_counted, {.min = 0, .doc = "no_free_cross objects"});
-    v("end_reason", end_reason, {.required = true, .doc = "final, idle, stuck, program_error, move_failed, time_limit, step_limit"});
+    v("end_reason", end_reason, {.required = true, .doc = "final, idle, stuck, program_error, move_failed, time_limit, step_limit, physics_fault"});
     v("end_message", end_message, {.doc = "why the run ended, in words"});
     v("move_outcome", move_outcome, {.doc = "move_failed: how the last move ended"});
     v("move_message", move_message, {.doc = "move_failed: in words"});
+    v("physics_faults", physics_faults, {.doc = "physics faults of the run's world, one entry per kind (docs/physics.md#physics-faults)"});
     v("scenario", scenario, {.doc = "the scenario run, relative to result.json (the copy in the output folder)"});
     v("program", program, {.doc = "the program run, relative to result.json (the copy in the output folder)"});
     v("schedule", schedule, {.doc = "schedule file, --arrivals list or 'scenario'"});
