@@ -1,9 +1,10 @@
-// grasp_bench [--grasps N] [--seed S] [--set KEY=VALUE ...]: seeded grasps of both classes at
+// grasp_bench [--grasps N] [--seed S] [--speed] [--set KEY=VALUE ...]: seeded grasps of both classes at
 // varied poses in the arrival rectangle (position, yaw, a rest of 0.3-3 s before the gripper
 // comes, so sleeping objects are grasped too). Each: open, above, down at 0.2 m/s, close, lift
 // at 0.3 m/s, one 10 cm dip at 0.5 m/s, carry 15 cm sideways. Held = held_object() at the end
 // and the object's slip relative to the TCP since the lift <= 3 mm. Prints the rate per class,
-// the worst slip and CPU time per grasp. Settings as in session_bench (physics.* keys).
+// the worst slip and CPU time per grasp. Settings as in session_bench (physics.* keys; --speed the
+// speed settings of physics_set.hpp, before any --set).
 #include "ersa_source_dir.hpp"
 #include "physics_set.hpp"
 #include <cmath>
@@ -56,9 +57,10 @@ int main(int argc, char** argv) {
     const bool has = i + 1 < argc;
     if (!std::strcmp(argv[i], "--grasps") && has) grasps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed") && has) seed = std::uint64_t(std::atoll(argv[++i]));
+    else if (!std::strcmp(argv[i], "--speed")) speed_settings(s.physics);
     else if (!std::strcmp(argv[i], "--set") && has && set_physics(s.physics, argv[i + 1])) ++i;
     else {
-      std::fprintf(stderr, "usage: grasp_bench [--grasps N] [--seed S] [--set physics.KEY=VALUE]\n");
+      std::fprintf(stderr, "usage: grasp_bench [--grasps N] [--seed S] [--speed] [--set physics.KEY=VALUE]\n");
       return 2;
     }
   }
@@ -133,8 +135,7 @@ int main(int argc, char** argv) {
     w.step_for(0.05);
   }
   const double cpu = cpu_now() - c0;
-  std::printf("settings: solver_iterations %d, object_sleeping %d, skip_quiet %d\n", s.physics.solver_iterations,
-              s.physics.object_sleeping, s.physics.skip_quiet);
+  std::printf("settings: %s\n", describe_speed(s.physics).c_str());
   for (int k = 0; k < 2; ++k)
     std::printf("%-5s: %d/%d held without slip > 3 mm (%.2f %%), %d not completed, worst slip %.3f mm\n", classes[k], held[k],
                 tried[k], tried[k] ? 100.0 * held[k] / tried[k] : 0.0, failed_moves[k], 1e3 * worst_slip[k]);

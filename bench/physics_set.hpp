@@ -2,6 +2,7 @@
 // (the same reader as the run configuration's --set): any physics setting, typed and range-checked.
 #pragma once
 
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -21,4 +22,20 @@ inline bool set_physics(world::PhysicsConfig& p, const std::string& kv) {
     std::cerr << e.what() << "\n";
     return false;
   }
+}
+
+// The speed settings measured in docs/performance.md (issue 15): quiet time (sleeping, skipping)
+// and solver effort (early stop on the residual, fewer iterations while the arm touches nothing).
+inline void speed_settings(world::PhysicsConfig& p) {
+  p.object_sleeping = true;
+  p.skip_quiet = true;
+  p.solver_residual = 1e-10;
+  p.free_solver_iterations = 10;
+}
+
+inline std::string describe_speed(const world::PhysicsConfig& p) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "solver_iterations %d, object_sleeping %d, skip_quiet %d, solver_residual %.3g, free_solver_iterations %d",
+                p.solver_iterations, int(p.object_sleeping), int(p.skip_quiet), p.solver_residual, p.free_solver_iterations);
+  return buf;
 }

@@ -1,8 +1,9 @@
-// session_bench [--profiles expert,typical,novice] [--seeds N] [--first S] [--fast] [--compare]
-//               [--set physics.KEY=VALUE ...]
+// session_bench [--profiles expert,typical,novice] [--seeds N] [--first S] [--fast] [--speed]
+//               [--compare] [--set physics.KEY=VALUE ...]
 // Whole teach sessions (the shipped scenario, plan and profiles, no keyframes) in one process:
 // per profile the simulated/wall and simulated/CPU ratios.
 // --fast      the quiet-time settings of docs/performance.md (object_sleeping, skip_quiet)
+// --speed     the speed settings of bench/physics_set.hpp (quiet time and solver effort, issue 15)
 // --set       any physics setting (object_sleeping, skip_quiet, solver_iterations, quiet_time, ...)
 // --compare   each seed also with the reference stepping (the scenario as shipped), and a line
 //             saying whether structure, commands, hints, gestures and the final run are the same.
@@ -65,6 +66,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--fast")) {
       fast.physics.object_sleeping = true;
       fast.physics.skip_quiet = true;
+    } else if (!std::strcmp(argv[i], "--speed")) {
+      speed_settings(fast.physics);
     } else if (!std::strcmp(argv[i], "--set") && has) {
       if (!set_physics(fast.physics, argv[++i])) {
         std::fprintf(stderr, "session_bench: unknown setting '%s'\n", argv[i]);
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
       std::stringstream ss(argv[++i]);
       for (std::string p; std::getline(ss, p, ',');) profiles.push_back(p);
     } else {
-      std::fprintf(stderr, "usage: session_bench [--profiles a,b] [--seeds N] [--first S] [--fast] [--compare] [--set KEY=VALUE]\n");
+      std::fprintf(stderr, "usage: session_bench [--profiles a,b] [--seeds N] [--first S] [--fast] [--speed] [--compare] [--set KEY=VALUE]\n");
       return 2;
     }
   }
@@ -88,8 +91,8 @@ int main(int argc, char** argv) {
   const auto model = ersa::robot::RobotModel::load(ersa::robot::default_robot_urdf_path());
   const auto tol = ersa::op::reference_comparison_tolerance();
   const auto& fp = fast.physics;
-  std::printf("settings: solver_iterations %d, object_sleeping %d, skip_quiet %d (quiet_time %.3g s, joint %.3g, object %.3g)\n",
-              fp.solver_iterations, fp.object_sleeping, fp.skip_quiet, fp.quiet_time, fp.quiet_joint_speed, fp.quiet_object_speed);
+  std::printf("settings: %s (quiet_time %.3g s, joint %.3g, object %.3g)\n", describe_speed(fp).c_str(), fp.quiet_time,
+              fp.quiet_joint_speed, fp.quiet_object_speed);
   const std::string dir = (std::filesystem::temp_directory_path() / "session_bench").string();
 
   auto& sclock = ersa::stage::clock();

@@ -255,6 +255,18 @@ struct PhysicsConfig {
   double quiet_joint_speed = 1e-3;
   double quiet_object_speed = 1e-3;    // m/s (and rad/s for the spin)
   double quiet_time = 0.1;             // s
+  // Solver effort (docs/performance.md, issue 15). solver_residual: the sequential-impulse solver
+  // stops iterating once an iteration's sum of squared impulse changes falls below it (Bullet's
+  // leastSquaresResidualThreshold; 0 = always solver_iterations). free_solver_iterations: the
+  // iteration cap of a step in which no robot link is near anything (no Bullet contact manifold
+  // with a moving robot link in the previous step); 0 = solver_iterations.
+  // free_step_factor N > 1: from a free step on (as above), Bullet takes
+  // one step of N dt every N steps; the controllers and every input still run each dt (their
+  // torques and forces are averaged over the N), and the joint state in between is predicted
+  // from the velocities. 1 = every Bullet step is dt.
+  double solver_residual = 0.0;        // (N s)^2
+  int free_solver_iterations = 0;
+  int free_step_factor = 1;
   bool operator==(const PhysicsConfig&) const = default;
   template <class V>
   void describe(V& v) {
@@ -276,6 +288,9 @@ struct PhysicsConfig {
     v("quiet_joint_speed", quiet_joint_speed, {.min = 0, .doc = "quiet: every joint slower than this (rad/s or m/s)"});
     v("quiet_object_speed", quiet_object_speed, {.unit = "m/s", .min = 0, .doc = "quiet: every object slower than this (without sleeping)"});
     v("quiet_time", quiet_time, {.unit = "s", .min = 0, .doc = "quiet for this long before steps are skipped"});
+    v("solver_residual", solver_residual, {.unit = "(N s)^2", .min = 0, .doc = "solver stops iterating once an iteration's sum of squared impulse changes is below this (Bullet leastSquaresResidualThreshold; 0 = always solver_iterations; speed)"});
+    v("free_solver_iterations", free_solver_iterations, {.min = 0, .max = 1000, .doc = "solver iterations of a step in which no moving robot link is near anything (no contact manifold in the previous step); 0 = solver_iterations (speed)"});
+    v("free_step_factor", free_step_factor, {.min = 1, .max = 4, .doc = "in free steps Bullet takes one step of this many dt every this many steps (controllers and inputs still every dt, averaged); 1 = always dt (speed)"});
   }
 };
 

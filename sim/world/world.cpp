@@ -91,6 +91,7 @@ struct World::Bullet {
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<btMultiBodyJointMotor*> friction_motors;  // one per arm joint
   std::vector<btMultiBodyJointMotor*> finger_motors;
+  btMultiBodyGearConstraint* gear = nullptr;
   std::vector<double> friction_torque;
   btCollisionObject* table = nullptr;
   btAlignedObjectArray<btQuaternion> scratch_q;
@@ -145,6 +146,7 @@ World::World(const Scenario& scenario, ersa::robot::RobotModel model)
   si.m_solverMode = SOLVER_USE_2_FRICTION_DIRECTIONS;
   if (ph.warm_starting) si.m_solverMode |= SOLVER_USE_WARMSTARTING | SOLVER_USE_ARTICULATED_WARMSTARTING;
   si.m_timeStep = ph.dt;
+  si.m_leastSquaresResidualThreshold = ph.solver_residual;  // 0: every step runs all iterations
 
   contacts_.reserve(256);
   build_static();
@@ -404,6 +406,7 @@ void World::build_robot() {
     // fingers push at their force cap (a held object slid 2 cm along the closing axis in 9 s).
     g->setErp(0.2);
     g->setMaxAppliedImpulse(200.0 * ph.dt);
+    bt_->gear = g.get();
     bt_->world.addMultiBodyConstraint(g.get());
     bt_->constraints.push_back(std::move(g));
   }
@@ -429,6 +432,7 @@ void World::arm_hold() {
 }
 
 void World::reset_arm(const Vector7d& q) {
+  cancel_group();
   btMultiBody* mb = bt_->mb.get();
   for (int k = 0; k < 7; ++k) {
     mb->setJointPos(arm_body_[k], q[k]);
@@ -501,6 +505,7 @@ void World::step() {
     dyn_.update_dynamics(q_);
     arm_.compute(time_, q_, qd_, dyn_, dt(), tau_);
   }
+  if (group_step()) return;
   for (int k = 0; k < 7; ++k) mb->addJointTorque(arm_body_[k], tau_[k]);
   if (scenario_.physics.skip_quiet) {
     for (int k = 0; k < 7; ++k) mix_input(Eigen::Vector3d(tau_[k], 0, 0));
@@ -532,6 +537,9 @@ void World::step() {
     arrivals_->update(*this);
     return;
   }
+  if (scenario_.physics.free_solver_iterations > 0)
+    bt_->world.getSolverInfo().m_numIterations = solver_free() ? scenario_.physics.free_solver_iterations
+                                                                : scenario_.physics.solver_iterations;
   // maxSubSteps = 0: exactly one step of dt, no interpolation.
   bt_->world.stepSimulation(dt(), 0, dt());
   ++steps_;
@@ -542,24 +550,132 @@ void World::step() {
   arrivals_->update(*this);
 }
 
+// ---- free steps (PhysicsConfig::free_step_factor)
+//
+// While no moving robot link is near anything and no object moves (solver_free), N consecutive
+// steps form a group: the controllers and every input (hand forces, torques) still run each dt,
+// the joint state reported between is predicted from the velocities at the group's start
+// (q + qd t), and the last step of the group takes one Bullet step of N dt with the inputs'
+// averages (the motors' impulse caps scaled to N dt). Returns true when this step is done (a
+// step inside the group); false when the caller is to take the usual Bullet step of dt.
+
+void World::set_step_caps(double h) {
+  for (std::size_t k = 0; k < bt_->friction_motors.size(); ++k)
+    bt_->friction_motors[k]->setMaxAppliedImpulse(friction_on_ ? bt_->friction_torque[k] * h : 0.0);
+  for (auto* m : bt_->finger_motors) m->setMaxAppliedImpulse(gripper_cfg_.force * h);
+  if (bt_->gear) bt_->gear->setMaxAppliedImpulse(200.0 * h);
+}
+
+void World::cancel_group() {
+  if (group_n_ == 0) return;
+  group_n_ = 0;
+  bt_->mb->clearForcesAndTorques();  // the body forces the group had gathered
+  for (auto& o : objects_) o->body->clearForces();
+  read_state();
+}
+
+bool World::group_step() {
+  const auto& ph = scenario_.physics;
+  const int n = ph.free_step_factor;
+  if (n <= 1) return false;
+  btMultiBody* mb = bt_->mb.get();
+  if (group_n_ == 0) {
+    if (skipping_ || !solver_free()) return false;
+    if (ph.skip_quiet && quiet_steps_ > 0 && double(quiet_steps_) * dt() >= ph.quiet_time) return false;  // skipping may begin
+    group_q0_ = q_;
+    group_qd0_ = qd_;
+    tau_sum_.setZero();
+    force_sum_.setZero();
+    torque_sum_.setZero();
+  }
+  tau_sum_ += tau_;
+  force_sum_ += ext_force_;
+  torque_sum_ += ext_torque_;
+  ext_force_.setZero();
+  ext_torque_.setZero();
+  if (!gripper_closed_) {
+    for (std::size_t k = 0; k < finger_body_.size(); ++k) {
+      const TreeBody& b = tree_.bodies[finger_body_[k]];
+      const double e = (b.upper - 0.0002) - mb->getJointPos(finger_body_[k]);
+      bt_->finger_motors[k]->setVelocityTarget(std::clamp(20.0 * e, -gripper_cfg_.speed, gripper_cfg_.speed));
+    }
+  }
+  inputs_ = 1469598103934665603ull;
+  ++group_n_;
+  ++steps_;
+  ++grouped_steps_;
+  if (group_n_ < n) {
+    time_ = double(steps_) * dt();
+    q_ = group_q0_ + group_qd0_ * (double(group_n_) * dt());
+    qd_ = group_qd0_;
+    arrivals_->update(*this);
+    return true;
+  }
+  // The group's Bullet step: the averaged inputs over n dt.
+  const double inv = 1.0 / double(n);
+  for (int k = 0; k < 7; ++k) mb->addJointTorque(arm_body_[k], inv * tau_sum_[k]);
+  for (int i = 0; i < mb->getNumLinks(); ++i) {  // body forces gathered over the n steps
+    mb->getLink(i).m_appliedForce *= inv;
+    mb->getLink(i).m_appliedTorque *= inv;
+  }
+  mb->addLinkForce(flange_body_, bt(Eigen::Vector3d(inv * force_sum_)));
+  mb->addLinkTorque(flange_body_, bt(Eigen::Vector3d(inv * torque_sum_)));
+  for (auto& o : objects_) {
+    const btVector3 f = o->body->getTotalForce() * inv, t = o->body->getTotalTorque() * inv;
+    o->body->clearForces();
+    o->body->applyCentralForce(f);
+    o->body->applyTorque(t);
+  }
+  const double h = double(n) * dt();
+  set_step_caps(h);
+  if (ph.free_solver_iterations > 0) bt_->world.getSolverInfo().m_numIterations = ph.free_solver_iterations;
+  bt_->world.stepSimulation(h, 0, h);
+  set_step_caps(dt());
+  group_n_ = 0;
+  time_ = double(steps_) * dt();
+  read_state();
+  collect_contacts();
+  note_quiet_after_step();
+  if (quiet_steps_ > 0) quiet_steps_ += n - 1;
+  arrivals_->update(*this);
+  return true;
+}
+
 void World::step_for(double seconds) {
   const auto n = std::int64_t(std::llround(seconds / dt()));
   for (std::int64_t i = 0; i < n; ++i) step();
 }
 
+bool World::solver_free() const {
+  // Only the arm's own joint rows (limits, motors, gear) need solving: no moving robot link was
+  // near anything in the last step (no manifold, i.e. no overlapping bounding boxes) and no
+  // object moves (each asleep or slower than the sleeping speed), so no contact row is at stake.
+  if (robot_near_) return false;
+  const auto& ph = scenario_.physics;
+  for (const auto& o : objects_) {
+    if (o->body->getActivationState() == ISLAND_SLEEPING) continue;
+    if (o->body->getLinearVelocity().length() >= ph.sleep_linear_speed ||
+        o->body->getAngularVelocity().length() >= ph.sleep_angular_speed)
+      return false;
+  }
+  return true;
+}
+
 void World::collect_contacts() {
   contacts_.clear();
+  robot_near_ = false;
   auto& d = bt_->dispatcher;
   const int nm = d.getNumManifolds();
   for (int m = 0; m < nm; ++m) {
     const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-    if (pm->getNumContacts() == 0) continue;
     const btCollisionObject* a = pm->getBody0();
     const btCollisionObject* b = pm->getBody1();
     bool a_robot = a->getUserIndex() == int(BodyKind::Robot);
     if (!a_robot && b->getUserIndex() != int(BodyKind::Robot)) continue;
     if (!a_robot) std::swap(a, b);
     if (b->getUserIndex() == int(BodyKind::Robot)) continue;
+    if (a->getUserIndex2() >= 0) robot_near_ = true;  // a moving link (not the base) is near something
+    if (pm->getNumContacts() == 0) continue;
     ContactEvent e;
     e.robot_body = a->getUserIndex2();
     e.other = BodyKind(b->getUserIndex());

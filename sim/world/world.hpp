@@ -137,6 +137,8 @@ class World {
 
   // Steps whose Bullet step was skipped because the scene was quiet (PhysicsConfig::skip_quiet).
   std::int64_t skipped_step_count() const { return skipped_steps_; }
+  // Steps taken inside free-step groups (PhysicsConfig::free_step_factor), the Bullet steps of N dt included.
+  std::int64_t grouped_step_count() const { return grouped_steps_; }
 
   // FNV-1a over the bits of time, joint positions/velocities and every object's pose/velocity.
   std::uint64_t state_hash() const;
@@ -153,6 +155,12 @@ class World {
   void build_robot();
   void read_state();
   void collect_contacts();
+  bool solver_free() const;  // PhysicsConfig::free_solver_iterations applies to this step
+  // Free-step groups (PhysicsConfig::free_step_factor, world.cpp "free steps"): one step of the
+  // group (true: done, the Bullet step is still to come), the motor caps for a Bullet step of h.
+  bool group_step();
+  void set_step_caps(double h);
+  void cancel_group();
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
   void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
   // Quiet-time skipping (world.cpp, "quiet time"): whether this step may skip Bullet, and the
@@ -185,6 +193,12 @@ class World {
   std::vector<std::unique_ptr<Object>> objects_;
   int next_object_id_ = 1;
   std::vector<ContactEvent> contacts_;
+  bool robot_near_ = true;  // a moving robot link had a contact manifold in the last step
+  // The free-step group in progress: steps taken, the state at its start, the inputs' sums.
+  int group_n_ = 0;
+  Vector7d group_q0_ = Vector7d::Zero(), group_qd0_ = Vector7d::Zero(), tau_sum_ = Vector7d::Zero();
+  Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero(), torque_sum_ = Eigen::Vector3d::Zero();
+  std::int64_t grouped_steps_ = 0;
   // Quiet time: consecutive quiet real steps, whether the last step was skipped, the hash of the
   // inputs of the first skipped step and of the inputs given since the last step.
   std::int64_t quiet_steps_ = 0, skipped_steps_ = 0;

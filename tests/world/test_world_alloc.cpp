@@ -72,3 +72,12 @@ TEST(WorldAllocation, NoneInThousandSteadyStepsWithQuietSettings) {
   s.physics.skip_quiet = true;
   EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
 }
+
+TEST(WorldAllocation, NoneInThousandSteadyStepsWithSolverEffortSettings) {
+  Scenario s = world::test::study_scenario();
+  s.physics.object_sleeping = true;
+  s.physics.skip_quiet = true;
+  s.physics.solver_residual = 1e-10;
+  s.physics.free_solver_iterations = 10;
+  EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
+}
