@@ -35,7 +35,8 @@ inline void speed_settings(world::PhysicsConfig& p) {
 
 inline std::string describe_speed(const world::PhysicsConfig& p) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "solver_iterations %d, object_sleeping %d, skip_quiet %d, solver_residual %.3g, free_solver_iterations %d",
-                p.solver_iterations, int(p.object_sleeping), int(p.skip_quiet), p.solver_residual, p.free_solver_iterations);
+  std::snprintf(buf, sizeof buf, "solver_iterations %d, object_sleeping %d, skip_quiet %d, solver_residual %.3g, free_solver_iterations %d, free_step_factor %d",
+                p.solver_iterations, int(p.object_sleeping), int(p.skip_quiet), p.solver_residual, p.free_solver_iterations,
+                p.free_step_factor);
   return buf;
 }

@@ -80,4 +80,6 @@ TEST(WorldAllocation, NoneInThousandSteadyStepsWithSolverEffortSettings) {
   s.physics.solver_residual = 1e-10;
   s.physics.free_solver_iterations = 10;
   EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
+  s.physics.free_step_factor = 2;
+  EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
 }
