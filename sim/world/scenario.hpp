@@ -260,6 +260,18 @@ struct PhysicsConfig {
   double fault_energy = 50.0;          // J/kg: an object's kinetic energy per kg (50 J/kg = 10 m/s)
   double fault_joint_speed = 20.0;     // rad/s: an arm joint faster than this (the LWR IV does < 2)
   double fault_escape_distance = 10.0; // m from the robot base, or below the floor
+  // Solver effort (docs/performance.md, issue 15). solver_residual: the sequential-impulse solver
+  // stops iterating once an iteration's sum of squared impulse changes falls below it (Bullet's
+  // leastSquaresResidualThreshold; 0 = always solver_iterations). free_solver_iterations: the
+  // iteration cap of a step in which no robot link is near anything (no Bullet contact manifold
+  // with a moving robot link in the previous step); 0 = solver_iterations.
+  // free_step_factor N > 1: from a free step on (as above), Bullet takes
+  // one step of N dt every N steps; the controllers and every input still run each dt (their
+  // torques and forces are averaged over the N), and the joint state in between is predicted
+  // from the velocities. 1 = every Bullet step is dt.
+  double solver_residual = 0.0;        // (N s)^2
+  int free_solver_iterations = 0;
+  int free_step_factor = 1;
   bool operator==(const PhysicsConfig&) const = default;
   template <class V>
   void describe(V& v) {
@@ -285,6 +297,9 @@ struct PhysicsConfig {
     v("fault_energy", fault_energy, {.unit = "J/kg", .min = 1, .max = 1e6, .doc = "physics fault (fatal): an object's kinetic energy per kg above this (50 J/kg = 10 m/s)"});
     v("fault_joint_speed", fault_joint_speed, {.unit = "rad/s", .min = 1, .max = 1e4, .doc = "physics fault (fatal): an arm joint faster than this"});
     v("fault_escape_distance", fault_escape_distance, {.unit = "m", .min = 1, .max = 1000, .doc = "physics fault: an object farther than this from the robot base, or below the floor (counted)"});
+    v("solver_residual", solver_residual, {.unit = "(N s)^2", .min = 0, .doc = "solver stops iterating once an iteration's sum of squared impulse changes is below this (Bullet leastSquaresResidualThreshold; 0 = always solver_iterations; speed)"});
+    v("free_solver_iterations", free_solver_iterations, {.min = 0, .max = 1000, .doc = "solver iterations of a step in which no moving robot link is near anything (no contact manifold in the previous step); 0 = solver_iterations (speed)"});
+    v("free_step_factor", free_step_factor, {.min = 1, .max = 4, .doc = "in free steps Bullet takes one step of this many dt every this many steps (controllers and inputs still every dt, averaged); 1 = always dt (speed)"});
   }
 };
 
