@@ -56,6 +56,7 @@ void add_convert(CLI::App& root, Command& cmd) {
     try {
       const auto model = robot::RobotModel::load(o->urdf.empty() ? robot::default_robot_urdf_path() : o->urdf);
       for (int j : model.arm_joints()) opt.joints.push_back(model.joints()[static_cast<std::size_t>(j)].name);
+      opt.header.joints = opt.joints;
     } catch (const std::exception& e) {
       return std::cerr << me << e.what() << "\n", kExitUsage;
     }

@@ -84,6 +84,13 @@ void add_recognize(CLI::App& root, Command& cmd) {
       return kExitUsage;
     }
     const robot::RobotModel& model = *loaded;
+    std::vector<std::string> names;
+    for (int j : model.arm_joints()) names.push_back(model.joints()[static_cast<std::size_t>(j)].name);
+    if (names != log->header.joints) {
+      std::cerr << "ersa recognize: " << o->session << ": the session's joints are not the robot model's arm joints ("
+                << model.source_path() << ")\n";
+      return kExitUsage;
+    }
     robot::RobotData data(model);
     GestureRecognizer recognizer(config);
     std::vector<GestureEvent> events;

@@ -1,6 +1,10 @@
 # `import ersa` (docs/python.md): the C++ part _ersa (pybind11, Debian's pybind11-dev) plus the
 # pure-Python package python/ersa. The build tree's python/ is importable (PYTHONPATH), the
 # install puts the package under lib/python3/dist-packages.
+# Debian's interpreter (the tests run /usr/bin/python3), not whatever python3 is first on PATH.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG)
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)

@@ -44,7 +44,7 @@ class YamlReader {
   }
 
   // One field by dotted path (`physics.dt`, `object_classes[1].mass`) from a YAML value; used by
-  // --set overrides. `origin` names the override in messages.
+  // --set overrides; messages name the path (the reader's file name is the override's origin).
   template <fields::Described T>
   void read_path(T& root, const std::string& path, const YAML::Node& value);
 

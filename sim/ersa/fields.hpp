@@ -171,25 +171,6 @@ std::string type_name() {
   else static_assert(sizeof(T) == 0, "unsupported field type");
 }
 
-// Walks every leaf field with its dotted path (lists as name[i]); used to find and list settings.
-template <class F>
-struct LeafWalker {
-  F f;
-  std::string prefix;
-  template <class T>
-  void operator()(const char* name, T& value, const Meta& meta = {}) {
-    const std::string path = prefix.empty() ? name : prefix + "." + name;
-    if constexpr (Described<T>) {
-      LeafWalker<F&> sub{f, path};
-      value.describe(sub);
-    } else {
-      f(path, value, meta);
-    }
-  }
-  template <class H>
-  void hook(H&&) {}
-};
-
 }  // namespace ersa::fields
 
 namespace ersa::fields {

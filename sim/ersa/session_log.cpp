@@ -104,7 +104,17 @@ Header parse_header(const json& j) {
   }
   h.seed = seed.get<std::uint64_t>();
   h.source = string_field(j, "header", "source");
-  h.extra = extra_fields(j, {"type", "format", "version", "robot", "rate_hz", "scenario", "seed", "source"});
+  if (const auto it = j.find("joints"); it != j.end()) {
+    if (!it->is_array() || it->size() != std::size_t(kJointCount))
+      fail("header: field \"joints\" must be a list of " + std::to_string(kJointCount) + " joint names");
+    h.joints.clear();
+    for (const auto& n : *it) {
+      if (!n.is_string() || n.get<std::string>().empty() || n.get<std::string>().size() > 256)
+        fail("header: field \"joints\" must be a list of " + std::to_string(kJointCount) + " joint names");
+      h.joints.push_back(n.get<std::string>());
+    }
+  }
+  h.extra = extra_fields(j, {"type", "format", "version", "robot", "rate_hz", "scenario", "seed", "source", "joints"});
   return h;
 }
 
@@ -354,6 +364,8 @@ void SessionWriter::write_header(const Header& header) {
   j["scenario"] = header.scenario;
   j["seed"] = header.seed;
   j["source"] = header.source;
+  if (header.joints.size() != std::size_t(kJointCount)) throw std::invalid_argument("session log: the header must name 7 joints");
+  j["joints"] = header.joints;
   for (auto it = header.extra.begin(); it != header.extra.end(); ++it) {
     if (j.contains(it.key())) throw std::invalid_argument("session log: header extra uses the reserved key \"" + it.key() + "\"");
     j[it.key()] = it.value();

@@ -37,6 +37,9 @@ struct Header {
   std::string scenario;
   std::uint64_t seed = 0;
   std::string source = "simulated";  // "simulated", "recorded", "converted", ...
+  // The names of a sample's q entries, in order: the robot model's arm joints. Logs written
+  // before the header named them read as the shipped LWR IV's.
+  std::vector<std::string> joints = {"lwr_a1", "lwr_a2", "lwr_a3", "lwr_a4", "lwr_a5", "lwr_a6", "lwr_a7"};
   nlohmann::json extra = nlohmann::json::object();  // unknown fields, kept for round trips
 };
 

@@ -18,6 +18,17 @@ Expected<ReplayResult> replay_session(const session::SessionLog& log, const worl
   auto created = world::World::create(scenario);
   if (!created) return created.error();
   world::World& world = **created;
+  {  // The log's q entries must be this robot's arm joints, in its order.
+    const auto& m = world.robot_model();
+    std::vector<std::string> names;
+    for (int j : m.arm_joints()) names.push_back(m.joints()[static_cast<std::size_t>(j)].name);
+    if (names != log.header.joints) {
+      std::string a, b;
+      for (const auto& n : log.header.joints) a += (a.empty() ? "" : ",") + n;
+      for (const auto& n : names) b += (b.empty() ? "" : ",") + n;
+      return Error{"the session's joints (" + a + ") are not the robot model's arm joints (" + b + ")"};
+    }
+  }
   world::CellRobotPort port(world, settings.motion);
   cell::CellPerceptionConfig pc = settings.perception;
   pc.seed = log.header.seed;

@@ -1,5 +1,9 @@
 #include "batch/summary.hpp"
 
+#include <stdexcept>
+
+#include "ersa/fields_json.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -270,8 +274,9 @@ nlohmann::json aggregate(const std::vector<const ParticipantRow*>& rows, const S
 
 }  // namespace
 
-nlohmann::json make_summary(const std::vector<ParticipantRow>& rows, const std::string& study_name,
-                            const std::string& rubric_label, const SummaryOptions& opt) {
+namespace {
+nlohmann::json summary_numbers(const std::vector<ParticipantRow>& rows, const std::string& study_name,
+                               const std::string& rubric_label, const SummaryOptions& opt) {
   std::vector<const ParticipantRow*> all;
   std::map<std::string, std::vector<const ParticipantRow*>> by_profile;
   for (const auto& r : rows) {
@@ -342,6 +347,23 @@ nlohmann::json make_summary(const std::vector<ParticipantRow>& rows, const std::
         "Mann-Whitney p < " + format_double(opt.power_alpha) + " (std::mt19937_64 seed " + std::to_string(opt.power_seed) + " + n)";
   }
   return j;
+}
+
+}  // namespace
+
+nlohmann::json make_summary(const std::vector<ParticipantRow>& rows, const std::string& study_name,
+                            const std::string& rubric_label, const SummaryOptions& opt) {
+  // Through the declarations (summary_report.hpp): what is written is what they declare.
+  const SummaryReport r = summary_from_json(summary_numbers(rows, study_name, rubric_label, opt));
+  return nlohmann::json(fields::JsonWriter::write(r));
+}
+
+SummaryReport summary_from_json(const nlohmann::json& j) {
+  try {
+    return fields::JsonReader::read<SummaryReport>(j);
+  } catch (const fields::JsonFieldError& e) {
+    throw std::runtime_error(std::string("summary.json: ") + e.what());
+  }
 }
 
 }  // namespace ersa::batch

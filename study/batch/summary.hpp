@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "batch/participant_row.hpp"
+#include "batch/summary_report.hpp"
 
 namespace ersa::batch {
 
@@ -49,7 +50,10 @@ double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b
 // Probability that a study with n per group, drawn from these groups, gets p < alpha.
 double power_of(const std::vector<double>& a, const std::vector<double>& b, int n, const SummaryOptions& opt);
 
+// summary.json, written through the declarations of summary_report.hpp.
 nlohmann::json make_summary(const std::vector<ParticipantRow>& rows, const std::string& study_name,
                             const std::string& rubric_label, const SummaryOptions& opt = {});
+// Reads summary.json strictly through the same declarations; std::runtime_error names the field.
+SummaryReport summary_from_json(const nlohmann::json& j);
 
 }  // namespace ersa::batch

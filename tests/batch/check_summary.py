@@ -8,10 +8,18 @@ import math
 import os
 import sys
 
+import jsonschema
+
 d = sys.argv[1]
 rows = list(csv.DictReader(open(os.path.join(d, "participants.csv"))))
 s = json.load(open(os.path.join(d, "summary.json")))
 errors = []
+# summary.json and every participant.json validate against the schemas generated from their declarations.
+schemas = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "schemas")
+try:
+    jsonschema.validate(s, json.load(open(os.path.join(schemas, "summary.schema.json"))))
+except jsonschema.ValidationError as e:
+    errors.append(f"summary.json does not match docs/schemas/summary.schema.json: {e.message} at {list(e.absolute_path)}")
 
 
 def check(cond, msg):

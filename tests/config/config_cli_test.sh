@@ -38,7 +38,7 @@ n_file="$("$ersa" recognize "$tmp/pin.jsonl" --scenario "$tmp/deep.yaml" | grep 
 
 # 3. The generated reference and schemas in docs/ are what the declarations say (no drift).
 "$ersa" config --doc | diff -u "$src/docs/configuration.md" - || fail "docs/configuration.md is stale: regenerate with ersa config --doc"
-for name in config teach result participant; do
+for name in config teach result participant summary; do
   "$ersa" config --schema "$name" | diff -u "$src/docs/schemas/$name.schema.json" - || fail "docs/schemas/$name.schema.json is stale"
 done
 

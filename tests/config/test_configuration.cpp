@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "batch/participant_row.hpp"
+#include "batch/summary.hpp"
 #include "config/fields_doc.hpp"
 #include "config/fields_yaml.hpp"
 #include "ersa/fields_json.hpp"
@@ -174,6 +175,35 @@ TEST(ResultFiles, RunReportReadsBackWhatWasWrittenAndIsStrict) {
   EXPECT_THROW(study::run_report_from_json(broken), ersa::fields::JsonFieldError);
   const auto schema = ersa::fields::JsonSchemaWriter::schema<study::RunReport>("result.json");
   EXPECT_EQ(schema["properties"]["pacu"]["properties"]["level"]["maximum"], 5);
+}
+
+// summary.json: written through its declarations and read back to the same bytes; a design
+// experiment's conditions and comparisons included; the reader is strict.
+TEST(ResultFiles, SummaryReadsBackWhatWasWrittenAndIsStrict) {
+  std::vector<ersa::batch::ParticipantRow> rows;
+  for (int p = 1; p <= 8; ++p) {
+    ersa::batch::ParticipantRow r;
+    r.participant = p, r.profile = "novice", r.status = p == 8 ? "failed" : "ok";
+    r.condition = p % 2 ? "warning_on" : "warning_off";
+    if (r.status == "ok") r.pacu_level = 1 + p % 4, r.hints = p % 3, r.undos = 1, r.teach_time_s = 600.0 + p;
+    r.program_quality = p % 3 ? "correct" : "partial";
+    r.errors = {{"forgot_save", p % 2}};
+    rows.push_back(r);
+  }
+  ersa::batch::SummaryOptions opt;
+  opt.bootstrap_resamples = 200, opt.power_studies = 50;
+  const nlohmann::json j = ersa::batch::make_summary(rows, "t", "rubric", opt);
+  EXPECT_EQ(j["format"], "ersa-study-summary");
+  EXPECT_EQ(j["condition_order"].size(), 2u);
+  ASSERT_EQ(j["comparisons"].size(), 1u);
+  EXPECT_EQ(j["comparisons"][0]["power"].size(), 4u);
+  EXPECT_EQ(j["failed_participants"][0]["participant"], 8);
+  EXPECT_EQ(nlohmann::json(ersa::fields::JsonWriter::write(ersa::batch::summary_from_json(j))).dump(), j.dump());
+  auto broken = j;
+  broken["overall"]["pacu_levle"] = 1;
+  EXPECT_THROW(ersa::batch::summary_from_json(broken), std::runtime_error);
+  const auto schema = ersa::fields::JsonSchemaWriter::schema<ersa::batch::SummaryReport>("summary.json");
+  EXPECT_EQ(schema["additionalProperties"], false);
 }
 
 }  // namespace

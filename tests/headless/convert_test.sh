@@ -32,6 +32,13 @@ done
   || fail "ersa program on a converted recording"
 [ -s "$tmp/replay/program.json" ] || fail "no program.json from the converted recording"
 echo "ok: ersa program replays a converted recording"
+head -1 "$tmp/pin_down.conv.jsonl" | grep -q '"joints":\["lwr_a1","lwr_a2","lwr_a3","lwr_a4","lwr_a5","lwr_a6","lwr_a7"\]' \
+  || fail "the converted header does not name the joints"
+# A log whose joints are another robot's is refused by name, not read as this one's.
+sed '1s/"lwr_a1"/"shoulder_pan"/' "$tmp/pin_down.conv.jsonl" > "$tmp/other.jsonl"
+set +e; "$ersa" recognize "$tmp/other.jsonl" > /dev/null 2> "$tmp/e"; rc=$?; set -e
+[ "$rc" = 2 ] && grep -q "not the robot model's arm joints" "$tmp/e" || fail "another robot's joints: exit $rc, $(cat "$tmp/e")"
+echo "ok: the header names the joints; another robot's log is refused"
 
 # Broken recordings: exit 2, the message names the place.
 expect2() {  # WANT-REGEX ARGS...

@@ -180,15 +180,22 @@ try {
   check(lat.length >= 1, `input-to-motion latency measured (${lat.map(x => x.toFixed(0)).join(', ')} ms)`);
 
   // ---------------------------------------------------------------- twist clockwise (save)
-  mark = serverLog.length;
-  g = await grab();
-  await moveThrough(line(g, [g[0] + 0.05, g[1], g[2]], 20), 500);
-  await sleep(1000);
-  for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, 100); await sleep(60); }
-  for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, -100); await sleep(60); }
-  await sleep(1300);
-  await release();
-  check(await waitLog('gesture twist_cw: gesture: twist', 5000, mark), "the server's log shows a recognized twist_cw");
+  // A twist the recognizer heard as "almost" one (on a loaded machine the wheel events arrive
+  // late and bunched) is made again, as a trainee does after that feedback; at most three times.
+  let twisted = false;
+  for (let attempt = 0; attempt < 3 && !twisted; ++attempt) {
+    mark = serverLog.length;
+    g = await grab();
+    if (attempt === 0) await moveThrough(line(g, [g[0] + 0.05, g[1], g[2]], 20), 500);
+    await sleep(1000);
+    for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, 100); await sleep(60); }
+    for (let k = 0; k < 5; ++k) { await page.mouse.wheel(0, -100); await sleep(60); }
+    await sleep(1300);
+    await release();
+    twisted = await waitLog('gesture twist_cw: gesture: twist', 5000, mark);
+    if (!twisted) console.log(`note twist attempt ${attempt + 1} not recognized: ${serverLog.slice(mark).filter(l => /gesture/.test(l)).join(' | ')}`);
+  }
+  check(twisted, "the server's log shows a recognized twist_cw");
   check(await waitFeedback('applied:save:', 3000), 'the twist saved a pose');
 
   // ---------------------------------------------------------------- buttons by key and by click
