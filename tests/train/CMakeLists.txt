@@ -17,14 +17,16 @@ add_test(NAME train_browser
                  --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/initial_view.png
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_out)
-set_tests_properties(train_browser PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1200 ENVIRONMENT "LP_NUM_THREADS=1")
+# A person's hand in real time: alone on the machine within ctest (a busy core makes the page's
+# mouse events arrive late and the server drop its backlog, docs/training.md).
+set_tests_properties(train_browser PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1200 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
 # A scripted trainee teaches the dip case through the page, then Score (minutes: wall-clock paced).
 add_test(NAME train_browser_dip
          COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_dip_test.mjs
                  --ersa $<TARGET_FILE:ersa> --node-modules ${_node_dir}/node_modules --chromium ${ERSA_CHROMIUM}
                  --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_dip_out)
-set_tests_properties(train_browser_dip PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1800 ENVIRONMENT "LP_NUM_THREADS=1")
+set_tests_properties(train_browser_dip PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1800 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
 add_test(NAME train_cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  ${CMAKE_BINARY_DIR}/tests/train/cli_out)
