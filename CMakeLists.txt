@@ -68,7 +68,7 @@ foreach(dir ${ERSA_DIRS})
   endif()
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+if(NOT ERSA_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()
 
@@ -92,4 +92,6 @@ if(ERSA_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
-include(cmake/Install.cmake)
+if(NOT ERSA_FUZZ)  # the fuzz build has only the readers: nothing to install
+  include(cmake/Install.cmake)
+endif()
