@@ -25,7 +25,7 @@ PACKAGES=(
   libboost-dev                        # ersa train: HTTP + WebSocket (Boost.Beast, header-only)
   libjs-three                         # ersa train: the page's 3D view (three.js, served by the command)
   chromium                            # ersa train's browser test (headless, driven by Playwright)
-  clang                               # the readers' libFuzzer targets (build/fuzz, docs/reliability.md)
+  clang libclang-rt-dev               # the readers' libFuzzer targets (build/fuzz, docs/reliability.md): libFuzzer + sanitizer runtimes
 )
 
 # Node.js and npm come with the machine (tests/train's browser test installs playwright-core
