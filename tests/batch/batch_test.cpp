@@ -341,7 +341,8 @@ TEST(DesignStats, StandInStudyWithConditionsAgreesWithScipy) {
   EXPECT_EQ(s["conditions"]["warning_on"]["participants"].get<int>(), 6);
   EXPECT_EQ(s["comparisons"][0]["a"], "warning_on");
   EXPECT_NE(s["comparisons"][0]["permutation"].get<std::string>().find("exact"), std::string::npos);
-  if (std::system("/usr/bin/python3 -c 'import scipy' 2> /dev/null") != 0) GTEST_SKIP() << "no SciPy (python3-scipy)";
+  // SciPy comes with scripts/install-deps.sh (python3-scipy): without it this is a failure, not a skip.
+  ASSERT_EQ(std::system("/usr/bin/python3 -c 'import scipy' 2> /dev/null"), 0) << "no SciPy (python3-scipy)";
   const std::string cmd = std::string("/usr/bin/python3 ") + ERSA_SOURCE_DIR + "/tests/batch/check_design_stats.py " + (d / "out").string();
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
