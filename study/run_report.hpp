@@ -19,16 +19,6 @@
 
 namespace study {
 
-constexpr auto enum_table(Outcome) {
-  using O = Outcome;
-  return std::array{std::pair{O::Correct, "correct"},         std::pair{O::Dropped, "dropped"},
-                    std::pair{O::WrongTarget, "wrong_target"}, std::pair{O::NotReturned, "not_returned"},
-                    std::pair{O::NotDipped, "not_dipped"},     std::pair{O::NotPlaced, "not_placed"},
-                    std::pair{O::NotHandled, "not_handled"},   std::pair{O::NotArrived, "not_arrived"},
-                    std::pair{O::Collision, "collision"},      std::pair{O::Unreachable, "unreachable"},
-                    std::pair{O::ProgramError, "program_error"}, std::pair{O::Timeout, "timeout"},
-                    std::pair{O::OnFloor, "on_floor"},         std::pair{O::NoFreeCross, "no_free_cross"}};
-}
 
 struct QuaternionReport {
   double w = 1, x = 0, y = 0, z = 0;

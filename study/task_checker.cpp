@@ -7,26 +7,7 @@
 
 namespace study {
 
-std::string_view to_string(Outcome o) {
-  switch (o) {
-    case Outcome::Correct: return "correct";
-    case Outcome::Dropped: return "dropped";
-    case Outcome::WrongTarget: return "wrong_target";
-    case Outcome::NotReturned: return "not_returned";
-    case Outcome::NotDipped: return "not_dipped";
-    case Outcome::NotPlaced: return "not_placed";
-    case Outcome::NotHandled: return "not_handled";
-    case Outcome::NotArrived: return "not_arrived";
-    case Outcome::Collision: return "collision";
-    case Outcome::Unreachable: return "unreachable";
-    case Outcome::ProgramError: return "program_error";
-    case Outcome::Timeout: return "timeout";
-    case Outcome::OnFloor: return "on_floor";
-    case Outcome::NoFreeCross: return "no_free_cross";
-    case Outcome::PhysicsFault: return "physics_fault";
-  }
-  return "?";
-}
+std::string_view to_string(Outcome o) { return ersa::fields::enum_name(o); }
 
 double symmetric_rotation_distance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, double symmetry) {
   if (symmetry <= 0.0) return std::acos(std::clamp(a.col(2).dot(b.col(2)), -1.0, 1.0));

@@ -40,6 +40,17 @@ enum class Outcome {
   NoFreeCross,   // place object with every cross occupied when it was released (or at the end): not counted
   PhysicsFault,  // unfinished when the run ended on a physics fault (docs/physics.md#physics-faults)
 };
+// The names of result.json (the declarations read and write them; to_string uses them too).
+constexpr auto enum_table(Outcome) {
+  using O = Outcome;
+  return std::array{std::pair{O::Correct, "correct"},         std::pair{O::Dropped, "dropped"},
+                    std::pair{O::WrongTarget, "wrong_target"}, std::pair{O::NotReturned, "not_returned"},
+                    std::pair{O::NotDipped, "not_dipped"},     std::pair{O::NotPlaced, "not_placed"},
+                    std::pair{O::NotHandled, "not_handled"},   std::pair{O::NotArrived, "not_arrived"},
+                    std::pair{O::Collision, "collision"},      std::pair{O::Unreachable, "unreachable"},
+                    std::pair{O::ProgramError, "program_error"}, std::pair{O::Timeout, "timeout"},
+                    std::pair{O::OnFloor, "on_floor"},         std::pair{O::NoFreeCross, "no_free_cross"}};
+}
 std::string_view to_string(Outcome o);
 
 struct CheckerConfig {

@@ -22,6 +22,18 @@ namespace world {
 
 namespace {
 constexpr double kMinHeldOpening = 0.005;  // m between the pads; the study's objects are 40 mm wide
+
+// Opening: servo the fingers to just inside their upper limit, so they do not keep pushing into it
+// (that bounces against the limit constraint and shakes the wrist). Every step, free-step groups too.
+template <class Tree>
+void servo_fingers_open(const btMultiBody& mb, const Tree& tree, const std::vector<int>& finger_body,
+                        const std::vector<btMultiBodyJointMotor*>& motors, double speed) {
+  for (std::size_t k = 0; k < finger_body.size(); ++k) {
+    const auto& b = tree.bodies[static_cast<std::size_t>(finger_body[k])];
+    const double e = (b.upper - 0.0002) - mb.getJointPos(finger_body[k]);
+    motors[k]->setVelocityTarget(std::clamp(20.0 * e, -speed, speed));
+  }
+}
 }  // namespace
 
 namespace {
@@ -531,13 +543,7 @@ void World::step() {
     ext_torque_.setZero();
   }
   if (!gripper_closed_) {
-    // Opening: servo to just inside the upper limit, so the fingers do not keep pushing into it
-    // (that bounces against the limit constraint and shakes the wrist).
-    for (std::size_t k = 0; k < finger_body_.size(); ++k) {
-      const TreeBody& b = tree_.bodies[finger_body_[k]];
-      const double e = (b.upper - 0.0002) - mb->getJointPos(finger_body_[k]);
-      bt_->finger_motors[k]->setVelocityTarget(std::clamp(20.0 * e, -gripper_cfg_.speed, gripper_cfg_.speed));
-    }
+    servo_fingers_open(*mb, tree_, finger_body_, bt_->finger_motors, gripper_cfg_.speed);
   }
   if (skip_if_quiet()) {
     // Nothing would move: the same state, contacts and (cleared) one-step forces as a real step.
@@ -607,11 +613,7 @@ bool World::group_step() {
   ext_force_.setZero();
   ext_torque_.setZero();
   if (!gripper_closed_) {
-    for (std::size_t k = 0; k < finger_body_.size(); ++k) {
-      const TreeBody& b = tree_.bodies[finger_body_[k]];
-      const double e = (b.upper - 0.0002) - mb->getJointPos(finger_body_[k]);
-      bt_->finger_motors[k]->setVelocityTarget(std::clamp(20.0 * e, -gripper_cfg_.speed, gripper_cfg_.speed));
-    }
+    servo_fingers_open(*mb, tree_, finger_body_, bt_->finger_motors, gripper_cfg_.speed);
   }
   inputs_ = 1469598103934665603ull;
   ++group_n_;

@@ -8,7 +8,8 @@ prefix="$tmp/prefix"
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install"; }
 for f in bin/ersa lib/libersa_core.a include/ersa/interpreter.hpp include/world/world.hpp \
          lib/cmake/ersa/ersaConfig.cmake lib/cmake/ersa/ersaCoreTargets.cmake lib/cmake/ersa/ersaSimTargets.cmake \
-         share/ersa/scenarios/dip_or_place.yaml share/ersa/assets share/ersa/docs/schemas/result.schema.json share/ersa/report; do
+         share/ersa/scenarios/dip_or_place.yaml share/ersa/assets share/ersa/docs/schemas/result.schema.json share/ersa/report \
+         lib/python3/dist-packages/ersa/__init__.py; do
   [ -e "$prefix/$f" ] || fail "$f not installed"
 done
 echo "ok: installed under a prefix"
@@ -60,3 +61,15 @@ env -u ERSA_DATA_DIR "$prefix/bin/ersa" snapshot "$prefix/share/ersa/scenarios/d
   || { cat "$tmp/s.out"; fail "installed ersa snapshot"; }
 [ -s "$tmp/snap.png" ] || fail "snapshot wrote no image"
 echo "ok: the installed ersa validates, configures and renders with the installed data"
+
+# 4. The installed Python package finds the installed data (the robot model for recognize).
+ls "$prefix"/lib/python3/dist-packages/ersa/_ersa*.so > /dev/null || fail "the Python module is not installed"
+env -u ERSA_DATA_DIR PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import ersa, os
+p = ersa.load_program('$prefix/share/ersa/scenarios/programs/dip_or_place.json')
+assert not [d for d in p.validate() if d['severity'] == 'error']
+assert os.environ['ERSA_DATA_DIR'] == os.path.realpath('$prefix/share/ersa') or os.environ['ERSA_DATA_DIR'] == '$prefix/share/ersa', os.environ['ERSA_DATA_DIR']
+import numpy as np
+assert ersa.recognize(np.arange(50) * 0.005, np.zeros((50, 7))) == []
+" || fail "import ersa from the installed package"
+echo "ok: import ersa from the install prefix, with its data"
