@@ -41,6 +41,9 @@ if(ERSA_FUZZ)
 endif()
 
 include(cmake/Dependencies.cmake)
+# Before any add_subdirectory: install destinations (python/, cmake/Install.cmake) use its
+# variables, which are empty on a first configure if it is included later.
+include(GNUInstallDirs)
 
 # The programs find their data at run time (sim/data/data_dir.hpp): the build tree gets a
 # share/ersa whose entries link to the sources, laid out as an install's share/ersa.

@@ -6,6 +6,10 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 prefix="$tmp/prefix"
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install"; }
+# Nothing may land outside the prefix (an absolute DESTINATION does; seen when GNUInstallDirs'
+# variables were still empty on a first configure).
+outside=$(grep -E '^-- (Installing|Up-to-date): ' "$tmp/install.log" | grep -v -F -- "$prefix/" || true)
+[ -z "$outside" ] || fail "installed outside the prefix: $outside"
 for f in bin/ersa lib/libersa_core.a include/ersa/interpreter.hpp include/world/world.hpp \
          lib/cmake/ersa/ersaConfig.cmake lib/cmake/ersa/ersaCoreTargets.cmake lib/cmake/ersa/ersaSimTargets.cmake \
          share/ersa/scenarios/dip_or_place.yaml share/ersa/assets share/ersa/docs/schemas/result.schema.json share/ersa/report \
