@@ -4,6 +4,7 @@
 
 #include "cli_common.hpp"
 #include "config/fields_doc.hpp"
+#include "batch/calibration.hpp"
 #include "batch/participant_row.hpp"
 #include "batch/summary_report.hpp"
 #include "ersa/fields_json.hpp"
@@ -33,8 +34,8 @@ void add_config(CLI::App& root, Command& cmd) {
   app->add_flag("--doc", o->doc, "print the Markdown reference of every setting (defaults, units, ranges)");
   app->add_flag("--list", o->list, "print one line per setting: KEY = VALUE (the keys --set takes)");
   app->add_option("--schema", o->schema, "print the JSON Schema generated from the declarations of a file: "
-                                         "config (scenario + system), teach (teach.json), result (result.json), participant (participant.json), summary (summary.json)")
-      ->check(CLI::IsMember({"config", "teach", "result", "participant", "summary"}));
+                                         "config (scenario + system), teach (teach.json), result (result.json), participant (participant.json), summary (summary.json), calibration (ersa calibrate's file)")
+      ->check(CLI::IsMember({"config", "teach", "result", "participant", "summary", "calibration"}));
   cmd.app = app;
   cmd.run = [o]() {
     if (o->doc) {
@@ -51,6 +52,7 @@ void add_config(CLI::App& root, Command& cmd) {
       if (o->schema == "config") s = fields::JsonSchemaWriter::schema<study::RunConfiguration>("ersa run configuration (scenario + system)");
       else if (o->schema == "teach") s = fields::JsonSchemaWriter::schema<study::TeachReport>("teach.json");
       else if (o->schema == "result") s = fields::JsonSchemaWriter::schema<study::RunReport>("result.json");
+      else if (o->schema == "calibration") s = fields::JsonSchemaWriter::schema<batch::CalibrationFile>("calibration file (ersa calibrate)");
       else if (o->schema == "summary") s = fields::JsonSchemaWriter::schema<batch::SummaryReport>("summary.json");
       else s = fields::JsonSchemaWriter::schema<batch::ParticipantRow>("participant.json");
       std::cout << s.dump(2) << "\n";

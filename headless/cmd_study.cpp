@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "batch/runner.hpp"
+#include "batch/study_spec.hpp"
 #include "cli_common.hpp"
 
 namespace ersa::cli {
@@ -31,6 +32,7 @@ void add_study(CLI::App& root, Command& cmd) {
   auto shard = std::make_shared<std::string>();
   auto no_report = std::make_shared<bool>(false);
   auto summarize = std::make_shared<bool>(false);
+  auto check_only = std::make_shared<bool>(false);
   app->add_option("study", opt->study_file, "study file (YAML)");
   app->add_option("-o,--out", opt->out_dir, "study directory (created; reused to continue)");
   app->add_option("-j,--jobs", opt->jobs, "participants run at the same time")->check(CLI::Range(1, 4096));
@@ -40,6 +42,9 @@ void add_study(CLI::App& root, Command& cmd) {
   app->add_flag("--no-report", *no_report, "skip the report step (figures, report.html)");
   app->add_flag("--summarize-only", *summarize,
                 "only rewrite participants.csv, summary.json and the report of --out from its participants");
+
+  app->add_flag("--check", *check_only,
+                "only load and check STUDY.yaml and print it resolved (every default filled in); runs nothing");
 
   auto* merge = app->add_subcommand("merge", "Join shard directories of one study into one study directory.");
   auto dirs = std::make_shared<std::vector<std::string>>();
@@ -53,6 +58,19 @@ void add_study(CLI::App& root, Command& cmd) {
   cmd.run = [=]() {
     const std::string version = std::string("ersa ") + ERSA_VERSION;
     if (merge->parsed()) return batch::merge_studies(*dirs, *merge_out, !*merge_no_report, version);
+    if (*check_only) {
+      if (opt->study_file.empty()) {
+        std::cerr << "ersa study: --check needs a study file\n";
+        return kExitUsage;
+      }
+      auto s = batch::load_study_file(opt->study_file);
+      if (!s) {
+        std::cerr << "ersa study: " << s.error().message << "\n";
+        return kExitUsage;
+      }
+      std::cout << batch::resolved_study_yaml(*s);
+      return kExitOk;
+    }
     if (opt->out_dir.empty()) {
       std::cerr << "ersa study: --out DIR is required\n";
       return kExitUsage;

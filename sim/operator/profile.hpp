@@ -62,6 +62,7 @@ struct Recovery {
   int hint_after_failures = 3;        // asks the researcher after this many failed attempts at a step
   int max_attempts = 8;               // then gives up on the step (the session always ends)
   int max_repairs = 2;                // repairs after failed test runs before giving up
+  double ask_probability = 0.0;       // per step: asks the researcher first (the study's "questions")
   double refused_link() const { return notice_refused_link.value_or(notice_probability); }
   double wrong_state() const { return notice_wrong_state.value_or(notice_probability); }
   double restore_warning() const { return notice_restore_warning.value_or(notice_probability); }
@@ -76,6 +77,7 @@ struct Recovery {
     v("test_run_after_teaching", test_run_after_teaching, {.doc = "RUN once more after the last case"});
     v("hint_after_failures", hint_after_failures, {.min = 1, .max = 1000, .doc = "failed attempts at a step before asking the researcher"});
     v("max_attempts", max_attempts, {.min = 1, .max = 1000, .doc = "then the step is given up and the session ends (must exceed hint_after_failures)"});
+    v("ask_probability", ask_probability, {.min = 0, .max = 1, .doc = "before each step other than guiding, asks the researcher what to do (a question; counts as a hint); the answer either confirms the step, which is then done without an injected error, or points at an earlier error to repair"});
     v("max_repairs", max_repairs, {.min = 0, .max = 100, .doc = "repairs (undo, re-teach, test again) after failed test runs or researcher's undo-back hints before the participant gives up"});
   }
 };

@@ -107,7 +107,7 @@ class LivePort : public RobotPort {
 class Session {
  public:
   Session(const world::Scenario& scenario, const Plan& plan, const Profile& profile, const TeachOptions& opt)
-      : plan_(plan), prof_(profile), opt_(opt), rng_(opt.seed), err_rng_(opt.seed ^ 0x5bd1e995ULL) {
+      : plan_(plan), prof_(profile), opt_(opt), rng_(opt.seed), err_rng_(opt.seed ^ 0x5bd1e995ULL), ask_rng_(opt.seed ^ 0x9e3779b97f4a7c15ULL) {
     auto w = world::World::create(teaching_scenario(scenario, plan));
     if (!w) throw std::runtime_error(w.error().message);
     world_ = std::move(*w);
@@ -374,8 +374,21 @@ class Session {
   // ---------------------------------------------------------------- one plan step
   StepOutcome do_step(const PlanCase& pc, int j, bool allow_errors) {
     const PlanStep& st = pc.steps[j];
-    if (st.action == Action::Save && allow_errors && draw_error("forgot_save", prof_.errors.forgot_save)) return StepOutcome::Done;
-    if (st.action == Action::Branch && allow_errors && draw_error("forgot_branch", prof_.errors.forgot_branch)) {
+    // A question before the step. The answer confirms it (then no error is injected into it; the
+    // error draws still consume their numbers, so participants stay comparable across ask rates)
+    // or points at an earlier error, which is repaired first.
+    bool asked = false;
+    if (st.action != Action::Guide && prof_.recovery.ask_probability > 0 && ask_rng_.chance(prof_.recovery.ask_probability)) {
+      asked = true;
+      const Diagnosis d = ask_researcher("question before step " + (st.label.empty() ? std::string(to_string(st.action)) : st.label));
+      if (!hint_confirms_step(d, pc, j)) {
+        repair_ = d;
+        return StepOutcome::Repair;
+      }
+    }
+    const double error_gate = asked ? 0.0 : 1.0;
+    if (st.action == Action::Save && allow_errors && draw_error("forgot_save", error_gate * prof_.errors.forgot_save)) return StepOutcome::Done;
+    if (st.action == Action::Branch && allow_errors && draw_error("forgot_branch", error_gate * prof_.errors.forgot_branch)) {
       branch_forgotten_ = true;
       forgotten_branch_place_ = world_->X_world_tcp().translation();  // where it should have been pressed
       return StepOutcome::Done;
@@ -398,7 +411,7 @@ class Session {
       if (st.action == Action::Link) {
         const auto it = places_.find(st.link_to);
         Eigen::Vector3d target = it != places_.end() ? it->second : world_->X_world_tcp().translation();
-        if (errors_ok && attempt == 0 && draw_error("wrong_link", prof_.errors.wrong_link)) {
+        if (errors_ok && attempt == 0 && draw_error("wrong_link", error_gate * prof_.errors.wrong_link)) {
           // The circle over another state's place (one the participant confuses with it).
           for (const auto& [lab, p] : places_)
             if ((p - target).norm() > 0.05 && lab != current_label_) {
@@ -431,7 +444,7 @@ class Session {
       const Eigen::Vector3d p_arm = world_->X_world_tcp().translation();
       bool botch = false;
       if (auto g = gesture_of(st.action)) {
-        if (errors_ok) botch = draw_error("botched_gesture", prof_.errors.botched_gesture);
+        if (errors_ok) botch = draw_error("botched_gesture", error_gate * prof_.errors.botched_gesture);
         gesture(*g, circle_center, botch, st.label);
       } else if (st.action == Action::ObjectMove) {
         press("OBJECT", st.label);
@@ -834,6 +847,7 @@ class Session {
   Profile prof_;
   TeachOptions opt_;
   Rng rng_, err_rng_;
+  Rng ask_rng_;  // questions only: drawn only when ask_probability > 0, so other streams stay aligned
   std::unique_ptr<world::World> world_;
   std::unique_ptr<world::CellRobotPort> port_;
   std::unique_ptr<LivePort> live_;

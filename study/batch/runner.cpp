@@ -234,6 +234,8 @@ std::string rubric_label_of(const fs::path& dir) {
 
 }  // namespace
 
+std::vector<ParticipantRow> read_study_rows(const std::string& dir) { return read_rows(dir); }
+
 bool parse_shard(const std::string& text, int& index, int& count) {
   int i = 0, n = 0;
   char extra = 0;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "batch/participant_row.hpp"
+
 namespace ersa::batch {
 
 struct StudyOptions {
@@ -33,6 +35,9 @@ int merge_studies(const std::vector<std::string>& dirs, const std::string& out, 
 // Rewrites participants.csv, summary.json (and the report) from the participant directories in
 // `dir`. Used at the end of a study and of a merge, and by `ersa study DIR --summarize-only`.
 int write_study_outputs(const std::string& dir, bool report);
+
+// The finished participants of a study directory (participants/pNNNN/participant.json), in order.
+std::vector<ParticipantRow> read_study_rows(const std::string& dir);
 
 // Parses "I/N" (1 <= I <= N); false on bad input.
 bool parse_shard(const std::string& text, int& index, int& count);

@@ -314,6 +314,35 @@ Expected<StudySpec> load_study_file(const std::string& path) {
   }
 }
 
+std::string study_variant_yaml(const StudySpec& s, const StudyVariant& v, const std::string& relative_to) {
+  StudyFile f = *s.as_written;
+  const auto place = [&](const std::string& abs) {
+    if (abs.empty() || relative_to.empty()) return abs;
+    return fs::relative(fs::path(abs), fs::weakly_canonical(fs::absolute(relative_to))).string();
+  };
+  f.name = v.name;
+  f.participants = v.participants;
+  f.base_seed = v.base_seed;
+  f.scenario = place(s.scenario);
+  f.population.profile_dir = place(s.profile_dir);
+  f.test.schedule = place(s.schedule);
+  f.rubric = place(s.rubric);
+  for (auto& e : f.population.profiles)
+    for (const auto& [key, d] : v.vary) {
+      DistributionFile df;
+      if (d.kind == "uniform") df.uniform = d.args;
+      else if (d.kind == "normal") df.normal = d.args;
+      else df.choice = d.args;
+      df.min = d.min;
+      df.max = d.max;
+      e.vary[key] = df;
+    }
+  std::string head;
+  std::istringstream lines(v.comment);
+  for (std::string line; std::getline(lines, line);) head += line.empty() ? "#\n" : "# " + line + "\n";
+  return head + config::emit(config::YamlWriter::write(f));
+}
+
 std::string resolved_study_yaml(const StudySpec& s) {
   return std::string("# The study as run, every default filled in (ersa study). Format: docs/formats/study.md\n") +
          emit_core(s, true);

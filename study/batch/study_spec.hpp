@@ -72,6 +72,18 @@ struct StudySpec {
 // Loads and checks a study file; errors name file:line:column and the field.
 Expected<StudySpec> load_study_file(const std::string& path);
 
+// A variant of a study (a calibration's points and its fitted population): another name,
+// participant count and base seed, and `vary` entries set in every profile of the population.
+// Paths are written absolute, or relative to `relative_to` when it is given (where the file goes).
+struct StudyVariant {
+  std::string name;
+  int participants = 0;
+  std::uint64_t base_seed = 0;
+  std::map<std::string, Distribution> vary;
+  std::string comment;  // written at the top, one "# " line per line
+};
+std::string study_variant_yaml(const StudySpec& s, const StudyVariant& v, const std::string& relative_to = {});
+
 // The study with every default filled in and paths resolved, as YAML (written next to results).
 std::string resolved_study_yaml(const StudySpec& s);
 

@@ -1,6 +1,6 @@
 # Batch studies: unit tests with a stand-in participant (seconds) and acceptance tests with the
 # real `ersa teach` / `ersa run` (a few minutes).
-add_executable(batch_test batch_test.cpp)
+add_executable(batch_test batch_test.cpp calibration_test.cpp)
 target_link_libraries(batch_test PRIVATE ersa_batch GTest::gtest_main)
 gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT 120)
 # Limited by CPU time, not wall time (issue 19: it timed out at 900 s wall on a busy machine):
@@ -12,3 +12,10 @@ add_test(NAME batch.study_acceptance
                  ${CMAKE_CURRENT_SOURCE_DIR}/study_acceptance.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/acceptance)
 set_tests_properties(batch.study_acceptance PROPERTIES LABELS batch TIMEOUT 7200)
+# ersa calibrate end to end on a tiny budget with the real participant (6 sessions); CPU-limited.
+set(ERSA_CALIBRATE_TINY_CPU_S 1500 CACHE STRING "CPU-time budget (s) of batch.calibrate_tiny")
+add_test(NAME batch.calibrate_tiny
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${ERSA_CALIBRATE_TINY_CPU_S} --
+                 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_tiny.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/calibrate_tiny)
+set_tests_properties(batch.calibrate_tiny PROPERTIES LABELS batch TIMEOUT 3600)

@@ -7,6 +7,7 @@ FAKE_ERSA_COUNT_DIR, when set, gets one file per stage started (to count what wa
 """
 import json
 import os
+import re
 import sys
 import time
 
@@ -36,8 +37,19 @@ def main():
         sets = [sys.argv[i + 1] for i, a in enumerate(sys.argv[:-1]) if a == "--set"]
         if any(s.endswith("warn_restore_before_save=false") for s in sets):
             hints += 1
+        errors = {"forgot_save": seed % 2, "wrong_link": (seed // 2) % 2}
+        # A varied profile with a question rate (ersa calibrate's points): hints and forgotten
+        # saves follow the profile, so a calibration has something to fit.
+        if profile.endswith(".yaml") and os.path.isfile(profile):
+            text = open(profile).read()
+            ask = re.search(r"ask_probability:\s*([-0-9.eE+]+)", text)
+            forgot = re.search(r"forgot_save:\s*([-0-9.eE+]+)", text)
+            if ask:
+                hints = int(float(ask.group(1)) * 20 + (seed % 100) / 100.0)
+                errors = {"forgot_save": int(((seed // 3) % 1000) / 1000.0 < float(forgot.group(1))) if forgot else 0,
+                          "wrong_link": int((seed // 11) % 10 == 0)}
         teach = {"teach_time_s": 100.0 + (seed % 97) + 0.25, "hints": hints, "undos": seed % 3,
-                 "errors": {"forgot_save": seed % 2, "wrong_link": (seed // 2) % 2},
+                 "errors": errors,
                  "hints_by_kind": {"next_action": hints} if hints else {}, "repairs": seed % 2,
                  "outcome": "completed"}
         with open(os.path.join(out, "teach.json"), "w") as f:

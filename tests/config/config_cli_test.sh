@@ -38,7 +38,7 @@ n_file="$("$ersa" recognize "$tmp/pin.jsonl" --scenario "$tmp/deep.yaml" | grep 
 
 # 3. The generated reference and schemas in docs/ are what the declarations say (no drift).
 "$ersa" config --doc | diff -u "$src/docs/configuration.md" - || fail "docs/configuration.md is stale: regenerate with ersa config --doc"
-for name in config teach result participant summary; do
+for name in config teach result participant summary calibration; do
   "$ersa" config --schema "$name" | diff -u "$src/docs/schemas/$name.schema.json" - || fail "docs/schemas/$name.schema.json is stale"
 done
 
@@ -53,6 +53,10 @@ out, schemas = sys.argv[1], sys.argv[2]
 teach = json.load(open(f"{out}/teach.json"))
 jsonschema.validate(teach, json.load(open(f"{schemas}/teach.schema.json")))
 jsonschema.validate(yaml.safe_load(open(f"{out}/config.yaml")), json.load(open(f"{schemas}/config.schema.json")))
+# The shipped calibration file against the schema generated from its declarations.
+import os
+calib = os.path.join(os.path.dirname(schemas.rstrip("/")), "..", "scenarios", "calibration", "paper.yaml")
+jsonschema.validate(yaml.safe_load(open(calib)), json.load(open(f"{schemas}/calibration.schema.json")))
 assert teach["source"] == "replay" and teach["gestures_performed"] >= 1, teach
 PY
 echo "config CLI: ok"
