@@ -85,11 +85,14 @@ std::string program_to_dot(const Program& p) {
       if (!tool_known) tool_known = true, tool_before = in.update.p_bar.tool;
       else if (tool_before != in.update.p_bar.tool) { tool_known = false; break; }
     }
-    std::string label = update_label(p, t, tool_before, tool_known);
+    // A loop rolled from two demonstrated iterations closes with a link; say so, and draw it bold,
+    // so a reader sees which cycle the system made rather than the operator's circle.
+    std::string label = t.rolled_loop ? "rolled loop" : update_label(p, t, tool_before, tool_known);
     if (t.input.kind != InputKind::Epsilon) label = p.describe_input(t.input) + ": " + label;
     const bool link = label.size() >= 4 && label.compare(label.size() - 4, 4, "link") == 0;
+    const char* style = t.rolled_loop ? ", style=\"dashed,bold\", penwidth=2" : link ? ", style=dashed" : "";
     o << "  s" << t.from << " -> s" << t.to << " [label=\"" << escape(label) << "\", color=\"" << update_colour(t.update.kind)
-      << "\", fontcolor=\"" << update_colour(t.update.kind) << "\"" << (link ? ", style=dashed" : "") << "];\n";
+      << "\", fontcolor=\"" << update_colour(t.update.kind) << "\"" << style << "];\n";
   }
   o << "}\n";
   return o.str();

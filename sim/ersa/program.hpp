@@ -27,6 +27,9 @@ struct Transition {
   Update update;
   // The names as written in a file, kept for diagnostics when a reference does not resolve.
   std::string from_ref, to_ref;
+  // The link that closes a loop rolled from two demonstrated iterations (loop_roll.hpp); only
+  // marks it (DOT draws it apart): it executes like any other link.
+  bool rolled_loop = false;
 };
 
 // Plain data a Program is built from (by the JSON loader, the programmer, or code).

@@ -172,7 +172,7 @@ Program read_program(const json& root) {
   for (std::size_t i = 0; i < transitions.size(); ++i) {
     const std::string path = "/transitions/" + std::to_string(i);
     const json& tj = jf::object(transitions[i], path);
-    jf::only_keys(tj, path, {"comment", "from", "to", "input", "update"});
+    jf::only_keys(tj, path, {"comment", "from", "to", "input", "update", "rolled_loop"});
     comment(tj, path);
     Transition t;
     t.from_ref = jf::string(jf::member(tj, path, "from"), path + "/from");
@@ -185,6 +185,10 @@ Program read_program(const json& root) {
     else if (input_index.count(input)) t.input = Input::branch(input_index[input]);
     else jf::fail(path + "/input", "unknown input \"" + input + "\" (epsilon, s0 or a name from /inputs)");
     t.update = read_update(jf::member(tj, path, "update"), path + "/update");
+    if (auto it = tj.find("rolled_loop"); it != tj.end()) {
+      if (!it->is_boolean()) jf::fail(path + "/rolled_loop", "rolled_loop must be true or false, got " + std::string(it->type_name()));
+      t.rolled_loop = it->get<bool>();
+    }
     spec.transitions.push_back(std::move(t));
   }
   return Program(std::move(spec));
@@ -292,6 +296,7 @@ std::string program_to_json(const Program& program) {
     if (t.update.kind == UpdateKind::Save || t.update.kind == UpdateKind::Restore) uj["variable"] = t.update.variable;
     else uj["pose"] = pose_json(t.update.p_bar);
     tj["update"] = uj;
+    if (t.rolled_loop) tj["rolled_loop"] = true;  // only then: files without loops stay as they were
     transitions.push_back(tj);
   }
   root["transitions"] = transitions;

@@ -14,7 +14,7 @@ namespace {
 constexpr CommandKind kAllCommands[] = {
     CommandKind::AbsoluteMove, CommandKind::RelativeMove, CommandKind::ObjectRelativeMove, CommandKind::Save,
     CommandKind::Restore,      CommandKind::Gripper,      CommandKind::Link,               CommandKind::Branch,
-    CommandKind::Variable,     CommandKind::Undo,         CommandKind::Run};
+    CommandKind::Variable,     CommandKind::Undo,         CommandKind::Run,                CommandKind::RollLoop};
 
 // The paper's words for each command, used in messages.
 std::string_view spoken(CommandKind k) {
@@ -30,6 +30,7 @@ std::string_view spoken(CommandKind k) {
     case CommandKind::Variable: return "variable";
     case CommandKind::Undo: return "undo";
     case CommandKind::Run: return "run";
+    case CommandKind::RollLoop: return "roll loop";
   }
   return "?";
 }
@@ -63,6 +64,7 @@ std::string_view to_string(CommandKind k) {
     case CommandKind::Variable: return "variable";
     case CommandKind::Undo: return "undo";
     case CommandKind::Run: return "run";
+    case CommandKind::RollLoop: return "roll_loop";
   }
   return "?";
 }
@@ -80,6 +82,7 @@ std::string_view to_string(FeedbackKind k) {
     case FeedbackKind::Refused: return "refused";
     case FeedbackKind::Run: return "run";
     case FeedbackKind::Gesture: return "gesture";
+    case FeedbackKind::Offer: return "offer";
   }
   return "?";
 }
@@ -135,6 +138,15 @@ void Programmer::restore_snapshot(const Snapshot& s) {
   d_ = s.d;
   pending_ = s.pending;
   k_ = s.k;
+  demo_ = s.demo;
+  loop_ = s.loop;
+  offered_ = s.offered;
+}
+
+std::vector<TransitionId> Programmer::demonstrated() const {
+  std::vector<TransitionId> ids;
+  for (const DemoStep& s : demo_) ids.push_back(s.transition);
+  return ids;
 }
 
 std::string Programmer::state_name(StateId q) const {
@@ -155,6 +167,8 @@ std::string Programmer::input_name(const Input& in) const {
 
 CommandResult Programmer::apply(const Command& command) {
   Ctx c{command, command.t.value_or(robot_.now()), {}, {}};
+  const ToolState tool_at_from = p_prev_.tool;
+  const std::size_t transitions_before = spec_.transitions.size();
   switch (command.kind) {
     case CommandKind::AbsoluteMove:
     case CommandKind::RelativeMove:
@@ -167,6 +181,27 @@ CommandResult Programmer::apply(const Command& command) {
     case CommandKind::Variable: variable_command(c); break;
     case CommandKind::Undo: undo_command(c); break;
     case CommandKind::Run: run_command(c); break;
+    case CommandKind::RollLoop: roll_loop_command(c); break;
+  }
+  // The demonstration loops are looked for in: transitions taught one after the other. A link or
+  // a RUN (the current state jumps) ends it.
+  if (c.result.applied) {
+    switch (command.kind) {
+      case CommandKind::AbsoluteMove:
+      case CommandKind::RelativeMove:
+      case CommandKind::ObjectRelativeMove:
+      case CommandKind::Save:
+      case CommandKind::Restore:
+      case CommandKind::Gripper:
+        if (spec_.transitions.size() == transitions_before + 1) note_transition(c, tool_at_from);
+        break;
+      case CommandKind::Link:
+      case CommandKind::Run:
+        demo_.clear();
+        loop_.reset();
+        break;
+      default: break;
+    }
   }
   for (const auto& e : c.result.events) feedback_.push_back(e);
   return std::move(c.result);
@@ -632,6 +667,81 @@ void Programmer::run_command(Ctx& c) {
       r.end == RunEnd::TimeLimit || r.end == RunEnd::PhysicsFault)
     c.warn(feedback::kRunError, r.message, {{"end", std::string(to_string(r.end))}});
   c.result.run = std::move(r);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Loops rolled from two demonstrated iterations
+
+void Programmer::note_transition(Ctx& c, ToolState tool_at_from) {
+  const TransitionId t = static_cast<TransitionId>(spec_.transitions.size() - 1);
+  if (!demo_.empty() && spec_.transitions[static_cast<std::size_t>(demo_.back().transition)].to !=
+                            spec_.transitions[static_cast<std::size_t>(t)].from)
+    demo_.clear();
+  demo_.push_back({t, tool_at_from});
+  loop_ = find_loop(Program(spec_), demonstrated(), config_.loop_roll);
+  if (!loop_) return;
+  std::vector<TransitionId> key = loop_->first;
+  key.insert(key.end(), loop_->second.begin(), loop_->second.end());
+  if (!offered_.insert(key).second) return;  // offered once per candidate
+  const LoopCandidate& l = *loop_;
+  const std::size_t k = static_cast<std::size_t>(l.k);
+  nlohmann::json first_states = nlohmann::json::array(), second_states = nlohmann::json::array();
+  for (std::size_t i = 0; i <= k; ++i) first_states.push_back(state_name(l.states[i]));
+  for (std::size_t i = k; i <= 2 * k; ++i) second_states.push_back(state_name(l.states[i]));
+  nlohmann::json removed = nlohmann::json::array();
+  for (std::size_t i = k + 1; i <= 2 * k; ++i) removed.push_back(state_name(l.states[i]));
+  auto span = [&](std::size_t from, std::size_t to) {
+    return state_name(l.states[from]) + (to - from > 1 ? " -> ... -> " : " -> ") + state_name(l.states[to]);
+  };
+  c.add(FeedbackKind::Offer, feedback::kLoopDetected,
+        "loop detected: " + span(k, 2 * k) + " repeats " + span(0, k) + " (" + std::to_string(l.k) +
+            (l.k == 1 ? " transition" : " transitions") + "); press LOOP to roll it: " + state_name(l.first_end()) +
+            " links back to " + state_name(l.loop_start()) + " and the second iteration's states go",
+        {{"k", l.k}, {"loop_start", state_name(l.loop_start())}, {"first_states", first_states},
+         {"second_states", second_states}, {"first_transitions", l.first}, {"second_transitions", l.second},
+         {"removed_states", removed}});
+}
+
+void Programmer::roll_loop_command(Ctx& c) {
+  // The candidate must still be what the program says (nothing since has changed the demonstration).
+  const Program program_before(spec_);
+  if (!loop_ || find_loop(program_before, demonstrated(), config_.loop_roll) != loop_) {
+    c.refuse(feedback::kNoLoopCandidate,
+             "no loop is detected: teach the loop body, then teach it once more the same way (the same commands "
+             "with the same inputs and variables), then press LOOP");
+    return;
+  }
+  Snapshot before = snapshot();
+  const LoopCandidate l = *loop_;
+  const std::size_t k = static_cast<std::size_t>(l.k);
+  // The tool state where the first iteration ended, i.e. where the second began.
+  const ToolState tool = demo_[demo_.size() - k].tool_at_from;
+  std::vector<int> in_use;
+  if (pending_ && pending_->input.kind == InputKind::Branch) in_use.push_back(pending_->input.sigma);
+  nlohmann::json removed = nlohmann::json::array();
+  for (std::size_t i = k + 1; i <= 2 * k; ++i) removed.push_back(state_name(l.states[i]));
+  const std::string from = state_name(l.first_end()), to = state_name(l.loop_start()), was = state_name(current_);
+  const std::size_t inputs_before = spec_.inputs.size();
+
+  RolledLoop r = roll_loop(spec_, l, tool, in_use);
+  spec_ = std::move(r.spec);
+  // Programming continues at the loop's start, where a third iteration would begin; p_prev (the
+  // pose the second iteration ended with) and d are what execution has there.
+  current_ = r.state_map[static_cast<std::size_t>(l.loop_start())];
+  if (pending_ && pending_->input.kind == InputKind::Branch)
+    pending_->input.sigma = r.input_map[static_cast<std::size_t>(pending_->input.sigma)];
+  demo_.clear();
+  loop_.reset();
+  offered_.clear();  // transition ids are reused from here on
+  undo_.push_back({CommandKind::RollLoop, std::move(before), robot_.current_pose(),
+                   "roll loop " + from + " -> " + to});
+  c.applied("roll loop: " + from + " -> " + to + " (a loop of " + std::to_string(l.k) +
+                (l.k == 1 ? " transition" : " transitions") + "; removed " + std::to_string(removed.size()) +
+                " state(s) of the second iteration); programming continues in state " + to,
+            {{"from", from}, {"to", to}, {"k", l.k}, {"removed_states", removed},
+             {"removed_inputs", inputs_before - spec_.inputs.size()}, {"transition", r.link}, {"was", was},
+             {"update", "relative"}});
+  warn_new_restore_diagnostics(c, program_before);
 }
 
 }  // namespace ersa

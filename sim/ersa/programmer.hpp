@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ersa/interpreter.hpp"
+#include "ersa/loop_roll.hpp"
 #include "ersa/ports.hpp"
 #include "ersa/program.hpp"
 
@@ -30,6 +32,7 @@ enum class CommandKind {
   Variable,            // button VARIABLE
   Undo,                // button UNDO
   Run,                 // button RUN
+  RollLoop,            // button LOOP: roll the loop detected in the last two iterations taught
 };
 
 std::string_view to_string(CommandKind k);  // absolute_move, relative_move, object_relative_move, ...
@@ -71,8 +74,9 @@ enum class FeedbackKind {
   Refused,  // not applied; nothing changed
   Run,      // a RUN finished (data: end, steps)
   Gesture,  // a gesture was recognized or nearly made (see programmer_gestures.hpp)
+  Offer,    // the system proposes something the operator may confirm (loop_detected: press LOOP)
 };
-std::string_view to_string(FeedbackKind k);  // applied, warning, refused, run, gesture
+std::string_view to_string(FeedbackKind k);  // applied, warning, refused, run, gesture, offer
 
 // Stable codes of warnings and refusals (documented in docs/programming.md).
 namespace feedback {
@@ -84,6 +88,8 @@ inline constexpr const char* kPartialIgnored = "partial_detection_ignored";
 inline constexpr const char* kBranchWillConflict = "branch_will_conflict";
 inline constexpr const char* kPendingDropped = "pending_branch_dropped";
 inline constexpr const char* kRunError = "run_error";
+// offers
+inline constexpr const char* kLoopDetected = "loop_detected";
 // refusals
 inline constexpr const char* kNoObjectBranch = "no_object_branch";
 inline constexpr const char* kEpsilonBesideInput = "nondeterministic_epsilon";
@@ -92,6 +98,7 @@ inline constexpr const char* kNoLinkTarget = "no_link_target";
 inline constexpr const char* kNothingToUndo = "nothing_to_undo";
 inline constexpr const char* kMoveFailed = "move_failed";
 inline constexpr const char* kDuplicateName = "duplicate_name";
+inline constexpr const char* kNoLoopCandidate = "no_loop_candidate";
 }  // namespace feedback
 
 struct FeedbackEvent {
@@ -144,6 +151,8 @@ struct ProgrammerConfig {
   }();
   // Restore-before-save warning: RESTORE of a pose variable that no path from the start saves.
   bool warn_restore_before_save = true;
+  // Loops rolled from two demonstrated iterations (loop_roll.hpp): when they correspond.
+  LoopRollConfig loop_roll;
 
   template <class V>
   void describe(V& v) {
@@ -160,6 +169,7 @@ struct ProgrammerConfig {
     v("unrecorded_motion_rad", unrecorded_motion_rad, {.unit = "rad", .min = 0, .doc = "... or turned further than this"});
     v("warn_restore_before_save", warn_restore_before_save, {.doc = "warn when a RESTORE uses a pose variable no path from the start has saved"});
     v("run", run, {.doc = "RUN while programming (stops at the first state with no transition for what is seen)"});
+    v("loop_roll", loop_roll, {.doc = "loops rolled from two demonstrated iterations: when the last transitions taught repeat the ones before them (docs/programming.md)"});
   }
 };
 
@@ -188,6 +198,11 @@ class Programmer {
   // The pose variables as they are while programming (set by Save, by a RUN's execution).
   const PoseVariables& variable_values() const { return d_; }
   const std::optional<PendingBranch>& pending() const { return pending_; }
+  // The transitions taught one after the other since the last RUN, link or roll (each starting
+  // where the one before ended): what loops are detected in.
+  std::vector<TransitionId> demonstrated() const;
+  // The loop the last transition completed (offered with loop_detected), which LOOP rolls.
+  const std::optional<LoopCandidate>& loop_candidate() const { return loop_; }
   std::size_t undo_depth() const { return undo_.size(); }
   // Every event emitted so far, in order (undo does not remove events).
   const std::vector<FeedbackEvent>& feedback() const { return feedback_; }
@@ -197,6 +212,12 @@ class Programmer {
   void emit(FeedbackEvent e) { feedback_.push_back(std::move(e)); }
 
  private:
+  // One transition of the demonstration, with the tool state where it started (the rolled loop's
+  // link carries the tool state of the state it leaves).
+  struct DemoStep {
+    TransitionId transition = -1;
+    ToolState tool_at_from = ToolState::Open;
+  };
   struct Snapshot {
     ProgramSpec spec;
     StateId current = 0;
@@ -204,6 +225,9 @@ class Programmer {
     PoseVariables d;
     std::optional<PendingBranch> pending;
     int k = 1;
+    std::vector<DemoStep> demo;
+    std::optional<LoopCandidate> loop;
+    std::set<std::vector<TransitionId>> offered;
   };
   struct UndoEntry {
     CommandKind kind;
@@ -213,7 +237,7 @@ class Programmer {
   };
   struct Ctx;
 
-  Snapshot snapshot() const { return {spec_, current_, p_prev_, d_, pending_, k_}; }
+  Snapshot snapshot() const { return {spec_, current_, p_prev_, d_, pending_, k_, demo_, loop_, offered_}; }
   void restore_snapshot(const Snapshot& s);
 
   void move_command(Ctx& c);
@@ -225,6 +249,10 @@ class Programmer {
   void variable_command(Ctx& c);
   void undo_command(Ctx& c);
   void run_command(Ctx& c);
+  void roll_loop_command(Ctx& c);
+
+  // After a command that added one transition continuing the demonstration: look for a loop.
+  void note_transition(Ctx& c, ToolState tool_at_from);
 
   // The input the next transition takes, or a refusal when it would make `current_` non-deterministic.
   bool check_determinism(Ctx& c, const Input& in);
@@ -246,6 +274,9 @@ class Programmer {
   PoseVariables d_;
   std::optional<PendingBranch> pending_;
   int k_ = 1;
+  std::vector<DemoStep> demo_;
+  std::optional<LoopCandidate> loop_;
+  std::set<std::vector<TransitionId>> offered_;  // candidates already offered (first then second ids)
 
   std::vector<UndoEntry> undo_;
   std::vector<FeedbackEvent> feedback_;

@@ -27,6 +27,7 @@ std::optional<Command> command_for_button(std::string_view button, double t) {
   else if (button == "VARIABLE") k = CommandKind::Variable;
   else if (button == "UNDO") k = CommandKind::Undo;
   else if (button == "RUN") k = CommandKind::Run;
+  else if (button == "LOOP") k = CommandKind::RollLoop;  // confirms a loop_detected offer
   if (!k) return std::nullopt;
   Command c = Command::make(*k);
   c.t = t;

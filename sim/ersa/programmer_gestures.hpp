@@ -14,7 +14,8 @@ namespace ersa {
 // Rejected segments and plain guiding give no command.
 std::optional<Command> command_for_gesture(const GestureEvent& e);
 
-// OBJECT, GRIPPER, BRANCH, VARIABLE, UNDO, RUN (session-log button names).
+// OBJECT, GRIPPER, BRANCH, VARIABLE, UNDO, RUN, LOOP (session-log button names; LOOP rolls the
+// loop the programmer offered with loop_detected).
 std::optional<Command> command_for_button(std::string_view button, double t);
 
 // What the participant hears when a gesture is recognized ("pin down") or nearly made

@@ -185,7 +185,7 @@ std::string format_time(double t) {
 }  // namespace
 
 const std::vector<std::string>& known_buttons() {
-  static const std::vector<std::string> names = {"OBJECT", "GRIPPER", "BRANCH", "VARIABLE", "UNDO", "RUN"};
+  static const std::vector<std::string> names = {"OBJECT", "GRIPPER", "BRANCH", "VARIABLE", "UNDO", "RUN", "LOOP"};
   return names;
 }
 

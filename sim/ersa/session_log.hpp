@@ -54,7 +54,7 @@ struct Sample {
 
 struct ButtonPress {
   double t = 0.0;
-  std::string button;  // upper-case name: OBJECT, GRIPPER, BRANCH, VARIABLE, UNDO, RUN, ...
+  std::string button;  // upper-case name: OBJECT, GRIPPER, BRANCH, VARIABLE, UNDO, RUN, LOOP, ...
 };
 
 // Anything that happened at a time (feedback, recognized gesture, object arrived, ...).

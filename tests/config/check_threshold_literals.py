@@ -11,7 +11,7 @@ import re
 import sys
 
 SRC = sys.argv[1]
-FILES = ["sim/ersa/recognizer.cpp", "sim/ersa/programmer.cpp", "sim/ersa/programmer_gestures.cpp",
+FILES = ["sim/ersa/recognizer.cpp", "sim/ersa/programmer.cpp", "sim/ersa/programmer_gestures.cpp", "sim/ersa/loop_roll.cpp",
          "sim/perception/detector.cpp", "study/task_checker.cpp"]
 ALLOWED = {0.0, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 0.5, 60.0, 180.0, 360.0, 1000.0, 255.0, 256.0,
            16.0, 32.0, 64.0, 128.0}  # the last: buffer sizes and polygon resolution

@@ -133,6 +133,7 @@ BROKEN = [
     ("transition not an object", setv(T0, None)), ("transition extra key", setv(T0 + ["guard"], 1)), ("transition without update", delete(T0 + ["update"])),
     ("transition comment an object", setv(T0 + ["comment"], {})), ("from a number", setv(T0 + ["from"], 1)), ("to null", setv(T0 + ["to"], None)),
     ("input a number", setv(T0 + ["input"], 1)), ("input empty", setv(T0 + ["input"], "")),
+    ("rolled_loop a string", setv(T0 + ["rolled_loop"], "yes")),
 ]
 # Allowed by the schema: the reader reads them (exit 0 valid or 1 invalid, never 2).
 ALLOWED = [
@@ -140,7 +141,8 @@ ALLOWED = [
     ("no inputs", lambda d: (d.pop("inputs"), d["transitions"].pop(1))), ("no comments", lambda d: [x.pop("comment", None) for x in
         [d, d["states"][0], d["inputs"][0], d["inputs"][0]["conditions"][0], d["transitions"][0]]]),
     ("unknown initial state (the validator's finding)", setv(["initial_state"], "zz")),
-    ("empty from (the validator's finding)", setv(T0 + ["from"], "")), ("variable 100 of 1 (the validator's)", setv(U0 + ["variable"], 100)),
+    ("empty from (the validator's finding)", setv(T0 + ["from"], "")), ("rolled_loop true", setv(T1 + ["rolled_loop"], True)),
+    ("rolled_loop false", setv(T0 + ["rolled_loop"], False)), ("variable 100 of 1 (the validator's)", setv(U0 + ["variable"], 100)),
 ]
 # The reader's own rules, beyond what a schema can say (cross-field and numeric): exit 2.
 READER_ONLY = [
