@@ -36,6 +36,8 @@ mutated("comment_in_update.json", lambda p: p["transitions"][0]["update"].update
 mutated("comment_not_string.json", lambda p: p.update(comment=3))
 mutated("variable_zero.json", lambda p: p["transitions"][0]["update"].update(variable=0))
 mutated("version_big.json", lambda p: p.update(version=4294967297))
+mutated("rolled_loop.json", lambda p: p["transitions"][1].update(rolled_loop=True))
+mutated("rolled_loop_not_bool.json", lambda p: p["transitions"][1].update(rolled_loop="yes"))
 mutated("cone.json", lambda p: p["inputs"][0]["conditions"][0].update(region={"type": "cone", "bearing": [0, 0, 1], "half_angle": 0.3, "range_min": 0.1, "range_max": 0.5}))
 put("program", "huge_number.json", json.dumps(small).replace('"variables": 1', '"variables": 1e400'))
 put("program", "deep.json", '{"format":"ersa-program","comment":' + "[" * 70 + "]" * 70 + "}")
