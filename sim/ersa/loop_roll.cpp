@@ -115,8 +115,16 @@ std::optional<LoopCandidate> candidate_of(const Program& p, const std::vector<Tr
     if (t < 0 || t >= n) return std::nullopt;
     (i < m - k ? c.first : c.second).push_back(t);
   }
-  // A chain: each transition starts where the one before it ended.
+  // Correspondence first: it fails fast for most k (the structure below looks at every transition).
   const auto& ts = p.transitions();
+  bool needs_input = false;
+  for (int i = 0; i < k; ++i) {
+    if (correspondence_mismatch(p, c.first[static_cast<std::size_t>(i)], c.second[static_cast<std::size_t>(i)], config))
+      return std::nullopt;
+    needs_input = needs_input || ts[static_cast<std::size_t>(c.first[static_cast<std::size_t>(i)])].input.kind != InputKind::Epsilon;
+  }
+  if (config.require_input && !needs_input) return std::nullopt;
+  // A chain: each transition starts where the one before it ended.
   c.states.push_back(ts[static_cast<std::size_t>(c.first.front())].from);
   for (const auto& iteration : {c.first, c.second})
     for (TransitionId t : iteration) {
@@ -140,13 +148,6 @@ std::optional<LoopCandidate> candidate_of(const Program& p, const std::vector<Tr
     for (TransitionId t = 0; t < n; ++t)
       if (ts[static_cast<std::size_t>(t)].to == q && t != c.second[static_cast<std::size_t>(i - 1)]) return std::nullopt;
   }
-  bool needs_input = false;
-  for (int i = 0; i < k; ++i) {
-    if (correspondence_mismatch(p, c.first[static_cast<std::size_t>(i)], c.second[static_cast<std::size_t>(i)], config))
-      return std::nullopt;
-    needs_input = needs_input || ts[static_cast<std::size_t>(c.first[static_cast<std::size_t>(i)])].input.kind != InputKind::Epsilon;
-  }
-  if (config.require_input && !needs_input) return std::nullopt;
   return c;
 }
 
