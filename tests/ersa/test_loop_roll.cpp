@@ -1,6 +1,7 @@
 // Loops rolled from two demonstrated iterations (issue 16): what the detector offers and what it
 // does not, the roll itself (validator, interpreter, the hand-linked program), UNDO of a roll, the
 // LOOP button without a candidate, the program file and the DOT diagram.
+#include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -416,6 +417,121 @@ TEST(LoopRoll, EpsilonOnlyBodiesAreOfferedOnlyWhenAsked) {
   step_to_next_cross(cell, p, 1);
   step_to_next_cross(cell, p, 2);
   EXPECT_EQ(count_offers(p), 0);
+}
+
+// The study's task taught as in Programmer.TeachesTheReferenceDipOrPlaceProgramCaseByCase, but the
+// cross stepping demonstrated twice and rolled instead of linked by a circle: the result is the
+// shipped reference program, transition for transition (only the link carries the mark), and it
+// places a cube on the fourth cross.
+TEST(LoopRoll, TheReferenceProgramWithItsCrossSteppingRolled) {
+  auto ref = load_program_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/programs/dip_or_place.json");
+  ASSERT_TRUE(ref) << ref.error().message;
+  const Eigen::Vector3d observe(0.5, 0.05, 0.5);
+  MiniCell cell(tcp_down(0.4, 0.0, 0.6));
+  Programmer p(cell, cell);
+  auto at = [&](double x, double y, double z) { cell.guide_to(tcp_down(x, y, z)); };
+  auto ok_quiet = [&](CommandKind k, const std::string& label) {
+    const CommandResult r = p.apply(k, label);
+    EXPECT_TRUE(r.applied) << label << ": " << (r.events.empty() ? "" : r.events.back().message);
+    for (const auto& e : r.events) EXPECT_NE(e.kind, FeedbackKind::Warning) << label << ": " << e.message;
+  };
+
+  // The dip case.
+  at(0.5, 0.05, 0.5); ok_quiet(K::AbsoluteMove, "observe");
+  cell.add("dip", 0.5, 0.05, 0.03, 0.0, 0.0);
+  ok_quiet(K::Branch, "dip_object");
+  at(0.5, 0.05, 0.135); ok_quiet(K::ObjectRelativeMove, "dip_above");
+  at(0.5, 0.05, 0.035); ok_quiet(K::RelativeMove, "dip_at");
+  ok_quiet(K::Gripper, "dip_closed");
+  ok_quiet(K::Save, "dip_saved");
+  at(0.5, 0.05, 0.185); ok_quiet(K::RelativeMove, "dip_lifted");
+  at(0.35, 0.4, 0.25); ok_quiet(K::AbsoluteMove, "dip_over_container");
+  at(0.35, 0.4, 0.095); ok_quiet(K::AbsoluteMove, "dip_in_container");
+  at(0.35, 0.4, 0.25); ok_quiet(K::AbsoluteMove, "dip_out");
+  at(0.5, 0.05, 0.2); ok_quiet(K::AbsoluteMove, "dip_via");
+  ok_quiet(K::Restore, "dip_restored");
+  ok_quiet(K::Gripper, "dip_released");
+  at(0.5, 0.05, 0.185); ok_quiet(K::RelativeMove, "dip_clear");
+  at(0.5, 0.05, 0.5); ok_quiet(K::AbsoluteMove, "dip_home");
+  ok(p, Command::link(observe + Eigen::Vector3d(0.01, 0.0, 0.0)));
+  EXPECT_EQ(count_offers(p), 0) << "the dip case has no body taught twice";
+
+  // The place case: a cube arrives, the first two crosses are occupied.
+  cell.clear();
+  cell.add("place", 0.5, 0.05, 0.02, 0.0, M_PI / 2);
+  occupy_crosses(cell, 2);
+  ASSERT_TRUE(p.apply(K::Run).run);
+  ASSERT_EQ(p.spec().states[p.current_state()].name, "observe");
+  ok_quiet(K::Branch, "place_object");
+  at(0.5, 0.05, 0.125); ok_quiet(K::ObjectRelativeMove, "place_above");
+  at(0.5, 0.05, 0.025); ok_quiet(K::RelativeMove, "place_at");
+  ok_quiet(K::Gripper, "place_closed");
+  at(0.5, 0.05, 0.175); ok_quiet(K::RelativeMove, "place_lifted");
+  at(0.3, -0.3, 0.24); ok_quiet(K::AbsoluteMove, "cross_check");
+  // Cross stepping, twice: the first and the second execution of the loop body.
+  ok_quiet(K::Branch, "cross_occupied");
+  at(0.3, -0.4, 0.24); ok_quiet(K::RelativeMove, "cross_next");
+  EXPECT_EQ(count_offers(p), 0);
+  ok_quiet(K::Branch, "");
+  at(0.3, -0.5, 0.24); ok_quiet(K::RelativeMove, "cross_next_again");
+  ASSERT_EQ(count_offers(p), 1);
+  ASSERT_TRUE(p.loop_candidate());
+  EXPECT_EQ(p.loop_candidate()->k, 1);
+  ok(p, K::RollLoop);
+  EXPECT_EQ(p.spec().states[p.current_state()].name, "cross_check");
+  // The third cross is free: teach the s0 case right here (a third iteration's start).
+  ok_quiet(K::Branch, "");
+  ASSERT_TRUE(p.pending());
+  EXPECT_EQ(p.pending()->input, Input::no_object());
+  at(0.3, -0.5, 0.027); ok_quiet(K::RelativeMove, "cross_at");
+  ok_quiet(K::Gripper, "cross_released");
+  at(0.3, -0.5, 0.177); ok_quiet(K::RelativeMove, "cross_clear");
+  at(0.5, 0.05, 0.5); ok_quiet(K::AbsoluteMove, "place_home");
+  ok(p, Command::link(observe + Eigen::Vector3d(0.0, 0.01, 0.0)));
+
+  const Program mine = p.program();
+  const Program& r = *ref;
+  EXPECT_FALSE(has_errors(validate(mine)));
+  ASSERT_EQ(mine.states().size(), r.states().size());
+  ASSERT_EQ(mine.transitions().size(), r.transitions().size());
+  ASSERT_EQ(mine.inputs().size(), r.inputs().size());
+  for (std::size_t i = 0; i < r.states().size(); ++i) EXPECT_EQ(mine.states()[i].name, r.states()[i].name);
+  int marked = 0;
+  for (std::size_t i = 0; i < r.transitions().size(); ++i) {
+    const Transition& a = mine.transitions()[i];
+    const Transition& b = r.transitions()[i];
+    SCOPED_TRACE(r.describe_transition(static_cast<TransitionId>(i)));
+    EXPECT_EQ(a.from, b.from);
+    EXPECT_EQ(a.to, b.to);
+    EXPECT_EQ(a.input, b.input);
+    EXPECT_EQ(a.update.kind, b.update.kind);
+    EXPECT_EQ(a.update.variable, b.update.variable);
+    if (b.update.kind != UpdateKind::Save && b.update.kind != UpdateKind::Restore) {
+      EXPECT_LE(translation_distance(a.update.p_bar.X_world_tcp, b.update.p_bar.X_world_tcp), 1e-9);
+      EXPECT_LE(rotation_distance(a.update.p_bar.X_world_tcp, b.update.p_bar.X_world_tcp), 1e-9);
+      EXPECT_EQ(a.update.p_bar.tool, b.update.p_bar.tool);
+    }
+    EXPECT_FALSE(b.rolled_loop);
+    if (a.rolled_loop) {
+      ++marked;
+      EXPECT_EQ(mine.states()[a.from].name, "cross_next");
+      EXPECT_EQ(mine.states()[a.to].name, "cross_check");
+    }
+  }
+  EXPECT_EQ(marked, 1);
+
+  // It works: with three crosses occupied, the next cube goes to the fourth.
+  cell.objects.erase(std::remove_if(cell.objects.begin(), cell.objects.end(), [](const auto& o) { return o.held; }),
+                     cell.objects.end());
+  ASSERT_EQ(cell.objects.size(), 3u);  // crosses 1 to 3
+  cell.add("place", 0.5, 0.05, 0.02, 0.3, M_PI / 2);
+  const CommandResult run = p.apply(K::Run);
+  ASSERT_TRUE(run.run);
+  EXPECT_EQ(run.run->end, RunEnd::Stuck) << run.run->message;
+  const Eigen::Vector3d fourth = cell.objects.back().X_world_object.translation();
+  EXPECT_NEAR(fourth.x(), kCrossX, 1e-9);
+  EXPECT_NEAR(fourth.y(), cross_y(3), 1e-9);
+  EXPECT_FALSE(cell.objects.back().held);
 }
 
 // ---------------------------------------------------------------------------------------------
