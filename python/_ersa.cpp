@@ -181,6 +181,7 @@ PYBIND11_MODULE(_ersa, m) {
           d["to"] = p.valid_state(t.to) ? p.states()[static_cast<std::size_t>(t.to)].name : t.to_ref;
           d["input"] = p.describe_input(t.input);
           d["update"] = std::string(ersa::to_string(t.update.kind));
+          d["rolled_loop"] = t.rolled_loop;  // the link closing a loop rolled from two iterations
           out.append(d);
         }
         return out;
