@@ -87,7 +87,8 @@ std::string program_to_dot(const Program& p) {
     }
     // A loop rolled from two demonstrated iterations closes with a link; say so, and draw it bold,
     // so a reader sees which cycle the system made rather than the operator's circle.
-    std::string label = t.rolled_loop ? "rolled loop" : update_label(p, t, tool_before, tool_known);
+    std::string label = update_label(p, t, tool_before, tool_known);
+    if (t.rolled_loop) label = t.update.is_identity_relative() ? "rolled loop" : label + " (rolled loop)";
     if (t.input.kind != InputKind::Epsilon) label = p.describe_input(t.input) + ": " + label;
     const bool link = label.size() >= 4 && label.compare(label.size() - 4, 4, "link") == 0;
     const char* style = t.rolled_loop ? ", style=\"dashed,bold\", penwidth=2" : link ? ", style=dashed" : "";
