@@ -704,6 +704,10 @@ TEST(LoopRoll, ProgramFileKeepsTheMarkAndDotDrawsIt) {
             std::string::npos)
       << dot;
   EXPECT_EQ(dot_before.find("rolled loop"), std::string::npos);
+  // A hand-written file may mark a transition that is not a link: its update stays readable.
+  ProgramSpec marked = p.spec();
+  marked.transitions[1].rolled_loop = true;
+  EXPECT_NE(program_to_dot(Program(marked)).find("(rolled loop)\", color=\"#2b5fd9\""), std::string::npos);
   // A hand-made link is drawn as before.
   ProgramSpec spec = p.spec();
   spec.transitions.back().rolled_loop = false;
