@@ -741,6 +741,17 @@ void Programmer::roll_loop_command(Ctx& c) {
             {{"from", from}, {"to", to}, {"k", l.k}, {"removed_states", removed},
              {"removed_inputs", inputs_before - spec_.inputs.size()}, {"transition", r.link}, {"was", was},
              {"update", "relative"}});
+  // A branch pending since the second iteration's end now belongs to the loop's start, which may
+  // already have a transition for it (e.g. the body's own sigma): say so now, as BRANCH would.
+  if (pending_)
+    for (const Transition& t : spec_.transitions)
+      if (t.from == current_ && (t.input == pending_->input || t.input.kind == InputKind::Epsilon)) {
+        c.warn(feedback::kBranchWillConflict,
+               "state " + state_name(current_) + " already has a transition for " + input_name(t.input) +
+                   "; the pending branch (" + input_name(pending_->input) +
+                   ") would make the next transition here non-deterministic");
+        break;
+      }
   warn_new_restore_diagnostics(c, program_before);
 }
 

@@ -311,6 +311,32 @@ TEST(LoopRoll, LoopWithoutACandidateIsRefused) {
   expect_refused("after a link");
 }
 
+TEST(LoopRoll, APendingBranchIsKeptAndAConflictAtTheLoopStartIsSaid) {
+  MiniCell cell(tcp_down(0.4, 0.0, 0.6));
+  occupy_crosses(cell, 3);
+  Programmer p(cell, cell);
+  teach_cross_check(cell, p);
+  step_to_next_cross(cell, p, 1);
+  step_to_next_cross(cell, p, 2);
+  ok(p, K::Branch);  // the third cross is occupied too: the body's own sigma
+  ASSERT_TRUE(p.pending());
+  const Input pending = p.pending()->input;
+  const CommandResult r = p.apply(K::RollLoop);
+  ASSERT_TRUE(r.applied);
+  ASSERT_TRUE(p.pending());
+  EXPECT_EQ(p.pending()->input, pending);
+  EXPECT_NE(find_event(r, FeedbackKind::Warning, feedback::kBranchWillConflict), nullptr);
+  // Nothing seen at the loop's start: no conflict.
+  p.apply(K::Undo);
+  cell.objects.pop_back();
+  ok(p, K::Branch);
+  ASSERT_EQ(p.pending()->input, Input::no_object());
+  const CommandResult quiet = p.apply(K::RollLoop);
+  ASSERT_TRUE(quiet.applied);
+  EXPECT_EQ(find_event(quiet, FeedbackKind::Warning, feedback::kBranchWillConflict), nullptr);
+  EXPECT_EQ(p.pending()->input, Input::no_object());
+}
+
 TEST(LoopRoll, EachCandidateIsOfferedOnce) {
   MiniCell cell(tcp_down(0.4, 0.0, 0.6));
   occupy_crosses(cell, 3);
