@@ -7,9 +7,9 @@ name: paper
 study: paper_base.yaml
 parameters:
   - key: recovery.ask_probability
-    range: [0.0, 0.4]
-    initial: 0.12
-    spread: 0.05
+    range: [0.0, 0.25]
+    initial: 0.06
+    spread: 0.03
     doc: "questions to the researcher: per step, asks first (the paper: frequent questions and hints)"
   - key: errors.forgot_save
     range: [0.05, 0.8]
@@ -18,8 +18,8 @@ parameters:
     doc: "per save step, the twist is left out (the paper: the most frequent error)"
 design:
   rounds: 2
-  points_per_round: 5
-  participants: 12
+  points_per_round: 4
+  participants: 10
   seed: 7001
   shrink: 0.5
   prior_weight: 0.05

@@ -167,7 +167,12 @@ struct Surface {
   }
   double at(const std::string& stat, const Vec& u) const {
     auto it = beta.find(stat);
-    return it == beta.end() ? 0.0 : features(u).dot(it->second);
+    const double v = it == beta.end() ? 0.0 : features(u).dot(it->second);
+    // Shares and counts cannot leave their ranges, whatever a fitted polynomial says.
+    if (stat.size() > 6 && stat.compare(stat.size() - 6, 6, "_share") == 0) return std::clamp(v, 0.0, 1.0);
+    if (stat.rfind("errors.", 0) == 0) return std::max(v, 0.0);
+    if (stat == "mean_level") return std::clamp(v, 0.0, 5.0);
+    return v;
   }
 };
 

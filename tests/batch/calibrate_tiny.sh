@@ -12,7 +12,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 # The shipped calibration with a tiny design (same base study, parameters and targets).
 sed -e 's|^study: paper_base.yaml|study: '"$src"'/scenarios/calibration/paper_base.yaml|' \
     -e 's|^  rounds: .*|  rounds: 1|' -e 's|^  points_per_round: .*|  points_per_round: 2|' \
-    -e 's|^  participants: 12|  participants: 2|' \
+    -e '/^design:/,/^targets:/s|^  participants: .*|  participants: 2|' \
     -e 's|^  population: .*|  population: pop/tiny_population.yaml|' \
     "$src/scenarios/calibration/paper.yaml" > "$work/tiny.yaml"
 grep -q "points_per_round: 2" "$work/tiny.yaml" || fail "the tiny calibration file was not made"
@@ -43,7 +43,7 @@ for d in glob.glob(f"{out}/points/*/participants/p*"):
     questions += session.count("question before step")
 assert questions > 0, "no participant asked a question"
 assert fit["parameters"][0]["key"] == "recovery.ask_probability"
-assert 0.0 <= fit["parameters"][0]["fitted"] <= 0.4
+assert 0.0 <= fit["parameters"][0]["fitted"] <= 0.25
 print(f"calibration: {len(ids)} points, {questions} questions asked; fitted",
       {p["key"]: p["fitted"] for p in fit["parameters"]})
 PY
