@@ -194,7 +194,7 @@
       document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions, current: ${m.current}` : '';
     },
     tutorial(m) { showTutorial(m.state); },
-    hint(m) { E.hint = m; document.getElementById('hint').textContent = `Hint ${m.hints}: ${m.answer}`; },
+    hint(m) { E.hint = m; document.getElementById('hint').textContent = `Hint ${m.hints} (${m.kind.replace(/_/g, ' ')}): ${m.answer}`; },
     scoring() { document.getElementById('score').textContent = 'running the program on the test schedule…'; },
     score(m) { E.score = m.result; showScore(m.result); },
     pong(m) { E.rtt = performance.now() - m.t; },

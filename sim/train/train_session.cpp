@@ -1,5 +1,6 @@
 #include "train/train_session.hpp"
 
+#include "operator/diagnosis.hpp"
 #include "operator/plan_places.hpp"
 
 #include <algorithm>
@@ -219,16 +220,17 @@ void TrainSession::handle(int client, const ClientMessage& m) {
     press(b->button);
   } else if (std::holds_alternative<HintRequest>(m.payload)) {
     ++hints_;
-    const std::string h = hint_text();
+    const Hint h = hint();
+    ++hints_by_kind_[h.kind];
     if (writer_) {
       session::Event ev;
       ev.t = std::max(world_->time(), last_event_t_);
       last_event_t_ = ev.t;
       ev.kind = "hint";
-      ev.data = {{"answer", h}};
+      ev.data = {{"answer", h.answer}, {"kind", h.kind}};
       writer_->write(ev);
     }
-    send(-1, {{"type", "hint"}, {"hints", hints_}, {"answer", h}});
+    send(-1, {{"type", "hint"}, {"hints", hints_}, {"kind", h.kind}, {"answer", h.answer}});
     write_outputs();
   } else if (const auto* a = std::get_if<TutorialAction>(&m.payload)) {
     if (a->action == "start") tutorial_progress_.start();
@@ -352,32 +354,41 @@ void TrainSession::program_changed() {
             {"svg", svg}});
 }
 
-std::string TrainSession::hint_text() {
-  if (!plan_) return "Ask the trainer: no teaching plan for this scenario.";
-  // The researcher's answer: the plan's next command after the ones applied so far (net of undos).
-  std::vector<const op::PlanStep*> steps;
-  for (const auto& c : plan_->cases)
-    for (const auto& s : c.steps)
-      if (s.action != op::Action::Guide) steps.push_back(&s);
-  const std::size_t k = applied_steps_.size();
-  if (k >= steps.size()) return "The program is complete: press RUN, then Score.";
-  const op::PlanStep& s = *steps[k];
-  std::ostringstream o;
-  o << "Next: " << op::to_string(s.action);
-  if (s.at) {
-    if (s.at->frame == op::PlaceRef::Frame::Object) {
-      o << " with the gripper " << s.at->xyz.z() * 100 << " cm above the object's centre";
-    } else if (s.at->frame == op::PlaceRef::Frame::Cross) {
-      o << " with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->cross + 1 << " from the right";
-    } else {
-      // Places relative to the layout (container, rectangle, table) resolved in this scenario.
-      const Eigen::Vector3d p = op::resolve_place(*s.at, scenario_);
-      o << " with the gripper at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
-    }
+TrainSession::Hint TrainSession::hint() const {
+  if (!plan_) return {"none", "Ask the trainer: no teaching plan for this scenario."};
+  // The simulated researcher's answer (operator/diagnosis.hpp), the same as the virtual
+  // participants get: the program taught so far against the task, not the commands pressed.
+  op::Diagnosis d;
+  if (session_->started()) {
+    const auto& pr = session_->programmer();
+    d = op::diagnose(pr.program(), pr.current_state(), pr.pending().has_value(), *plan_);
+  } else {  // nothing taught yet: the program is its initial state
+    ersa::ProgramSpec spec;
+    spec.states.emplace_back();
+    spec.states.back().name = "start";
+    d = op::diagnose(ersa::Program(std::move(spec)), 0, false, *plan_);
   }
-  if (!s.link_to.empty()) o << " back to the state '" << s.link_to << "' (circle where it was taught)";
-  if (!s.label.empty()) o << " [" << s.label << "]";
-  return o.str();
+  std::ostringstream o;
+  o << d.message;
+  // Where, in this scenario's layout, for the step the answer names.
+  if (d.plan_case >= 0 && d.plan_case < int(plan_->cases.size()) && d.plan_step >= 0 &&
+      d.plan_step < int(plan_->cases[d.plan_case].steps.size())) {
+    const op::PlanStep& s = plan_->cases[d.plan_case].steps[d.plan_step];
+    if (s.at) {
+      if (s.at->frame == op::PlaceRef::Frame::Object) {
+        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above the object's centre";
+      } else if (s.at->frame == op::PlaceRef::Frame::Cross) {
+        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->cross + 1 << " from the right";
+      } else {
+        const Eigen::Vector3d p = op::resolve_place(*s.at, scenario_);
+        o << "; with the gripper at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
+      }
+    }
+    if (!s.link_to.empty()) o << " (circle where '" << s.link_to << "' was taught)";
+    if (!s.label.empty()) o << " [" << s.label << "]";
+  }
+  if (d.kind == op::DiagnosisKind::Correct) o << ": press RUN, then Score.";
+  return {op::to_string(d.kind), o.str()};
 }
 
 json TrainSession::tutorial_json() const {
@@ -485,6 +496,7 @@ json TrainSession::teach_json() const {
   j["source"] = "trainee";
   j["teach_time_s"] = world_->time();
   j["hints"] = hints_;
+  j["hints_by_kind"] = hints_by_kind_;
   j["undos"] = undos_;
   j["buttons"] = buttons_;
   j["runs"] = runs_;

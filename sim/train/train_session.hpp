@@ -143,7 +143,10 @@ class TrainSession {
   void send(int client, const nlohmann::json& j);
   void drop(int client, const std::string& why);
   void write_outputs();
-  std::string hint_text();
+  struct Hint {
+    std::string kind, answer;  // the diagnosis kind (next_action, missing_save, ...) and what is said
+  };
+  Hint hint() const;
   nlohmann::json tutorial_json() const;
   void publish_wrist();
 
@@ -184,7 +187,8 @@ class TrainSession {
   bool in_blocking_ = false;
 
   int hints_ = 0, undos_ = 0, buttons_ = 0, commands_applied_ = 0, gestures_recognized_ = 0, runs_ = 0, dropped_ = 0;
-  std::vector<int> applied_steps_;  // net applied commands (hint index into the plan)
+  std::vector<int> applied_steps_;  // net applied commands
+  std::map<std::string, int> hints_by_kind_;
   TutorialProgress tutorial_progress_;
   nlohmann::json last_result_;
 };

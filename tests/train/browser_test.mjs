@@ -206,6 +206,11 @@ try {
   await page.keyboard.press('7');
   await page.waitForFunction(() => window.ersa.hint, null, { timeout: 5000 });
   check((await E(() => window.ersa.hint.answer)).length > 0, 'Ask for a hint shows the researcher\'s answer');
+  // The answer is the researcher's diagnosis of the program so far (kind and text on the page).
+  const hintKind = await E(() => window.ersa.hint.kind);
+  check(['next_action', 'missing_case', 'missing_save', 'wrong_link', 'missing_branch', 'wrong_command', 'extra', 'correct'].includes(hintKind),
+        `the hint names the diagnosis kind (${hintKind})`);
+  check((await page.textContent('#hint')).includes(hintKind.replace(/_/g, ' ')), 'the page shows the diagnosis kind');
 
   // ---------------------------------------------------------------- circle (link)
   mark = serverLog.length;

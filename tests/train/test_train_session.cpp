@@ -240,7 +240,7 @@ TEST(TrainSession, GesturesThroughDragMessagesAreRecognizedAndTheSessionReplaysT
   EXPECT_GE(teach["gestures_recognized"].get<int>(), 2);
 }
 
-TEST(TrainSession, TheResearchersHintIsThePlansNextCommand) {
+TEST(TrainSession, TheResearchersHintIsTheDiagnosisOfTheProgramSoFar) {
   auto plan = op::load_plan_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.plan.yaml");
   ASSERT_TRUE(plan) << plan.error().message;
   TrainSession s(study(), test_config(), &*plan);
@@ -253,11 +253,17 @@ TEST(TrainSession, TheResearchersHintIsThePlansNextCommand) {
   std::string answer;
   for (const auto& j : page.got)
     if (j["type"] == "hint") answer = j["answer"];
-  EXPECT_NE(answer.find("absolute_move"), std::string::npos) << answer;
+  std::string kind;
+  for (const auto& j : page.got)
+    if (j["type"] == "hint") kind = j["kind"];
+  // Nothing taught: the researcher's diagnosis says the task's first step, where, in this layout.
+  EXPECT_EQ(kind, "next_action");
+  EXPECT_NE(answer.find("absolute move"), std::string::npos) << answer;
   EXPECT_NE(answer.find("(0.5, 0.05, 0.5)"), std::string::npos) << answer;
-  EXPECT_NE(answer.find("observe"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("[observe]"), std::string::npos) << answer;
   EXPECT_EQ(s.hints(), 1);
   EXPECT_EQ(s.teach_json()["hints"], 1);
+  EXPECT_EQ(s.teach_json()["hints_by_kind"]["next_action"], 1);
 }
 
 }  // namespace
