@@ -9,3 +9,6 @@ add_test(NAME cli.limits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.sh $<TA
 # Reader and docs/program.schema.json agree rule by rule.
 add_test(NAME schema.program_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_program_schema_rules.py $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.limits schema.program_rules PROPERTIES LABELS headless TIMEOUT 300)
+# Issue 18: every command shown in README.md and docs/ names a real subcommand and real options.
+add_test(NAME docs.commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_commands.py $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs.commands PROPERTIES LABELS headless TIMEOUT 120)
