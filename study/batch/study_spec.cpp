@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <utility>
@@ -272,6 +273,29 @@ StudySpec parse(const std::string& path) {
     s.rubric_as_written = f.rubric;
     s.rubric = resolve(s.dir, f.rubric);
     if (!fs::is_regular_file(s.rubric)) r.fail(r.mark_of("rubric"), "rubric", "no such file: " + s.rubric);
+  }
+  // A between-groups design over several profiles: the quota's order can fall in step with the
+  // conditions' (p - 1) % k, so that each condition gets other profiles. Say so when it does.
+  if (s.conditions.size() > 1 && s.profiles.size() > 1 && s.assignment == "quota") {
+    std::vector<double> weights;
+    for (const auto& p : s.profiles) weights.push_back(p.weight);
+    const std::size_t k = s.conditions.size(), np = s.profiles.size();
+    std::vector<std::vector<int>> count(k, std::vector<int>(np, 0));
+    for (int p = 1; p <= s.participants; ++p)
+      ++count[std::size_t(p - 1) % k][std::size_t(assign_profile(weights, p, s.base_seed, s.assignment == "quota"))];
+    for (std::size_t j = 0; j < np; ++j) {
+      int lo = s.participants, hi = 0;
+      for (std::size_t c = 0; c < k; ++c) lo = std::min(lo, count[c][j]), hi = std::max(hi, count[c][j]);
+      const int group = s.participants / int(k);
+      if (hi - lo > std::max(1, group / 10)) {
+        std::ostringstream w;
+        w << s.file << ": population and conditions: profile '" << s.profiles[j].name << "' has";
+        for (std::size_t c = 0; c < k; ++c) w << (c ? ", " : " ") << count[c][j] << " in " << s.conditions[c].name;
+        w << " - the profiles are confounded with the conditions (participant p is in conditions[(p - 1) % "
+          << k << "]); use one profile with `vary`, or assignment: random";
+        s.warnings.push_back(w.str());
+      }
+    }
   }
   if (f.debug) {
     s.crash_participants = f.debug->crash_participants;

@@ -67,6 +67,9 @@ struct StudySpec {
   std::vector<int> crash_participants;   // their teach process gets SIGSEGV after crash_after_s
   double crash_after_s = 0.0;
   std::vector<int> hang_participants;    // their teach process is stopped (SIGSTOP): a hang
+  // What loads but deserves a word (printed by ersa study): e.g. conditions confounded with
+  // profiles by the quota's order.
+  std::vector<std::string> warnings;
 };
 
 // Loads and checks a study file; errors name file:line:column and the field.

@@ -135,7 +135,26 @@ TEST(StudyFile, ShippedStudiesLoad) {
   for (const auto& e : fs::directory_iterator(fs::path(ERSA_SOURCE_DIR) / "scenarios" / "studies")) {
     auto s = load_study_file(e.path().string());
     EXPECT_TRUE(s) << (s ? "" : s.error().message);
+    if (s) EXPECT_TRUE(s->warnings.empty()) << e.path() << ": " << s->warnings.front();
   }
+}
+
+TEST(StudyFile, ProfilesInStepWithTheConditionsAreAWarning) {
+  const fs::path d = tmpdir("confound");
+  // Two equal profiles under the quota alternate exactly like two conditions: confounded.
+  auto f = write_study(d, "participants: 20\nbase_seed: 3\npopulation: {profiles: [expert, novice]}\n"
+                          "conditions: [{name: a}, {name: b}]\n");
+  auto s = load_study_file(f.string());
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_EQ(s->warnings.size(), 2u);
+  EXPECT_NE(s->warnings[0].find("confounded"), std::string::npos) << s->warnings[0];
+  EXPECT_NE(s->warnings[0].find("10 in a, 0 in b"), std::string::npos) << s->warnings[0];
+  // Drawn at random per participant, or one profile: no warning.
+  f = write_study(d, "participants: 200\nbase_seed: 3\npopulation: {assignment: random, profiles: [expert, novice]}\n"
+                     "conditions: [{name: a}, {name: b}]\n");
+  s = load_study_file(f.string());
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_TRUE(s->warnings.empty()) << s->warnings.front();
 }
 
 TEST(Summary, DescribeMatchesHandComputedStatistics) {
