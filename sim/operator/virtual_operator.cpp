@@ -830,7 +830,10 @@ class Session {
       if (!self_diagnose(failure, d)) {
         d = ask_researcher("the test run failed: " + failure);
         if (d.kind == DiagnosisKind::Correct) {
-          give_up("the test run fails but the program's structure is right: " + failure);
+          // The program is the task's: what failed was the cell's test (a move that timed out, the
+          // crosses full of earlier test cubes, no object left). The researcher says so and the
+          // session ends as completed; the scored run after the session decides the program.
+          stats_.notes.push_back("the researcher: the program is right, the test run failed outside it (" + failure + ")");
           return;
         }
       }

@@ -137,7 +137,10 @@ using Vec = Eigen::VectorXd;
 
 // Point k of a round around centre c with half-width h: the centre first, then a Halton sequence
 // from its second element (the first, 1/2 in base 2, would repeat the centre's first coordinate).
-Vec design_point(const Vec& c, double h, int k) {
+// The box is moved inside the range rather than cut by it, so that no two points pile up on a bound.
+Vec design_point(const Vec& centre, double h, int k) {
+  Vec c = centre;
+  for (int i = 0; i < c.size(); ++i) c[i] = h < 0.5 ? std::clamp(c[i], h, 1 - h) : 0.5;
   Vec u = c;
   if (k == 0) return u;
   for (int i = 0; i < c.size(); ++i) u[i] = std::clamp(c[i] + h * (2 * radical_inverse(k + 1, kPrimes[i]) - 1), 0.0, 1.0);
@@ -252,7 +255,10 @@ Vec argmin_in_box(const CalibrationFile& f, const std::set<std::string>& types, 
     for (int i = 0; i < d; ++i) total *= g;
     for (int idx = 0; idx < total; ++idx) {
       Vec u(d);
-      for (int i = 0, rest = idx; i < d; ++i, rest /= g) u[i] = std::clamp(c[i] + h * (2.0 * (rest % g) / (g - 1) - 1), 0.0, 1.0);
+      for (int i = 0, rest = idx; i < d; ++i, rest /= g) {
+        const double ci = h < 0.5 ? std::clamp(c[i], h, 1 - h) : 0.5;
+        u[i] = std::clamp(ci + h * (2.0 * (rest % g) / (g - 1) - 1), 0.0, 1.0);
+      }
       consider(u);
     }
   } else {

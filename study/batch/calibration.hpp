@@ -27,7 +27,7 @@ struct CalibrationParameter {
   void describe(V& v) {
     v("key", key, {.required = true, .doc = "profile key (dotted, as in a study's vary), e.g. recovery.ask_probability"});
     v("range", range, {.required = true, .doc = "[low, high] the fit may choose from"});
-    v("initial", initial, {.doc = "centre of the first round and of the prior (default: middle of range)"});
+    v("initial", initial, {.doc = "centre of the prior (default: middle of range); round 1 covers the whole range"});
     v("spread", spread, {.min = 0, .doc = "between-person spread: a participant's value is uniform in [v - spread, v + spread] cut to range"});
     v("doc", doc, {.doc = "what the parameter stands for (the fit report)"});
   }
