@@ -12,6 +12,8 @@
     { name: 'RUN', icon: '▶', key: '6' },
     { name: 'HINT', icon: '?', key: '7', label: 'Ask for a hint', short: 'Hint?' },
     { name: 'SCORE', icon: '★', key: '8', label: 'Score' },
+    // Rolls a loop body demonstrated twice (offered as "loop detected"; docs/programming.md).
+    { name: 'LOOP', icon: '⟲', key: '9', label: 'Roll the loop shown twice', short: 'LOOP' },
   ];
   const TWIST_PER_WHEEL = 0.0015;  // rad per wheel delta unit (one notch = 100 -> 0.15 rad)
   const TWIST_PER_KEY = 0.12;      // rad per Q/E press

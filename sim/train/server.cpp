@@ -277,7 +277,13 @@ void Server::run(const std::atomic<bool>& stop, const std::function<void(const s
           log("connection " + std::to_string(e.conn) + ": closed");
         }
       } else if (auto it = client_of.find(e.conn); it != client_of.end()) {
-        I.session.receive(it->second, e.text);
+        // One message must not end the session (and lose what the trainee taught): a failure
+        // while handling it is logged and the message dropped.
+        try {
+          I.session.receive(it->second, e.text);
+        } catch (const std::exception& ex) {
+          log("connection " + std::to_string(e.conn) + ": message not handled (" + ex.what() + "): " + e.text.substr(0, 200));
+        }
       }
     }
     // A message that blocked the loop (Score runs a whole test schedule) is a pause, not a lag.

@@ -227,7 +227,7 @@ void TrainSession::handle(int client, const ClientMessage& m) {
       ev.t = std::max(world_->time(), last_event_t_);
       last_event_t_ = ev.t;
       ev.kind = "hint";
-      ev.data = {{"answer", h.answer}, {"kind", h.kind}};
+      ev.data = {{"answer", h.answer}, {"diagnosis", h.kind}};  // "kind" is the event's own key
       writer_->write(ev);
     }
     send(-1, {{"type", "hint"}, {"hints", hints_}, {"kind", h.kind}, {"answer", h.answer}});

@@ -203,6 +203,9 @@ try {
   check(await waitFeedback('applied:variable:', 3000), 'key 4 pressed VARIABLE');
   await page.click('#btn-UNDO');
   check(await waitFeedback('applied:undo:', 3000), 'the UNDO button undid the last command');
+  // LOOP (key 9) with no loop body shown twice: the programmer refuses it and says why.
+  await page.keyboard.press('9');
+  check(await waitFeedback('refused:no_loop_candidate:', 3000), 'key 9 pressed LOOP (refused: nothing shown twice)');
   await page.keyboard.press('7');
   await page.waitForFunction(() => window.ersa.hint, null, { timeout: 5000 });
   check((await E(() => window.ersa.hint.answer)).length > 0, 'Ask for a hint shows the researcher\'s answer');

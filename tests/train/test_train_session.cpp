@@ -266,5 +266,59 @@ TEST(TrainSession, TheResearchersHintIsTheDiagnosisOfTheProgramSoFar) {
   EXPECT_EQ(s.teach_json()["hints_by_kind"]["next_action"], 1);
 }
 
+TEST(TrainSession, AHintAfterAMoveDiagnosesTheProgramTaughtSoFar) {
+  auto plan = op::load_plan_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.plan.yaml");
+  ASSERT_TRUE(plan) << plan.error().message;
+  // With an output directory: the hint is also written to the session log.
+  const std::string out = (std::filesystem::current_path() / "train_hint_out").string();
+  std::filesystem::remove_all(out);
+  TrainSession s(study(), test_config(out), &*plan);
+  Page page(s);
+  page.run(0.5);
+  // Pin down: an absolute move in the start state, as the task's first step is.
+  page.grab();
+  page.run(1.0);
+  page.drag_to({0, 0, -0.04}, 0, 0.35);
+  page.drag_to({0, 0, 0.0}, 0, 0.35);
+  page.run(1.2);
+  page.send({{"type", "release"}});
+  page.run(0.5);
+  ASSERT_EQ(page.count("feedback", "absolute_move"), 1);
+  // Twist clockwise and back (save) after moving sideways, VARIABLE and UNDO, LOOP (refused): as
+  // the browser test does before it asks.
+  page.grab();
+  page.drag_to({0.06, 0.0, 0}, 0, 0.6);
+  page.run(1.0);
+  page.drag_to({0.06, 0.0, 0}, 0.6, 0.4);
+  page.drag_to({0.06, 0.0, 0}, 0.0, 0.4);
+  page.run(1.2);
+  page.send({{"type", "release"}});
+  page.run(0.5);
+  page.send({{"type", "button"}, {"button", "VARIABLE"}});
+  page.run(0.5);
+  page.send({{"type", "button"}, {"button", "UNDO"}});
+  page.run(0.5);
+  page.send({{"type", "button"}, {"button", "LOOP"}});
+  page.run(0.2);
+  page.send({{"type", "hint"}});
+  page.collect();
+  std::string answer, kind;
+  for (const auto& j : page.got)
+    if (j["type"] == "hint") answer = j["answer"], kind = j["kind"];
+  EXPECT_FALSE(kind.empty()) << answer;
+  EXPECT_FALSE(answer.empty());
+  EXPECT_EQ(s.hints(), 1);
+  s.finish();
+  auto log = session::read_session_file(out + "/session.jsonl");
+  ASSERT_TRUE(log) << log.error().message;
+  int hints = 0;
+  for (const auto& e : log->events)
+    if (e.kind == "hint") {
+      ++hints;
+      EXPECT_EQ(e.data.value("diagnosis", ""), kind);
+    }
+  EXPECT_EQ(hints, 1);
+}
+
 }  // namespace
 }  // namespace ersa::train
