@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include "cli_common.hpp"
 
 #include <cstdio>
@@ -32,6 +33,11 @@ bool write_file_atomic(const std::string& path, const std::string& text) {
     return false;
   }
   return true;
+}
+
+std::string participant_exe() {
+  if (const char* e = std::getenv("ERSA_STUDY_EXE")) return e;
+  return "/proc/self/exe";
 }
 
 }  // namespace ersa::cli

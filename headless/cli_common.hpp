@@ -40,6 +40,11 @@ struct CommandRegistrar {
 // (study/configuration.hpp), e.g. --set system.recognizer.pin_min_depth_m=0.02 --set physics.dt=0.002.
 void add_set_option(CLI::App* app, std::vector<std::string>& overrides);
 
+// The binary each stage of a study or calibration runs: this very process's (/proc/self/exe, which
+// stays valid when the file is rebuilt or deleted during a long study, so every participant runs
+// the same code); ERSA_STUDY_EXE overrides it (tests: a stand-in participant).
+std::string participant_exe();
+
 // Writes text to path atomically (temporary file + rename); returns false with a message on stderr.
 bool write_file_atomic(const std::string& path, const std::string& text);
 

@@ -7,14 +7,6 @@
 
 namespace ersa::cli {
 
-namespace {
-std::string self_exe() {
-  if (const char* e = std::getenv("ERSA_STUDY_EXE")) return e;  // tests: a stand-in participant
-  std::error_code ec;
-  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("/proc/self/exe") : p.string();
-}
-}  // namespace
 
 void add_calibrate(CLI::App& root, Command& cmd) {
   auto* app = root.add_subcommand(
@@ -33,7 +25,7 @@ void add_calibrate(CLI::App& root, Command& cmd) {
   cmd.app = app;
   cmd.run = [=]() {
     batch::CalibrationOptions o = *opt;
-    o.exe = self_exe();
+    o.exe = participant_exe();
     o.version = std::string("ersa ") + ERSA_VERSION;
     return batch::run_calibration(o);
   };

@@ -11,14 +11,6 @@
 
 namespace ersa::cli {
 
-namespace {
-std::string self_exe() {
-  if (const char* e = std::getenv("ERSA_STUDY_EXE")) return e;  // tests: a stand-in participant
-  std::error_code ec;
-  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("/proc/self/exe") : p.string();
-}
-}  // namespace
 
 void add_study(CLI::App& root, Command& cmd) {
   auto* app = root.add_subcommand(
@@ -87,7 +79,7 @@ void add_study(CLI::App& root, Command& cmd) {
     }
     batch::StudyOptions o = *opt;
     o.report = !*no_report;
-    o.exe = self_exe();
+    o.exe = participant_exe();
     o.version = version;
     return batch::run_study(o);
   };

@@ -286,7 +286,7 @@ Vec to_unit(const CalibrationFile& f, const std::vector<double>& v) {
   return u;
 }
 
-std::map<std::string, Distribution> vary_of(const CalibrationFile& f, const std::vector<double>& values) {
+std::map<std::string, Distribution> vary_of(const CalibrationFile& f, const std::vector<double>& values, bool rounded = false) {
   std::map<std::string, Distribution> m;
   for (std::size_t i = 0; i < f.parameters.size(); ++i) {
     const auto& p = f.parameters[i];
@@ -294,6 +294,9 @@ std::map<std::string, Distribution> vary_of(const CalibrationFile& f, const std:
     d.kind = "uniform";
     // Cut to the range (the profile's own bounds may be tighter than v +- spread).
     d.args = {std::max(p.range[0], values[i] - p.spread), std::min(p.range[1], values[i] + p.spread)};
+    // The population file is read by people: no binary tails (0.24999999999999997).
+    if (rounded)
+      for (double& a : d.args) a = std::round(a * 1e6) / 1e6;
     d.min = p.range[0];
     d.max = p.range[1];
     m[p.key] = d;
@@ -504,7 +507,7 @@ int run_calibration(const CalibrationOptions& opt) {
   pop.name = f.output.name;
   pop.participants = f.output.participants;
   pop.base_seed = f.output.base_seed;
-  pop.vary = vary_of(f, fitted);
+  pop.vary = vary_of(f, fitted, true);
   pop.comment = head.str();
   fs::create_directories(fs::path(spec->population).parent_path(), ec);
   if (!write_text(spec->population, study_variant_yaml(*base, pop, fs::path(spec->population).parent_path().string()))) {
