@@ -60,7 +60,7 @@ void add_study(CLI::App& root, Command& cmd) {
         std::cerr << "ersa study: " << s.error().message << "\n";
         return kExitUsage;
       }
-      for (const auto& w : s->warnings) std::cerr << "ersa study: warning: " << w << "\n";
+      batch::print_warnings(*s, std::cerr);
       std::cout << batch::resolved_study_yaml(*s);
       return kExitOk;
     }

@@ -27,12 +27,6 @@ using config::ConfigError;
 
 namespace {
 
-std::string resolve(const std::string& dir, const std::string& p) {
-  fs::path path(p);
-  if (path.is_relative()) path = fs::path(dir) / path;
-  return fs::weakly_canonical(path).string();
-}
-
 // The error type names of the profile (teach.json "errors"), from its declarations.
 struct NameCollector {
   std::set<std::string> names;
@@ -61,7 +55,7 @@ CalibrationSpec parse(const std::string& path) {
   s.path = path;
   s.dir = fs::absolute(fs::path(path)).parent_path().string();
   if (f.name.empty()) f.name = fs::path(path).stem().string();
-  s.study = resolve(s.dir, f.study);
+  s.study = resolve_path(s.dir, f.study);
   if (!fs::is_regular_file(s.study)) r.fail(r.mark_of("study"), "study", "no such file: " + s.study);
   if (f.parameters.empty()) r.fail(r.mark_of("parameters"), "parameters", "expected at least one parameter");
   if (f.parameters.size() > 6) r.fail(r.mark_of("parameters"), "parameters", "at most 6 parameters (the design grows as points^d)");
@@ -75,17 +69,9 @@ CalibrationSpec parse(const std::string& path) {
     if (*p.initial < p.range[0] || *p.initial > p.range[1])
       r.fail(r.mark_of(field + ".initial"), field + ".initial", "outside range");
     // The key must be a numeric profile field that takes every value of the range.
-    for (double v : {p.range[0], p.range[1]}) {
-      op::Profile prof;
-      config::YamlReader pr("profile");
-      try {
-        pr.read_path(prof, p.key, YAML::Node(fields::format_plain(v)));
-      } catch (const ConfigError& e) {
-        std::string m = e.what();
-        if (auto k = m.find(": "); k != std::string::npos) m = m.substr(k + 2);
-        r.fail(r.mark_of(field + ".key"), field + ".key", "not a profile setting that takes " + fields::format_plain(v) + ": " + m);
-      }
-    }
+    for (double v : {p.range[0], p.range[1]})
+      if (const std::string err = check_profile_setting(p.key, v); !err.empty())
+        r.fail(r.mark_of(field + ".key"), field + ".key", err + " (the range's " + fields::format_plain(v) + ")");
   }
   const auto types = error_type_names();
   if (f.targets.error_ranking) {
@@ -109,7 +95,7 @@ CalibrationSpec parse(const std::string& path) {
   }
   if (f.output.base_seed == f.design.seed)
     r.fail(r.mark_of("output.base_seed"), "output.base_seed", "must differ from design.seed (running the population is the held-out check)");
-  s.population = resolve(s.dir, f.output.population);
+  s.population = resolve_path(s.dir, f.output.population);
   if (f.output.name.empty()) f.output.name = fs::path(s.population).stem().string();
   auto st = load_study_file(s.study);
   if (!st) throw ConfigError(path + ": study: " + st.error().message);
@@ -138,9 +124,15 @@ using Vec = Eigen::VectorXd;
 // Point k of a round around centre c with half-width h: the centre first, then a Halton sequence
 // from its second element (the first, 1/2 in base 2, would repeat the centre's first coordinate).
 // The box is moved inside the range rather than cut by it, so that no two points pile up on a bound.
-Vec design_point(const Vec& centre, double h, int k) {
+// The centre of a box of half-width h around `centre`, moved so that the box lies inside [0, 1]^d.
+Vec box_centre(const Vec& centre, double h) {
   Vec c = centre;
   for (int i = 0; i < c.size(); ++i) c[i] = h < 0.5 ? std::clamp(c[i], h, 1 - h) : 0.5;
+  return c;
+}
+
+Vec design_point(const Vec& centre, double h, int k) {
+  const Vec c = box_centre(centre, h);
   Vec u = c;
   if (k == 0) return u;
   for (int i = 0; i < c.size(); ++i) u[i] = std::clamp(c[i] + h * (2 * radical_inverse(k + 1, kPrimes[i]) - 1), 0.0, 1.0);
@@ -253,12 +245,11 @@ Vec argmin_in_box(const CalibrationFile& f, const std::set<std::string>& types, 
     const int g = 21;
     int total = 1;
     for (int i = 0; i < d; ++i) total *= g;
+    const Vec centre = box_centre(c, h);
     for (int idx = 0; idx < total; ++idx) {
       Vec u(d);
-      for (int i = 0, rest = idx; i < d; ++i, rest /= g) {
-        const double ci = h < 0.5 ? std::clamp(c[i], h, 1 - h) : 0.5;
-        u[i] = std::clamp(ci + h * (2.0 * (rest % g) / (g - 1) - 1), 0.0, 1.0);
-      }
+      for (int i = 0, rest = idx; i < d; ++i, rest /= g)
+        u[i] = std::clamp(centre[i] + h * (2.0 * (rest % g) / (g - 1) - 1), 0.0, 1.0);
       consider(u);
     }
   } else {

@@ -265,7 +265,7 @@ int run_study(const StudyOptions& opt) {
     return 2;
   }
   StudySpec s = *loaded;
-  for (const auto& w : s.warnings) std::cerr << "ersa study: warning: " << w << "\n";
+  print_warnings(s, std::cerr);
   study::Rubric rubric = study::Rubric::default_rubric();
   if (!s.rubric.empty()) {
     auto r = study::load_rubric_file(s.rubric);

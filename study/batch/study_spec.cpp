@@ -152,12 +152,6 @@ struct StudyFile {
 
 namespace {
 
-std::string resolve(const std::string& dir, const std::string& p) {
-  fs::path path(p);
-  if (path.is_relative()) path = fs::path(dir) / path;
-  return fs::weakly_canonical(path).string();
-}
-
 // "" when KEY=VALUE is a valid override of the run configuration, else why not.
 std::string check_system_setting(const std::string& assignment) {
   study::RunConfiguration c;
@@ -166,20 +160,6 @@ std::string check_system_setting(const std::string& assignment) {
   std::string m = r.error().message;
   if (m.rfind("--set ", 0) == 0) m = m.substr(m.find(": ") + 2);
   return m;
-}
-
-// "" when KEY is a numeric field of the profile declarations that accepts `value`.
-std::string check_profile_setting(const std::string& key, double value) {
-  op::Profile p;
-  config::YamlReader r("profile");
-  try {
-    r.read_path(p, key, YAML::Node(fields::format_plain(value)));
-  } catch (const ConfigError& e) {
-    std::string m = e.what();
-    if (auto k = m.find(": "); k != std::string::npos) m = m.substr(k + 2);
-    return "not a profile setting that takes this number: " + m;
-  }
-  return "";
 }
 
 Distribution distribution_of(const config::YamlReader& r, const DistributionFile& d, const std::string& field) {
@@ -213,12 +193,12 @@ StudySpec parse(const std::string& path) {
   s.version = f.version;
   s.name = f.name.empty() ? fs::path(path).stem().string() : f.name;
   s.scenario_as_written = f.scenario;
-  s.scenario = resolve(s.dir, f.scenario);
+  s.scenario = resolve_path(s.dir, f.scenario);
   if (!fs::is_regular_file(s.scenario)) r.fail(r.mark_of("scenario"), "scenario", "no such file: " + s.scenario);
   s.participants = f.participants;
   s.base_seed = f.base_seed;
   s.assignment = fields::enum_name(f.population.assignment);
-  if (!f.population.profile_dir.empty()) s.profile_dir = resolve(s.dir, f.population.profile_dir);
+  if (!f.population.profile_dir.empty()) s.profile_dir = resolve_path(s.dir, f.population.profile_dir);
   if (f.population.profiles.empty()) r.fail(r.mark_of("population.profiles"), "population.profiles", "expected a non-empty list");
   double total = 0;
   for (std::size_t i = 0; i < f.population.profiles.size(); ++i) {
@@ -263,7 +243,7 @@ StudySpec parse(const std::string& path) {
   s.run_time_limit_s = f.test.time_limit_s;
   if (!f.test.schedule.empty()) {
     s.schedule_as_written = f.test.schedule;
-    s.schedule = resolve(s.dir, f.test.schedule);
+    s.schedule = resolve_path(s.dir, f.test.schedule);
     if (!fs::is_regular_file(s.schedule)) r.fail(r.mark_of("test.schedule"), "test.schedule", "no such file: " + s.schedule);
   }
   s.test_seed = fields::enum_name(f.test.seed);
@@ -271,7 +251,7 @@ StudySpec parse(const std::string& path) {
   s.run_limit_s = f.limits.run_s;
   if (!f.rubric.empty()) {
     s.rubric_as_written = f.rubric;
-    s.rubric = resolve(s.dir, f.rubric);
+    s.rubric = resolve_path(s.dir, f.rubric);
     if (!fs::is_regular_file(s.rubric)) r.fail(r.mark_of("rubric"), "rubric", "no such file: " + s.rubric);
   }
   // A between-groups design over several profiles: the quota's order can fall in step with the
@@ -380,6 +360,29 @@ std::string study_fingerprint(const StudySpec& s) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+std::string resolve_path(const std::string& dir, const std::string& p) {
+  fs::path path(p);
+  if (path.is_relative()) path = fs::path(dir) / path;
+  return fs::weakly_canonical(path).string();
+}
+
+std::string check_profile_setting(const std::string& key, double value) {
+  op::Profile p;
+  config::YamlReader r("profile");
+  try {
+    r.read_path(p, key, YAML::Node(fields::format_plain(value)));
+  } catch (const ConfigError& e) {
+    std::string m = e.what();
+    if (auto k = m.find(": "); k != std::string::npos) m = m.substr(k + 2);
+    return "not a profile setting that takes this number: " + m;
+  }
+  return "";
+}
+
+void print_warnings(const StudySpec& s, std::ostream& err, const std::string& command) {
+  for (const auto& w : s.warnings) err << command << ": warning: " << w << "\n";
 }
 
 }  // namespace ersa::batch

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,16 @@ struct StudySpec {
 
 // Loads and checks a study file; errors name file:line:column and the field.
 Expected<StudySpec> load_study_file(const std::string& path);
+
+// The study's warnings on `err`, one line each with the command's name in front.
+void print_warnings(const StudySpec& s, std::ostream& err, const std::string& command = "ersa study");
+
+// A path of a file relative to the directory `dir` of the file that names it, made absolute.
+std::string resolve_path(const std::string& dir, const std::string& p);
+
+// "" when KEY is a numeric field of the profile declarations that accepts `value`, else why not
+// (used by the study's `vary` and the calibration's parameters).
+std::string check_profile_setting(const std::string& key, double value);
 
 // A variant of a study (a calibration's points and its fitted population): another name,
 // participant count and base seed, and `vary` entries set in every profile of the population.

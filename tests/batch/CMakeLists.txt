@@ -1,6 +1,6 @@
 # Batch studies: unit tests with a stand-in participant (seconds) and acceptance tests with the
 # real `ersa teach` / `ersa run` (a few minutes).
-add_executable(batch_test batch_test.cpp calibration_test.cpp)
+add_executable(batch_test batch_test.cpp calibration_test.cpp batch_support.cpp)
 target_link_libraries(batch_test PRIVATE ersa_batch GTest::gtest_main)
 gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT 120)
 # Limited by CPU time, not wall time (issue 19: it timed out at 900 s wall on a busy machine):

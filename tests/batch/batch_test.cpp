@@ -15,26 +15,14 @@
 #include "batch/runner.hpp"
 #include "batch/seeds.hpp"
 #include "batch/study_spec.hpp"
+#include "batch_support.hpp"
 #include "batch/summary.hpp"
 
 namespace fs = std::filesystem;
 using namespace ersa::batch;
+using namespace ersa::batch::testing;
 
 namespace {
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-fs::path tmpdir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("ersa_batch_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 fs::path write_study(const fs::path& dir, const std::string& body) {
   const fs::path f = dir / "study.yaml";
@@ -55,15 +43,6 @@ StudyOptions options(const fs::path& study, const fs::path& out, int jobs = 2) {
   return o;
 }
 
-// Removes this process's scratch directories after the last test.
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(fs::temp_directory_path() / ("ersa_batch_test_" + std::to_string(getpid())), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 }  // namespace
 
@@ -111,7 +90,7 @@ TEST(Seeds, NormalDrawsHaveTheirMoments) {
 }
 
 TEST(StudyFile, ErrorsNameFileLineAndColumn) {
-  const fs::path d = tmpdir("errors");
+  const fs::path d = scratch_dir("errors");
   auto f = write_study(d, "participants: 4\nbase_seed: 1\npopulation:\n  profiles: [expert]\n  colour: red\n");
   auto s = load_study_file(f.string());
   ASSERT_FALSE(s);
@@ -135,12 +114,14 @@ TEST(StudyFile, ShippedStudiesLoad) {
   for (const auto& e : fs::directory_iterator(fs::path(ERSA_SOURCE_DIR) / "scenarios" / "studies")) {
     auto s = load_study_file(e.path().string());
     EXPECT_TRUE(s) << (s ? "" : s.error().message);
-    if (s) EXPECT_TRUE(s->warnings.empty()) << e.path() << ": " << s->warnings.front();
+    if (s) {
+      EXPECT_TRUE(s->warnings.empty()) << e.path() << ": " << s->warnings.front();
+    }
   }
 }
 
 TEST(StudyFile, ProfilesInStepWithTheConditionsAreAWarning) {
-  const fs::path d = tmpdir("confound");
+  const fs::path d = scratch_dir("confound");
   // Two equal profiles under the quota alternate exactly like two conditions: confounded.
   auto f = write_study(d, "participants: 20\nbase_seed: 3\npopulation: {profiles: [expert, novice]}\n"
                           "conditions: [{name: a}, {name: b}]\n");
@@ -198,10 +179,10 @@ TEST(Rows, CsvHasOneColumnPerErrorTypeAndEmptyCellsForFailures) {
 }
 
 TEST(Runner, SmallStudyWithStandInParticipantsAndItsSummary) {
-  const fs::path d = tmpdir("small");
+  const fs::path d = scratch_dir("small");
   auto f = write_study(d, "participants: 6\nbase_seed: 7\npopulation: {profiles: [expert, novice]}\n");
   ASSERT_EQ(run_study(options(f, d / "out")), 0);
-  const auto summary = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  const auto summary = nlohmann::json::parse(read_file(d / "out" / "summary.json"));
   EXPECT_EQ(summary["participants"].get<int>(), 6);
   EXPECT_EQ(summary["profiles"]["expert"]["participants"].get<int>(), 3);
   // Oracle: the mean level recomputed from the participant files.
@@ -209,7 +190,7 @@ TEST(Runner, SmallStudyWithStandInParticipantsAndItsSummary) {
   for (int p = 1; p <= 6; ++p) {
     char name[16];
     std::snprintf(name, sizeof name, "p%04d", p);
-    const auto j = nlohmann::json::parse(read(d / "out" / "participants" / name / "participant.json"));
+    const auto j = nlohmann::json::parse(read_file(d / "out" / "participants" / name / "participant.json"));
     EXPECT_EQ(j["status"], "ok");
     EXPECT_EQ(j["seed"].get<std::uint64_t>(), participant_seed(7, p));
     sum += j["pacu_level"].get<int>();
@@ -218,13 +199,13 @@ TEST(Runner, SmallStudyWithStandInParticipantsAndItsSummary) {
 }
 
 TEST(Runner, CrashAndHangAreFailuresAndTheOthersComplete) {
-  const fs::path d = tmpdir("faults");
+  const fs::path d = scratch_dir("faults");
   auto f = write_study(d,
                        "participants: 5\nbase_seed: 7\npopulation: {profiles: [typical]}\nlimits: {teach_s: 2}\n"
                        "debug: {crash_participants: [3], hang_participants: [4]}\n");
   ASSERT_EQ(run_study(options(f, d / "out", 3)), 0);
-  const auto rows = read(d / "out" / "participants.csv");
-  const auto summary = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  const auto rows = read_file(d / "out" / "participants.csv");
+  const auto summary = nlohmann::json::parse(read_file(d / "out" / "summary.json"));
   EXPECT_EQ(summary["failed"].get<int>(), 2);
   EXPECT_EQ(summary["completed"].get<int>(), 3);
   EXPECT_NE(rows.find("\n3,typical,"), std::string::npos);
@@ -233,7 +214,7 @@ TEST(Runner, CrashAndHangAreFailuresAndTheOthersComplete) {
 }
 
 TEST(Runner, RerunSkipsFinishedParticipantsAndShardsMergeToTheSameStudy) {
-  const fs::path d = tmpdir("shards");
+  const fs::path d = scratch_dir("shards");
   auto f = write_study(d, "participants: 7\nbase_seed: 11\npopulation: {profiles: [{name: a, weight: 2}, b]}\n");
   ASSERT_EQ(run_study(options(f, d / "whole")), 0);
   // Rerun: nothing started again.
@@ -247,18 +228,18 @@ TEST(Runner, RerunSkipsFinishedParticipantsAndShardsMergeToTheSameStudy) {
   ASSERT_EQ(run_study(options(f, d / "whole")), 0);
   unsetenv("FAKE_ERSA_COUNT_DIR");
   EXPECT_EQ(std::distance(fs::directory_iterator(d / "count"), fs::directory_iterator()), 2);  // teach + run
-  const std::string whole_csv = read(d / "whole" / "participants.csv");
+  const std::string whole_csv = read_file(d / "whole" / "participants.csv");
   for (int i = 1; i <= 2; ++i) {
     auto o = options(f, d / ("s" + std::to_string(i)));
     o.shard_index = i, o.shard_count = 2;
     ASSERT_EQ(run_study(o), 0);
   }
   ASSERT_EQ(merge_studies({(d / "s1").string(), (d / "s2").string()}, (d / "merged").string(), false, "ersa test"), 0);
-  EXPECT_EQ(read(d / "merged" / "participants.csv"), whole_csv);
-  EXPECT_EQ(read(d / "merged" / "summary.json"), read(d / "whole" / "summary.json"));
+  EXPECT_EQ(read_file(d / "merged" / "participants.csv"), whole_csv);
+  EXPECT_EQ(read_file(d / "merged" / "summary.json"), read_file(d / "whole" / "summary.json"));
   // Overlapping shards and different studies are refused.
   EXPECT_EQ(merge_studies({(d / "s1").string(), (d / "s1").string()}, (d / "m2").string(), false, "t"), 1);
-  const fs::path d2 = tmpdir("other");
+  const fs::path d2 = scratch_dir("other");
   auto g = write_study(d2, "participants: 7\nbase_seed: 12\npopulation: {profiles: [{name: a, weight: 2}, b]}\n");
   auto o = options(g, d2 / "s2");
   o.shard_index = 2, o.shard_count = 2;
@@ -348,14 +329,14 @@ TEST(DesignStats, ConditionsInTheSummary) {
 }
 
 TEST(DesignStats, StandInStudyWithConditionsAgreesWithScipy) {
-  const fs::path d = tmpdir("design");
+  const fs::path d = scratch_dir("design");
   auto f = write_study(d,
                        "participants: 12\nbase_seed: 11\npopulation: {profiles: [typical]}\n"
                        "conditions:\n"
                        "  - {name: warning_on, set: {system.programmer.warn_restore_before_save: 'true'}}\n"
                        "  - {name: warning_off, set: {system.programmer.warn_restore_before_save: 'false'}}\n");
   ASSERT_EQ(run_study(options(f, d / "out")), 0);
-  const auto s = nlohmann::json::parse(read(d / "out" / "summary.json"));
+  const auto s = nlohmann::json::parse(read_file(d / "out" / "summary.json"));
   ASSERT_TRUE(s.contains("comparisons"));
   EXPECT_EQ(s["conditions"]["warning_on"]["participants"].get<int>(), 6);
   EXPECT_EQ(s["comparisons"][0]["a"], "warning_on");

@@ -10,26 +10,14 @@
 
 #include "batch/calibration.hpp"
 #include "batch/study_spec.hpp"
+#include "batch_support.hpp"
 #include "ersa_source_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace ersa::batch;
+using namespace ersa::batch::testing;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("ersa_calibration_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 // A base study and a calibration of two parameters around it, in `dir`.
 fs::path write_calibration(const fs::path& dir, const std::string& extra = "", const std::string& base_extra = "") {
@@ -64,22 +52,14 @@ CalibrationOptions options(const fs::path& file, const fs::path& out) {
   return o;
 }
 
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(fs::temp_directory_path() / ("ersa_calibration_test_" + std::to_string(getpid())), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 }  // namespace
 
 TEST(Calibration, StandInFitFindsTheTargetLevelAndWritesALoadableStudy) {
-  const fs::path d = scratch("fit");
+  const fs::path d = scratch_dir("fit");
   const fs::path file = write_calibration(d);
   ASSERT_EQ(run_calibration(options(file, d / "out")), 0);
-  const auto fit = nlohmann::json::parse(slurp(d / "out" / "fit.json"));
+  const auto fit = nlohmann::json::parse(read_file(d / "out" / "fit.json"));
   // 2 rounds x 4 points + the check.
   ASSERT_EQ(fit["points"].size(), 9u);
   const double ask = fit["parameters"][0]["fitted"].get<double>();
@@ -89,8 +69,8 @@ TEST(Calibration, StandInFitFindsTheTargetLevelAndWritesALoadableStudy) {
   EXPECT_LT(ask, 0.3);
   EXPECT_NEAR(level, 2.43, 0.35) << "ask " << ask;
   // Every point ran the same people (common random numbers): the same seeds at every point.
-  const auto p1 = nlohmann::json::parse(slurp(d / "out" / "points" / "r1p1" / "participants" / "p0003" / "participant.json"));
-  const auto p2 = nlohmann::json::parse(slurp(d / "out" / "points" / "r2p2" / "participants" / "p0003" / "participant.json"));
+  const auto p1 = nlohmann::json::parse(read_file(d / "out" / "points" / "r1p1" / "participants" / "p0003" / "participant.json"));
+  const auto p2 = nlohmann::json::parse(read_file(d / "out" / "points" / "r2p2" / "participants" / "p0003" / "participant.json"));
   EXPECT_EQ(p1["seed"], p2["seed"]);
   // The fitted population is a study with the output's size and seed and the fitted values.
   auto pop = load_study_file((d / "pop" / "fitted.yaml").string());
@@ -105,15 +85,15 @@ TEST(Calibration, StandInFitFindsTheTargetLevelAndWritesALoadableStudy) {
   EXPECT_GE(a[1], ask);
   EXPECT_LE(a[1] - a[0], 0.04 + 1e-12);  // the spread, +-0.02
   EXPECT_TRUE(vary.count("errors.wrong_link"));  // the base study's own spread is kept
-  EXPECT_NE(slurp(d / "out" / "fit_report.md").find("| `recovery.ask_probability` |"), std::string::npos);
+  EXPECT_NE(read_file(d / "out" / "fit_report.md").find("| `recovery.ask_probability` |"), std::string::npos);
   // Rerunning continues (nothing to run) and gives the same bytes.
-  const std::string first = slurp(d / "out" / "fit.json");
+  const std::string first = read_file(d / "out" / "fit.json");
   ASSERT_EQ(run_calibration(options(file, d / "out")), 0);
-  EXPECT_EQ(slurp(d / "out" / "fit.json"), first);
+  EXPECT_EQ(read_file(d / "out" / "fit.json"), first);
 }
 
 TEST(Calibration, BadFilesNameTheField) {
-  const fs::path d = scratch("bad");
+  const fs::path d = scratch_dir("bad");
   const auto message = [&](const std::string& extra, const std::string& base_extra = "") {
     auto r = load_calibration_file(write_calibration(d, extra, base_extra).string());
     return r ? std::string("loaded") : r.error().message;
@@ -121,7 +101,7 @@ TEST(Calibration, BadFilesNameTheField) {
   EXPECT_EQ(message(""), "loaded");
   EXPECT_NE(message("bogus: 1\n").find("bogus"), std::string::npos);
   const fs::path f = write_calibration(d);
-  auto text = slurp(f);
+  auto text = read_file(f);
   const auto with = [&](const std::string& from, const std::string& to) {
     std::string t = text;
     t.replace(t.find(from), from.size(), to);
