@@ -1,10 +1,11 @@
-// grasp_bench [--grasps N] [--seed S] [--speed] [--set KEY=VALUE ...]: seeded grasps of both classes at
+// grasp_bench [--grasps N] [--seed S] [--speed] [--reference] [--set KEY=VALUE ...]: seeded grasps of both classes at
 // varied poses in the arrival rectangle (position, yaw, a rest of 0.3-3 s before the gripper
 // comes, so sleeping objects are grasped too). Each: open, above, down at 0.2 m/s, close, lift
 // at 0.3 m/s, one 10 cm dip at 0.5 m/s, carry 15 cm sideways. Held = held_object() at the end
 // and the object's slip relative to the TCP since the lift <= 3 mm. Prints the rate per class,
 // the worst slip and CPU time per grasp. Settings as in session_bench (physics.* keys; --speed the
-// speed settings of physics_set.hpp, before any --set).
+// speed settings of physics_set.hpp, --reference the reference stepping, before any --set; without
+// either, the shipped scenario's settings).
 #include "ersa_source_dir.hpp"
 #include "physics_set.hpp"
 #include <cmath>
@@ -58,9 +59,10 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--grasps") && has) grasps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed") && has) seed = std::uint64_t(std::atoll(argv[++i]));
     else if (!std::strcmp(argv[i], "--speed")) speed_settings(s.physics);
+    else if (!std::strcmp(argv[i], "--reference")) reference_settings(s.physics);
     else if (!std::strcmp(argv[i], "--set") && has && set_physics(s.physics, argv[i + 1])) ++i;
     else {
-      std::fprintf(stderr, "usage: grasp_bench [--grasps N] [--seed S] [--speed] [--set physics.KEY=VALUE]\n");
+      std::fprintf(stderr, "usage: grasp_bench [--grasps N] [--seed S] [--speed] [--reference] [--set physics.KEY=VALUE]\n");
       return 2;
     }
   }

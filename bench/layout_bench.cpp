@@ -5,6 +5,7 @@
 // and the totals: variants whose program scored every object, wall time per session.
 #include "ersa_source_dir.hpp"
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -16,6 +17,13 @@
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
 #include "world/scenario_yaml.hpp"
+
+// CPU time of this process (s): the figure that does not depend on the machine's load.
+static double cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 int main(int argc, char** argv) {
   std::uint64_t seed = 1;
@@ -40,10 +48,11 @@ int main(int argc, char** argv) {
   }
   const auto variants = ersa::op::test::layout_variants(*scenario, step);
   int all_correct = 0, ran = 0;
-  double wall = 0;
+  double wall = 0, cpu = 0;
   for (int k = 0; k < int(variants.size()); ++k) {
     if (only >= 0 && k != only) continue;
     const auto& v = variants[std::size_t(k)];
+    const double cpu0 = cpu_s();
     ersa::op::TeachOptions opt;
     opt.seed = seed;
     opt.keyframes = false;
@@ -62,17 +71,19 @@ int main(int argc, char** argv) {
       std::printf("%2d %-30s: run failed: %s\n", k, v.name.c_str(), out.error().message.c_str());
       continue;
     }
+    const double cpu_k = cpu_s() - cpu0;
+    cpu += cpu_k;
     const bool ok = out->report.all_correct() && out->report.objects_total == 4;
     all_correct += ok;
     std::string bad;
     for (const auto& o : out->report.objects)
       if (o.outcome != study::Outcome::Correct) bad += " #" + std::to_string(o.arrival) + " " + std::string(study::to_string(o.outcome));
-    std::printf("%2d %-30s: finished %d, hints %d, %d/%d correct, teach %.0f s simulated / %.1f s wall%s%s\n", k, v.name.c_str(),
-                r->stats.finished, r->stats.hints, out->report.objects_correct, out->report.objects_total, r->stats.teach_time_s,
-                r->wall_time_s, bad.empty() ? "" : ";", bad.c_str());
+    std::printf("%2d %-30s: finished %d, hints %d, %d/%d correct, teach %.0f s simulated / %.1f s wall, teach + run %.1f s CPU%s%s\n", k,
+                v.name.c_str(), r->stats.finished, r->stats.hints, out->report.objects_correct, out->report.objects_total,
+                r->stats.teach_time_s, r->wall_time_s, cpu_k, bad.empty() ? "" : ";", bad.c_str());
     std::fflush(stdout);
   }
-  std::printf("\nlayouts (step %.3f m, seed %llu): %d/%d variants scored every object; %.1f s wall per teach session\n", step,
-              (unsigned long long)seed, all_correct, ran, ran ? wall / ran : 0.0);
+  std::printf("\nlayouts (step %.3f m, seed %llu): %d/%d variants scored every object; %.1f s wall per teach session, %.1f s CPU per variant\n",
+              step, (unsigned long long)seed, all_correct, ran, ran ? wall / ran : 0.0, ran ? cpu / ran : 0.0);
   return all_correct == ran ? 0 : 1;
 }

@@ -25,12 +25,27 @@ inline bool set_physics(world::PhysicsConfig& p, const std::string& kv) {
 }
 
 // The speed settings measured in docs/performance.md (issue 15): quiet time (sleeping, skipping)
-// and solver effort (early stop on the residual, fewer iterations while the arm touches nothing).
+// and solver effort (early stop on the residual, fewer iterations and larger steps while the arm
+// touches nothing).
+// The shipped scenario steps with these (scenarios/dip_or_place.yaml, session 6), free steps of 2 dt
+// included.
 inline void speed_settings(world::PhysicsConfig& p) {
   p.object_sleeping = true;
   p.skip_quiet = true;
   p.solver_residual = 1e-10;
   p.free_solver_iterations = 10;
+  p.free_step_factor = 2;
+}
+
+// The reference stepping (every dt a full Bullet step with solver_iterations, nothing asleep or
+// skipped): what the speed settings are compared with, whatever the shipped scenario says.
+inline void reference_settings(world::PhysicsConfig& p) {
+  const world::PhysicsConfig defaults;  // the struct's defaults are the reference stepping
+  p.object_sleeping = defaults.object_sleeping;
+  p.skip_quiet = defaults.skip_quiet;
+  p.solver_residual = defaults.solver_residual;
+  p.free_solver_iterations = defaults.free_solver_iterations;
+  p.free_step_factor = defaults.free_step_factor;
 }
 
 inline std::string describe_speed(const world::PhysicsConfig& p) {

@@ -1,11 +1,12 @@
 // session_bench [--profiles expert,typical,novice] [--seeds N] [--first S] [--fast] [--speed]
-//               [--compare] [--set physics.KEY=VALUE ...]
+//               [--reference] [--compare] [--set physics.KEY=VALUE ...]
 // Whole teach sessions (the shipped scenario, plan and profiles, no keyframes) in one process:
 // per profile the simulated/wall and simulated/CPU ratios.
+// --reference the reference stepping (bench/physics_set.hpp) instead of the shipped settings
 // --fast      the quiet-time settings of docs/performance.md (object_sleeping, skip_quiet)
 // --speed     the speed settings of bench/physics_set.hpp (quiet time and solver effort, issue 15)
 // --set       any physics setting (object_sleeping, skip_quiet, solver_iterations, quiet_time, ...)
-// --compare   each seed also with the reference stepping (the scenario as shipped), and a line
+// --compare   each seed also with the reference stepping (set explicitly), and a line
 //             saying whether structure, commands, hints, gestures and the final run are the same.
 #include "ersa_source_dir.hpp"
 #include "physics_set.hpp"
@@ -56,13 +57,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "session_bench: %s\n", loaded.error().message.c_str());
     return 2;
   }
-  const world::Scenario reference = *loaded;
-  world::Scenario fast = reference;
+  // "fast" is the shipped scenario (plus the options below); the comparison is always with the
+  // reference stepping, set explicitly.
+  world::Scenario reference_scenario = *loaded;
+  reference_settings(reference_scenario.physics);
+  const world::Scenario reference = reference_scenario;
+  world::Scenario fast = *loaded;
   for (int i = 1; i < argc; ++i) {
     const bool has = i + 1 < argc;
     if (!std::strcmp(argv[i], "--seeds") && has) seeds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--first") && has) first = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--compare")) compare = true;
+    else if (!std::strcmp(argv[i], "--reference")) reference_settings(fast.physics);
     else if (!std::strcmp(argv[i], "--fast")) {
       fast.physics.object_sleeping = true;
       fast.physics.skip_quiet = true;
@@ -78,7 +84,7 @@ int main(int argc, char** argv) {
       std::stringstream ss(argv[++i]);
       for (std::string p; std::getline(ss, p, ',');) profiles.push_back(p);
     } else {
-      std::fprintf(stderr, "usage: session_bench [--profiles a,b] [--seeds N] [--first S] [--fast] [--speed] [--compare] [--set KEY=VALUE]\n");
+      std::fprintf(stderr, "usage: session_bench [--profiles a,b] [--seeds N] [--first S] [--fast] [--speed] [--reference] [--compare] [--set KEY=VALUE]\n");
       return 2;
     }
   }

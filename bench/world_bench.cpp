@@ -98,7 +98,8 @@ void bench(Scenario s, const char* label, bool moving) {
 int main(int argc, char** argv) {
   auto sc = load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!sc) { std::fprintf(stderr, "%s\n", sc.error().message.c_str()); return 2; }
-  const Scenario ref = *sc;
+  Scenario ref = *sc;
+  reference_settings(ref.physics);  // whatever the shipped scenario says
   Scenario speed = ref;
   speed_settings(speed.physics);
   for (int i = 1; i < argc; ++i) {

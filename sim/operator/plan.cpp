@@ -46,10 +46,25 @@ struct PlaceFile {
   }
 };
 
+// A step of a loop's demonstrated second iteration (no label, no nested demonstration).
+struct DemoStepFile {
+  Action action = Action::Guide;
+  std::string align, expect;
+  std::optional<PlaceFile> at;
+  template <class V>
+  void describe(V& v) {
+    v("do", action, {.required = true, .doc = "the programming action (not link)"});
+    v("at", at, {.doc = "where to guide the arm first"});
+    v("align", align, {.doc = "'object': turn the gripper to the object's (folded) yaw"});
+    v("expect", expect, {.doc = "branch: new_input (a new sigma) or s0"});
+  }
+};
+
 struct StepFile {
   Action action = Action::Guide;
   std::string label, to, align, expect;
   std::optional<PlaceFile> at;
+  std::vector<DemoStepFile> demonstrate;
   template <class V>
   void describe(V& v) {
     v("do", action, {.required = true, .doc = "the programming action"});
@@ -58,6 +73,7 @@ struct StepFile {
     v("to", to, {.doc = "link: label of the target state"});
     v("align", align, {.doc = "'object': turn the gripper to the object's (folded) yaw"});
     v("expect", expect, {.doc = "branch: new_input (a new sigma) or s0"});
+    v("demonstrate", demonstrate, {.doc = "link: the loop body's second iteration, taught instead of the link by participants with loops: demonstrate_twice (then LOOP rolls it)"});
   }
 };
 
@@ -84,10 +100,11 @@ struct CaseFile {
 };
 
 struct SetupFile {
-  std::vector<int> occupied_crosses;
+  std::vector<int> occupied_crosses, demonstration_crosses;
   template <class V>
   void describe(V& v) {
     v("occupied_crosses", occupied_crosses, {.min = 0, .doc = "crosses the researcher occupies before the session"});
+    v("demonstration_crosses", demonstration_crosses, {.min = 0, .doc = "crosses the researcher occupies just before a loop is demonstrated twice, and clears once that case is taught"});
   }
 };
 
@@ -156,6 +173,7 @@ Expected<Plan> load_plan_string(const std::string& text, const std::string& f) {
       if (plan.home_place.frame == PlaceRef::Frame::World) plan.home = plan.home_place.xyz;
     }
     plan.occupied_crosses = file.setup.occupied_crosses;
+    plan.demonstration_crosses = file.setup.demonstration_crosses;
     plan.link_circle_height = file.link_circle_height;
     plan.max_session_time_s = file.max_session_time_s;
     if (file.cases.empty()) r.fail(r.mark_of("cases"), "cases", "need a non-empty list");
@@ -185,6 +203,26 @@ Expected<Plan> load_plan_string(const std::string& text, const std::string& f) {
         if (st.action == Action::Link) {
           if (st.link_to.empty()) r.fail(r.mark_of(sc), sc + ".to", "a link needs the label of its target state");
           if (!labels.count(st.link_to)) r.fail(r.mark_of(sc + ".to"), sc + ".to", "'" + st.link_to + "' is not taught before this step");
+        } else if (!s.demonstrate.empty()) {
+          r.fail(r.mark_of(sc + ".demonstrate"), sc + ".demonstrate", "only a link has a demonstrated second iteration");
+        }
+        for (std::size_t d = 0; d < s.demonstrate.size(); ++d) {
+          const DemoStepFile& ds = s.demonstrate[d];
+          const std::string dc = sc + ".demonstrate[" + std::to_string(d) + "]";
+          PlanStep dst;
+          dst.line = r.mark_of(dc).line + 1;
+          dst.action = ds.action;
+          if (ds.at) dst.at = place_of(r, *ds.at, dc + ".at");
+          if (!ds.align.empty() && ds.align != "object") r.fail(r.mark_of(dc + ".align"), dc + ".align", "expected 'object'");
+          dst.align_object = ds.align == "object";
+          dst.expect = ds.expect;
+          if (dst.action == Action::Link) r.fail(r.mark_of(dc + ".do"), dc + ".do", "a demonstration ends where LOOP links it back; no link inside");
+          if (dst.action == Action::Branch && !(dst.expect == "new_input" || dst.expect == "s0"))
+            r.fail(r.mark_of(dc + ".expect"), dc + ".expect", "a branch expects new_input or s0");
+          if ((dst.action == Action::AbsoluteMove || dst.action == Action::RelativeMove || dst.action == Action::ObjectMove ||
+               dst.action == Action::Guide) && !dst.at)
+            r.fail(r.mark_of(dc), dc + ".at", "a move needs a place");
+          st.demonstrate.push_back(dst);
         }
         if (st.action == Action::Branch && !(st.expect == "new_input" || st.expect == "s0"))
           r.fail(r.mark_of(sc + ".expect"), sc + ".expect", "a branch expects new_input or s0");

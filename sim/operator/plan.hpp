@@ -44,6 +44,9 @@ struct PlanStep {
   bool align_object = false;         // turn the gripper to the object's (folded) yaw
   std::string expect;                // Branch: "new_input" (a new sigma) or "s0"
   int line = 0;                      // in the plan file, for messages
+  // Link: the loop body's second iteration, for participants who demonstrate loops twice
+  // (profile `loops: demonstrate_twice`); its steps create no labelled state.
+  std::vector<PlanStep> demonstrate;
 };
 
 struct PlanCase {
@@ -58,6 +61,9 @@ struct Plan {
   Eigen::Vector3d home{0.40, 0.0, 0.60};
   PlaceRef home_place{PlaceRef::Frame::World, {0.40, 0.0, 0.60}};  // `home` as a place (either form)
   std::vector<int> occupied_crosses;  // researcher's setup before the session
+  // Crosses the researcher occupies just before a loop is demonstrated twice (the second
+  // iteration must see what the first saw) and clears once that case is taught.
+  std::vector<int> demonstration_crosses;
   double link_circle_height = 0.01;   // the circle is drawn this far above the target's place
   double max_session_time_s = 1800;
   std::vector<PlanCase> cases;

@@ -51,6 +51,10 @@ ReachCheck check_plan_reachable(const Plan& plan, const world::Scenario& s, cons
     if (c < 0 || c >= int(s.crosses.positions.size()))
       return {false, plan_file + ": setup.occupied_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name + "' (" +
                          std::to_string(s.crosses.positions.size()) + " crosses)"};
+  for (int c : plan.demonstration_crosses)
+    if (c < 0 || c >= int(s.crosses.positions.size()))
+      return {false, plan_file + ": setup.demonstration_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name +
+                         "' (" + std::to_string(s.crosses.positions.size()) + " crosses)"};
   auto reachable = [&](const Eigen::Vector3d& p, double yaw) { return guiding_posture(model, X_world_base, p, yaw).has_value(); };
   auto fail = [&](int line, const std::string& what, const Eigen::Vector3d& p) {
     return ReachCheck{false, plan_file + ":" + std::to_string(line) + ": " + what + " at " + xyz_str(p) +
@@ -71,22 +75,28 @@ ReachCheck check_plan_reachable(const Plan& plan, const world::Scenario& s, cons
       X.translation() = X_rect * Eigen::Vector3d(sx * a.position_range[0], sy * a.position_range[1], h);
       objects.push_back(X);
     }
+  auto check_step = [&](const PlanCase& pc, const PlanStep& st, const std::string& suffix) -> ReachCheck {
+    if (!st.at) return {};
+    const std::string what = "case '" + pc.name + "' step '" + (st.label.empty() ? to_string(st.action) : st.label) + "'" + suffix;
+    if (st.at->frame == PlaceRef::Frame::Cross && st.at->cross >= int(s.crosses.positions.size()))
+      return {false, plan_file + ":" + std::to_string(st.line) + ": " + what + ": cross " + std::to_string(st.at->cross) +
+                         " does not exist in scenario '" + s.name + "'"};
+    if (st.at->frame == PlaceRef::Frame::Object) {
+      for (const auto& X : objects) {
+        const Eigen::Vector3d p = resolve_place(*st.at, s, X);
+        if (!reachable(p, kHeading)) return fail(st.line, what + " (object near the rectangle's edge)", p);
+      }
+    } else {
+      const Eigen::Vector3d p = resolve_place(*st.at, s);
+      if (!reachable(p, kHeading)) return fail(st.line, what, p);
+    }
+    return {};
+  };
   for (const auto& pc : plan.cases)
     for (const auto& st : pc.steps) {
-      if (!st.at) continue;
-      const std::string what = "case '" + pc.name + "' step '" + (st.label.empty() ? to_string(st.action) : st.label) + "'";
-      if (st.at->frame == PlaceRef::Frame::Cross && st.at->cross >= int(s.crosses.positions.size()))
-        return {false, plan_file + ":" + std::to_string(st.line) + ": " + what + ": cross " + std::to_string(st.at->cross) +
-                           " does not exist in scenario '" + s.name + "'"};
-      if (st.at->frame == PlaceRef::Frame::Object) {
-        for (const auto& X : objects) {
-          const Eigen::Vector3d p = resolve_place(*st.at, s, X);
-          if (!reachable(p, kHeading)) return fail(st.line, what + " (object near the rectangle's edge)", p);
-        }
-      } else {
-        const Eigen::Vector3d p = resolve_place(*st.at, s);
-        if (!reachable(p, kHeading)) return fail(st.line, what, p);
-      }
+      if (ReachCheck r = check_step(pc, st, ""); !r.ok) return r;
+      for (const auto& d : st.demonstrate)
+        if (ReachCheck r = check_step(pc, d, " (demonstrated second iteration)"); !r.ok) return r;
     }
   return {};
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "ersa/expected.hpp"
 #include "operator/gesture_motion.hpp"
@@ -82,6 +83,15 @@ struct Recovery {
   }
 };
 
+// How the participant closes a loop of the plan (issue 16): draw the circle over the state where
+// the loop begins (the study's way), or demonstrate the loop body a second time and press LOOP so
+// that the programmer rolls the two iterations (the paper's future work; needs the plan's
+// `demonstrate` steps for that link, else the participant links).
+enum class LoopStrategy { Link, DemonstrateTwice };
+constexpr auto enum_table(LoopStrategy) {
+  return std::array{std::pair{LoopStrategy::Link, "link"}, std::pair{LoopStrategy::DemonstrateTwice, "demonstrate_twice"}};
+}
+
 struct Profile {
   int version = 1;
   std::string name = "typical";
@@ -91,6 +101,7 @@ struct Profile {
   GestureStyle gestures;
   ErrorRates errors;
   Recovery recovery;
+  LoopStrategy loops = LoopStrategy::Link;
   template <class V>
   void describe(V& v) {
     v("version", version, {.min = 1, .max = 1, .doc = "format version"});
@@ -101,6 +112,7 @@ struct Profile {
     v("gestures", gestures, {.doc = "how the haptic gestures are made"});
     v("errors", errors, {.doc = "error rates per opportunity"});
     v("recovery", recovery, {.doc = "noticing, hints, giving up"});
+    v("loops", loops, {.doc = "how a loop of the plan is closed: link (the circle over the loop's first state) or demonstrate_twice (the body taught a second time, then LOOP; where the plan's link has `demonstrate` steps)"});
   }
 };
 

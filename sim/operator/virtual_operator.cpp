@@ -1,5 +1,6 @@
 #include "operator/virtual_operator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -378,7 +379,11 @@ class Session {
     // error draws still consume their numbers, so participants stay comparable across ask rates)
     // or points at an earlier error, which is repaired first.
     bool asked = false;
-    if (st.action != Action::Guide && prof_.recovery.ask_probability > 0 && ask_rng_.chance(prof_.recovery.ask_probability)) {
+    if (st.action == Action::Link && prof_.loops == LoopStrategy::DemonstrateTwice && !st.demonstrate.empty() && !linking_instead_)
+      return demonstrate_loop(pc, j, allow_errors);
+    // No questions inside a demonstration: the participant repeats what it just did.
+    if (!in_demonstration_ && st.action != Action::Guide && prof_.recovery.ask_probability > 0 &&
+        ask_rng_.chance(prof_.recovery.ask_probability)) {
       asked = true;
       const Diagnosis d = ask_researcher("question before step " + (st.label.empty() ? std::string(to_string(st.action)) : st.label));
       if (!hint_confirms_step(d, pc, j)) {
@@ -396,7 +401,7 @@ class Session {
     int failures = 0;
     bool hinted = false;
     for (int attempt = 0; attempt < prof_.recovery.max_attempts; ++attempt) {
-      if (failures >= prof_.recovery.hint_after_failures && !hinted) {
+      if (failures >= prof_.recovery.hint_after_failures && !hinted && !in_demonstration_) {
         hinted = true;
         const Diagnosis d = ask_researcher("step " + (st.label.empty() ? std::string(to_string(st.action)) : st.label) + " failed " +
                                            std::to_string(failures) + " time(s)");
@@ -426,6 +431,9 @@ class Session {
         if (st.align_object) yaw = kHeading + object_yaw_;
         else if (st.action == Action::RelativeMove || st.action == Action::Guide || st.action == Action::Gripper) yaw = yaw_;
         PlaceRef place = *st.at;
+        // After a rolled loop the case goes on where the second iteration ended: one loop step on.
+        if (place.frame == PlaceRef::Frame::Cross && !in_demonstration_ && case_index_ == shift_case_ && j > shift_after_step_)
+          place.cross = std::clamp(place.cross + cross_shift_, 0, int(world_->scenario().crosses.positions.size()) - 1);
         // After a hint on a dip that kept missing, the researcher points at the container's middle.
         if (hinted && is_dip(place)) place.xyz.x() = place.xyz.y() = 0.0;
         guide_to(resolve(place), yaw);
@@ -550,6 +558,92 @@ class Session {
     return StepOutcome::GaveUp;
   }
 
+  // ---------------------------------------------------------------- loops demonstrated twice
+  // Instead of the link at step j: the researcher occupies the demonstration crosses, the
+  // participant teaches the loop body once more (the link's `demonstrate` steps, where the second
+  // iteration goes) and presses LOOP; the programmer rolls the two iterations into the loop the
+  // link would have closed. A demonstration the programmer does not take as a loop (a botched or
+  // imprecise one: LOOP is refused) is undone and made again; after kDemonstrations the participant
+  // links as the plan says. No wrong link is possible on this path.
+  static constexpr int kDemonstrations = 2;
+  StepOutcome demonstrate_loop(const PlanCase& pc, int j, bool allow_errors) {
+    const PlanStep& link = pc.steps[j];
+    PlanCase demo{pc.name, pc.when_state, pc.sees, link.demonstrate};
+    for (int attempt = 0; attempt < kDemonstrations; ++attempt) {
+      occupy_demonstration_crosses();
+      const std::size_t before = applied_.size();
+      const std::string label_before = current_label_;
+      in_demonstration_ = true;
+      StepOutcome o = StepOutcome::Done;
+      for (int k = 0; k < int(demo.steps.size()) && o == StepOutcome::Done; ++k) o = do_step(demo, k, allow_errors);
+      in_demonstration_ = false;
+      for (std::size_t a = before; a < applied_.size(); ++a) applied_[a].step = j;  // all belong to the link's step
+      if (o == StepOutcome::Done) {
+        inbox_.clear();
+        press("LOOP", "roll the demonstrated loop");
+        if (find(inbox_, FeedbackKind::Applied, "roll_loop")) {
+          applied_.resize(before);  // the roll took the second iteration's changes: one UNDO takes it back
+          applied_.push_back({j, world_->X_world_tcp().translation(), yaw_});
+          // The program continues where the second iteration ended (p_prev): the rest of the case
+          // is taught there, its cross places one loop step on (the crosses of the demonstration
+          // stay occupied until the case is taught).
+          shift_case_ = case_index_;
+          shift_after_step_ = j;
+          cross_shift_ = demonstration_cross_shift(pc, j);
+          current_label_ = link.link_to;
+          pending_branch_ = branch_forgotten_ = false;
+          stats_.notes.push_back("loop rolled from two demonstrated iterations (back to " + link.link_to + ")");
+          return StepOutcome::Done;
+        }
+        const FeedbackEvent* refused = find(inbox_, FeedbackKind::Refused);
+        stats_.notes.push_back("LOOP refused after the demonstration: " + (refused ? refused->message : std::string("no answer")));
+      }
+      // Take the demonstration back and make it again from where the first iteration ended.
+      while (applied_.size() > before) undo("the demonstration was not taken as a loop");
+      current_label_ = label_before;
+      pending_branch_ = session_->programmer().pending().has_value();
+      branch_forgotten_ = false;
+      if (const auto p = places_.find(current_label_); p != places_.end())
+        guide_to(p->second, yaws_.count(current_label_) ? yaws_[current_label_] : kHeading);
+    }
+    clear_demonstration_crosses();
+    stats_.notes.push_back("links the loop to " + link.link_to + " instead of demonstrating it");
+    linking_instead_ = true;
+    const StepOutcome o = do_step(pc, j, allow_errors);
+    linking_instead_ = false;
+    return o;
+  }
+  // How many crosses the second iteration went on: its last cross place against the last cross
+  // place before the link.
+  static int demonstration_cross_shift(const PlanCase& pc, int j) {
+    int first = -1, second = -1;
+    for (int k = 0; k < j; ++k)
+      if (pc.steps[k].at && pc.steps[k].at->frame == PlaceRef::Frame::Cross) first = pc.steps[k].at->cross;
+    for (const auto& d : pc.steps[j].demonstrate)
+      if (d.at && d.at->frame == PlaceRef::Frame::Cross) second = d.at->cross;
+    return first >= 0 && second >= 0 ? second - first : 0;
+  }
+  bool on_cross(const world::ObjectState& o, int k) const {
+    const auto& c = world_->scenario().crosses.positions[std::size_t(k)];
+    const Eigen::Vector3d p = o.X_world_object.translation();
+    return world_->held_object() != o.id && std::hypot(p.x() - c[0], p.y() - c[1]) < 0.03 && p.z() < 0.1;
+  }
+  void occupy_demonstration_crosses() {
+    for (int k : plan_.demonstration_crosses) {
+      bool occupied = false;
+      for (const auto& o : world_->objects()) occupied = occupied || on_cross(o, k);
+      if (!occupied) {
+        world_->place_on_cross(k);
+        stats_.notes.push_back("researcher put a cube on cross " + std::to_string(k) + " for the demonstration");
+      }
+    }
+  }
+  void clear_demonstration_crosses() {
+    for (int k : plan_.demonstration_crosses)
+      for (const auto& o : world_->objects())
+        if (on_cross(o, k)) world_->remove_object(o.id);
+  }
+
   // Undo back to just before the save step of this case, guide back to where that state was
   // reached, and teach on from the save.
   int rewind_to_save(const PlanCase& pc) {
@@ -640,12 +734,10 @@ class Session {
   void reset_crosses() {
     const auto& sc = world_->scenario();
     for (const auto& o : world_->objects()) {
-      if (world_->held_object() == o.id) continue;
       for (std::size_t k = 0; k < sc.crosses.positions.size(); ++k) {
         bool setup = false;
         for (int c : sc.crosses.occupied) setup = setup || c == int(k);
-        const Eigen::Vector3d p = o.X_world_object.translation();
-        if (!setup && std::hypot(p.x() - sc.crosses.positions[k][0], p.y() - sc.crosses.positions[k][1]) < 0.03 && p.z() < 0.1) {
+        if (!setup && on_cross(o, int(k))) {
           world_->remove_object(o.id);
           stats_.notes.push_back("researcher cleared cross " + std::to_string(k));
           break;
@@ -726,6 +818,7 @@ class Session {
       j0 = 0;
     }
     case_first_applied_step_ = 0;
+    if (!resumed && shift_case_ == ci) shift_case_ = -1, cross_shift_ = 0;
     bool allow_errors = !resumed;  // a repaired step is done right
     for (int j = j0; j < int(pc.steps.size());) {
       if (world_->time() > plan_.max_session_time_s) {
@@ -751,6 +844,7 @@ class Session {
       ++j;
     }
     applied_.clear();
+    if (shift_case_ == ci) clear_demonstration_crosses();  // the researcher takes the demonstration's cubes away
     return CaseOutcome::Done;
   }
 
@@ -882,6 +976,9 @@ class Session {
   Diagnosis repair_, resume_;
   bool resume_in_place_ = false;
   std::string last_run_state_;
+  bool in_demonstration_ = false;  // a loop's second iteration: no questions, no hints
+  bool linking_instead_ = false;   // the demonstration failed: the plan's link
+  int shift_case_ = -1, shift_after_step_ = -1, cross_shift_ = 0;  // after a rolled loop (demonstrate_loop)
 };
 
 }  // namespace

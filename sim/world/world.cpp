@@ -178,13 +178,7 @@ World::World(const Scenario& scenario, ersa::robot::RobotModel model)
   arrivals_ = std::make_unique<Arrivals>(scenario_);
 
   // Occupied crosses carry a place-class object at the start.
-  for (int k : scenario_.crosses.occupied) {
-    const auto* cls = scenario_.find_class(scenario_.crosses.occupied_class);
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    const auto& p = scenario_.crosses.positions[k];
-    X.translation() = Eigen::Vector3d(p[0], p[1], 0.5 * cls->height() + 0.0005);
-    spawn_object(cls->name, X);
-  }
+  for (int k : scenario_.crosses.occupied) place_on_cross(k);
   Vector7d q0;
   for (int i = 0; i < 7; ++i) q0[i] = scenario_.robot.initial_q[i];
   reset_arm(q0);
@@ -871,6 +865,16 @@ Eigen::Isometry3d World::X_world_link_bullet(const std::string& link) const {
   if (body < 0) T = bt_->mb->getBaseWorldTransform();
   else T = bt_->mb->getLink(body).m_cachedWorldTransform;
   return eig(T) * Eigen::Translation3d(-b.com) * X_body_link;
+}
+
+int World::place_on_cross(int k) {
+  const auto* cls = scenario_.find_class(scenario_.crosses.occupied_class);
+  if (!cls || k < 0 || k >= int(scenario_.crosses.positions.size()))
+    throw std::runtime_error("place_on_cross: no cross " + std::to_string(k) + " or no class '" + scenario_.crosses.occupied_class + "'");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const auto& p = scenario_.crosses.positions[std::size_t(k)];
+  X.translation() = Eigen::Vector3d(p[0], p[1], 0.5 * cls->height() + 0.0005);  // just above the table top (z = 0)
+  return spawn_object(cls->name, X);
 }
 
 int World::spawn_object(const std::string& class_name, const Eigen::Isometry3d& X) {

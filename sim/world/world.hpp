@@ -116,6 +116,9 @@ class World {
   // ---- objects
   int spawn_object(const std::string& class_name, const Eigen::Isometry3d& X_world_object);
   bool remove_object(int id);
+  // An object of crosses.occupied_class resting on cross k, as an occupied cross has at the start
+  // (the researcher's setup); returns its id.
+  int place_on_cross(int k);
   std::vector<ObjectState> objects() const;
   std::optional<ObjectState> object(int id) const;
   std::size_t object_count() const { return objects_.size(); }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -103,7 +104,8 @@ Expected<fs::path> base_profile_file(const StudySpec& s, const std::string& name
                     " (set population.profile_dir)");
 }
 
-void set_dotted(YAML::Node node, const std::string& key, double value) {
+template <class T>
+void set_dotted(YAML::Node node, const std::string& key, const T& value) {
   const auto dot = key.find('.');
   if (dot == std::string::npos) {
     node[key] = value;
@@ -135,7 +137,13 @@ Expected<std::string> write_varied_profile(const StudySpec& s, const Plan& plan,
     drawn[key] = v;
   }
   if (plan.condition)
-    for (const auto& [key, v] : plan.condition->profile) set_dotted(root, key, v), drawn[key] = v;
+    for (const auto& [key, v] : plan.condition->profile) {
+      // A number stays a number (participant.json settings); a word is written as a word.
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (!v.empty() && end && *end == '\0') set_dotted(root, key, x), drawn[key] = x;
+      else set_dotted(root, key, v), drawn[key] = v;
+    }
   YAML::Emitter e;
   e << root;
   const fs::path out = dir / "profile.yaml";

@@ -78,12 +78,12 @@ struct PopulationFile {
 struct ConditionFile {
   std::string name;
   std::map<std::string, std::string> set;
-  std::map<std::string, double> profile;
+  std::map<std::string, std::string> profile;
   template <class V>
   void describe(V& v) {
     v("name", name, {.required = true, .doc = "group name (rows' condition column)"});
     v("set", set, {.doc = "run-configuration settings of the group, KEY: VALUE as for --set"});
-    v("profile", profile, {.doc = "fixed profile values of the group (dotted keys as in vary)"});
+    v("profile", profile, {.doc = "fixed profile values of the group (dotted keys as in vary; numbers, or words such as loops: demonstrate_twice)"});
   }
 };
 
@@ -369,14 +369,18 @@ std::string resolve_path(const std::string& dir, const std::string& p) {
 }
 
 std::string check_profile_setting(const std::string& key, double value) {
+  return check_profile_setting(key, fields::format_plain(value));
+}
+
+std::string check_profile_setting(const std::string& key, const std::string& scalar) {
   op::Profile p;
   config::YamlReader r("profile");
   try {
-    r.read_path(p, key, YAML::Node(fields::format_plain(value)));
+    r.read_path(p, key, YAML::Node(scalar));
   } catch (const ConfigError& e) {
     std::string m = e.what();
     if (auto k = m.find(": "); k != std::string::npos) m = m.substr(k + 2);
-    return "not a profile setting that takes this number: " + m;
+    return "not a profile setting that takes '" + scalar + "': " + m;
   }
   return "";
 }

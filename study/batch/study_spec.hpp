@@ -35,8 +35,9 @@ struct ConditionSpec {
   // KEY=VALUE overrides of the run configuration (`system.programmer.warn_restore_before_save=false`,
   // passed as --set to teach and run), checked against the declarations at load.
   std::vector<std::pair<std::string, std::string>> set;
-  // Fixed values of profile fields (dotted keys as in `vary`), applied after `vary`.
-  std::map<std::string, double> profile;
+  // Fixed values of profile fields (dotted keys as in `vary`), applied after `vary`: YAML scalars
+  // as written (a number, or a word such as `loops: demonstrate_twice`).
+  std::map<std::string, std::string> profile;
 };
 
 struct StudyFile;  // the file as written (its declarations, study_spec.cpp)
@@ -85,6 +86,7 @@ std::string resolve_path(const std::string& dir, const std::string& p);
 // "" when KEY is a numeric field of the profile declarations that accepts `value`, else why not
 // (used by the study's `vary` and the calibration's parameters).
 std::string check_profile_setting(const std::string& key, double value);
+std::string check_profile_setting(const std::string& key, const std::string& scalar);
 
 // A variant of a study (a calibration's points and its fitted population): another name,
 // participant count and base seed, and `vary` entries set in every profile of the population.

@@ -20,3 +20,10 @@ gtest_discover_tests(operator_layout_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 add_executable(operator_repair_tests test_teach_repair.cpp)
 target_link_libraries(operator_repair_tests PRIVATE ersa_operator GTest::gtest_main)
 gtest_discover_tests(operator_repair_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)
+
+# Issue 16: loops demonstrated twice and rolled (two whole sessions + two runs, ~1 min CPU).
+if(TARGET ersa_study)
+  add_executable(operator_loop_tests test_teach_loops.cpp)
+  target_link_libraries(operator_loop_tests PRIVATE ersa_operator ersa_study GTest::gtest_main)
+  gtest_discover_tests(operator_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)
+endif()
