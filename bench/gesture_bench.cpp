@@ -1,6 +1,9 @@
 // Gesture recognizer benchmark: confusion matrix at nominal tremor, accuracy against tremor
-// level, false gestures in ordinary guiding, and microseconds per sample.
-//   gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S]
+// level, accuracy per velocity profile and per rest before the next motion (with a confusion
+// matrix), at the edges of the documented limits, the latency from a gesture's end to its
+// recognition, false gestures in ordinary guiding, and microseconds per sample.
+//   gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--verbose]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +21,9 @@ using ersa::GestureRecognizer;
 using ersa::SegmentVerdict;
 using ersa::testing::GestureGenerator;
 using ersa::testing::GeneratorConfig;
+using ersa::testing::GestureOptions;
+using ersa::testing::Profile;
+using ersa::testing::Edge;
 
 namespace {
 
@@ -36,19 +42,70 @@ struct Result {
   int confusion[kN][kN] = {};
   long samples = 0;
   double seconds = 0;
+  std::vector<double> latency;  // t_detected - end of the performed gesture, recognized ones
+  void add(const Result& o) {
+    for (int i = 0; i < kN; ++i)
+      for (int j = 0; j < kN; ++j) confusion[i][j] += o.confusion[i][j];
+    samples += o.samples;
+    seconds += o.seconds;
+    latency.insert(latency.end(), o.latency.begin(), o.latency.end());
+  }
+  double accuracy(int i) const {
+    int total = 0;
+    for (int j = 0; j < kN; ++j) total += confusion[i][j];
+    return 100.0 * confusion[i][i] / std::max(total, 1);
+  }
 };
+
+void print_confusion(const Result& r) {
+  std::printf("%-10s", "");
+  for (GestureKind k : kClasses) std::printf("%10s", std::string(ersa::to_string(k)).c_str());
+  std::printf("%10s\n", "accuracy");
+  for (int i = 0; i < kN; ++i) {
+    int total = 0;
+    for (int j = 0; j < kN; ++j) total += r.confusion[i][j];
+    if (total == 0) continue;
+    std::printf("%-10s", std::string(ersa::to_string(kClasses[i])).c_str());
+    for (int j = 0; j < kN; ++j) std::printf("%10d", r.confusion[i][j]);
+    std::printf("%9.1f%%\n", r.accuracy(i));
+  }
+}
+
+void print_accuracy_row(const std::string& label, const Result& r, int classes) {
+  std::printf("%-24s", label.c_str());
+  for (int i = 0; i < classes; ++i) std::printf("%9.1f%%", r.accuracy(i));
+  std::printf("\n");
+}
+
+void print_accuracy_header(const char* first, int classes) {
+  std::printf("%-24s", first);
+  for (int i = 0; i < classes; ++i) std::printf("%10s", std::string(ersa::to_string(kClasses[i])).c_str());
+  std::printf("\n");
+}
+
+std::string latency_text(std::vector<double> v) {
+  if (v.empty()) return "no recognized gestures";
+  std::sort(v.begin(), v.end());
+  const double median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "median %.3f s, p95 %.3f s, max %.3f s (n=%zu)", median, v[static_cast<size_t>(0.95 * (v.size() - 1))],
+                v.back(), v.size());
+  return buf;
+}
 
 bool g_verbose = false;
 
-Result run_trials(int per_class, double tremor_scale, double rate, std::uint64_t seed) {
+// classes: the first `classes` entries of kClasses (5: gestures only, 6: with one guiding action).
+Result run_trials(int per_class, double tremor_scale, double rate, std::uint64_t seed, const GestureOptions* options = nullptr,
+                  int classes = kN) {
   Result r;
   GeneratorConfig gc;
   gc.rate_hz = rate;
   gc.tremor_scale = tremor_scale;
   GestureGenerator gen(seed, gc);
   for (int i = 0; i < per_class; ++i) {
-    for (int c = 0; c < kN; ++c) {
-      const auto traj = gen.gesture(kClasses[c]);
+    for (int c = 0; c < classes; ++c) {
+      const auto traj = options ? gen.gesture(kClasses[c], *options) : gen.gesture(kClasses[c]);
       GestureRecognizer rec;
       std::vector<ersa::GestureEvent> events;
       const auto t0 = std::chrono::steady_clock::now();
@@ -58,11 +115,22 @@ Result run_trials(int per_class, double tremor_scale, double rate, std::uint64_t
       for (auto& e : rec.finish()) events.push_back(std::move(e));
       r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       r.samples += static_cast<long>(traj.samples.size());
+      // The recognition: the first accepted gesture; a trial counts as correct when exactly one
+      // gesture was accepted and it is the performed one.
       const GestureKind got = ersa::testing::predicted_kind(events);
       r.confusion[c][index_of(got)]++;
+      if (got == kClasses[c] && got != GestureKind::Guiding && !traj.labels.empty()) {
+        for (const auto& e : events) {
+          if (e.verdict == SegmentVerdict::Gesture) r.latency.push_back(e.t_detected - traj.labels.front().t_end);
+        }
+      }
       if (g_verbose && got != kClasses[c]) {
-        std::printf("  [x%.0f] %s recognized as %s:\n", tremor_scale, std::string(ersa::to_string(kClasses[c])).c_str(),
-                    std::string(ersa::to_string(got)).c_str());
+        std::printf("  [x%.0f %s %s rest %.2f] %s recognized as %s:\n", tremor_scale,
+                    options ? ersa::testing::to_string(options->profile) : "default",
+                    options ? ersa::testing::to_string(options->edge) : "-", options ? options->rest_after_s : -1.0,
+                    std::string(ersa::to_string(kClasses[c])).c_str(), std::string(ersa::to_string(got)).c_str());
+        for (const auto& l : traj.labels)
+          std::printf("    label %s %.2f-%.2f s\n", std::string(ersa::to_string(l.kind)).c_str(), l.t_start, l.t_end);
         for (const auto& e : events) {
           std::printf("    %s %s %.2f-%.2f s conf %.2f %s\n", std::string(ersa::to_string(e.verdict)).c_str(),
                       std::string(ersa::to_string(e.kind)).c_str(), e.t_start, e.t_end, e.confidence, e.reason.c_str());
@@ -102,18 +170,7 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(seed));
   const Result nominal = run_trials(per_class, 1.0, rate, seed);
   std::printf("Confusion matrix at nominal tremor (rows: performed, columns: recognized; 'guiding' = no gesture)\n");
-  std::printf("%-10s", "");
-  for (GestureKind k : kClasses) std::printf("%10s", std::string(ersa::to_string(k)).c_str());
-  std::printf("%10s\n", "accuracy");
-  for (int i = 0; i < kN; ++i) {
-    std::printf("%-10s", std::string(ersa::to_string(kClasses[i])).c_str());
-    int total = 0;
-    for (int j = 0; j < kN; ++j) {
-      std::printf("%10d", nominal.confusion[i][j]);
-      total += nominal.confusion[i][j];
-    }
-    std::printf("%9.1f%%\n", 100.0 * nominal.confusion[i][i] / std::max(total, 1));
-  }
+  print_confusion(nominal);
 
   std::printf("\nAccuracy against tremor level (x nominal 0.1-0.3 mm RMS, 8-12 Hz)\n%-8s", "tremor");
   for (GestureKind k : kClasses) std::printf("%10s", std::string(ersa::to_string(k)).c_str());
@@ -128,6 +185,61 @@ int main(int argc, char** argv) {
     }
     std::printf("\n");
   }
+  std::printf("Latency at nominal tremor (min-jerk, standstill after): %s\n", latency_text(nominal.latency).c_str());
+
+  // Velocity profiles x rest before the next motion (a reach of >= 5 cm with the same profile).
+  const int per_cell = std::max(1, per_class / 5);
+  const double rests[] = {0.3, 0.45, 0.6, 0.9, 1.2};
+  std::printf("\nAccuracy per velocity profile and rest before the next motion (%d trials per class and cell, nominal tremor)\n",
+              per_cell);
+  print_accuracy_header("profile / rest", 5);
+  Result all_shapes;
+  Result per_rest[5];
+  int cell = 0;
+  for (Profile prof : ersa::testing::kProfiles) {
+    Result per_profile;
+    for (int ri = 0; ri < 5; ++ri) {
+      GestureOptions o;
+      o.profile = prof;
+      o.rest_after_s = rests[ri];
+      const Result r = run_trials(per_cell, 1.0, rate, seed + 1000 + cell++, &o, 5);
+      char label[64];
+      std::snprintf(label, sizeof label, "%s %.2f s", ersa::testing::to_string(prof), rests[ri]);
+      print_accuracy_row(label, r, 5);
+      per_profile.add(r);
+      per_rest[ri].add(r);
+    }
+    print_accuracy_row(std::string(ersa::testing::to_string(prof)) + " (all rests)", per_profile, 5);
+    std::printf("%-24s  latency %s\n", "", latency_text(per_profile.latency).c_str());
+    all_shapes.add(per_profile);
+  }
+  for (int ri = 0; ri < 5; ++ri) {
+    char label[64];
+    std::snprintf(label, sizeof label, "rest %.2f s (all)", rests[ri]);
+    print_accuracy_row(label, per_rest[ri], 5);
+  }
+  std::printf("\nConfusion matrix over all profiles and rests\n");
+  print_confusion(all_shapes);
+  std::printf("Latency (gesture end to recognition): %s\n", latency_text(all_shapes.latency).c_str());
+
+  // Edges of the documented limits, 10 % inside, with the shortest rest (0.3 s) before the next motion.
+  std::printf("\nAccuracy at the edges of the documented limits (rest 0.3 s, %d trials per class and cell)\n", per_cell);
+  print_accuracy_header("edge / profile", 5);
+  Result all_edges;
+  for (Edge edge : ersa::testing::kEdges) {
+    for (Profile prof : ersa::testing::kProfiles) {
+      GestureOptions o;
+      o.profile = prof;
+      o.edge = edge;
+      o.rest_after_s = 0.3;
+      const Result r = run_trials(per_cell, 1.0, rate, seed + 2000 + cell++, &o, 5);
+      print_accuracy_row(std::string(ersa::testing::to_string(edge)) + " " + ersa::testing::to_string(prof), r, 5);
+      all_edges.add(r);
+    }
+  }
+  std::printf("\nConfusion matrix over all edges\n");
+  print_confusion(all_edges);
+  std::printf("Latency at the edges: %s\n", latency_text(all_edges.latency).c_str());
 
   // Ordinary guiding: false gestures per 10 minutes.
   GeneratorConfig gc;

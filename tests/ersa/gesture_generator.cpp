@@ -1,5 +1,6 @@
 #include "gesture_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -15,6 +16,31 @@ double min_jerk(double s) {
   return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
 }
 
+// Constant acceleration over the first and last `ramp` of [0, 1], constant speed between.
+double trapezoid(double s, double ramp = 0.15) {
+  s = std::clamp(s, 0.0, 1.0);
+  const double v = 1.0 / (1.0 - ramp);  // peak speed (progress per unit s)
+  if (s < ramp) return 0.5 * v * s * s / ramp;
+  if (s > 1.0 - ramp) return 1.0 - 0.5 * v * (1.0 - s) * (1.0 - s) / ramp;
+  return 0.5 * v * ramp + v * (s - ramp);
+}
+
+// Progress 0 -> 1 of one stroke. `from_rest` / `to_rest`: whether the stroke starts / ends at
+// zero speed under the SineAbrupt profile (a quarter sine wave; the other end at full speed).
+double progress(Profile p, double s, bool from_rest, bool to_rest) {
+  s = std::clamp(s, 0.0, 1.0);
+  switch (p) {
+    case Profile::MinJerk: return min_jerk(s);
+    case Profile::Trapezoid: return trapezoid(s);
+    case Profile::SineAbrupt:
+      if (from_rest && to_rest) return min_jerk(s);
+      if (to_rest) return std::sin(0.5 * kPi * s);           // full speed at the start
+      if (from_rest) return 1.0 - std::cos(0.5 * kPi * s);   // full speed at the end
+      return s;                                              // constant speed
+  }
+  return s;
+}
+
 // Smooth 0 -> 1 -> 0 bump over [0, 1].
 double bump(double s) { return 0.5 * (1.0 - std::cos(2.0 * kPi * std::clamp(s, 0.0, 1.0))); }
 
@@ -28,6 +54,26 @@ struct Nominal {
 };
 
 }  // namespace
+
+const char* to_string(Profile p) {
+  switch (p) {
+    case Profile::MinJerk: return "min_jerk";
+    case Profile::SineAbrupt: return "sine_abrupt";
+    case Profile::Trapezoid: return "trapezoid";
+  }
+  return "?";
+}
+
+const char* to_string(Edge e) {
+  switch (e) {
+    case Edge::None: return "none";
+    case Edge::MinAmplitude: return "min_amplitude";
+    case Edge::MaxAmplitude: return "max_amplitude";
+    case Edge::MinDuration: return "min_duration";
+    case Edge::MaxDuration: return "max_duration";
+  }
+  return "?";
+}
 
 struct GestureGenerator::Impl {
   const GeneratorConfig& cfg;
@@ -90,14 +136,31 @@ struct GestureGenerator::Impl {
   void standstill() { hold(uniform(cfg.standstill_min_s, cfg.standstill_max_s)); }
 
   // ----- gestures -----
-  void pin(bool down) {
-    const double depth = uniform(0.012, 0.05);
+  // Edge durations: 10 % inside the documented limits (RecognizerConfig defaults).
+  static constexpr double kInside = 0.1;
+  void edge_strokes(Edge edge, double min_total, double max_total, double& t_out, double& dwell, double& t_back) {
+    if (edge == Edge::MinDuration) {
+      t_out = t_back = 0.5 * (1.0 + kInside) * min_total;
+      dwell = 0.0;
+    } else if (edge == Edge::MaxDuration) {
+      t_out = t_back = 0.5 * (1.0 - kInside) * max_total;
+      dwell = 0.0;
+    }
+  }
+
+  void pin(bool down, Profile prof = Profile::MinJerk, Edge edge = Edge::None) {
+    const RecognizerConfig rc;
+    double depth = uniform(0.012, 0.05);
+    if (edge == Edge::MinAmplitude) depth = (1.0 + kInside) * rc.pin_min_depth_m;
+    if (edge == Edge::MaxAmplitude) depth = (1.0 - kInside) * rc.pin_max_depth_m;
+    if (edge == Edge::MaxDuration) depth = 0.031 + (depth - 0.012) * (0.05 - 0.031) / (0.05 - 0.012);
     const Eigen::Vector3d dir = (Eigen::Vector3d(0, 0, down ? -1.0 : 1.0) +
                                  std::tan(uniform(0, 12 * kDeg)) * horizontal_random()).normalized();
     const Eigen::Vector3d bottom = cur.p + depth * dir;
     const Eigen::Vector3d end = cur.p + uniform(0.0, 0.15) * depth * unit_random();
     const Eigen::Vector3d side = uniform(0.0, 0.12) * depth * horizontal_random();
-    const double t_out = uniform(0.25, 0.6), dwell = uniform(0.0, 0.08), t_back = uniform(0.25, 0.6);
+    double t_out = uniform(0.25, 0.6), dwell = uniform(0.0, 0.08), t_back = uniform(0.25, 0.6);
+    edge_strokes(edge, rc.pin_min_duration_s, rc.pin_max_duration_s, t_out, dwell, t_back);
     const double wobble = uniform(-2, 2) * kDeg;
     const Nominal n0 = cur;
     const double total = t_out + dwell + t_back;
@@ -105,19 +168,25 @@ struct GestureGenerator::Impl {
     phase(total, [=](double s) {
       const double tt = s * total;
       Nominal n = n0;
-      if (tt <= t_out) n.p = n0.p + min_jerk(tt / t_out) * (bottom - n0.p);
+      if (tt <= t_out) n.p = n0.p + progress(prof, tt / t_out, false, true) * (bottom - n0.p);
       else if (tt <= t_out + dwell) n.p = bottom;
-      else n.p = bottom + min_jerk((tt - t_out - dwell) / t_back) * (end - bottom);
+      else n.p = bottom + progress(prof, (tt - t_out - dwell) / t_back, true, false) * (end - bottom);
       n.p += bump(s) * side;
       n.theta = n0.theta + wobble * bump(s);
       return n;
     }, kind, true);
   }
 
-  void twist(bool cw) {
-    const double angle = (cw ? 1.0 : -1.0) * uniform(20.0, 60.0) * kDeg;
+  void twist(bool cw, Profile prof = Profile::MinJerk, Edge edge = Edge::None) {
+    const RecognizerConfig rc;
+    double magnitude = uniform(20.0, 60.0) * kDeg;
+    if (edge == Edge::MinAmplitude) magnitude = (1.0 + kInside) * rc.twist_min_angle_rad;
+    if (edge == Edge::MaxAmplitude) magnitude = (1.0 - kInside) * rc.twist_max_angle_rad;
+    if (edge == Edge::MaxDuration) magnitude = (40.0 + (magnitude / kDeg - 20.0) * 0.5) * kDeg;
+    const double angle = (cw ? 1.0 : -1.0) * magnitude;
     const double ret = angle * uniform(-0.15, 0.15);
-    const double t_out = uniform(0.3, 0.7), dwell = uniform(0.0, 0.08), t_back = uniform(0.3, 0.7);
+    double t_out = uniform(0.3, 0.7), dwell = uniform(0.0, 0.08), t_back = uniform(0.3, 0.7);
+    edge_strokes(edge, rc.twist_min_duration_s, rc.twist_max_duration_s, t_out, dwell, t_back);
     const Eigen::Vector3d shake = uniform(0.0, 0.003) * unit_random();
     const Eigen::Vector3d tilt_axis = horizontal_random();
     const double tilt = uniform(0.0, 3.0) * kDeg;
@@ -127,9 +196,9 @@ struct GestureGenerator::Impl {
       const double tt = s * total;
       Nominal n = n0;
       double a;
-      if (tt <= t_out) a = angle * min_jerk(tt / t_out);
+      if (tt <= t_out) a = angle * progress(prof, tt / t_out, false, true);
       else if (tt <= t_out + dwell) a = angle;
-      else a = angle + (ret - angle) * min_jerk((tt - t_out - dwell) / t_back);
+      else a = angle + (ret - angle) * progress(prof, (tt - t_out - dwell) / t_back, true, false);
       n.theta = n0.theta + a;
       n.p = n0.p + bump(s) * shake;
       n.R_base = Eigen::AngleAxisd(tilt * bump(s), tilt_axis).toRotationMatrix() * n0.R_base;
@@ -137,12 +206,21 @@ struct GestureGenerator::Impl {
     }, cw ? GestureKind::TwistCw : GestureKind::TwistCcw, true);
   }
 
-  void circle() {
-    const double r = uniform(0.03, 0.09);
+  void circle(Profile prof = Profile::MinJerk, Edge edge = Edge::None) {
+    const RecognizerConfig rc;
+    double r = uniform(0.03, 0.09);
     const double turns = uniform(0.95, 1.08);
     const double dir = chance(0.5) ? 1.0 : -1.0;
-    const double duration = uniform(1.2, 3.0);
+    double duration = uniform(1.2, 3.0);
     const double aspect = uniform(0.8, 1.2);
+    // Edge radii are of the fitted circle (about the mean of the ellipse's semi-axes).
+    if (edge == Edge::MinAmplitude) r = (1.0 + kInside) * rc.circle_min_radius_m * 2.0 / (1.0 + aspect);
+    if (edge == Edge::MaxAmplitude) r = (1.0 - kInside) * rc.circle_max_radius_m * 2.0 / (1.0 + aspect);
+    if (edge == Edge::MinDuration) duration = (1.0 + kInside) * rc.circle_min_duration_s;
+    if (edge == Edge::MaxDuration) {
+      duration = (1.0 - kInside) * rc.circle_max_duration_s;
+      r = 0.06 + (r - 0.03) * 0.5;
+    }
     const double phi0 = uniform(-kPi, kPi);
     const double ell = uniform(-kPi, kPi);  // axis of the ellipse
     const Eigen::Matrix3d plane = Eigen::AngleAxisd(uniform(0, 8 * kDeg), horizontal_random()).toRotationMatrix();
@@ -157,7 +235,7 @@ struct GestureGenerator::Impl {
     const Eigen::Vector3d start = local(phi0);
     phase(duration, [=](double s) {
       Nominal n = n0;
-      const double phi = phi0 + dir * 2.0 * kPi * turns * min_jerk(s);
+      const double phi = phi0 + dir * 2.0 * kPi * turns * progress(prof, s, false, false);
       n.p = n0.p + local(phi) - start + Eigen::Vector3d(0, 0, z_wobble * bump(s));
       return n;
     }, GestureKind::Circle, true);
@@ -168,7 +246,8 @@ struct GestureGenerator::Impl {
     return Eigen::Vector3d(uniform(0.3, 0.7), uniform(-0.6, 0.5), uniform(0.05, 0.5));
   }
 
-  void reach(const Eigen::Vector3d& target, double mean_speed, double yaw_change, double tilt_change) {
+  void reach(const Eigen::Vector3d& target, double mean_speed, double yaw_change, double tilt_change,
+             Profile prof = Profile::MinJerk, bool abrupt_start = false) {
     const double d = (target - cur.p).norm();
     const double duration = std::max(0.5, d / mean_speed);
     const Nominal n0 = cur;
@@ -176,7 +255,7 @@ struct GestureGenerator::Impl {
     const Eigen::AngleAxisd aa(R_tilt);
     phase(duration, [=](double s) {
       Nominal n = n0;
-      const double m = min_jerk(s);
+      const double m = progress(prof, s, !abrupt_start, abrupt_start);
       n.p = n0.p + m * (target - n0.p);
       n.theta = n0.theta + m * yaw_change;
       n.R_base = Eigen::AngleAxisd(m * aa.angle(), aa.axis()).toRotationMatrix() * n0.R_base;
@@ -184,15 +263,50 @@ struct GestureGenerator::Impl {
     }, GestureKind::Guiding, true);
   }
 
+  Profile random_profile() {
+    const double u = uniform(0, 1);
+    return u < 0.6 ? Profile::MinJerk : (u < 0.8 ? Profile::Trapezoid : Profile::SineAbrupt);
+  }
+
   void guiding_action() {
     const double u = uniform(0, 1);
-    if (u < 0.5) {
-      // One or more chained reaches between random points, with wrist changes.
+    if (u < 0.4) {
+      // One or more chained reaches between random points, with wrist changes; some end
+      // abruptly (SineAbrupt: full speed at the end).
       const int chain = chance(0.5) ? 1 : 1 + static_cast<int>(uniform(1, 4));
       for (int i = 0; i < chain; ++i) {
         Eigen::Vector3d target = workspace_point();
         while ((target - cur.p).norm() < 0.05) target = workspace_point();
-        reach(target, uniform(0.1, 0.35), uniform(-60, 60) * kDeg, uniform(0, 15) * kDeg);
+        reach(target, uniform(0.1, 0.35), uniform(-60, 60) * kDeg, uniform(0, 15) * kDeg, random_profile());
+      }
+    } else if (u < 0.5) {
+      // Lift and place: a rise of 2-8 cm that runs straight into a descent (no pause at the
+      // top) while carrying the tool 5-30 cm sideways; the descent ends up to 3 cm off the
+      // start height.
+      const Eigen::Vector3d carry = uniform(0.05, 0.3) * horizontal_random();
+      const double h = uniform(0.02, 0.08);
+      const Eigen::Vector3d target = cur.p + carry + Eigen::Vector3d(0, 0, uniform(-0.03, 0.03));
+      const Eigen::Vector3d p0 = cur.p;
+      const double lead = uniform(0.0, 0.5);  // share of the carry done while rising
+      const double speed = uniform(0.1, 0.35);
+      if (chance(0.5)) {
+        // Two strokes: up (with part of the carry), then down; the speed is zero only at the top.
+        const Profile prof = random_profile();
+        const Eigen::Vector3d top = p0 + lead * carry + Eigen::Vector3d(0, 0, h + std::max(0.0, target.z() - p0.z()));
+        reach(top, speed, uniform(-20, 20) * kDeg, uniform(0, 5) * kDeg, prof);
+        reach(target, speed, uniform(-20, 20) * kDeg, uniform(0, 5) * kDeg, prof);
+      } else {
+        // One stroke: the height follows a parabola over the progress, the carry goes on.
+        const double duration = std::max(0.6, (carry.norm() + 2 * h) / speed);
+        const Nominal n0 = cur;
+        const double top = h + std::max(0.0, target.z() - p0.z());
+        phase(duration, [=](double s) {
+          Nominal n = n0;
+          const double m = min_jerk(s);
+          n.p = p0 + m * (target - p0);
+          n.p.z() += 4.0 * top * m * (1.0 - m);
+          return n;
+        }, GestureKind::Guiding, true);
       }
     } else if (u < 0.75) {
       // Small adjustment in any direction (also straight down or up), then a stop.
@@ -288,6 +402,28 @@ Trajectory GestureGenerator::gesture(GestureKind kind) {
     case GestureKind::TwistCcw: g.twist(false); break;
     case GestureKind::Circle: g.circle(); break;
     case GestureKind::Guiding: g.guiding_action(); break;
+  }
+  g.standstill();
+  return g.finish();
+}
+
+Trajectory GestureGenerator::gesture(GestureKind kind, const GestureOptions& o) {
+  Impl g{config_, rng_, {}, {}, {}, {}, 0.0, 0.0};
+  g.start_random_pose();
+  g.standstill();
+  switch (kind) {
+    case GestureKind::PinDown: g.pin(true, o.profile, o.edge); break;
+    case GestureKind::PinUp: g.pin(false, o.profile, o.edge); break;
+    case GestureKind::TwistCw: g.twist(true, o.profile, o.edge); break;
+    case GestureKind::TwistCcw: g.twist(false, o.profile, o.edge); break;
+    case GestureKind::Circle: g.circle(o.profile, o.edge); break;
+    case GestureKind::Guiding: g.guiding_action(); break;
+  }
+  if (o.rest_after_s >= 0) {
+    g.hold(o.rest_after_s);
+    Eigen::Vector3d target = g.workspace_point();
+    while ((target - g.cur.p).norm() < 0.05) target = g.workspace_point();
+    g.reach(target, g.uniform(0.1, 0.35), g.uniform(-30, 30) * kDeg, g.uniform(0, 10) * kDeg, o.profile, true);
   }
   g.standstill();
   return g.finish();

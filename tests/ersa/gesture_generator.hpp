@@ -40,14 +40,47 @@ struct Trajectory {
   double duration_s() const { return samples.empty() ? 0.0 : samples.back().t - samples.front().t; }
 };
 
+// How the hand's speed varies along one stroke (a pin's way down, a twist's way back, a circle).
+//  MinJerk: smooth from rest to rest (the original generator).
+//  SineAbrupt: a quick hand. The gesture starts and ends at full speed: a pin is one half-wave
+//    of a sine (starts moving at full speed, turns smoothly, arrives at full speed and stops
+//    in one sample); a circle turns at constant angular speed; the reach after it starts at
+//    full speed.
+//  Trapezoid: constant acceleration for the first and last 15 % of each stroke, constant speed
+//    between (speed continuous, acceleration jumps).
+enum class Profile { MinJerk, SineAbrupt, Trapezoid };
+inline constexpr Profile kProfiles[] = {Profile::MinJerk, Profile::SineAbrupt, Profile::Trapezoid};
+const char* to_string(Profile p);
+
+// A gesture at an edge of the documented limits (docs/gestures.md), 10 % inside: the smallest
+// or largest amplitude (pin depth/height, twist angle, circle radius) with the usual durations,
+// or the shortest or longest duration with the usual amplitudes (the longest with amplitudes
+// from the upper half of the usual range, so that the motion is faster than the standstill
+// thresholds: a 12 mm pin in 3 s is slower than the hand's drift and cannot be seen).
+enum class Edge { None, MinAmplitude, MaxAmplitude, MinDuration, MaxDuration };
+inline constexpr Edge kEdges[] = {Edge::MinAmplitude, Edge::MaxAmplitude, Edge::MinDuration, Edge::MaxDuration};
+const char* to_string(Edge e);
+
+struct GestureOptions {
+  Profile profile = Profile::MinJerk;
+  Edge edge = Edge::None;
+  // < 0: a standstill (standstill_min_s..max_s) and the end of the trial. >= 0: a rest of exactly
+  // this long, then at once the next motion (a reach of >= 5 cm with the same profile), then a
+  // standstill; the gesture must be found although the next motion follows so soon.
+  double rest_after_s = -1.0;
+};
+
 class GestureGenerator {
  public:
   explicit GestureGenerator(std::uint64_t seed, GeneratorConfig config = {});
 
   // A standstill, one gesture of `kind` (Guiding: one ordinary guiding action), a standstill.
   Trajectory gesture(GestureKind kind);
-  // Ordinary guiding (reaches, chained reaches, small adjustments, wrist alignment, slow
-  // fine positioning, pauses) for at least `duration_s`; no gestures.
+  // The same with another velocity profile, edge and rest (with the defaults: gesture(kind)).
+  Trajectory gesture(GestureKind kind, const GestureOptions& options);
+  // Ordinary guiding (reaches, chained reaches, reaches that rise and run straight into a
+  // descent, small adjustments, wrist alignment, slow fine positioning, pauses; the reaches
+  // with all three velocity profiles) for at least `duration_s`; no gestures.
   Trajectory guiding(double duration_s);
   // Gestures of random kinds separated by stretches of guiding and standstills.
   Trajectory session(int gestures, double guiding_between_s);
