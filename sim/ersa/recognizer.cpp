@@ -118,6 +118,7 @@ Expected<RecognizerConfig> validated(const RecognizerConfig& c) {
   if (c.standstill_min_duration_s <= 0) return bad("standstill_min_duration_s must be positive");
   if (c.standstill_pose_window_s <= 0) return bad("standstill_pose_window_s must be positive");
   if (c.buffer_period_s <= 0) return bad("buffer_period_s must be positive");
+  if (c.end_rest_smoothing_s / c.buffer_period_s > 1000) return bad("end_rest_smoothing_s / buffer_period_s exceeds 1000 points");
   if (c.preroll_s < 0) return bad("preroll_s must be >= 0");
   if (c.max_segment_duration_s <= 0) return bad("max_segment_duration_s must be positive");
   if (c.max_segment_duration_s / c.buffer_period_s > 1e6) return bad("max_segment_duration_s / buffer_period_s exceeds 1e6 points");
@@ -223,6 +224,7 @@ GestureRecognizer::GestureRecognizer(const RecognizerConfig& config) {
   preroll_.resize(static_cast<size_t>(std::ceil(config_.preroll_s / config_.buffer_period_s)) + 2);
   segment_.resize(static_cast<size_t>(std::ceil(config_.max_segment_duration_s / config_.buffer_period_s)) +
                   preroll_.size() + 4);
+  smooth_.resize(static_cast<size_t>(std::max(1.0, std::round(config_.end_rest_smoothing_s / config_.buffer_period_s))));
   reset();
 }
 
@@ -242,6 +244,78 @@ void GestureRecognizer::reset() {
   segment_size_ = 0;
   last_store_t_ = -1e300;
   truncated_ = false;
+  smooth_head_ = smooth_size_ = 0;
+  last_smooth_t_ = -1e300;
+  rest_n_ = 0;
+  rest_.reset();
+  exc_p_ = exc_q_ = exc_tilt_ = 0;
+}
+
+bool GestureRecognizer::track_rest(const MotionSample& s) {
+  const RecognizerConfig& c = config_;
+  if (rest_n_ > 0) rest_.add(s, s.t - prev_.t, 1e300);  // plain mean of the rest's samples
+  if (s.t - last_smooth_t_ < c.buffer_period_s * (1.0 - 1e-9)) return false;
+  last_smooth_t_ = s.t;
+  // Moving average over the last end_rest_smoothing_s of decimated samples (tremor is 8-12 Hz:
+  // a 0.1 s window cancels 10 Hz and leaves about a quarter at 8 and 12 Hz).
+  const int cap = static_cast<int>(smooth_.size());
+  smooth_[(smooth_head_ + smooth_size_) % cap] = PathPoint{s.t, s.X_world_tcp.translation(), s.X_world_tcp.linear().col(2), s.q_last};
+  if (smooth_size_ < cap) ++smooth_size_;
+  else smooth_head_ = (smooth_head_ + 1) % cap;
+  if (state_ != State::Motion) return false;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero(), z = Eigen::Vector3d::Zero();
+  double q = 0;
+  for (int i = 0; i < smooth_size_; ++i) {
+    const PathPoint& pt = smooth_[(smooth_head_ + i) % cap];
+    p += pt.p;
+    z += pt.z_axis;
+    q += pt.q_last;
+  }
+  p /= smooth_size_;
+  q /= smooth_size_;
+  z.normalize();
+
+  const Eigen::Vector3d p0 = before_.p;
+  const Eigen::Vector3d z0 = before_.q.toRotationMatrix().col(2);
+  const double q0 = before_.q_last;
+  auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)); };
+  exc_p_ = std::max(exc_p_, (p - p0).norm());
+  exc_q_ = std::max(exc_q_, std::abs(q - q0));
+  exc_tilt_ = std::max(exc_tilt_, angle(z, z0));
+
+  const bool inside = rest_n_ > 0 && (p - rest_p_).norm() <= c.end_rest_radius_m && std::abs(q - rest_q_) <= c.end_rest_angle_rad &&
+                      angle(z, rest_z_.normalized()) <= c.end_rest_angle_rad;
+  if (!inside) {
+    rest_n_ = 1;
+    rest_t0_ = s.t;
+    rest_points_ = segment_size_;
+    rest_p_ = p;
+    rest_q_ = q;
+    rest_z_ = z;
+    rest_.reset();
+    rest_.add(s, 0.0, 1e300);
+    return false;
+  }
+  ++rest_n_;
+  rest_p_ += (p - rest_p_) / rest_n_;
+  rest_q_ += (q - rest_q_) / rest_n_;
+  rest_z_ += (z - rest_z_) / rest_n_;
+  if (s.t - rest_t0_ < c.end_rest_duration_s * (1.0 - 1e-9)) return false;
+  // Back where the motion started (a gesture returns; the turning point of a pin or twist is
+  // its largest excursion, so it never counts as home).
+  const double ratio = c.end_home_ratio;
+  return (rest_p_ - p0).norm() <= std::max(ratio * exc_p_, 2.0 * c.end_rest_radius_m) &&
+         std::abs(rest_q_ - q0) <= std::max(ratio * exc_q_, 2.0 * c.end_rest_angle_rad) &&
+         angle(rest_z_.normalized(), z0) <= std::max(ratio * exc_tilt_, 2.0 * c.end_rest_angle_rad);
+}
+
+void GestureRecognizer::enter_standstill(const MotionSample& s, const PoseMean& after) {
+  state_ = State::Standstill;
+  standstill_ = after;
+  last_quiet_t_ = s.t;
+  preroll_head_ = preroll_size_ = 0;
+  rest_n_ = 0;
+  store_point(s, true);
 }
 
 void GestureRecognizer::store_point(const MotionSample& s, bool force) {
@@ -286,6 +360,7 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
   w2_ += a * (w1_ - w2_);
   speed_ = v2_.norm();
   rate_ = w2_.norm();
+  const bool rest_ended = track_rest(s);
   prev_ = s;
 
   const bool quiet = speed_ < config_.standstill_enter_speed_mps && rate_ < config_.standstill_enter_rate_radps;
@@ -332,12 +407,27 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
       preroll_head_ = preroll_size_ = 0;
       state_ = State::Motion;
       quiet_run_ = false;
+      rest_n_ = 0;
+      exc_p_ = exc_q_ = exc_tilt_ = 0;
       store_point(s, true);
       break;
 
     case State::Motion: {
       if (s.t - segment_t_start_ > config_.max_segment_duration_s) truncated_ = true;
       if (!truncated_) store_point(s, false);
+      if (rest_ended) {
+        // A rest back home: the motion ended when the rest began. The velocity filter still
+        // carries the motion (after an abrupt stop for ~0.35 s): it restarts from rest.
+        after_ = rest_;
+        out.push_back(classify(rest_t0_, s.t, rest_points_));
+        enter_standstill(s, rest_);
+        v1_.setZero();
+        v2_.setZero();
+        w1_.setZero();
+        w2_.setZero();
+        speed_ = rate_ = 0;
+        break;
+      }
       if (!quiet) {
         quiet_run_ = false;
         break;
@@ -351,11 +441,7 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
       after_.add(s, dt, window);
       if (s.t - quiet_start_ >= config_.standstill_min_duration_s) {
         out.push_back(classify(quiet_start_, s.t, points_at_quiet_));
-        state_ = State::Standstill;
-        standstill_ = after_;
-        last_quiet_t_ = s.t;
-        preroll_head_ = preroll_size_ = 0;
-        store_point(s, true);
+        enter_standstill(s, after_);
       }
       break;
     }

@@ -50,6 +50,15 @@ struct RecognizerConfig {
   double standstill_leave_rate_radps = 0.25;
   double standstill_pose_window_s = 0.5;        // averaging window of the standstill pose
 
+  // End of a gesture from the path itself (docs/gestures.md, "End of a gesture"): a rest back
+  // at the pose the motion started from ends the motion after end_rest_duration_s, however
+  // abruptly the hand stopped; the velocity filter's settling is not waited for.
+  double end_rest_duration_s = 0.2;             // rest measured on the smoothed path
+  double end_rest_smoothing_s = 0.1;            // moving average of the path (tremor)
+  double end_rest_radius_m = 0.0015;            // smoothed path within this of the rest's mean ...
+  double end_rest_angle_rad = 0.02;             // ... and last joint and tool axis within this
+  double end_home_ratio = 0.5;                  // back home: offset from the start <= ratio * largest excursion
+
   // Segment buffer.
   double buffer_period_s = 0.02;                // decimation of the stored path
   double preroll_s = 0.3;                       // path kept from before the motion was detected
@@ -104,6 +113,11 @@ struct RecognizerConfig {
     v("standstill_leave_speed_mps", standstill_leave_speed_mps, {.unit = "m/s", .min = 0, .min_open = true, .max = 1, .doc = "above this TCP speed the arm moves (hysteresis: >= enter speed)"});
     v("standstill_leave_rate_radps", standstill_leave_rate_radps, {.unit = "rad/s", .min = 0, .min_open = true, .max = 10, .doc = "above this rotation rate the arm moves (>= enter rate)"});
     v("standstill_pose_window_s", standstill_pose_window_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "averaging window of the standstill pose"});
+    v("end_rest_duration_s", end_rest_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "a rest this long back at the motion's start pose ends the motion (gesture end), whatever the velocity filter says"});
+    v("end_rest_smoothing_s", end_rest_smoothing_s, {.unit = "s", .min = 0, .max = 1, .doc = "moving-average window of the path used to find that rest (averages out tremor)"});
+    v("end_rest_radius_m", end_rest_radius_m, {.unit = "m", .min = 0, .min_open = true, .max = 0.1, .doc = "the smoothed TCP position stays within this of the rest's mean"});
+    v("end_rest_angle_rad", end_rest_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 1, .doc = "the last joint and the tool axis stay within this of the rest's mean"});
+    v("end_home_ratio", end_home_ratio, {.min = 0, .max = 1, .doc = "back at the start pose: offset from it <= ratio * the motion's largest excursion (position, last joint, tool axis; at least twice the rest radius/angle)"});
     v("buffer_period_s", buffer_period_s, {.unit = "s", .min = 1e-4, .max = 1, .doc = "decimation of the stored path"});
     v("preroll_s", preroll_s, {.unit = "s", .min = 0, .max = 5, .doc = "path kept from before the motion was detected"});
     v("max_segment_duration_s", max_segment_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 600, .doc = "longer motions are plain guiding"});
@@ -224,6 +238,9 @@ class GestureRecognizer {
   enum class State { Unknown, Standstill, Motion };
 
   void store_point(const MotionSample& s, bool force);
+  // Smoothed path and the rest back home (the path-based end of a motion); true: it ended.
+  bool track_rest(const MotionSample& s);
+  void enter_standstill(const MotionSample& s, const PoseMean& after);
   GestureEvent classify(double t_end, double t_detected, int n_points) const;
 
   RecognizerConfig config_;
@@ -250,6 +267,18 @@ class GestureRecognizer {
   double last_store_t_ = -1e300;
   double segment_t_start_ = 0;
   bool truncated_ = false;
+
+  // Path smoothing ring (decimated to buffer_period_s) and the current rest candidate.
+  std::vector<PathPoint> smooth_;
+  int smooth_head_ = 0, smooth_size_ = 0;
+  double last_smooth_t_ = -1e300;
+  int rest_n_ = 0;                 // smoothed points in the rest candidate
+  double rest_t0_ = 0;             // time of its first smoothed point
+  int rest_points_ = 0;            // segment points stored when it began
+  Eigen::Vector3d rest_p_ = Eigen::Vector3d::Zero(), rest_z_ = Eigen::Vector3d::UnitZ();
+  double rest_q_ = 0;
+  PoseMean rest_;                  // pose of the samples since it began
+  double exc_p_ = 0, exc_q_ = 0, exc_tilt_ = 0;  // largest smoothed excursion from before_
 };
 
 }  // namespace ersa
