@@ -222,8 +222,9 @@ GestureRecognizer::GestureRecognizer(const RecognizerConfig& config) {
   if (!c) throw std::invalid_argument(c.error().message);
   config_ = *c;
   preroll_.resize(static_cast<size_t>(std::ceil(config_.preroll_s / config_.buffer_period_s)) + 2);
-  segment_.resize(static_cast<size_t>(std::ceil(config_.max_segment_duration_s / config_.buffer_period_s)) +
-                  preroll_.size() + 4);
+  // Twice the longest segment: a merged pair of motions (merge_max_pause_s) fits.
+  segment_.resize(2 * (static_cast<size_t>(std::ceil(config_.max_segment_duration_s / config_.buffer_period_s)) +
+                       preroll_.size() + 4));
   smooth_.resize(static_cast<size_t>(std::max(1.0, std::round(config_.end_rest_smoothing_s / config_.buffer_period_s))));
   reset();
 }
@@ -249,6 +250,35 @@ void GestureRecognizer::reset() {
   rest_n_ = 0;
   rest_.reset();
   exc_p_ = exc_q_ = exc_tilt_ = 0;
+  merge_pending_ = merging_ = false;
+  merge_n_ = merge_first_ = 0;
+  mexc_p_ = mexc_q_ = mexc_tilt_ = 0;
+}
+
+namespace {
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
+}  // namespace
+
+bool GestureRecognizer::is_home(const Eigen::Vector3d& p, double q, const Eigen::Vector3d& z, const PoseMean& ref, double exc_p,
+                                double exc_q, double exc_tilt) const {
+  // Back where the motion started (a gesture returns; the turning point of a pin or twist is
+  // its largest excursion, so it never counts as home).
+  const RecognizerConfig& c = config_;
+  const double ratio = c.end_home_ratio;
+  return (p - ref.p).norm() <= std::max(ratio * exc_p, 2.0 * c.end_rest_radius_m) &&
+         std::abs(q - ref.q_last) <= std::max(ratio * exc_q, 2.0 * c.end_rest_angle_rad) &&
+         angle_between(z, ref.q.toRotationMatrix().col(2)) <= std::max(ratio * exc_tilt, 2.0 * c.end_rest_angle_rad);
+}
+
+GestureEvent GestureRecognizer::end_motion(double t_end, double t_detected, int n) {
+  GestureEvent own = classify(t_end, t_detected, merge_first_, n, before_, segment_t_start_);
+  if (merging_ && own.verdict != SegmentVerdict::Gesture) {
+    GestureEvent merged = classify(t_end, t_detected, 0, n, merge_before_, merge_t_start_);
+    if (merged.verdict == SegmentVerdict::Gesture) return merged;
+  }
+  return own;
 }
 
 bool GestureRecognizer::track_rest(const MotionSample& s) {
@@ -275,13 +305,15 @@ bool GestureRecognizer::track_rest(const MotionSample& s) {
   q /= smooth_size_;
   z.normalize();
 
-  const Eigen::Vector3d p0 = before_.p;
-  const Eigen::Vector3d z0 = before_.q.toRotationMatrix().col(2);
-  const double q0 = before_.q_last;
-  auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)); };
-  exc_p_ = std::max(exc_p_, (p - p0).norm());
-  exc_q_ = std::max(exc_q_, std::abs(q - q0));
-  exc_tilt_ = std::max(exc_tilt_, angle(z, z0));
+  auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return angle_between(a, b); };
+  exc_p_ = std::max(exc_p_, (p - before_.p).norm());
+  exc_q_ = std::max(exc_q_, std::abs(q - before_.q_last));
+  exc_tilt_ = std::max(exc_tilt_, angle(z, before_.q.toRotationMatrix().col(2)));
+  if (merging_) {
+    mexc_p_ = std::max(mexc_p_, (p - merge_before_.p).norm());
+    mexc_q_ = std::max(mexc_q_, std::abs(q - merge_before_.q_last));
+    mexc_tilt_ = std::max(mexc_tilt_, angle(z, merge_before_.q.toRotationMatrix().col(2)));
+  }
 
   const bool inside = rest_n_ > 0 && (p - rest_p_).norm() <= c.end_rest_radius_m && std::abs(q - rest_q_) <= c.end_rest_angle_rad &&
                       angle(z, rest_z_.normalized()) <= c.end_rest_angle_rad;
@@ -301,12 +333,8 @@ bool GestureRecognizer::track_rest(const MotionSample& s) {
   rest_q_ += (q - rest_q_) / rest_n_;
   rest_z_ += (z - rest_z_) / rest_n_;
   if (s.t - rest_t0_ < c.end_rest_duration_s * (1.0 - 1e-9)) return false;
-  // Back where the motion started (a gesture returns; the turning point of a pin or twist is
-  // its largest excursion, so it never counts as home).
-  const double ratio = c.end_home_ratio;
-  return (rest_p_ - p0).norm() <= std::max(ratio * exc_p_, 2.0 * c.end_rest_radius_m) &&
-         std::abs(rest_q_ - q0) <= std::max(ratio * exc_q_, 2.0 * c.end_rest_angle_rad) &&
-         angle(rest_z_.normalized(), z0) <= std::max(ratio * exc_tilt_, 2.0 * c.end_rest_angle_rad);
+  return is_home(rest_p_, rest_q_, rest_z_, before_, exc_p_, exc_q_, exc_tilt_) ||
+         (merging_ && is_home(rest_p_, rest_q_, rest_z_, merge_before_, mexc_p_, mexc_q_, mexc_tilt_));
 }
 
 void GestureRecognizer::enter_standstill(const MotionSample& s, const PoseMean& after) {
@@ -400,6 +428,11 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
       segment_t_start_ = last_quiet_t_;
       segment_size_ = 0;
       truncated_ = false;
+      // After a motion that ended away from its start and a short pause, keep its path in front.
+      merging_ = merge_pending_ && s.t - merge_t_end_ <= config_.merge_max_pause_s;
+      merge_pending_ = false;
+      merge_first_ = merging_ ? merge_n_ : 0;
+      segment_size_ = merge_first_;
       for (int i = 0; i < preroll_size_; ++i) {
         const PathPoint& pt = preroll_[(preroll_head_ + i) % static_cast<int>(preroll_.size())];
         if (pt.t >= last_quiet_t_ - config_.preroll_s) segment_[segment_size_++] = pt;
@@ -419,7 +452,8 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
         // A rest back home: the motion ended when the rest began. The velocity filter still
         // carries the motion (after an abrupt stop for ~0.35 s): it restarts from rest.
         after_ = rest_;
-        out.push_back(classify(rest_t0_, s.t, rest_points_));
+        out.push_back(end_motion(rest_t0_, s.t, rest_points_));
+        merge_pending_ = false;
         enter_standstill(s, rest_);
         v1_.setZero();
         v2_.setZero();
@@ -440,7 +474,25 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
       }
       after_.add(s, dt, window);
       if (s.t - quiet_start_ >= config_.standstill_min_duration_s) {
-        out.push_back(classify(quiet_start_, s.t, points_at_quiet_));
+        out.push_back(end_motion(quiet_start_, s.t, points_at_quiet_));
+        // Ended away from its start: perhaps the slow turning point of a pin or twist. Its path
+        // stays at the front of the buffer for a merge with the next motion.
+        const Eigen::Vector3d z_after = after_.q.toRotationMatrix().col(2);
+        merge_pending_ = !truncated_ && config_.merge_max_pause_s > 0 && out.back().verdict != SegmentVerdict::Gesture &&
+                         !is_home(after_.p, after_.q_last, z_after, before_, exc_p_, exc_q_, exc_tilt_) &&
+                         !(merging_ && is_home(after_.p, after_.q_last, z_after, merge_before_, mexc_p_, mexc_q_, mexc_tilt_));
+        if (merge_pending_) {
+          if (merge_first_ > 0) std::copy(segment_.begin() + merge_first_, segment_.begin() + points_at_quiet_, segment_.begin());
+          merge_n_ = points_at_quiet_ - merge_first_;
+          merge_before_ = before_;
+          merge_t_start_ = segment_t_start_;
+          merge_t_end_ = quiet_start_;
+          mexc_p_ = exc_p_;
+          mexc_q_ = exc_q_;
+          mexc_tilt_ = exc_tilt_;
+        }
+        merging_ = false;
+        merge_first_ = 0;
         enter_standstill(s, after_);
       }
       break;
@@ -454,7 +506,7 @@ std::vector<GestureEvent> GestureRecognizer::finish() {
   if (state_ == State::Motion) {
     after_.reset();
     after_.add(prev_, 0.0, config_.standstill_pose_window_s);
-    GestureEvent e = classify(prev_.t, prev_.t, segment_size_);
+    GestureEvent e = classify(prev_.t, prev_.t, merge_first_, segment_size_, before_, segment_t_start_);
     e.verdict = SegmentVerdict::Guiding;
     e.kind = GestureKind::Guiding;
     e.confidence = 0;
@@ -465,22 +517,25 @@ std::vector<GestureEvent> GestureRecognizer::finish() {
   return out;
 }
 
-GestureEvent GestureRecognizer::classify(double t_end, double t_detected, int n) const {
+GestureEvent GestureRecognizer::classify(double t_end, double t_detected, int first, int n_end, const PoseMean& before,
+                                         double t_start) const {
+  const PathPoint* pts = segment_.data() + first;
+  const int n = n_end - first;
   const RecognizerConfig& c = config_;
   GestureEvent e;
-  e.t_start = segment_t_start_;
+  e.t_start = t_start;
   e.t_end = t_end;
   e.t_detected = t_detected;
-  e.X_world_tcp_before = before_.pose();
-  e.q_last_before = before_.q_last;
+  e.X_world_tcp_before = before.pose();
+  e.q_last_before = before.q_last;
   e.X_world_tcp_after = after_.pose();
 
   GestureFeatures& f = e.features;
-  const Eigen::Vector3d p0 = before_.p;
+  const Eigen::Vector3d p0 = before.p;
   const Eigen::Vector3d z0 = e.X_world_tcp_before.linear().col(2);
-  const double q0 = before_.q_last;
+  const double q0 = before.q_last;
   const Eigen::Vector3d p1 = after_.p;
-  f.duration_s = t_end - segment_t_start_;
+  f.duration_s = t_end - t_start;
   f.path_points = n;
   f.truncated = truncated_;
   f.net_displacement_m = (p1 - p0).norm();
@@ -490,7 +545,7 @@ GestureEvent GestureRecognizer::classify(double t_end, double t_detected, int n)
   double z_min = p0.z(), z_max = p0.z(), twist_pos = 0, twist_neg = 0;
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (int i = 0; i < n; ++i) {
-    const PathPoint& pt = segment_[i];
+    const PathPoint& pt = pts[i];
     const Eigen::Vector3d d = pt.p - p0;
     z_min = std::min(z_min, pt.p.z());
     z_max = std::max(z_max, pt.p.z());
@@ -515,7 +570,7 @@ GestureEvent GestureRecognizer::classify(double t_end, double t_detected, int n)
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
     for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d u = segment_[i].p.head<2>() - centroid;
+      const Eigen::Vector2d u = pts[i].p.head<2>() - centroid;
       const Eigen::Vector3d row(u.x(), u.y(), 1.0);
       A += row * row.transpose();
       b += row * u.squaredNorm();
@@ -528,7 +583,7 @@ GestureEvent GestureRecognizer::classify(double t_end, double t_detected, int n)
       const Eigen::Vector2d center = centroid + center_local;
       double ss = 0, swept = 0, prev_angle = 0;
       for (int i = 0; i < n; ++i) {
-        const Eigen::Vector2d u = segment_[i].p.head<2>() - center;
+        const Eigen::Vector2d u = pts[i].p.head<2>() - center;
         ss += (u.norm() - r) * (u.norm() - r);
         const double angle = std::atan2(u.y(), u.x());
         if (i > 0) {

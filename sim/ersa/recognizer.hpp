@@ -58,6 +58,9 @@ struct RecognizerConfig {
   double end_rest_radius_m = 0.0015;            // smoothed path within this of the rest's mean ...
   double end_rest_angle_rad = 0.02;             // ... and last joint and tool axis within this
   double end_home_ratio = 0.5;                  // back home: offset from the start <= ratio * largest excursion
+  // A motion that ended away from its start (the slow turning point of a pin or twist looks
+  // like a rest) and a next motion starting within this pause are also classified together.
+  double merge_max_pause_s = 0.6;
 
   // Segment buffer.
   double buffer_period_s = 0.02;                // decimation of the stored path
@@ -118,6 +121,7 @@ struct RecognizerConfig {
     v("end_rest_radius_m", end_rest_radius_m, {.unit = "m", .min = 0, .min_open = true, .max = 0.1, .doc = "the smoothed TCP position stays within this of the rest's mean"});
     v("end_rest_angle_rad", end_rest_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 1, .doc = "the last joint and the tool axis stay within this of the rest's mean"});
     v("end_home_ratio", end_home_ratio, {.min = 0, .max = 1, .doc = "back at the start pose: offset from it <= ratio * the motion's largest excursion (position, last joint, tool axis; at least twice the rest radius/angle)"});
+    v("merge_max_pause_s", merge_max_pause_s, {.unit = "s", .min = 0, .max = 10, .doc = "a motion that ended away from its start and the next one, begun within this pause, are also classified as one (a slow pin's turning point is not its end); 0 = never"});
     v("buffer_period_s", buffer_period_s, {.unit = "s", .min = 1e-4, .max = 1, .doc = "decimation of the stored path"});
     v("preroll_s", preroll_s, {.unit = "s", .min = 0, .max = 5, .doc = "path kept from before the motion was detected"});
     v("max_segment_duration_s", max_segment_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 600, .doc = "longer motions are plain guiding"});
@@ -241,7 +245,12 @@ class GestureRecognizer {
   // Smoothed path and the rest back home (the path-based end of a motion); true: it ended.
   bool track_rest(const MotionSample& s);
   void enter_standstill(const MotionSample& s, const PoseMean& after);
-  GestureEvent classify(double t_end, double t_detected, int n_points) const;
+  // Classifies segment_[first, n) against the standstill `before` that ended at t_start.
+  GestureEvent classify(double t_end, double t_detected, int first, int n, const PoseMean& before, double t_start) const;
+  // The event for the motion that just ended (with its predecessor, if that makes a gesture).
+  GestureEvent end_motion(double t_end, double t_detected, int n);
+  bool is_home(const Eigen::Vector3d& p, double q, const Eigen::Vector3d& z, const PoseMean& ref, double exc_p, double exc_q,
+               double exc_tilt) const;
 
   RecognizerConfig config_;
   State state_ = State::Unknown;
@@ -279,6 +288,14 @@ class GestureRecognizer {
   double rest_q_ = 0;
   PoseMean rest_;                  // pose of the samples since it began
   double exc_p_ = 0, exc_q_ = 0, exc_tilt_ = 0;  // largest smoothed excursion from before_
+
+  // Merge of a motion that ended away from its start with the next one (segment_[0, merge_first_)).
+  bool merge_pending_ = false;     // the last motion ended away; its points are kept
+  bool merging_ = false;           // the current motion has such a predecessor
+  int merge_n_ = 0, merge_first_ = 0;
+  double merge_t_start_ = 0, merge_t_end_ = 0;
+  PoseMean merge_before_;
+  double mexc_p_ = 0, mexc_q_ = 0, mexc_tilt_ = 0;  // excursions from merge_before_
 };
 
 }  // namespace ersa

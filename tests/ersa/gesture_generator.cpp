@@ -138,9 +138,20 @@ struct GestureGenerator::Impl {
   // ----- gestures -----
   // Edge durations: 10 % inside the documented limits (RecognizerConfig defaults).
   static constexpr double kInside = 0.1;
-  void edge_strokes(Edge edge, double min_total, double max_total, double& t_out, double& dwell, double& t_back) {
-    if (edge == Edge::MinDuration) {
-      t_out = t_back = 0.5 * (1.0 + kInside) * min_total;
+  // Share of a stroke's nominal duration in which it moves visibly (> 0.5 % of its travel from
+  // either end): a minimum-jerk stroke creeps for its first and last 8 %, which no recognizer
+  // can see; the shortest edge is 10 % inside the limit in visible duration.
+  static double visible_share(Profile p) { return p == Profile::MinJerk ? 0.84 : 1.0; }
+  // Smallest amplitudes come with the faster half of the usual durations (a 11 mm pin in 1.2 s
+  // peaks below the standstill leave speed, 25 mm/s, and is not a motion at all).
+  static double faster_half(double t, double lo, double hi) { return lo + 0.5 * (std::clamp(t, lo, hi) - lo); }
+  void edge_strokes(Edge edge, Profile prof, double min_total, double max_total, double& t_out, double& dwell, double& t_back,
+                    double lo, double hi) {
+    if (edge == Edge::MinAmplitude) {
+      t_out = faster_half(t_out, lo, hi);
+      t_back = faster_half(t_back, lo, hi);
+    } else if (edge == Edge::MinDuration) {
+      t_out = t_back = 0.5 * (1.0 + kInside) * min_total / visible_share(prof);
       dwell = 0.0;
     } else if (edge == Edge::MaxDuration) {
       t_out = t_back = 0.5 * (1.0 - kInside) * max_total;
@@ -160,7 +171,7 @@ struct GestureGenerator::Impl {
     const Eigen::Vector3d end = cur.p + uniform(0.0, 0.15) * depth * unit_random();
     const Eigen::Vector3d side = uniform(0.0, 0.12) * depth * horizontal_random();
     double t_out = uniform(0.25, 0.6), dwell = uniform(0.0, 0.08), t_back = uniform(0.25, 0.6);
-    edge_strokes(edge, rc.pin_min_duration_s, rc.pin_max_duration_s, t_out, dwell, t_back);
+    edge_strokes(edge, prof, rc.pin_min_duration_s, rc.pin_max_duration_s, t_out, dwell, t_back, 0.25, 0.6);
     const double wobble = uniform(-2, 2) * kDeg;
     const Nominal n0 = cur;
     const double total = t_out + dwell + t_back;
@@ -186,7 +197,7 @@ struct GestureGenerator::Impl {
     const double angle = (cw ? 1.0 : -1.0) * magnitude;
     const double ret = angle * uniform(-0.15, 0.15);
     double t_out = uniform(0.3, 0.7), dwell = uniform(0.0, 0.08), t_back = uniform(0.3, 0.7);
-    edge_strokes(edge, rc.twist_min_duration_s, rc.twist_max_duration_s, t_out, dwell, t_back);
+    edge_strokes(edge, prof, rc.twist_min_duration_s, rc.twist_max_duration_s, t_out, dwell, t_back, 0.3, 0.7);
     const Eigen::Vector3d shake = uniform(0.0, 0.003) * unit_random();
     const Eigen::Vector3d tilt_axis = horizontal_random();
     const double tilt = uniform(0.0, 3.0) * kDeg;
@@ -216,7 +227,8 @@ struct GestureGenerator::Impl {
     // Edge radii are of the fitted circle (about the mean of the ellipse's semi-axes).
     if (edge == Edge::MinAmplitude) r = (1.0 + kInside) * rc.circle_min_radius_m * 2.0 / (1.0 + aspect);
     if (edge == Edge::MaxAmplitude) r = (1.0 - kInside) * rc.circle_max_radius_m * 2.0 / (1.0 + aspect);
-    if (edge == Edge::MinDuration) duration = (1.0 + kInside) * rc.circle_min_duration_s;
+    if (edge == Edge::MinAmplitude) duration = faster_half(duration, 1.2, 3.0);
+    if (edge == Edge::MinDuration) duration = (1.0 + kInside) * rc.circle_min_duration_s / visible_share(prof);
     if (edge == Edge::MaxDuration) {
       duration = (1.0 - kInside) * rc.circle_max_duration_s;
       r = 0.06 + (r - 0.03) * 0.5;

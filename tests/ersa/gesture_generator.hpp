@@ -52,11 +52,14 @@ enum class Profile { MinJerk, SineAbrupt, Trapezoid };
 inline constexpr Profile kProfiles[] = {Profile::MinJerk, Profile::SineAbrupt, Profile::Trapezoid};
 const char* to_string(Profile p);
 
-// A gesture at an edge of the documented limits (docs/gestures.md), 10 % inside: the smallest
-// or largest amplitude (pin depth/height, twist angle, circle radius) with the usual durations,
-// or the shortest or longest duration with the usual amplitudes (the longest with amplitudes
-// from the upper half of the usual range, so that the motion is faster than the standstill
-// thresholds: a 12 mm pin in 3 s is slower than the hand's drift and cannot be seen).
+// A gesture at an edge of the documented limits (RecognizerConfig defaults), 10 % inside: the
+// smallest amplitude (pin depth/height, twist angle, fitted circle radius) with the faster half
+// of the usual durations, the largest amplitude with the usual durations, the shortest duration
+// (10 % inside in visible duration: a minimum-jerk stroke creeps unseen for its first and last
+// 8 %, so its nominal duration is 1/0.84 longer) with the usual amplitudes, or the longest
+// duration with amplitudes from the upper half of the usual range. The pairings keep the motion
+// faster than the standstill leave speed (25 mm/s): a 12 mm pin in 3 s is slower than the
+// hand's drift and cannot be seen by any threshold.
 enum class Edge { None, MinAmplitude, MaxAmplitude, MinDuration, MaxDuration };
 inline constexpr Edge kEdges[] = {Edge::MinAmplitude, Edge::MaxAmplitude, Edge::MinDuration, Edge::MaxDuration};
 const char* to_string(Edge e);
