@@ -429,7 +429,9 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
       segment_size_ = 0;
       truncated_ = false;
       // After a motion that ended away from its start and a short pause, keep its path in front.
-      merging_ = merge_pending_ && s.t - merge_t_end_ <= config_.merge_max_pause_s;
+      // The pause: from the end of that motion to the last quiet sample before this one (the
+      // time it took to get loud is motion, slow at a turning point).
+      merging_ = merge_pending_ && last_quiet_t_ - merge_t_end_ <= config_.merge_max_pause_s;
       merge_pending_ = false;
       merge_first_ = merging_ ? merge_n_ : 0;
       segment_size_ = merge_first_;
