@@ -2,7 +2,7 @@
 // level, accuracy per velocity profile and per rest before the next motion (with a confusion
 // matrix), at the edges of the documented limits, the latency from a gesture's end to its
 // recognition, false gestures in ordinary guiding, and microseconds per sample.
-//   gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--verbose]
+//   gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--recognizer JSON] [--verbose]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -94,6 +94,7 @@ std::string latency_text(std::vector<double> v) {
 }
 
 bool g_verbose = false;
+ersa::RecognizerConfig g_config;  // --recognizer '{"key": value, ...}' overrides the defaults
 
 // classes: the first `classes` entries of kClasses (5: gestures only, 6: with one guiding action).
 Result run_trials(int per_class, double tremor_scale, double rate, std::uint64_t seed, const GestureOptions* options = nullptr,
@@ -106,7 +107,7 @@ Result run_trials(int per_class, double tremor_scale, double rate, std::uint64_t
   for (int i = 0; i < per_class; ++i) {
     for (int c = 0; c < classes; ++c) {
       const auto traj = options ? gen.gesture(kClasses[c], *options) : gen.gesture(kClasses[c]);
-      GestureRecognizer rec;
+      GestureRecognizer rec(g_config);
       std::vector<ersa::GestureEvent> events;
       const auto t0 = std::chrono::steady_clock::now();
       for (const auto& s : traj.samples) {
@@ -160,8 +161,17 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--guiding-minutes")) guiding_minutes = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--rate")) rate = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(argv[i + 1], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--recognizer")) {
+      // e.g. the recognizer before issue 16: '{"end_rest_duration_s": 10, "merge_max_pause_s": 0}'
+      auto c = ersa::recognizer_config_from_json(nlohmann::json::parse(argv[i + 1]));
+      if (!c) {
+        std::fprintf(stderr, "%s\n", c.error().message.c_str());
+        return 2;
+      }
+      g_config = *c;
+    }
     else {
-      std::fprintf(stderr, "usage: gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S]\n");
+      std::fprintf(stderr, "usage: gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--recognizer JSON] [--verbose]\n");
       return 2;
     }
   }
@@ -246,7 +256,7 @@ int main(int argc, char** argv) {
   gc.rate_hz = rate;
   GestureGenerator gen(seed + 7, gc);
   const auto traj = gen.guiding(guiding_minutes * 60.0);
-  GestureRecognizer rec;
+  GestureRecognizer rec(g_config);
   int false_gestures = 0, rejected = 0, segments = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& s : traj.samples) {

@@ -13,6 +13,7 @@ namespace ersa {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kMaxSmoothingRateHz = 1000.0;  // path smoothing keeps every sample up to this rate
 
 // Parameter table: one place for names, JSON keys and member pointers.
 
@@ -118,7 +119,7 @@ Expected<RecognizerConfig> validated(const RecognizerConfig& c) {
   if (c.standstill_min_duration_s <= 0) return bad("standstill_min_duration_s must be positive");
   if (c.standstill_pose_window_s <= 0) return bad("standstill_pose_window_s must be positive");
   if (c.buffer_period_s <= 0) return bad("buffer_period_s must be positive");
-  if (c.end_rest_smoothing_s / c.buffer_period_s > 1000) return bad("end_rest_smoothing_s / buffer_period_s exceeds 1000 points");
+
   if (c.preroll_s < 0) return bad("preroll_s must be >= 0");
   if (c.max_segment_duration_s <= 0) return bad("max_segment_duration_s must be positive");
   if (c.max_segment_duration_s / c.buffer_period_s > 1e6) return bad("max_segment_duration_s / buffer_period_s exceeds 1e6 points");
@@ -225,7 +226,8 @@ GestureRecognizer::GestureRecognizer(const RecognizerConfig& config) {
   // Twice the longest segment: a merged pair of motions (merge_max_pause_s) fits.
   segment_.resize(2 * (static_cast<size_t>(std::ceil(config_.max_segment_duration_s / config_.buffer_period_s)) +
                        preroll_.size() + 4));
-  smooth_.resize(static_cast<size_t>(std::max(1.0, std::round(config_.end_rest_smoothing_s / config_.buffer_period_s))));
+  // Every sample of the smoothing window up to kMaxSmoothingRateHz (faster streams are thinned).
+  smooth_.resize(static_cast<size_t>(std::ceil(config_.end_rest_smoothing_s * kMaxSmoothingRateHz)) + 2);
   reset();
 }
 
@@ -283,15 +285,28 @@ GestureEvent GestureRecognizer::end_motion(double t_end, double t_detected, int 
 
 bool GestureRecognizer::track_rest(const MotionSample& s) {
   const RecognizerConfig& c = config_;
-  if (rest_n_ > 0) rest_.add(s, s.t - prev_.t, 1e300);  // plain mean of the rest's samples
-  if (s.t - last_smooth_t_ < c.buffer_period_s * (1.0 - 1e-9)) return false;
-  last_smooth_t_ = s.t;
-  // Moving average over the last end_rest_smoothing_s of decimated samples (tremor is 8-12 Hz:
-  // a 0.1 s window cancels 10 Hz and leaves about a quarter at 8 and 12 Hz).
+  const double dt = s.t - prev_.t;
+  if (rest_n_ > 0) rest_.add(s, dt, 1e300);  // plain mean of the rest's samples
+  // Moving average over the last end_rest_smoothing_s of samples (tremor is 8-12 Hz: a 0.1 s
+  // window cancels 10 Hz and leaves about a quarter at 8 and 12 Hz). Every sample counts, so
+  // the result does not depend on where a decimation grid happens to fall (a replay of a log
+  // that starts elsewhere finds the same rests). Faster than the ring's rate: samples skipped.
   const int cap = static_cast<int>(smooth_.size());
-  smooth_[(smooth_head_ + smooth_size_) % cap] = PathPoint{s.t, s.X_world_tcp.translation(), s.X_world_tcp.linear().col(2), s.q_last};
-  if (smooth_size_ < cap) ++smooth_size_;
-  else smooth_head_ = (smooth_head_ + 1) % cap;
+  const double min_spacing = c.end_rest_smoothing_s / (cap - 2);
+  if (smooth_size_ == 0 || s.t - last_smooth_t_ >= min_spacing * (1.0 - 1e-9)) {
+    last_smooth_t_ = s.t;
+    if (smooth_size_ == cap) {
+      smooth_head_ = (smooth_head_ + 1) % cap;
+      --smooth_size_;
+    }
+    smooth_[(smooth_head_ + smooth_size_) % cap] = PathPoint{s.t, s.X_world_tcp.translation(), s.X_world_tcp.linear().col(2), s.q_last};
+    ++smooth_size_;
+  }
+  // Keep the samples of the window (the boundary half a sample inside: robust to rounded times).
+  while (smooth_size_ > 1 && smooth_[smooth_head_].t <= s.t - c.end_rest_smoothing_s + 0.5 * dt) {
+    smooth_head_ = (smooth_head_ + 1) % cap;
+    --smooth_size_;
+  }
   if (state_ != State::Motion) return false;
   Eigen::Vector3d p = Eigen::Vector3d::Zero(), z = Eigen::Vector3d::Zero();
   double q = 0;

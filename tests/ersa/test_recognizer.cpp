@@ -129,6 +129,113 @@ TEST(Recognizer, GesturesInASessionAreFoundWithTheirTimes) {
   EXPECT_LE(recognized, found + 1);
 }
 
+// Issue 16: the end of a gesture does not depend on how the hand decelerates. Every velocity
+// profile, a rest of only 0.3 s, then at once the next motion (a reach with the same profile).
+TEST(Recognizer, AShortRestEndsAGestureWhateverTheVelocityProfile) {
+  GestureGenerator gen(1601);
+  const GestureKind classes[] = {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw, GestureKind::TwistCcw,
+                                 GestureKind::Circle};
+  for (testing::Profile prof : testing::kProfiles) {
+    testing::GestureOptions o;
+    o.profile = prof;
+    o.rest_after_s = 0.3;
+    for (GestureKind k : classes) {
+      int correct = 0;
+      for (int i = 0; i < 20; ++i) correct += testing::predicted_kind(run(gen.gesture(k, o).samples)) == k;
+      EXPECT_EQ(correct, 20) << testing::to_string(prof) << " " << to_string(k);
+    }
+  }
+}
+
+TEST(Recognizer, GesturesAtTheEdgesOfTheLimitsAreRecognizedWithAShortRest) {
+  GestureGenerator gen(1602);
+  const GestureKind classes[] = {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw, GestureKind::TwistCcw,
+                                 GestureKind::Circle};
+  for (testing::Edge edge : testing::kEdges) {
+    for (testing::Profile prof : testing::kProfiles) {
+      testing::GestureOptions o;
+      o.profile = prof;
+      o.edge = edge;
+      o.rest_after_s = 0.3;
+      for (GestureKind k : classes) {
+        int correct = 0;
+        for (int i = 0; i < 4; ++i) correct += testing::predicted_kind(run(gen.gesture(k, o).samples)) == k;
+        EXPECT_EQ(correct, 4) << testing::to_string(edge) << " " << testing::to_string(prof) << " " << to_string(k);
+      }
+    }
+  }
+}
+
+// A noiseless quick pin: one half-wave of a sine (full speed at both ends, 0.24 m/s), a rest of
+// 0.3 s, then a reach sideways that starts at full speed. Oracle: the scripted times.
+TEST(Recognizer, AnAbruptStopIsTheEndOfTheGestureAndTheFilterStartsAfresh) {
+  const double t_pin = 0.4, rest = 0.3, t_reach = 0.5, depth = 0.03;
+  const double total = t_pin + rest + t_reach;
+  auto f = [&](double s) {
+    const double t = s * total;
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    if (t < t_pin) d.z() = -depth * std::sin(kPi * t / t_pin);
+    else if (t > t_pin + rest) d.x() = 0.1 * std::min(1.0, (t - t_pin - rest) / t_reach);
+    return std::pair{d, 0.0};
+  };
+  const auto events = run(scripted(total, f));
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].verdict, SegmentVerdict::Gesture);
+  EXPECT_EQ(events[0].kind, GestureKind::PinDown);
+  EXPECT_NEAR(events[0].features.depth_m, depth, 0.5e-3);
+  const double t_stop = 1.0 + t_pin;  // scripted() holds still for 1 s first
+  EXPECT_GE(events[0].t_end, t_stop - 0.02);
+  EXPECT_LE(events[0].t_end, t_stop + RecognizerConfig{}.end_rest_smoothing_s + 0.02);
+  EXPECT_LT(events[0].t_detected, t_stop + rest);  // before the next motion began
+  EXPECT_EQ(events[1].verdict, SegmentVerdict::Guiding);  // the reach, on its own
+  EXPECT_GT(events[1].t_start, t_stop);
+
+  // The same stop followed by a long rest: one event, and the re-seeded filter does not make
+  // the decaying speed of the stop a new motion.
+  auto g = [&](double s) { return std::pair{Eigen::Vector3d(0, 0, -depth * std::sin(kPi * std::min(1.0, s * 2.0))), 0.0}; };
+  GestureRecognizer rec;
+  int n = 0;
+  double t_standstill = -1;
+  for (const MotionSample& m : scripted(2 * t_pin, g)) {
+    n += static_cast<int>(rec.push(m).size());
+    if (t_standstill < 0 && n == 1) t_standstill = m.t;
+    if (n == 1) EXPECT_TRUE(rec.in_standstill()) << m.t;
+  }
+  EXPECT_EQ(n, 1);
+  EXPECT_LT(t_standstill - t_stop, 0.35);  // the old filter-based end took ~0.6 s here
+  EXPECT_TRUE(rec.finish().empty());
+}
+
+// A slow pin (2.7 s, a half-wave of a sine) lingers at its turning point: the velocity filter
+// finds a standstill there, but the two halves are classified together.
+TEST(Recognizer, ASlowPinIsNotSplitAtItsTurningPoint) {
+  auto slow = scripted(2.7, [](double s) { return std::pair{Eigen::Vector3d(0, 0, -0.04 * std::sin(kPi * s)), 0.0}; });
+  const auto events = run(slow);
+  EXPECT_EQ(testing::predicted_kind(events), GestureKind::PinDown);
+  ASSERT_FALSE(events.empty());
+  EXPECT_NEAR(events.back().t_start, 1.0, 0.3);  // the merged pin starts where the first half did
+  EXPECT_NEAR(events.back().features.depth_m, 0.04, 0.5e-3);
+  // Without the merge the halves are two one-way moves.
+  RecognizerConfig no_merge;
+  no_merge.merge_max_pause_s = 0;
+  const auto split = run(slow, no_merge);
+  EXPECT_EQ(testing::predicted_kind(split), GestureKind::Guiding);
+  EXPECT_GE(split.size(), 2u);
+}
+
+TEST(Recognizer, ALongPauseAtTheBottomStillSplitsAPin) {
+  // Down 30 mm in 0.4 s, 1.2 s at the bottom, back up in 0.4 s: two one-way moves.
+  const double total = 2.0;
+  auto f = [&](double s) {
+    const double t = s * total;
+    const double depth = t < 0.4 ? 0.03 * bump(0.5 * t / 0.4) : (t < 1.6 ? 0.03 : 0.03 * bump(0.5 + 0.5 * (t - 1.6) / 0.4));
+    return std::pair{Eigen::Vector3d(0, 0, -depth), 0.0};
+  };
+  const auto events = run(scripted(total, f));
+  EXPECT_EQ(testing::predicted_kind(events), GestureKind::Guiding);
+  EXPECT_EQ(events.size(), 2u);
+}
+
 TEST(Recognizer, WorksAtOneKilohertz) {
   GeneratorConfig gc;
   gc.rate_hz = 1000;
