@@ -117,7 +117,7 @@ struct RecognizerConfig {
     v("standstill_leave_rate_radps", standstill_leave_rate_radps, {.unit = "rad/s", .min = 0, .min_open = true, .max = 10, .doc = "above this rotation rate the arm moves (>= enter rate)"});
     v("standstill_pose_window_s", standstill_pose_window_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "averaging window of the standstill pose"});
     v("end_rest_duration_s", end_rest_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "a rest this long back at the motion's start pose ends the motion (gesture end), whatever the velocity filter says"});
-    v("end_rest_smoothing_s", end_rest_smoothing_s, {.unit = "s", .min = 0, .max = 1, .doc = "moving-average window of the path used to find that rest (averages out tremor)"});
+    v("end_rest_smoothing_s", end_rest_smoothing_s, {.unit = "s", .min = 0, .min_open = true, .max = 1, .doc = "moving-average window of the path used to find that rest (averages out tremor)"});
     v("end_rest_radius_m", end_rest_radius_m, {.unit = "m", .min = 0, .min_open = true, .max = 0.1, .doc = "the smoothed TCP position stays within this of the rest's mean"});
     v("end_rest_angle_rad", end_rest_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 1, .doc = "the last joint and the tool axis stay within this of the rest's mean"});
     v("end_home_ratio", end_home_ratio, {.min = 0, .max = 1, .doc = "back at the start pose: offset from it <= ratio * the motion's largest excursion (position, last joint, tool axis; at least twice the rest radius/angle)"});
