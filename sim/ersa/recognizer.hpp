@@ -4,9 +4,13 @@
 // last joint's angle; the recognizer never sees a robot model. Per sample it low-pass filters
 // the TCP's translational and rotational velocity, segments the stream into standstills and
 // motions with hysteresis, and classifies each motion between two standstills as pin_down,
-// pin_up, twist_cw, twist_ccw, circle or plain guiding. Work per sample is O(1) except the
-// classification at the end of a segment, which is bounded by the segment buffer's fixed
-// capacity (max_segment_duration_s / buffer_period_s points).
+// pin_up, twist_cw, twist_ccw, circle or plain guiding. A motion also ends at a short rest back
+// at the pose it started from, found on the smoothed path (independent of how abruptly the hand
+// stopped); a motion that ended away from its start may be classified together with the next
+// (a slow pin's turning point). Work per sample is bounded by the smoothing window (at most
+// end_rest_smoothing_s * 1 kHz samples) except the classification at the end of a segment,
+// which is bounded by the segment buffer's fixed capacity (2 * max_segment_duration_s /
+// buffer_period_s points, for a merged pair).
 #pragma once
 
 #include <Eigen/Geometry>
