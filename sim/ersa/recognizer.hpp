@@ -4,9 +4,13 @@
 // last joint's angle; the recognizer never sees a robot model. Per sample it low-pass filters
 // the TCP's translational and rotational velocity, segments the stream into standstills and
 // motions with hysteresis, and classifies each motion between two standstills as pin_down,
-// pin_up, twist_cw, twist_ccw, circle or plain guiding. Work per sample is O(1) except the
-// classification at the end of a segment, which is bounded by the segment buffer's fixed
-// capacity (max_segment_duration_s / buffer_period_s points).
+// pin_up, twist_cw, twist_ccw, circle or plain guiding. A motion also ends at a short rest back
+// at the pose it started from, found on the smoothed path (independent of how abruptly the hand
+// stopped); a motion that ended away from its start may be classified together with the next
+// (a slow pin's turning point). Work per sample is bounded by the smoothing window (at most
+// end_rest_smoothing_s * 1 kHz samples) except the classification at the end of a segment,
+// which is bounded by the segment buffer's fixed capacity (2 * max_segment_duration_s /
+// buffer_period_s points, for a merged pair).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -49,6 +53,18 @@ struct RecognizerConfig {
   double standstill_leave_speed_mps = 0.025;    // above this (or the rate above): motion
   double standstill_leave_rate_radps = 0.25;
   double standstill_pose_window_s = 0.5;        // averaging window of the standstill pose
+
+  // End of a gesture from the path itself (docs/gestures.md, "End of a gesture"): a rest back
+  // at the pose the motion started from ends the motion after end_rest_duration_s, however
+  // abruptly the hand stopped; the velocity filter's settling is not waited for.
+  double end_rest_duration_s = 0.2;             // rest measured on the smoothed path
+  double end_rest_smoothing_s = 0.1;            // moving average of the path (tremor)
+  double end_rest_radius_m = 0.0015;            // smoothed path within this of the rest's mean ...
+  double end_rest_angle_rad = 0.02;             // ... and last joint and tool axis within this
+  double end_home_ratio = 0.5;                  // back home: offset from the start <= ratio * largest excursion
+  // A motion that ended away from its start (the slow turning point of a pin or twist looks
+  // like a rest) and a next motion starting within this pause are also classified together.
+  double merge_max_pause_s = 0.6;
 
   // Segment buffer.
   double buffer_period_s = 0.02;                // decimation of the stored path
@@ -104,6 +120,12 @@ struct RecognizerConfig {
     v("standstill_leave_speed_mps", standstill_leave_speed_mps, {.unit = "m/s", .min = 0, .min_open = true, .max = 1, .doc = "above this TCP speed the arm moves (hysteresis: >= enter speed)"});
     v("standstill_leave_rate_radps", standstill_leave_rate_radps, {.unit = "rad/s", .min = 0, .min_open = true, .max = 10, .doc = "above this rotation rate the arm moves (>= enter rate)"});
     v("standstill_pose_window_s", standstill_pose_window_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "averaging window of the standstill pose"});
+    v("end_rest_duration_s", end_rest_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 10, .doc = "a rest this long back at the motion's start pose ends the motion (gesture end), whatever the velocity filter says"});
+    v("end_rest_smoothing_s", end_rest_smoothing_s, {.unit = "s", .min = 0, .min_open = true, .max = 1, .doc = "moving-average window of the path used to find that rest (averages out tremor)"});
+    v("end_rest_radius_m", end_rest_radius_m, {.unit = "m", .min = 0, .min_open = true, .max = 0.1, .doc = "the smoothed TCP position stays within this of the rest's mean"});
+    v("end_rest_angle_rad", end_rest_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 1, .doc = "the last joint and the tool axis stay within this of the rest's mean"});
+    v("end_home_ratio", end_home_ratio, {.min = 0, .max = 1, .doc = "back at the start pose: offset from it <= ratio * the motion's largest excursion (position, last joint, tool axis; at least twice the rest radius/angle)"});
+    v("merge_max_pause_s", merge_max_pause_s, {.unit = "s", .min = 0, .max = 10, .doc = "a motion that ended away from its start and the next one, begun within this pause, are also classified as one (a slow pin's turning point is not its end); 0 = never"});
     v("buffer_period_s", buffer_period_s, {.unit = "s", .min = 1e-4, .max = 1, .doc = "decimation of the stored path"});
     v("preroll_s", preroll_s, {.unit = "s", .min = 0, .max = 5, .doc = "path kept from before the motion was detected"});
     v("max_segment_duration_s", max_segment_duration_s, {.unit = "s", .min = 0, .min_open = true, .max = 600, .doc = "longer motions are plain guiding"});
@@ -224,7 +246,15 @@ class GestureRecognizer {
   enum class State { Unknown, Standstill, Motion };
 
   void store_point(const MotionSample& s, bool force);
-  GestureEvent classify(double t_end, double t_detected, int n_points) const;
+  // Smoothed path and the rest back home (the path-based end of a motion); true: it ended.
+  bool track_rest(const MotionSample& s);
+  void enter_standstill(const MotionSample& s, const PoseMean& after);
+  // Classifies segment_[first, n) against the standstill `before` that ended at t_start.
+  GestureEvent classify(double t_end, double t_detected, int first, int n, const PoseMean& before, double t_start) const;
+  // The event for the motion that just ended (with its predecessor, if that makes a gesture).
+  GestureEvent end_motion(double t_end, double t_detected, int n);
+  bool is_home(const Eigen::Vector3d& p, double q, const Eigen::Vector3d& z, const PoseMean& ref, double exc_p, double exc_q,
+               double exc_tilt) const;
 
   RecognizerConfig config_;
   State state_ = State::Unknown;
@@ -250,6 +280,26 @@ class GestureRecognizer {
   double last_store_t_ = -1e300;
   double segment_t_start_ = 0;
   bool truncated_ = false;
+
+  // Path smoothing ring (decimated to buffer_period_s) and the current rest candidate.
+  std::vector<PathPoint> smooth_;
+  int smooth_head_ = 0, smooth_size_ = 0;
+  double last_smooth_t_ = -1e300;
+  int rest_n_ = 0;                 // smoothed points in the rest candidate
+  double rest_t0_ = 0;             // time of its first smoothed point
+  int rest_points_ = 0;            // segment points stored when it began
+  Eigen::Vector3d rest_p_ = Eigen::Vector3d::Zero(), rest_z_ = Eigen::Vector3d::UnitZ();
+  double rest_q_ = 0;
+  PoseMean rest_;                  // pose of the samples since it began
+  double exc_p_ = 0, exc_q_ = 0, exc_tilt_ = 0;  // largest smoothed excursion from before_
+
+  // Merge of a motion that ended away from its start with the next one (segment_[0, merge_first_)).
+  bool merge_pending_ = false;     // the last motion ended away; its points are kept
+  bool merging_ = false;           // the current motion has such a predecessor
+  int merge_n_ = 0, merge_first_ = 0;
+  double merge_t_start_ = 0, merge_t_end_ = 0;
+  PoseMean merge_before_;
+  double mexc_p_ = 0, mexc_q_ = 0, mexc_tilt_ = 0;  // excursions from merge_before_
 };
 
 }  // namespace ersa
