@@ -20,9 +20,10 @@ struct D435DepthModel {
 double d435_depth_rms(double z_m, double f_px, const D435DepthModel& model = {});
 
 // Applies range limits to the ideal depth (CV_32FC1, metres, 0 = nothing) and adds zero-mean
-// Gaussian noise with the RMS above, independently per pixel, drawn from std::mt19937_64(seed)
-// in row-major pixel order through our own Box-Muller transform (bit-identical across standard
-// libraries). Invalid pixels stay 0; a noisy value that leaves the range is set invalid too.
+// Gaussian noise with the RMS above, independently per pixel: one ziggurat normal per valid pixel
+// in row-major order from xoshiro256++(seed) (render/normal_ziggurat.hpp; our own code, so the
+// bits do not depend on the standard library). Invalid pixels stay 0 and draw nothing; a noisy
+// value that leaves the range is set invalid too.
 cv::Mat apply_d435_depth_model(const cv::Mat& ideal_depth_m, double f_px, std::uint64_t seed,
                                const D435DepthModel& model = {});
 // The same into `out` (reused when its size fits; `out` may be `ideal_depth_m` itself: in place).
