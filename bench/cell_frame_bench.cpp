@@ -82,6 +82,29 @@ int main(int argc, char** argv) {
   time_it("wrist 640x480 colour + depth + D435 noise", n, [&] { cell::render_camera(*renderer, scene, wrist, true, seed++, frame); });
   time_it("wrist 640x480 colour only", n, [&] { cell::render_camera(*renderer, scene, wrist, false, seed, frame); });
   time_it("study keyframe 1024x768 colour", n, [&] { cell::render_camera(*renderer, scene, study, false, seed, key); });
+  // The wrist frame's parts: the colour pass, the depth pass (draw, read-back, linearisation),
+  // the D435 noise on the depth image, and the detector on the frame.
+  {
+    cell::render_camera(*renderer, scene, wrist, true, seed, frame);
+    const Eigen::Isometry3d X = frame.X_world_camera;
+    cv::Mat c, d, noisy;
+    time_it("  part: wrist colour pass 640x480", n, [&] { renderer->render_colour(scene.scene(), wrist.K, X, c); });
+    time_it("  part: wrist depth pass 640x480", n, [&] { renderer->render_depth(scene.scene(), wrist.K_depth, X, d); });
+    time_it("  part: D435 noise 640x480", n, [&] { render::apply_d435_depth_model(d, wrist.K_depth.fx, seed++, wrist.depth_model, noisy); });
+    perception::RgbdFrame f;
+    f.colour = frame.colour;
+    f.K_colour = frame.K;
+    f.X_world_colour = frame.X_world_camera;
+    f.depth = frame.depth;
+    f.K_depth = frame.K_depth;
+    f.X_world_depth = frame.X_world_camera;
+    const auto db = cell::object_database(w.scenario());
+    perception::DetectorConfig dc;
+    dc.depth_min_range = wrist.depth_model.min_range_m;
+    std::size_t nd = 0;
+    time_it("  part: detection on the wrist frame", n, [&] { nd = perception::detect_objects(f, db, dc).detections.size(); });
+    std::printf("  detections: %zu\n", nd);
+  }
   cell::CellPerception perception(w, {}, renderer);
   std::size_t found = 0;
   time_it("perceive(): wrist frame + detection", n, [&] { found = perception.perceive().detections.size(); });
