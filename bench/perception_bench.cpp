@@ -43,5 +43,5 @@ void BM_DetectTwoObjects(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_DetectTwoObjects)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectTwoObjects)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK_MAIN();

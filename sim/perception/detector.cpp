@@ -25,7 +25,7 @@ double hue_deg(const Eigen::Vector3d& rgb) {
 }
 
 // hsv: 8-bit HSV_FULL (hue 0..255 for 0..360 deg).
-cv::Mat class_mask(const cv::Mat& hsv, const ObjectClassInfo& c, const DetectorConfig& cfg) {
+void class_mask(const cv::Mat& hsv, const ObjectClassInfo& c, const DetectorConfig& cfg, cv::Mat& mask) {
   // A lookup table over the 256 hue codes keeps the per-pixel work to three compares.
   const double h0 = hue_deg(c.rgb);
   std::array<bool, 256> hue_ok{};
@@ -36,14 +36,13 @@ cv::Mat class_mask(const cv::Mat& hsv, const ObjectClassInfo& c, const DetectorC
   }
   const int s_min = static_cast<int>(std::ceil(cfg.min_saturation * 255.0));
   const int v_min = static_cast<int>(std::ceil(cfg.min_value * 255.0));
-  cv::Mat mask(hsv.size(), CV_8UC1);
+  mask.create(hsv.size(), CV_8UC1);
   for (int r = 0; r < hsv.rows; ++r) {
     const auto* p = hsv.ptr<cv::Vec3b>(r);
     auto* m = mask.ptr<std::uint8_t>(r);
     for (int x = 0; x < hsv.cols; ++x)
       m[x] = (hue_ok[p[x][0]] && p[x][1] >= s_min && p[x][2] >= v_min) ? 255 : 0;
   }
-  return mask;
 }
 
 // Points of the class's model in its own frame (origin at the centre) whose hull is the outline.
@@ -64,10 +63,11 @@ std::vector<Eigen::Vector3d> model_points(const ObjectClassInfo& c) {
   return pts;
 }
 
-double polygon_iou(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b) {
-  std::vector<cv::Point2f> inter;
+// IoU of convex polygons a and b (area_b: b's area; inter: scratch for the intersection).
+double polygon_iou(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, double area_b,
+                   std::vector<cv::Point2f>& inter) {
   const double ai = cv::intersectConvexConvex(a, b, inter, true);
-  const double aa = cv::contourArea(a), ab = cv::contourArea(b);
+  const double aa = cv::contourArea(a), ab = area_b;
   const double u = aa + ab - std::max(0.0, ai);
   return u > 0 ? std::max(0.0, ai) / u : 0.0;
 }
@@ -144,65 +144,124 @@ ersa::PerceptionResult detect_objects(const RgbdFrame& frame, const ObjectDataba
   result.X_world_camera = frame.X_world_colour;
   if (frame.colour.empty() || frame.colour.type() != CV_8UC3) return result;
   const auto& Kc = frame.K_colour;
-  cv::Mat hsv;
+  // Frame-sized scratch images kept per thread: a detection per frame allocates none of them
+  // (fresh 0.3-1 MB images cost page faults each call).
+  struct Scratch {
+    cv::Mat hsv, mask, labels, stats, centroids;
+  };
+  thread_local Scratch scratch;
+  cv::Mat& hsv = scratch.hsv;
   cv::cvtColor(frame.colour, hsv, cv::COLOR_BGR2HSV_FULL);
 
   const Eigen::Isometry3d X_colour_world = frame.X_world_colour.inverse(Eigen::Isometry);
   const bool have_depth = !frame.depth.empty() && frame.depth.type() == CV_32FC1;
   const Eigen::Isometry3d X_colour_depth = X_colour_world * frame.X_world_depth;
-  // Depth registered into the colour image, computed once when the first blob needs it: for
-  // each valid depth pixel, the colour pixel that sees its point and the point in the world.
-  struct DepthSample {
-    int colour_index;
-    bool at_border;
-    Eigen::Vector3f p_world;
-  };
-  std::vector<DepthSample> registered;
-  bool registered_done = false;
-  auto register_depth = [&]() {
-    registered_done = true;
-    if (!have_depth) return;
-    const auto& Kd = frame.K_depth;
-    const int md = cfg.border_margin_px;
-    registered.reserve(static_cast<std::size_t>(frame.depth.total()));
+  // Depth registered into the colour image, per blob: only the depth pixels whose point can land
+  // in the blob's bounding box are back-projected (depth_roi()), in row-major order as before.
+  const Eigen::Isometry3d X_depth_colour = X_colour_depth.inverse(Eigen::Isometry);
+  double z_lo = 0.0, z_hi = 0.0;  // valid depth range of the frame, computed when first needed
+  bool z_range_done = false;
+  auto depth_range = [&]() {
+    z_range_done = true;
+    float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
     for (int v = 0; v < frame.depth.rows; ++v) {
       const float* row = frame.depth.ptr<float>(v);
       for (int u = 0; u < frame.depth.cols; ++u) {
+        const float z = row[u];
+        if (z > 0.0f) {
+          lo = std::min(lo, z);
+          hi = std::max(hi, z);
+        }
+      }
+    }
+    z_lo = hi > 0.0f ? static_cast<double>(lo) : 0.0;
+    z_hi = static_cast<double>(hi);
+  };
+  // The depth pixels that can register into colour box `box`: the box's corner rays (widened by
+  // a pixel for the rounding) cut by the planes z_depth = z_lo and z_hi bound a convex solid whose
+  // image in the depth camera is the hull of its eight projected corners. Whole image when a
+  // corner ray does not cross both planes in front of the cameras.
+  auto depth_roi = [&](const cv::Rect& box) {
+    const cv::Rect all(0, 0, frame.depth.cols, frame.depth.rows);
+    const auto& Kd = frame.K_depth;
+    double u0 = std::numeric_limits<double>::infinity(), v0 = u0, u1 = -u0, v1 = -u0;
+    for (int k = 0; k < 4; ++k) {
+      const double uc = (k & 1) ? box.x + box.width + 1.0 : box.x - 2.0;
+      const double vc = (k & 2) ? box.y + box.height + 1.0 : box.y - 2.0;
+      const Eigen::Vector3d ray_d = X_depth_colour.linear() * render::back_project(Kc, uc, vc, 1.0);
+      const Eigen::Vector3d& o = X_depth_colour.translation();
+      if (ray_d.z() < 1e-6) return all;
+      for (const double z : {z_lo, z_hi}) {
+        const double t = (z - o.z()) / ray_d.z();
+        if (t <= 0.0) return all;
+        const Eigen::Vector3d p = o + t * ray_d;
+        if (p.z() < 1e-6) return all;
+        const double u = Kd.fx * p.x() / p.z() + Kd.cx, v = Kd.fy * p.y() / p.z() + Kd.cy;
+        u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+      }
+    }
+    const double lim = 1e6;  // keeps the casts below defined
+    const int iu0 = static_cast<int>(std::floor(std::clamp(u0, -lim, lim))) - 2;
+    const int iv0 = static_cast<int>(std::floor(std::clamp(v0, -lim, lim))) - 2;
+    const int iu1 = static_cast<int>(std::ceil(std::clamp(u1, -lim, lim))) + 2;
+    const int iv1 = static_cast<int>(std::ceil(std::clamp(v1, -lim, lim))) + 2;
+    return cv::Rect(cv::Point(iu0, iv0), cv::Point(iu1 + 1, iv1 + 1)) & all;
+  };
+  // Appends blob b's registered depth points (labels: the class's label image over `label_roi`).
+  auto register_blob = [&](Blob& b, const cv::Mat& labels, const cv::Rect& label_roi) {
+    if (!have_depth) return;
+    if (!z_range_done) depth_range();
+    if (!(z_hi > 0.0)) return;
+    const auto& Kd = frame.K_depth;
+    const int md = cfg.border_margin_px;
+    const cv::Rect roi = depth_roi(b.box);
+    for (int v = roi.y; v < roi.y + roi.height; ++v) {
+      const float* row = frame.depth.ptr<float>(v);
+      for (int u = roi.x; u < roi.x + roi.width; ++u) {
         const double z = row[u];
         if (z <= 0.0) continue;
         const Eigen::Vector3d p_c = X_colour_depth * render::back_project(Kd, u, v, z);
         if (p_c.z() <= 1e-6) continue;
         const double uc = Kc.fx * p_c.x() / p_c.z() + Kc.cx, vc = Kc.fy * p_c.y() / p_c.z() + Kc.cy;
-        const int cu = static_cast<int>(std::floor(uc + 0.5)), cv_ = static_cast<int>(std::floor(vc + 0.5));
-        if (cu < 0 || cv_ < 0 || cu >= Kc.width || cv_ >= Kc.height) continue;
+        const int cu = static_cast<int>(std::floor(uc + 0.5)) - label_roi.x;
+        const int cv_ = static_cast<int>(std::floor(vc + 0.5)) - label_roi.y;
+        if (cu < 0 || cv_ < 0 || cu >= label_roi.width || cv_ >= label_roi.height) continue;
+        if (labels.at<int>(cv_, cu) != b.label) continue;
         const bool border = u < md || v < md || u >= frame.depth.cols - md || v >= frame.depth.rows - md;
-        registered.push_back({cv_ * Kc.width + cu, border, (frame.X_world_colour * p_c).cast<float>()});
+        b.points_world.push_back((frame.X_world_colour * p_c).cast<float>().cast<double>());
+        if (border) b.cut = true;
       }
     }
   };
 
   for (const auto& cls : db.classes) {
-    const cv::Mat mask = class_mask(hsv, cls, cfg);
-    cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    cv::Mat& mask = scratch.mask;
+    class_mask(hsv, cls, cfg, mask);
+    // Components only inside the bounding box of the class's pixels (same labels, in the same
+    // raster order, as over the whole image; coordinates shifted by its corner).
+    const cv::Rect lroi = cv::boundingRect(mask);
+    if (lroi.area() < cfg.min_blob_pixels) continue;
+    cv::Mat& labels = scratch.labels;
+    cv::Mat& stats = scratch.stats;
+    cv::Mat& centroids = scratch.centroids;
+    const int n = cv::connectedComponentsWithStats(mask(lroi), labels, stats, centroids, 8, CV_32S);
     std::vector<Blob> blobs;
-    std::vector<int> blob_of_label(static_cast<std::size_t>(n), -1);
     for (int l = 1; l < n; ++l) {
       const int area = stats.at<int>(l, cv::CC_STAT_AREA);
       if (area < cfg.min_blob_pixels) continue;
       Blob b;
       b.label = l;
       b.pixels = area;
-      b.box = cv::Rect(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+      b.box = cv::Rect(stats.at<int>(l, cv::CC_STAT_LEFT) + lroi.x, stats.at<int>(l, cv::CC_STAT_TOP) + lroi.y,
                        stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
-      b.centroid = {centroids.at<double>(l, 0), centroids.at<double>(l, 1)};
+      b.centroid = {centroids.at<double>(l, 0) + lroi.x, centroids.at<double>(l, 1) + lroi.y};
       const int m = cfg.border_margin_px;
       b.cut = b.box.x < m || b.box.y < m || b.box.x + b.box.width > Kc.width - m ||
               b.box.y + b.box.height > Kc.height - m;
       // Outline: boundary pixel centres widened by half a pixel (a pixel is in the mask when
       // its centre is inside the true outline), then the convex hull (the objects are convex).
       std::vector<std::vector<cv::Point>> contours;
-      const cv::Mat blob_mask = labels(b.box) == l;  // only the bounding box: no full-size image per blob
+      const cv::Mat blob_mask = labels(b.box - lroi.tl()) == l;  // only the bounding box: no full-size image per blob
       cv::findContours(blob_mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, b.box.tl());
       std::vector<cv::Point2f> pts;
       for (const auto& c : contours)
@@ -210,20 +269,11 @@ ersa::PerceptionResult detect_objects(const RgbdFrame& frame, const ObjectDataba
           for (const auto& o : {cv::Point2f(0.5f, 0), cv::Point2f(-0.5f, 0), cv::Point2f(0, 0.5f), cv::Point2f(0, -0.5f)})
             pts.push_back(cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y)) + o);
       cv::convexHull(pts, b.outline);
-      blob_of_label[static_cast<std::size_t>(l)] = static_cast<int>(blobs.size());
+      // The blob's depth points; an object reaching the depth image's border is cut in depth.
+      register_blob(b, labels, lroi);
       blobs.push_back(std::move(b));
     }
     if (blobs.empty()) continue;
-
-    // The blob's depth points; an object reaching the depth image's border is cut in depth.
-    if (!registered_done) register_depth();
-    for (const auto& d : registered) {
-      const int b = blob_of_label[static_cast<std::size_t>(labels.at<int>(d.colour_index / Kc.width, d.colour_index % Kc.width))];
-      if (b < 0) continue;
-      auto& blob = blobs[static_cast<std::size_t>(b)];
-      blob.points_world.push_back(d.p_world.cast<double>());
-      if (d.at_border) blob.cut = true;
-    }
 
     const std::vector<Eigen::Vector3d> model = model_points(cls);
     const double z_centre = cfg.table_z + 0.5 * cls.height();
@@ -263,45 +313,72 @@ ersa::PerceptionResult detect_objects(const RgbdFrame& frame, const ObjectDataba
       }
       if (!std::isnan(top_height) && std::abs(top_height - cls.height()) > cfg.max_height_error) continue;
 
+      // 1 - IoU of the projected model outline at (x, y, yaw) with the blob's; the polygons are
+      // kept between evaluations (no allocation per evaluation) and the blob's area computed once.
+      std::vector<cv::Point2f> proj, hull, inter;
+      proj.reserve(model.size());
+      const double outline_area = cv::contourArea(b.outline);
       auto cost = [&](const Eigen::VectorXd& q) {
         const Eigen::Matrix3d R = Eigen::AngleAxisd(q.size() > 2 ? q[2] : 0.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         const Eigen::Vector3d t(q[0], q[1], z_centre);
-        std::vector<cv::Point2f> proj;
-        proj.reserve(model.size());
+        proj.clear();
         for (const auto& p : model) {
           const Eigen::Vector3d pc = X_colour_world * (t + R * p);
           if (pc.z() < cfg.min_projection_depth) return 1.0;
           const auto uv = render::project(Kc, pc);
           proj.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
         }
-        std::vector<cv::Point2f> hull;
         cv::convexHull(proj, hull);
-        return 1.0 - polygon_iou(hull, b.outline);
+        return 1.0 - polygon_iou(hull, b.outline, outline_area, inter);
       };
       double best_cost = 2.0;
       Eigen::VectorXd best;
       const bool has_yaw = cls.symmetry_angle > 0.0;
       const double period = has_yaw ? cls.symmetry_angle : 0.0;
-      const int starts = has_yaw ? 4 : 1;
-      for (int s = 0; s < starts; ++s) {
-        // (x, y) and, for objects with a finite symmetry, yaw. (Filled element-wise: a comma
-        // initializer of the wrong length wrote past the 2-vector of the cylinder; ASan run.)
+      // One fit: Nelder-Mead over (x, y) and, for objects with a finite symmetry, yaw, then a
+      // restart from its optimum with smaller steps (shakes it out of a collapsed simplex).
+      auto fit_from = [&](double yaw0) {
+        // (Filled element-wise: a comma initializer of the wrong length wrote past the 2-vector
+        // of the cylinder; ASan run.)
         Eigen::VectorXd x0(has_yaw ? 3 : 2), step(has_yaw ? 3 : 2);
         x0[0] = xy0.x();
         x0[1] = xy0.y();
         step[0] = step[1] = cfg.fit_step_m;
         if (has_yaw) {
-          x0[2] = -0.5 * period + period * (s + 0.5) / starts;
+          x0[2] = yaw0;
           step[2] = cfg.fit_step_rad;
         }
         double c = 0;
         Eigen::VectorXd x = nelder_mead(cost, x0, step, cfg.fit_iterations, c, cfg.fit_tolerance);
-        // A restart from the optimum shakes Nelder-Mead out of a collapsed simplex.
         x = nelder_mead(cost, x, cfg.fit_restart_scale * step, cfg.fit_restart_iterations, c, cfg.fit_tolerance);
         if (c < best_cost) {
           best_cost = c;
           best = x;
         }
+      };
+      bool fitted = false;
+      if (has_yaw && cfg.fit_yaw_samples > 0) {
+        // The yaw basin from the outline cost at evenly spaced yaws at the initial position (a
+        // few cheap evaluations), then one fit from the best; the spread starts below only when
+        // that fit's IoU is poor.
+        Eigen::VectorXd q(3);
+        q[0] = xy0.x();
+        q[1] = xy0.y();
+        double yaw0 = 0.0, c0 = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < cfg.fit_yaw_samples; ++k) {
+          q[2] = -0.5 * period + period * (k + 0.5) / cfg.fit_yaw_samples;
+          const double c = cost(q);
+          if (c < c0) {
+            c0 = c;
+            yaw0 = q[2];
+          }
+        }
+        fit_from(yaw0);
+        fitted = 1.0 - best_cost >= cfg.fit_accept_iou;
+      }
+      if (!fitted) {
+        const int starts = has_yaw ? cfg.fit_yaw_starts : 1;
+        for (int s = 0; s < starts; ++s) fit_from(has_yaw ? -0.5 * period + period * (s + 0.5) / starts : 0.0);
       }
       const double iou = 1.0 - best_cost;
       if (iou < cfg.min_iou && !b.cut) continue;

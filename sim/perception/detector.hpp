@@ -8,7 +8,8 @@
 //    both cameras' poses and intrinsics); their height is checked against the class.
 // 4. Refinement: (x, y, yaw) on the table so that the model's projected outline (convex hull of
 //    the projected box corners / cylinder rims) best overlaps the blob's outline (IoU of convex
-//    polygons, Nelder-Mead, several yaw starts). Yaw is folded by the class's symmetry.
+//    polygons, Nelder-Mead from the best of a few sampled yaws; several yaw starts when that fit
+//    is poor). Yaw is folded by the class's symmetry.
 // 5. Confidence: the outline IoU, times agreement of the measured top height with the class.
 #pragma once
 
@@ -58,6 +59,12 @@ struct DetectorConfig {
   double fit_restart_scale = 0.25;
   int fit_restart_iterations = 200;
   double fit_tolerance = 1e-3;
+  // Yaw (finite symmetry only): the outline cost at fit_yaw_samples evenly spaced yaws picks the
+  // start of one fit; when its IoU is below fit_accept_iou, fits from fit_yaw_starts spread yaws
+  // follow and the best wins (fit_yaw_samples = 0: always the spread starts).
+  int fit_yaw_samples = 16;
+  double fit_accept_iou = 0.9;
+  int fit_yaw_starts = 4;
   // Points this close to the camera plane are not projected (behind or at the lens).
   double min_projection_depth = 1e-3;  // m
 
@@ -83,6 +90,9 @@ struct DetectorConfig {
     v("fit_restart_scale", fit_restart_scale, {.min = 0, .min_open = true, .max = 1, .doc = "outline fit: steps of the restart as a fraction of the first"});
     v("fit_restart_iterations", fit_restart_iterations, {.min = 0, .max = 100000, .doc = "outline fit: iterations of the restart"});
     v("fit_tolerance", fit_tolerance, {.min = 0, .min_open = true, .max = 1, .doc = "outline fit: stop when the simplex is this fraction of the initial step"});
+    v("fit_yaw_samples", fit_yaw_samples, {.min = 0, .max = 1000, .doc = "outline fit: yaws sampled for the start of the first fit (0: spread starts only)"});
+    v("fit_accept_iou", fit_accept_iou, {.min = 0, .max = 1, .doc = "outline fit: below this IoU the spread yaw starts are fitted too"});
+    v("fit_yaw_starts", fit_yaw_starts, {.min = 1, .max = 100, .doc = "outline fit: spread yaw starts over the symmetry period"});
     v("min_projection_depth", min_projection_depth, {.unit = "m", .min = 0, .min_open = true, .doc = "points closer to the camera plane are not projected"});
   }
 };
