@@ -2,8 +2,10 @@
 // frame; llvmpipe rasterizes in a thread of its own): the wrist D435 frame, 640x480 colour + depth with
 // the noise model (CellPerception's frame), its colour alone, a study-camera keyframe (colour
 // only, 1024x768), the scene update, and one whole perceive() (frame + detection) with two objects
-// in the arrival rectangle seen from the observation pose. Run with LP_NUM_THREADS=1.
+// in the arrival rectangle seen from the observation pose. Run with LP_NUM_THREADS=1 (CPU time is
+// the process's, llvmpipe's thread included).
 #include "ersa_source_dir.hpp"
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -28,15 +30,24 @@ double process_cpu() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
+// Mean over n frames, and the fastest of five rounds of n/5 frames: on a shared machine the
+// slowest rounds are other people's load, the fastest the closest to an idle core.
 template <class F>
 void time_it(const char* what, int n, F&& f) {
   f();  // warm-up: uploads, first-use costs
-  const double c0 = process_cpu();
-  const auto t0 = Clock::now();
-  for (int i = 0; i < n; ++i) f();
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double cpu = process_cpu() - c0;
-  std::printf("%-44s %8.3f ms wall, %8.3f ms CPU (process, incl. llvmpipe), %d frames\n", what, 1e3 * wall / n, 1e3 * cpu / n, n);
+  const int rounds = n >= 5 ? 5 : 1, per = n / rounds;
+  double wall = 0, cpu = 0, best_wall = 1e9, best_cpu = 1e9;
+  for (int r = 0; r < rounds; ++r) {
+    const double c0 = process_cpu();
+    const auto t0 = Clock::now();
+    for (int i = 0; i < per; ++i) f();
+    const double w = std::chrono::duration<double>(Clock::now() - t0).count(), c = process_cpu() - c0;
+    wall += w, cpu += c;
+    best_wall = std::min(best_wall, w / per), best_cpu = std::min(best_cpu, c / per);
+  }
+  const int frames = rounds * per;
+  std::printf("%-44s %7.3f ms wall, %7.3f ms CPU; fastest round %7.3f wall, %7.3f CPU (%d frames)\n", what,
+              1e3 * wall / frames, 1e3 * cpu / frames, 1e3 * best_wall, 1e3 * best_cpu, frames);
 }
 
 }  // namespace
