@@ -36,6 +36,9 @@ void GlContext::make_current(int width, int height) {
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.data(), GL_UNSIGNED_BYTE, width, height))
     throw std::runtime_error("GlContext: OSMesaMakeCurrent failed for " + std::to_string(width) + "x" +
                              std::to_string(height));
+  // Row 0 of our buffer is the image's top row (OSMesa flips while it copies its frame into the
+  // buffer), so no flip is needed at read-back.
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
   width_ = width;
   height_ = height;
 }

@@ -30,7 +30,7 @@ class GlContext {
   int height() const { return height_; }
   std::string renderer_string() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
   std::string version_string() const;   // GL_VERSION
-  // The RGBA colour buffer GL draws into, bottom row first (valid after glFinish()).
+  // The RGBA colour buffer GL draws into, top row first (OSMESA_Y_UP = 0; valid after glFinish()).
   const std::uint8_t* colour_buffer() const { return buffer_.data(); }
 
  private:

@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -90,7 +92,7 @@ void Renderer::begin_frame(const CameraIntrinsics& K, const Eigen::Isometry3d& X
   const auto& bg = config_.background_rgb;
   glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(colour ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT);  // a depth pass writes no colour
 
   const Eigen::Matrix4d P = gl_projection(K);
   glMatrixMode(GL_PROJECTION);
@@ -198,11 +200,11 @@ void Renderer::render_colour(const RenderScene& scene, const CameraIntrinsics& K
   begin_frame(K, X_world_camera, true);
   draw(scene, gl_view(X_world_camera), gl_projection(K), true);
   glFinish();
-  // OSMesa draws straight into our RGBA buffer, bottom row first: flip rows while converting.
+  // OSMesa copies its frame into our RGBA buffer top row first (GlContext): one SIMD channel
+  // shuffle straight into the caller's image.
   const cv::Mat rgba(K.height, K.width, CV_8UC4, const_cast<std::uint8_t*>(context_->colour_buffer()));
   bgr.create(K.height, K.width, CV_8UC3);
-  cv::cvtColor(rgba, window_bgr_, cv::COLOR_RGBA2BGR);  // SIMD channel shuffle, then the row flip
-  cv::flip(window_bgr_, bgr, 0);
+  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
 }
 
 void Renderer::render_depth(const RenderScene& scene, const CameraIntrinsics& K,
@@ -214,19 +216,29 @@ void Renderer::render_depth(const RenderScene& scene, const CameraIntrinsics& K,
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, K.width, K.height, GL_DEPTH_COMPONENT, GL_FLOAT, window.data);
   depth.create(K.height, K.width, CV_32FC1);
-  // Window depth d in [0, 1] -> NDC z = 2d - 1 -> optical z = 2 f n / (f + n - z_ndc (f - n)).
+  // Window depth d in [0, 1] -> NDC z = 2d - 1 -> optical z = 2 f n / (f + n - z_ndc (f - n)), in
+  // double precision; d = 1 (nothing drawn) -> 0. Two pixels per SSE2 division: IEEE operations
+  // round the same in vector and scalar form, so the bits are those of the scalar loop.
   const double n = K.near, f = K.far;
+  const double a = 2.0 * f * n, b = f + n, c = f - n;
+  const __m128d va = _mm_set1_pd(a), vb = _mm_set1_pd(b), vc = _mm_set1_pd(c);
+  const __m128d two = _mm_set1_pd(2.0), one = _mm_set1_pd(1.0);
+  const __m128 onef = _mm_set1_ps(1.0f);
   for (int r = 0; r < K.height; ++r) {
     const float* src = window.ptr<float>(K.height - 1 - r);  // GL rows are bottom-up
     float* dst = depth.ptr<float>(r);
-    for (int c = 0; c < K.width; ++c) {
-      const double d = src[c];
-      if (d >= 1.0) {
-        dst[c] = 0.0f;  // background: nothing hit
-        continue;
-      }
-      const double z_ndc = 2.0 * d - 1.0;
-      dst[c] = static_cast<float>(2.0 * f * n / (f + n - z_ndc * (f - n)));
+    int col = 0;
+    for (; col + 4 <= K.width; col += 4) {
+      const __m128 d4 = _mm_loadu_ps(src + col);
+      const __m128d lo = _mm_cvtps_pd(d4), hi = _mm_cvtps_pd(_mm_movehl_ps(d4, d4));
+      const __m128d zlo = _mm_div_pd(va, _mm_sub_pd(vb, _mm_mul_pd(_mm_sub_pd(_mm_mul_pd(two, lo), one), vc)));
+      const __m128d zhi = _mm_div_pd(va, _mm_sub_pd(vb, _mm_mul_pd(_mm_sub_pd(_mm_mul_pd(two, hi), one), vc)));
+      const __m128 z4 = _mm_movelh_ps(_mm_cvtpd_ps(zlo), _mm_cvtpd_ps(zhi));
+      _mm_storeu_ps(dst + col, _mm_and_ps(z4, _mm_cmplt_ps(d4, onef)));
+    }
+    for (; col < K.width; ++col) {
+      const double d = src[col];
+      dst[col] = d >= 1.0 ? 0.0f : static_cast<float>(a / (b - (2.0 * d - 1.0) * c));
     }
   }
 }

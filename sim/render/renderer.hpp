@@ -55,7 +55,6 @@ class Renderer {
   std::unique_ptr<GlContext> context_;
   std::unordered_map<const MeshData*, std::unique_ptr<GpuMesh>> gpu_meshes_;
   cv::Mat window_depth_;  // scratch for glReadPixels
-  cv::Mat window_bgr_;    // scratch: the colour buffer in BGR, bottom row first
 };
 
 }  // namespace ersa::render
