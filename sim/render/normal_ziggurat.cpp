@@ -15,8 +15,10 @@ ZigguratNormal::ZigguratNormal() {
   x_[kLayers] = 0.0;
   for (int i = 0; i <= kLayers; ++i) f_[static_cast<std::size_t>(i)] = f(x_[static_cast<std::size_t>(i)]);
   f_[0] = f(r_);  // the base's "height" is f(R); its pseudo-width x_[0] makes its area v
-  for (int i = 0; i < kLayers; ++i)
-    ratio_[static_cast<std::size_t>(i)] = x_[static_cast<std::size_t>(i) + 1] / x_[static_cast<std::size_t>(i)];
+  for (std::size_t i = 0; i < kLayers; ++i) {
+    k_[i] = static_cast<std::int64_t>(std::floor(0x1.0p52 * (x_[i + 1] / x_[i])));
+    w_[i] = x_[i] * 0x1.0p-52;
+  }
 }
 
 const ZigguratNormal& ZigguratNormal::instance() {

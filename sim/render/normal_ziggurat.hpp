@@ -20,16 +20,15 @@ class ZigguratNormal {
   double operator()(Gen& next) const {
     for (;;) {
       const std::uint64_t w = next();
-      const int i = static_cast<int>(w & 0xFF);  // layer: the low 8 bits
-      // Abscissa in (-1, 1) from the top 53 bits (disjoint from the layer's bits; through int64, whose
-      // conversion to double is one instruction, unlike uint64's).
-      const double u = 2.0 * ((static_cast<double>(static_cast<std::int64_t>(w >> 11)) + 0.5) * 0x1.0p-53) - 1.0;
-      if (std::abs(u) < ratio_[static_cast<std::size_t>(i)]) return u * x_[static_cast<std::size_t>(i)];
-      if (i == 0) return tail(next, u < 0.0);
+      const auto i = static_cast<std::size_t>(w & 0xFF);  // layer: the low 8 bits
+      // Abscissa j / 2^52 in [-1, 1) from the top 53 bits, signed (disjoint from the layer's
+      // bits); the rectangle test is an integer compare, the value one multiply.
+      const std::int64_t j = static_cast<std::int64_t>(w) >> 11;
+      if ((j < 0 ? -j : j) < k_[i]) return static_cast<double>(j) * w_[i];
+      if (i == 0) return tail(next, j < 0);
       // The wedge between the layer's rectangle and the curve: accept under the density.
-      const double x = u * x_[static_cast<std::size_t>(i)];
-      const double f0 = f_[static_cast<std::size_t>(i)], f1 = f_[static_cast<std::size_t>(i) + 1];
-      if (f1 + uniform(next) * (f0 - f1) < std::exp(-0.5 * x * x)) return x;
+      const double x = static_cast<double>(j) * w_[i];
+      if (f_[i + 1] + uniform(next) * (f_[i] - f_[i + 1]) < std::exp(-0.5 * x * x)) return x;
     }
   }
 
@@ -56,7 +55,8 @@ class ZigguratNormal {
   double r_ = 0.0;                          // the base layer's edge
   std::array<double, kLayers + 1> x_{};     // layer i spans |x| < x_[i]; x_[0] is the base's pseudo-width
   std::array<double, kLayers + 1> f_{};     // exp(-x_i^2 / 2)
-  std::array<double, kLayers> ratio_{};     // x_[i + 1] / x_[i]: |u| below it is inside the curve
+  std::array<std::int64_t, kLayers> k_{};   // 2^52 x_[i + 1] / x_[i]: |j| below it is inside the curve
+  std::array<double, kLayers> w_{};         // x_[i] / 2^52
 };
 
 // xoshiro256++ (Blackman & Vigna 2018) seeded through splitmix64: a fast 64-bit generator whose
