@@ -211,33 +211,41 @@ void Renderer::render_depth(const RenderScene& scene, const CameraIntrinsics& K,
                             const Eigen::Isometry3d& X_world_camera, cv::Mat& depth) {
   begin_frame(K, X_world_camera, false);
   draw(scene, gl_view(X_world_camera), gl_projection(K), false);
-  window_depth_.create(K.height, K.width, CV_32FC1);
+  // The depth buffer as it is stored (24-bit depth over 8-bit stencil): llvmpipe copies rows
+  // instead of converting each value to float; the conversion below is Mesa's own
+  // (float)(z24 * (1.0 / 0xffffff)), so d is the float glReadPixels(GL_FLOAT) returned.
+  window_depth_.create(K.height, K.width, CV_32SC1);
   cv::Mat& window = window_depth_;
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, K.width, K.height, GL_DEPTH_COMPONENT, GL_FLOAT, window.data);
+  glReadPixels(0, 0, K.width, K.height, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, window.data);
   depth.create(K.height, K.width, CV_32FC1);
   // Window depth d in [0, 1] -> NDC z = 2d - 1 -> optical z = 2 f n / (f + n - z_ndc (f - n)), in
   // double precision; d = 1 (nothing drawn) -> 0. Two pixels per SSE2 division: IEEE operations
   // round the same in vector and scalar form, so the bits are those of the scalar loop.
   const double n = K.near, f = K.far;
   const double a = 2.0 * f * n, b = f + n, c = f - n;
-  const __m128d va = _mm_set1_pd(a), vb = _mm_set1_pd(b), vc = _mm_set1_pd(c);
+  const double unorm24 = 1.0 / static_cast<double>(0xffffff);
+  const __m128d va = _mm_set1_pd(a), vb = _mm_set1_pd(b), vc = _mm_set1_pd(c), vs = _mm_set1_pd(unorm24);
   const __m128d two = _mm_set1_pd(2.0), one = _mm_set1_pd(1.0);
   const __m128 onef = _mm_set1_ps(1.0f);
+  auto d_of = [&](std::uint32_t v) { return static_cast<float>(static_cast<double>(v >> 8) * unorm24); };
   for (int r = 0; r < K.height; ++r) {
-    const float* src = window.ptr<float>(K.height - 1 - r);  // GL rows are bottom-up
+    const auto* src = window.ptr<std::uint32_t>(K.height - 1 - r);  // GL rows are bottom-up
     float* dst = depth.ptr<float>(r);
     int col = 0;
     for (; col + 4 <= K.width; col += 4) {
-      const __m128 d4 = _mm_loadu_ps(src + col);
+      // z24 < 2^24: the shifted words are exact as signed ints and as doubles.
+      const __m128i z4 = _mm_srli_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + col)), 8);
+      const __m128d zl = _mm_mul_pd(_mm_cvtepi32_pd(z4), vs), zh = _mm_mul_pd(_mm_cvtepi32_pd(_mm_shuffle_epi32(z4, 0x0E)), vs);
+      const __m128 d4 = _mm_movelh_ps(_mm_cvtpd_ps(zl), _mm_cvtpd_ps(zh));  // the float d
       const __m128d lo = _mm_cvtps_pd(d4), hi = _mm_cvtps_pd(_mm_movehl_ps(d4, d4));
       const __m128d zlo = _mm_div_pd(va, _mm_sub_pd(vb, _mm_mul_pd(_mm_sub_pd(_mm_mul_pd(two, lo), one), vc)));
       const __m128d zhi = _mm_div_pd(va, _mm_sub_pd(vb, _mm_mul_pd(_mm_sub_pd(_mm_mul_pd(two, hi), one), vc)));
-      const __m128 z4 = _mm_movelh_ps(_mm_cvtpd_ps(zlo), _mm_cvtpd_ps(zhi));
-      _mm_storeu_ps(dst + col, _mm_and_ps(z4, _mm_cmplt_ps(d4, onef)));
+      const __m128 out = _mm_movelh_ps(_mm_cvtpd_ps(zlo), _mm_cvtpd_ps(zhi));
+      _mm_storeu_ps(dst + col, _mm_and_ps(out, _mm_cmplt_ps(d4, onef)));
     }
     for (; col < K.width; ++col) {
-      const double d = src[col];
+      const double d = d_of(src[col]);
       dst[col] = d >= 1.0 ? 0.0f : static_cast<float>(a / (b - (2.0 * d - 1.0) * c));
     }
   }

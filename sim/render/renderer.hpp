@@ -54,7 +54,7 @@ class Renderer {
   RendererConfig config_;
   std::unique_ptr<GlContext> context_;
   std::unordered_map<const MeshData*, std::unique_ptr<GpuMesh>> gpu_meshes_;
-  cv::Mat window_depth_;  // scratch for glReadPixels
+  cv::Mat window_depth_;  // scratch for glReadPixels: packed 24-bit depth + 8-bit stencil
 };
 
 }  // namespace ersa::render
