@@ -80,14 +80,17 @@ int main(int argc, char** argv) {
   if (world::move_to(w, obs).status != world::MoveStatus::Reached) std::fprintf(stderr, "observation pose not reached\n");
   w.step_for(0.3);
 
-  auto renderer = std::make_shared<render::Renderer>();
+  // Second argument "cull": RendererConfig::cull_closed_back_faces on (off by default).
+  render::RendererConfig rc;
+  rc.cull_closed_back_faces = argc > 2 && std::string(argv[2]) == "cull";
+  auto renderer = std::make_shared<render::Renderer>(rc);
   cell::WorldScene scene(w);
   const auto cams = cell::cell_cameras(w.scenario(), w.robot_model());
   const cell::CellCamera& wrist = *cell::find_camera(cams, "wrist");
   const cell::CellCamera& study = *cell::find_camera(cams, "study");
   cell::CameraFrame frame, key;
-  std::printf("scene: %zu drawables, %zu triangles; %s\n", scene.scene().drawables.size(), scene.scene().triangle_count(),
-              renderer->context().renderer_string().c_str());
+  std::printf("scene: %zu drawables, %zu triangles; %s; back-face culling %s\n", scene.scene().drawables.size(),
+              scene.scene().triangle_count(), renderer->context().renderer_string().c_str(), rc.cull_closed_back_faces ? "on" : "off");
   std::uint64_t seed = 1;
   time_it("scene update", n * 10, [&] { scene.update(w); });
   time_it("wrist 640x480 colour + depth + D435 noise", n, [&] { cell::render_camera(*renderer, scene, wrist, true, seed++, frame); });

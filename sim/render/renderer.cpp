@@ -138,6 +138,7 @@ void Renderer::draw(const RenderScene& scene, const Eigen::Matrix4d& view, const
   glEnableClientState(GL_VERTEX_ARRAY);
   if (colour) glEnableClientState(GL_NORMAL_ARRAY);
   // Opaque first, then translucent ones in scene order without depth writes.
+  bool culling = false;  // begin_frame leaves GL_CULL_FACE off
   for (int pass = 0; pass < 2; ++pass) {
     const bool translucent_pass = pass == 1;
     if (translucent_pass) {
@@ -161,6 +162,18 @@ void Renderer::draw(const RenderScene& scene, const Eigen::Matrix4d& view, const
         for (int i = 0; i < 6 && !outside; ++i) outside = planes.row(i).dot(c) < -r;
         if (outside) continue;
       }
+      // Back faces of a closed opaque surface are hidden by its front faces: culling them leaves
+      // every pixel as it was and halves the fragments of boxes seen from above (table top and
+      // floor each cover the whole wrist view twice otherwise). A mirroring scale turns the
+      // winding round: then its GL "front" faces are the hidden ones (glFrontFace stays CCW, as
+      // two-sided lighting sees it without culling).
+      const bool cull = config_.cull_closed_back_faces && mesh->closed && !translucent_pass;
+      if (cull != culling) {
+        if (cull) glEnable(GL_CULL_FACE);
+        else glDisable(GL_CULL_FACE);
+        culling = cull;
+      }
+      if (cull) glCullFace(d.scale.prod() < 0.0 ? GL_FRONT : GL_BACK);
       glLoadMatrixd(M.data());
       if (colour) glColor4f(d.rgba.x(), d.rgba.y(), d.rgba.z(), d.rgba.w());
       glBindBuffer(GL_ARRAY_BUFFER, g.buffers[0]);
@@ -174,6 +187,7 @@ void Renderer::draw(const RenderScene& scene, const Eigen::Matrix4d& view, const
     }
   }
   glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
   glDepthMask(GL_TRUE);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);

@@ -66,6 +66,7 @@ std::shared_ptr<const MeshData> unit_box() {
     add_quad(*m, V(-h, -h, -h), V(h, -h, -h), V(h, -h, h), V(-h, -h, h), V(0, -1, 0));
     add_quad(*m, V(-h, -h, h), V(h, -h, h), V(h, h, h), V(-h, h, h), V(0, 0, 1));
     add_quad(*m, V(-h, h, -h), V(h, h, -h), V(h, -h, -h), V(-h, -h, -h), V(0, 0, -1));
+    m->closed = true;
     return m;
   }();
   return mesh;
@@ -123,6 +124,7 @@ std::shared_ptr<const MeshData> unit_cylinder(int segments) {
       else m->indices.insert(m->indices.end(), {centre, b, a});
     }
   }
+  m->closed = true;
   return m;
 }
 
@@ -154,6 +156,7 @@ std::shared_ptr<const MeshData> unit_sphere(int slices, int stacks) {
       if (j != stacks - 1) m->indices.insert(m->indices.end(), {a + 1, b, b + 1});
     }
   }
+  m->closed = true;
   return m;
 }
 

@@ -14,6 +14,10 @@ struct MeshData {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;
   std::vector<std::uint32_t> indices;  // three per triangle
+  // A closed surface with every triangle counter-clockwise seen from outside: an opaque drawing
+  // of it may skip back faces (they are always behind its front faces). The unit box, cylinder
+  // and sphere are; meshes from files are not assumed to be.
+  bool closed = false;
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 

@@ -3,6 +3,7 @@ add_executable(render_tests
   render_test.cpp
   depth_model_test.cpp
   depth_noise_statistics_test.cpp
+  back_face_culling_test.cpp
   image_compare_test.cpp
   frame_io_test.cpp
   mesh_loader_test.cpp)
