@@ -27,8 +27,8 @@ inline bool set_physics(world::PhysicsConfig& p, const std::string& kv) {
 // The speed settings measured in docs/performance.md (issue 15): quiet time (sleeping, skipping)
 // and solver effort (early stop on the residual, fewer iterations and larger steps while the arm
 // touches nothing).
-// The shipped scenario steps with these (scenarios/dip_or_place.yaml, session 6), free steps of 2 dt
-// included.
+// The defaults (PhysicsConfig) and the shipped scenario step with these since session 6, free steps
+// of 2 dt included.
 inline void speed_settings(world::PhysicsConfig& p) {
   p.object_sleeping = true;
   p.skip_quiet = true;
@@ -40,12 +40,11 @@ inline void speed_settings(world::PhysicsConfig& p) {
 // The reference stepping (every dt a full Bullet step with solver_iterations, nothing asleep or
 // skipped): what the speed settings are compared with, whatever the shipped scenario says.
 inline void reference_settings(world::PhysicsConfig& p) {
-  const world::PhysicsConfig defaults;  // the struct's defaults are the reference stepping
-  p.object_sleeping = defaults.object_sleeping;
-  p.skip_quiet = defaults.skip_quiet;
-  p.solver_residual = defaults.solver_residual;
-  p.free_solver_iterations = defaults.free_solver_iterations;
-  p.free_step_factor = defaults.free_step_factor;
+  p.object_sleeping = false;
+  p.skip_quiet = false;
+  p.solver_residual = 0.0;
+  p.free_solver_iterations = 0;
+  p.free_step_factor = 1;
 }
 
 inline std::string describe_speed(const world::PhysicsConfig& p) {

@@ -75,7 +75,7 @@ attendant:
 physics:
   dt: 0.001
   solver_iterations: 50
-  # Speed settings (issue 15; docs/performance.md "The speed settings become the default"): quiet
+  # Speed settings (the defaults; issue 15, docs/performance.md "The speed settings become the default"): quiet
   # objects sleep, fully quiet steps are skipped, the solver stops early on a tiny residual, and
   # while no moving robot link is near anything the arm takes 2 ms Bullet steps with 10
   # iterations. Shown to change no outcome (20 + 20 sessions, 1000 grasps, a 20-participant

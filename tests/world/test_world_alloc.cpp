@@ -62,8 +62,18 @@ TEST(WorldAllocation, CounterSeesAllocations) {
   EXPECT_EQ(g_bullet_allocations.load() - b0, 1);
 }
 
-TEST(WorldAllocation, NoneInThousandSteadySteps) {
+TEST(WorldAllocation, NoneInThousandSteadySteps) {  // the shipped settings (speed settings on)
   EXPECT_EQ(allocations_in_steady_steps(world::test::study_scenario(), 1000), 0);
+}
+
+TEST(WorldAllocation, NoneInThousandSteadyStepsWithTheReferenceStepping) {
+  Scenario s = world::test::study_scenario();
+  s.physics.object_sleeping = false;
+  s.physics.skip_quiet = false;
+  s.physics.solver_residual = 0.0;
+  s.physics.free_solver_iterations = 0;
+  s.physics.free_step_factor = 1;
+  EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
 }
 
 TEST(WorldAllocation, NoneInThousandSteadyStepsWithQuietSettings) {
