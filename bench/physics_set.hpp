@@ -27,8 +27,7 @@ inline bool set_physics(world::PhysicsConfig& p, const std::string& kv) {
 // The speed settings measured in docs/performance.md (issue 15): quiet time (sleeping, skipping)
 // and solver effort (early stop on the residual, fewer iterations and larger steps while the arm
 // touches nothing).
-// The defaults (PhysicsConfig) and the shipped scenario step with these since session 6, free steps
-// of 2 dt included.
+// Free steps of 2 dt included (session 6); not the shipped default (docs/performance.md).
 inline void speed_settings(world::PhysicsConfig& p) {
   p.object_sleeping = true;
   p.skip_quiet = true;

@@ -75,17 +75,11 @@ attendant:
 physics:
   dt: 0.001
   solver_iterations: 50
-  # Speed settings (the defaults; issue 15, docs/performance.md "The speed settings become the default"): quiet
-  # objects sleep, fully quiet steps are skipped, the solver stops early on a tiny residual, and
-  # while no moving robot link is near anything the arm takes 2 ms Bullet steps with 10
-  # iterations. Shown to change no outcome (20 + 20 sessions, 1000 grasps, a 20-participant
-  # study). The reference stepping: object_sleeping false, skip_quiet false, solver_residual 0,
-  # free_solver_iterations 0, free_step_factor 1 (or --set physics.KEY=VALUE).
-  object_sleeping: true
-  skip_quiet: true
-  solver_residual: 1.0e-10
-  free_solver_iterations: 10
-  free_step_factor: 2
+  # Speed settings (issue 15) are off: every step is a full Bullet step. docs/performance.md
+  # ("The speed settings: measured at the issue's size, not the default") says what they change;
+  # try them with --set physics.object_sleeping=true --set physics.skip_quiet=true
+  # --set physics.solver_residual=1e-10 --set physics.free_solver_iterations=10
+  # --set physics.free_step_factor=2.
   erp2: 0.2
   friction_erp: 0.2
   collision_margin: 0.001

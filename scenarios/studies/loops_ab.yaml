@@ -5,7 +5,7 @@
 # (scenarios/studies/paper_population.yaml: one profile, varied per participant), 100 per group.
 # Predicted: fewer wrong links (none can be drawn on the crosses loop when demonstrating), and the
 # effect on the PAC-U-style level (summary.json "comparisons", docs/study.md).
-# Run (about 1 hour on 2 cores with the shipped physics settings; or shard it):
+# Run (about 1.5 hours on 2 idle cores; or shard it, docs/running-on-a-cluster.md):
 #   ersa study scenarios/studies/loops_ab.yaml --out out/loops_ab --jobs 2
 version: 1
 name: loops_ab

@@ -62,7 +62,7 @@ TEST(WorldAllocation, CounterSeesAllocations) {
   EXPECT_EQ(g_bullet_allocations.load() - b0, 1);
 }
 
-TEST(WorldAllocation, NoneInThousandSteadySteps) {  // the shipped settings (speed settings on)
+TEST(WorldAllocation, NoneInThousandSteadySteps) {  // the shipped settings
   EXPECT_EQ(allocations_in_steady_steps(world::test::study_scenario(), 1000), 0);
 }
 
