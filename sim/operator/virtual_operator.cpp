@@ -42,6 +42,10 @@ namespace {
 // The participant's natural gripper heading: turned by pi about world z from the reference's,
 // which keeps the last joint mid-range (docs/operator.md); a parallel gripper grasps the same.
 constexpr double kHeading = M_PI;
+// A cube counts as on a cross within 3 cm of its centre; the researcher clears what lies within
+// 6 cm (the study's crosses are 10 cm apart) unless it is in the arrival rectangle.
+constexpr double kOnCrossRadius_m = 0.03;
+constexpr double kCrossClearRadius_m = 0.06;
 
 const char* command_code(Action a) {
   switch (a) {
@@ -623,11 +627,12 @@ class Session {
       if (d.at && d.at->frame == PlaceRef::Frame::Cross) second = d.at->cross;
     return first >= 0 && second >= 0 ? second - first : 0;
   }
-  bool on_cross(const world::ObjectState& o, int k) const {
+  bool near_cross(const world::ObjectState& o, int k, double radius_m) const {
     const auto& c = world_->scenario().crosses.positions[std::size_t(k)];
     const Eigen::Vector3d p = o.X_world_object.translation();
-    return world_->held_object() != o.id && std::hypot(p.x() - c[0], p.y() - c[1]) < 0.03 && p.z() < 0.1;
+    return world_->held_object() != o.id && std::hypot(p.x() - c[0], p.y() - c[1]) < radius_m && p.z() < 0.1;
   }
+  bool on_cross(const world::ObjectState& o, int k) const { return near_cross(o, k, kOnCrossRadius_m); }
   void occupy_demonstration_crosses() {
     for (int k : plan_.demonstration_crosses) {
       bool occupied = false;
@@ -730,18 +735,34 @@ class Session {
   }
 
   // The researcher resets the crosses before a case is taught again: cubes the participant put on
-  // crosses are taken away (those of the plan's setup stay).
+  // crosses or knocked beside them are taken away, and a setup cross that lost its cube gets one.
   void reset_crosses() {
     const auto& sc = world_->scenario();
+    const auto is_setup = [&](int k) {
+      for (int c : sc.crosses.occupied)
+        if (c == k) return true;
+      return false;
+    };
+    const auto& r = sc.arrival_rectangle;
     for (const auto& o : world_->objects()) {
-      for (std::size_t k = 0; k < sc.crosses.positions.size(); ++k) {
-        bool setup = false;
-        for (int c : sc.crosses.occupied) setup = setup || c == int(k);
-        if (!setup && on_cross(o, int(k))) {
-          world_->remove_object(o.id);
-          stats_.notes.push_back("researcher cleared cross " + std::to_string(k));
-          break;
-        }
+      const Eigen::Vector3d p = o.X_world_object.translation();
+      if (std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1])
+        continue;  // an arrival, not the participant's
+      bool keep = true;
+      for (std::size_t k = 0; k < sc.crosses.positions.size() && keep; ++k)
+        if (near_cross(o, int(k), kCrossClearRadius_m) && !(is_setup(int(k)) && on_cross(o, int(k)))) keep = false;
+      if (!keep) {
+        world_->remove_object(o.id);
+        stats_.notes.push_back("researcher cleared object " + std::to_string(o.id) + " from the crosses");
+      }
+    }
+    for (std::size_t k = 0; k < sc.crosses.positions.size(); ++k) {
+      if (!is_setup(int(k))) continue;
+      bool occupied = false;
+      for (const auto& o : world_->objects()) occupied = occupied || on_cross(o, int(k));
+      if (!occupied) {
+        world_->place_on_cross(int(k));
+        stats_.notes.push_back("researcher put the setup cube back on cross " + std::to_string(k));
       }
     }
   }
