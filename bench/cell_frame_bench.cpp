@@ -105,13 +105,7 @@ int main(int argc, char** argv) {
     time_it("  part: wrist colour pass 640x480", n, [&] { renderer->render_colour(scene.scene(), wrist.K, X, c); });
     time_it("  part: wrist depth pass 640x480", n, [&] { renderer->render_depth(scene.scene(), wrist.K_depth, X, d); });
     time_it("  part: D435 noise 640x480", n, [&] { render::apply_d435_depth_model(d, wrist.K_depth.fx, seed++, wrist.depth_model, noisy); });
-    perception::RgbdFrame f;
-    f.colour = frame.colour;
-    f.K_colour = frame.K;
-    f.X_world_colour = frame.X_world_camera;
-    f.depth = frame.depth;
-    f.K_depth = frame.K_depth;
-    f.X_world_depth = frame.X_world_camera;
+    const auto f = cell::rgbd_frame(frame);
     const auto db = cell::object_database(w.scenario());
     perception::DetectorConfig dc;
     dc.depth_min_range = wrist.depth_model.min_range_m;

@@ -3,6 +3,7 @@
 #include "perception/detector.hpp"
 #include "render/depth_model.hpp"
 #include "render/renderer.hpp"
+#include "../tests/support/synthetic_study_cell.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -11,12 +12,7 @@ using namespace ersa::render;
 
 namespace {
 
-Eigen::Isometry3d at(double x, double y, double z, double yaw = 0.0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
+using ersa::testing::at;
 
 void BM_DetectTwoObjects(benchmark::State& state) {
   Renderer r;
@@ -24,13 +20,7 @@ void BM_DetectTwoObjects(benchmark::State& state) {
   s.add(Primitive::Box, {0.75f, 0.70f, 0.62f, 1.0f}, at(0.3, -0.05, -0.025), {1.0, 1.2, 0.05});
   s.add(Primitive::Box, {0.10f, 0.20f, 0.90f, 1.0f}, at(0.50, 0.02, 0.02, 0.3), {0.04, 0.04, 0.04});
   s.add(Primitive::Cylinder, {0.85f, 0.10f, 0.10f, 1.0f}, at(0.50, 0.09, 0.03), {0.04, 0.04, 0.06});
-  RgbdFrame f;
-  f.K_colour = d435_colour_640x480();
-  f.K_depth = d435_depth_640x480();
-  f.X_world_colour = look_at({0.5, 0.05, 0.45}, {0.5, 0.05, 0.0}, Eigen::Vector3d::UnitX());
-  f.X_world_depth = f.X_world_colour * at(-0.015, 0, 0);
-  f.colour = r.render_colour(s, f.K_colour, f.X_world_colour);
-  f.depth = apply_d435_depth_model(r.render_depth(s, f.K_depth, f.X_world_depth), f.K_depth.fx, 1);
+  const RgbdFrame f = ersa::testing::capture_d435(r, s, look_at({0.5, 0.05, 0.45}, {0.5, 0.05, 0.0}, Eigen::Vector3d::UnitX()), 1);
   const ObjectDatabase db = study_object_database();
   std::size_t n = 0;
   for (auto _ : state) {

@@ -60,13 +60,7 @@ nlohmann::json top_camera_check(const world::World& w, const std::string& png_pa
   ersa::cell::CameraFrame frame;
   ersa::cell::render_camera(renderer, scene, *cam, true, 0, frame);
   if (!png_path.empty()) ersa::render::write_png(png_path, frame.colour);
-  ersa::perception::RgbdFrame f;
-  f.colour = frame.colour;
-  f.K_colour = frame.K;
-  f.X_world_colour = frame.X_world_camera;
-  f.depth = frame.depth;
-  f.K_depth = frame.K_depth;
-  f.X_world_depth = frame.X_world_camera;
+  const auto f = ersa::cell::rgbd_frame(frame);
   const auto db = ersa::cell::object_database(w.scenario());
   const auto seen = ersa::perception::detect_objects(f, db, {});
 

@@ -47,6 +47,17 @@ CellPerception::CellPerception(const world::World& world, CellPerceptionConfig c
   config_.detector.depth_min_range = camera_.depth_model.min_range_m;
 }
 
+perception::RgbdFrame rgbd_frame(const CameraFrame& frame) {
+  perception::RgbdFrame f;
+  f.colour = frame.colour;
+  f.K_colour = frame.K;
+  f.X_world_colour = frame.X_world_camera;
+  f.depth = frame.depth;
+  f.K_depth = frame.K_depth;
+  f.X_world_depth = frame.X_world_camera;
+  return f;
+}
+
 ersa::PerceptionResult CellPerception::perceive() {
   {
     ersa::stage::Scope stage(ersa::stage::Stage::Render);
@@ -55,14 +66,7 @@ ersa::PerceptionResult CellPerception::perceive() {
   }
   ++frames_;
   ersa::stage::Scope stage(ersa::stage::Stage::Perception);
-  perception::RgbdFrame f;
-  f.colour = frame_.colour;
-  f.K_colour = frame_.K;
-  f.X_world_colour = frame_.X_world_camera;
-  f.depth = frame_.depth;
-  f.K_depth = frame_.K_depth;
-  f.X_world_depth = frame_.X_world_camera;
-  ersa::PerceptionResult r = perception::detect_objects(f, db_, config_.detector);
+  ersa::PerceptionResult r = perception::detect_objects(rgbd_frame(frame_), db_, config_.detector);
   r.X_world_camera = frame_.X_world_camera;
   return r;
 }

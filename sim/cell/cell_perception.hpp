@@ -18,6 +18,10 @@ namespace ersa::cell {
 // The detector's classes from the scenario's object classes (shape, size, colour, symmetry).
 perception::ObjectDatabase object_database(const world::Scenario& scenario);
 
+// The detector's view of a rendered cell frame: colour and depth both from the camera's optical
+// frame (the cell renders the two passes from one pose). Shares the images, copies nothing.
+perception::RgbdFrame rgbd_frame(const CameraFrame& frame);
+
 struct CellPerceptionConfig {
   std::string camera = "wrist";       // which of cell_cameras() takes the frames
   std::uint64_t seed = 0;             // depth noise of frame k is drawn from seed + k (set per session)

@@ -3,6 +3,8 @@
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
+#include "shipped_inputs.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -15,11 +17,7 @@
 namespace ersa::op {
 namespace {
 
-world::Scenario study_scenario() {
-  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
-  if (!s) throw std::runtime_error(s.error().message);
-  return *s;
-}
+using test::study_scenario;
 
 const robot::RobotModel& model() {
   static const auto m = robot::RobotModel::load(world::resolve_urdf_path(study_scenario()));

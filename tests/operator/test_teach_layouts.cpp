@@ -5,6 +5,8 @@
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
+#include "shipped_inputs.hpp"
+
 #include "layout_variants.hpp"
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
@@ -20,11 +22,7 @@ namespace {
 
 const std::string kRoot = ERSA_SOURCE_DIR;
 
-world::Scenario study_scenario() {
-  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
-  if (!s) throw std::runtime_error(s.error().message);
-  return *s;
-}
+using test::study_scenario;
 
 // A plan whose dip misses the container (15 cm beside it), dip case only: the participant sees
 // the miss and notices it with the profile's probability (1: undoes and, after the hint, dips

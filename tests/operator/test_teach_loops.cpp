@@ -6,6 +6,8 @@
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
+#include "shipped_inputs.hpp"
+
 #include "ersa/program_json.hpp"
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
@@ -20,22 +22,16 @@ namespace {
 
 const std::string kRoot = ERSA_SOURCE_DIR;
 
-world::Scenario study_scenario() {
-  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
-  if (!s) throw std::runtime_error(s.error().message);
-  return *s;
-}
+using test::study_scenario;
 
 TeachResult teach_expert(LoopStrategy loops, std::uint64_t seed) {
-  auto plan = load_plan_file(shipped_plan_path());
-  if (!plan) throw std::runtime_error(plan.error().message);
-  auto prof = load_profile_file(profile_path("expert"));
-  if (!prof) throw std::runtime_error(prof.error().message);
-  prof->loops = loops;
+  const Plan plan = test::shipped_plan();
+  Profile prof = test::shipped_profile("expert");
+  prof.loops = loops;
   TeachOptions opt;
   opt.seed = seed;
   opt.keyframes = false;
-  auto r = teach(study_scenario(), *plan, *prof, opt);
+  auto r = teach(study_scenario(), plan, prof, opt);
   if (!r) throw std::runtime_error(r.error().message);
   return *r;
 }

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/synthetic_study_cell.hpp"
+
 #include <algorithm>
 #include <iostream>
 #include <random>
@@ -23,66 +25,15 @@ Renderer& renderer() {
   return r;
 }
 
-Eigen::Isometry3d at(double x, double y, double z, double yaw = 0.0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
+using ersa::testing::at;
+using ersa::testing::camera_above;
+using ersa::testing::Placed;
+using ersa::testing::yaw_error;
 
-struct Placed {
-  const ObjectClassInfo* cls;
-  double x, y, yaw;
-};
+RenderScene cell_scene(const std::vector<Placed>& objects) { return ersa::testing::study_cell_scene(objects); }
 
-// The study cell's static parts: table, arrival rectangle, crosses, green container.
-RenderScene cell_scene(const std::vector<Placed>& objects) {
-  RenderScene s;
-  s.add(Primitive::Box, {0.75f, 0.70f, 0.62f, 1.0f}, at(0.3, -0.05, -0.025), {1.0, 1.2, 0.05});
-  add_rectangle_outline(s, at(0.50, 0.05, 0.0), 0.16, 0.12);
-  for (double y : {-0.30, -0.40, -0.50, -0.60}) add_cross(s, at(0.30, y, 0.0), 0.05, 0.005);
-  const Eigen::Vector4f green(0.10f, 0.65f, 0.20f, 1.0f);
-  s.add(Primitive::Box, green, at(0.35, 0.40, 0.005), {0.16, 0.16, 0.01});
-  for (int k = 0; k < 4; ++k) {
-    const double a = k * M_PI / 2;
-    s.add(Primitive::Box, green, at(0.35 + 0.075 * std::cos(a), 0.40 + 0.075 * std::sin(a), 0.05, a), {0.01, 0.16, 0.10});
-  }
-  for (const auto& o : objects) {
-    const auto& c = *o.cls;
-    const Eigen::Vector4f rgba(static_cast<float>(c.rgb.x()), static_cast<float>(c.rgb.y()),
-                               static_cast<float>(c.rgb.z()), 1.0f);
-    s.add(c.shape == ObjectShape::Box ? Primitive::Box : Primitive::Cylinder, rgba, at(o.x, o.y, 0.5 * c.height(), o.yaw),
-          c.size);
-  }
-  return s;
-}
-
-// D435-like rig: depth camera 15 mm beside the colour camera (as on the device).
 RgbdFrame capture(const RenderScene& s, const Eigen::Isometry3d& X_world_colour, std::uint64_t seed) {
-  RgbdFrame f;
-  f.K_colour = d435_colour_640x480();
-  f.K_depth = d435_depth_640x480();
-  f.X_world_colour = X_world_colour;
-  f.X_world_depth = X_world_colour * at(-0.015, 0.0, 0.0);
-  f.colour = renderer().render_colour(s, f.K_colour, f.X_world_colour);
-  f.depth = apply_d435_depth_model(renderer().render_depth(s, f.K_depth, f.X_world_depth), f.K_depth.fx, seed);
-  return f;
-}
-
-// A camera `height` above the table over (x, y), looking down, then tilted by tilt_x, tilt_y (rad) about its own x and y.
-Eigen::Isometry3d camera_above(double x, double y, double height, double tilt_x, double tilt_y, double spin) {
-  const Eigen::Vector3d eye(x, y, height);
-  Eigen::Isometry3d X = look_at(eye, Eigen::Vector3d(x, y, 0.0), Eigen::Vector3d(std::cos(spin), std::sin(spin), 0.0));
-  X.linear() = X.linear() * (Eigen::AngleAxisd(tilt_x, Eigen::Vector3d::UnitX()) *
-                             Eigen::AngleAxisd(tilt_y, Eigen::Vector3d::UnitY())).toRotationMatrix();
-  return X;
-}
-
-double yaw_error(double a, double b, double period) {
-  if (period <= 0) return 0.0;
-  double d = std::fmod(a - b, period);
-  if (d < 0) d += period;
-  return std::min(d, period - d);
+  return ersa::testing::capture_d435(renderer(), s, X_world_colour, seed);
 }
 
 double median(std::vector<double> v) {

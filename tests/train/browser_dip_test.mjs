@@ -4,65 +4,34 @@
 // built must have the dip case's structure; `ersa program` must replay the written session into
 // the same program. Then Score runs it on the test schedule (result.json, PAC-U-style level).
 // Same arguments as browser_test.mjs (no golden).
-import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { createRequire } from 'node:module';
+import { circlePoints, launchChromium, line, makeChecker, moveThrough as moveThroughOn, parseArgs, replaySession, sleep,
+         startServer } from './browser_support.mjs';
 
-const args = {};
-for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
-for (const k of ['ersa', 'node-modules', 'chromium', 'scenario', 'work'])
-  if (!args[k]) { console.error(`browser_dip_test: missing --${k}`); process.exit(2); }
-const require = createRequire(path.join(path.resolve(args['node-modules']), 'x.js'));
-const { chromium } = require('playwright-core');
+const args = parseArgs('browser_dip_test', ['ersa', 'node-modules', 'chromium', 'scenario', 'work']);
 const work = args.work;
 fs.rmSync(work, { recursive: true, force: true });
 fs.mkdirSync(work, { recursive: true });
 const out = path.join(work, 'session');
-let failures = 0;
-const check = (c, what) => { console.log(`${c ? 'ok  ' : 'FAIL'} ${what}`); if (!c) failures++; };
-const sleep = ms => new Promise(r => setTimeout(r, ms));
+const checker = makeChecker();
+const check = checker.check;
 
-const serverLog = [];
-const server = spawn(args.ersa, ['train', args.scenario, '--port', '0', '--out', out, '--quit-after', '1500'],
-                     { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, LP_NUM_THREADS: '1' } });
-let url = null;
-const onLine = b => { for (const l of b.toString().split('\n')) if (l) { serverLog.push(l); const m = l.match(/open (http:\/\/[0-9.]+:\d+\/)/); if (m) url = m[1]; } };
-server.stdout.on('data', onLine);
-server.stderr.on('data', onLine);
-const serverExit = new Promise(r => server.on('exit', (code, sig) => r({ code, sig })));
-for (let i = 0; i < 600 && !url; ++i) await sleep(100);
-if (!url) { console.error(serverLog.join('\n')); server.kill('SIGKILL'); process.exit(1); }
-
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ersa-chromium-'));
-const context = await chromium.launchPersistentContext(profile, {
-  executablePath: args.chromium, headless: true, viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-         '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const server = await startServer('browser_dip_test', args.ersa, args.scenario, out);
+const serverLog = server.log;
+const browser = await launchChromium(args['node-modules'], args.chromium);
+const context = browser.context;
 let program = null;
 try {
   const page = context.pages()[0] || await context.newPage();
-  await page.goto(url);
+  await page.goto(server.url);
   await page.waitForFunction(() => window.ersa && window.ersa.ready && window.ersa.stateCount > 5, null, { timeout: 60000 });
   const E = (f, a) => page.evaluate(f, a);
   const tcp = () => E(() => window.ersa.state.tcp);
   const fbCount = () => E(() => window.ersa.feedback.length);
   const newFeedback = from => E(n => window.ersa.feedback.slice(n).map(f => `${f.kind}:${f.code}`), from);
 
-  async function moveThrough(points, ms) {
-    const screens = await E(ps => ps.map(p => window.ersa.screenOf(p)), points);
-    const t0 = Date.now(), n = screens.length;
-    for (let k = 0; k < n; ++k) {
-      const due = t0 + ms * (k + 1) / n;
-      if (Date.now() > due && k < n - 1) continue;
-      await page.mouse.move(screens[k].x, screens[k].y);
-      const w = due - Date.now();
-      if (w > 0) await sleep(w);
-    }
-  }
-  const line = (a, b, n) => Array.from({ length: n }, (_, k) => a.map((v, i) => v + (b[i] - v) * (k + 1) / n));
+  const moveThrough = (points, ms) => moveThroughOn(page, points, ms);
   const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
   // Hold the gripper: hand point h (world), TCP when grabbed.
@@ -114,7 +83,7 @@ try {
   async function circleAbout(C, r) {  // C: TCP centre; the hand goes to C + (r, 0, 0) first
     await guideTo([C[0] + r, C[1], C[2]]);
     const c = [hand.g[0] - r, hand.g[1], hand.g[2]];
-    const pts = Array.from({ length: 48 }, (_, k) => { const a = 2 * Math.PI * 1.08 * (k + 1) / 48; return [c[0] + r * Math.cos(a), c[1] + r * Math.sin(a), c[2]]; });
+    const pts = circlePoints(c, r);
     await moveThrough(pts, 2600);
     hand.g = pts[pts.length - 1];
     await sleep(1400);
@@ -190,35 +159,19 @@ try {
   await page.screenshot({ path: path.join(work, 'dip_scored.png') });
 } catch (e) {
   console.error('browser_dip_test: ' + (e && e.stack || e));
-  failures++;
+  checker.failures++;
 } finally {
-  await context.close().catch(() => {});
-  fs.rmSync(profile, { recursive: true, force: true });
-  server.kill('SIGINT');
+  await browser.close();
 }
-const ex = await Promise.race([serverExit, sleep(30000).then(() => null)]);
-if (!ex) server.kill('SIGKILL');
+await server.stop();
 fs.writeFileSync(path.join(work, 'server.log'), serverLog.join('\n') + '\n');
 check(fs.existsSync(path.join(out, 'result.json')), 'result.json written');
-const rep = spawnSync(args.ersa, ['program', path.join(out, 'session.jsonl'), '--scenario', path.join(out, 'scenario.yaml'),
-                                  '--out', path.join(work, 'replay')], { encoding: 'utf8', env: { ...process.env, LP_NUM_THREADS: '1' } });
-check(rep.status === 0, 'ersa program replays the session' + (rep.status ? ': ' + rep.stderr : ''));
-if (rep.status === 0) {
-  const a = JSON.parse(fs.readFileSync(path.join(out, 'program.json'), 'utf8'));
-  const b = JSON.parse(fs.readFileSync(path.join(work, 'replay', 'program.json'), 'utf8'));
-  // Same structure and names; numbers within 1e-3 (m, quaternion components): the project's
-  // replay tolerance (tests/operator/test_teach_replay.cpp: 1 mm, 0.01 rad). A state made by
-  // GRIPPER records the arm's measured pose after the fingers moved, which the replay's physics
-  // reproduces to some micrometres, not bit for bit.
-  let maxDiff = 0;
-  const same = (x, y) => {
-    if (typeof x === 'number' && typeof y === 'number') { maxDiff = Math.max(maxDiff, Math.abs(x - y)); return Math.abs(x - y) <= 1e-3; }
-    if (Array.isArray(x)) return Array.isArray(y) && x.length === y.length && x.every((v, i) => same(v, y[i]));
-    if (x && typeof x === 'object') return y && typeof y === 'object' && Object.keys(x).length === Object.keys(y).length && Object.keys(x).every(k => same(x[k], y[k]));
-    return x === y;
-  };
-  check(a.transitions.length === 15 && a.inputs.length === 1, `the written program: ${a.transitions.length} transitions, ${a.inputs.length} input`);
-  check(same(a, b), `the replayed session gives the same program (largest difference ${maxDiff.toExponential(1)})`);
+const rep = replaySession(args.ersa, out, work);
+check(rep.ok, 'ersa program replays the session' + (rep.ok ? '' : ': ' + rep.error));
+if (rep.ok) {
+  check(rep.live.transitions.length === 15 && rep.live.inputs.length === 1,
+        `the written program: ${rep.live.transitions.length} transitions, ${rep.live.inputs.length} input`);
+  check(rep.same, `the replayed session gives the same program (largest difference ${rep.maxDiff.toExponential(1)})`);
 }
-console.log(failures ? `browser_dip_test: ${failures} check(s) failed` : 'browser_dip_test: all checks passed');
-process.exit(failures ? 1 : 0);
+console.log(checker.failures ? `browser_dip_test: ${checker.failures} check(s) failed` : 'browser_dip_test: all checks passed');
+process.exit(checker.failures ? 1 : 0);

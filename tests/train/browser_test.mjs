@@ -5,48 +5,23 @@
 // steps, a viewer page that cannot guide, junk messages dropped, a screenshot against a golden
 // image, and the written session replayed by `ersa program` into the same program.
 // Figures (input-to-motion latency, state messages/s) go to WORK/browser_figures.json.
-import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { createRequire } from 'node:module';
+import { circlePoints, launchChromium, line, makeChecker, moveThrough as moveThroughOn, parseArgs, replaySession, sleep,
+         startServer } from './browser_support.mjs';
 
-const args = {};
-for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
-for (const k of ['ersa', 'node-modules', 'chromium', 'scenario', 'golden', 'work'])
-  if (!args[k]) { console.error(`browser_test: missing --${k}`); process.exit(2); }
-const require = createRequire(path.join(path.resolve(args['node-modules']), 'x.js'));
-const { chromium } = require('playwright-core');
-
+const args = parseArgs('browser_test', ['ersa', 'node-modules', 'chromium', 'scenario', 'golden', 'work']);
 const work = args.work;
 fs.rmSync(work, { recursive: true, force: true });
 fs.mkdirSync(work, { recursive: true });
 const out = path.join(work, 'session');
-let failures = 0;
-function check(cond, what) {
-  console.log(`${cond ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!cond) failures++;
-}
-const sleep = ms => new Promise(r => setTimeout(r, ms));
+const checker = makeChecker();
+const check = checker.check;
 
 // ------------------------------------------------------------------ the server
-const serverLog = [];
-const server = spawn(args.ersa, ['train', args.scenario, '--port', '0', '--out', out, '--quit-after', '1500'],
-                     { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, LP_NUM_THREADS: '1' } });
-let url = null;
-const onLine = buf => {
-  for (const line of buf.toString().split('\n')) {
-    if (!line) continue;
-    serverLog.push(line);
-    const m = line.match(/open (http:\/\/[0-9.]+:\d+\/)/);
-    if (m) url = m[1];
-  }
-};
-server.stdout.on('data', onLine);
-server.stderr.on('data', onLine);
-const serverExit = new Promise(r => server.on('exit', (code, sig) => r({ code, sig })));
-for (let i = 0; i < 600 && !url; ++i) await sleep(100);
-if (!url) { console.error('browser_test: the server printed no URL:\n' + serverLog.join('\n')); server.kill('SIGKILL'); process.exit(1); }
+const server = await startServer('browser_test', args.ersa, args.scenario, out);
+const serverLog = server.log;
+const url = server.url;
 check(serverLog.some(l => l.includes('listening on 127.0.0.1') && l.includes('this machine only')), 'binds 127.0.0.1 by default and says so');
 const logHas = (s, from = 0) => serverLog.slice(from).some(l => l.includes(s));
 async function waitLog(s, ms, from = 0) {
@@ -55,15 +30,8 @@ async function waitLog(s, ms, from = 0) {
 }
 
 // ------------------------------------------------------------------ the browser
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ersa-chromium-'));
-const context = await chromium.launchPersistentContext(profile, {
-  executablePath: args.chromium,
-  headless: true,
-  viewport: { width: 1280, height: 800 },
-  deviceScaleFactor: 1,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-         '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchChromium(args['node-modules'], args.chromium);
+const context = browser.context;
 let exitCode = 1;
 try {
   const page = context.pages()[0] || await context.newPage();
@@ -136,22 +104,7 @@ try {
     if (!g) throw new Error('the press did not grab the gripper');
     return g;
   }
-  // The hand's point through world positions (horizontal drags land exactly on them; with
-  // Shift, the vertical component), one mouse event per 16 ms.
-  async function moveThrough(points, ms) {
-    // Screen points first (one round trip), then the mouse on a wall-clock schedule: a loaded
-    // machine makes each event slower, never the gesture longer than planned.
-    const screens = await page.evaluate(ps => ps.map(p => window.ersa.screenOf(p)), points);
-    const t0 = Date.now(), n = screens.length;
-    for (let k = 0; k < n; ++k) {
-      const due = t0 + ms * (k + 1) / n;
-      if (Date.now() > due && k < n - 1) continue;  // behind: skip to the next due point
-      await page.mouse.move(screens[k].x, screens[k].y);
-      const wait = due - Date.now();
-      if (wait > 0) await sleep(wait);
-    }
-  }
-  const line = (a, b, n) => Array.from({ length: n }, (_, k) => a.map((v, i) => v + (b[i] - v) * (k + 1) / n));
+  const moveThrough = (points, ms) => moveThroughOn(page, points, ms);
   async function release() { await page.mouse.up(); await sleep(300); }
   const fb = () => E(() => window.ersa.feedback.map(f => `${f.kind}:${f.code}:${f.data && f.data.verdict || ''}`));
   async function waitFeedback(s, ms) {
@@ -220,8 +173,7 @@ try {
   g = await grab();
   await sleep(1000);
   const r = 0.055, c = [g[0] - r, g[1], g[2]];
-  const circle = Array.from({ length: 48 }, (_, k) => { const a = 2 * Math.PI * 1.08 * (k + 1) / 48; return [c[0] + r * Math.cos(a), c[1] + r * Math.sin(a), c[2]]; });
-  await moveThrough(circle, 2600);
+  await moveThrough(circlePoints(c, r), 2600);
   await sleep(1300);
   await release();
   check(await waitLog('gesture circle: gesture: circle', 6000, mark), "the server's log shows a recognized circle");
@@ -244,14 +196,11 @@ try {
   exitCode = 0;
 } catch (e) {
   console.error('browser_test: ' + (e && e.stack || e));
-  failures++;
+  checker.failures++;
 } finally {
-  await context.close().catch(() => {});
-  fs.rmSync(profile, { recursive: true, force: true });
-  server.kill('SIGINT');
+  await browser.close();
 }
-const ex = await Promise.race([serverExit, sleep(30000).then(() => null)]);
-if (!ex) server.kill('SIGKILL');
+const ex = await server.stop();
 check(ex && ex.code === 0, 'the server ends cleanly on Ctrl-C');
 fs.writeFileSync(path.join(work, 'server.log'), serverLog.join('\n') + '\n');
 
@@ -260,26 +209,11 @@ for (const f of ['session.jsonl', 'program.json', 'program.dot', 'feedback.jsonl
   check(fs.existsSync(path.join(out, f)), `${f} written`);
 const header = JSON.parse(fs.readFileSync(path.join(out, 'session.jsonl'), 'utf8').split('\n')[0]);
 check(header.source === 'trainee', 'session header source is trainee');
-const rep = spawnSync(args.ersa, ['program', path.join(out, 'session.jsonl'), '--scenario', path.join(out, 'scenario.yaml'),
-                                  '--out', path.join(work, 'replay')], { encoding: 'utf8', env: { ...process.env, LP_NUM_THREADS: '1' } });
-check(rep.status === 0, 'ersa program replays the session' + (rep.status ? ': ' + rep.stderr : ''));
-if (rep.status === 0) {
-  const a = JSON.parse(fs.readFileSync(path.join(out, 'program.json'), 'utf8'));
-  const b = JSON.parse(fs.readFileSync(path.join(work, 'replay', 'program.json'), 'utf8'));
-  // Same structure and names; numbers within 1e-3 (m, quaternion components): the project's
-  // replay tolerance (tests/operator/test_teach_replay.cpp: 1 mm, 0.01 rad). A state made by
-  // GRIPPER records the arm's measured pose after the fingers moved, which the replay's physics
-  // reproduces to some micrometres, not bit for bit.
-  let maxDiff = 0;
-  const same = (x, y) => {
-    if (typeof x === 'number' && typeof y === 'number') { maxDiff = Math.max(maxDiff, Math.abs(x - y)); return Math.abs(x - y) <= 1e-3; }
-    if (Array.isArray(x)) return Array.isArray(y) && x.length === y.length && x.every((v, i) => same(v, y[i]));
-    if (x && typeof x === 'object') return y && typeof y === 'object' && Object.keys(x).length === Object.keys(y).length &&
-      Object.keys(x).every(k => same(x[k], y[k]));
-    return x === y;
-  };
-  check(a.transitions.length >= 2, `the live program has ${a.transitions.length} transitions`);
-  check(same(a, b), `the replayed session gives the same program (largest difference ${maxDiff.toExponential(1)})`);
+const rep = replaySession(args.ersa, out, work);
+check(rep.ok, 'ersa program replays the session' + (rep.ok ? '' : ': ' + rep.error));
+if (rep.ok) {
+  check(rep.live.transitions.length >= 2, `the live program has ${rep.live.transitions.length} transitions`);
+  check(rep.same, `the replayed session gives the same program (largest difference ${rep.maxDiff.toExponential(1)})`);
 }
-console.log(failures ? `browser_test: ${failures} check(s) failed` : 'browser_test: all checks passed');
-process.exit(failures || exitCode ? 1 : 0);
+console.log(checker.failures ? `browser_test: ${checker.failures} check(s) failed` : 'browser_test: all checks passed');
+process.exit(checker.failures || exitCode ? 1 : 0);

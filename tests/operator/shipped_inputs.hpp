@@ -1,0 +1,33 @@
+// The shipped study inputs the operator's tests start from (scenario, plan, profiles), loaded or
+// the test stops with the loader's message.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "ersa_source_dir.hpp"
+#include "operator/plan.hpp"
+#include "operator/profile.hpp"
+#include "world/scenario_yaml.hpp"
+
+namespace ersa::op::test {
+
+inline world::Scenario study_scenario() {
+  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  if (!s) throw std::runtime_error(s.error().message);
+  return *s;
+}
+
+inline Plan shipped_plan() {
+  auto p = load_plan_file(shipped_plan_path());
+  if (!p) throw std::runtime_error(p.error().message);
+  return *p;
+}
+
+inline Profile shipped_profile(const std::string& name) {
+  auto p = load_profile_file(profile_path(name));
+  if (!p) throw std::runtime_error(p.error().message);
+  return *p;
+}
+
+}  // namespace ersa::op::test
