@@ -1,4 +1,4 @@
-// layout_bench [--seed S] [--step M] [--only K]: the shipped plan taught by the expert profile in
+// layout_bench [--seed S] [--step M] [--only K] [--speed] [--set physics.KEY=VALUE ...]: the shipped plan taught by the expert profile in
 // every layout variant of tests/operator/layout_variants.hpp (container, crosses, rectangle moved
 // by --step m in each direction, turned rectangles), then the taught program run on a 4-object
 // schedule (dip, place, place, dip; cross 1 occupied) with the wrist camera. One line per variant
@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "layout_variants.hpp"
+#include "physics_set.hpp"
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
 #include "operator/virtual_operator.hpp"
@@ -29,13 +31,17 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   double step = 0.05;
   int only = -1;
+  bool speed = false;
+  std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     const bool has = i + 1 < argc;
     if (!std::strcmp(argv[i], "--seed") && has) seed = std::strtoull(argv[++i], nullptr, 10);
     else if (!std::strcmp(argv[i], "--step") && has) step = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--only") && has) only = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--speed")) speed = true;  // the speed settings of physics_set.hpp
+    else if (!std::strcmp(argv[i], "--set") && has) sets.push_back(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: layout_bench [--seed S] [--step M] [--only K]\n");
+      std::fprintf(stderr, "usage: layout_bench [--seed S] [--step M] [--only K] [--speed] [--set physics.KEY=VALUE ...]\n");
       return 2;
     }
   }
@@ -46,6 +52,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "layout_bench: cannot load the scenario, plan or profile\n");
     return 2;
   }
+  if (speed) speed_settings(scenario->physics);
+  for (const auto& kv : sets)
+    if (!set_physics(scenario->physics, kv)) return 2;
+  std::printf("physics: %s\n", describe_speed(scenario->physics).c_str());
   const auto variants = ersa::op::test::layout_variants(*scenario, step);
   int all_correct = 0, ran = 0;
   double wall = 0, cpu = 0;

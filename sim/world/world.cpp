@@ -464,9 +464,24 @@ void World::reset_arm(const Vector7d& q) {
   quiet_steps_ = 0;
 }
 
+// Contact points between the robot and objects persist in Bullet's manifolds, and with friction
+// anchors a point keeps its old position and normal while the bodies move. A grasp point kept so
+// through the opening acts as a hook: the opening finger dragged a cylinder along and the retreat
+// carried it up (issue 17). Letting go starts from fresh contacts, computed from the geometry now.
+static void forget_grasp_contacts(btCollisionDispatcher& d) {
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    const int ka = pm->getBody0()->getUserIndex(), kb = pm->getBody1()->getUserIndex();
+    if ((ka == int(BodyKind::Robot) && kb == int(BodyKind::Object)) || (kb == int(BodyKind::Robot) && ka == int(BodyKind::Object)))
+      pm->clearManifold();
+  }
+}
+
 void World::set_gripper(ersa::ToolState state) {
+  const bool opening = gripper_closed_ && state == ersa::ToolState::Open;
   gripper_closed_ = state == ersa::ToolState::Closed;
   quiet_steps_ = 0;
+  if (opening) forget_grasp_contacts(bt_->dispatcher);
   // Keep driving at the force cap: holding at zero velocity lets the squeeze decay (FACTS).
   const double v = gripper_closed_ ? -gripper_cfg_.speed : gripper_cfg_.speed;
   for (auto* m : bt_->finger_motors) {

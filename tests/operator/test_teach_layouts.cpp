@@ -94,6 +94,19 @@ TEST(LayoutTeach, ContainerMovedExpertProgramScoresEveryObject) {
   teach_and_score(vs[0]);  // container +x
 }
 
+// Issue 17's released-object fault, end to end: with the speed settings of bench/physics_set.hpp
+// the dip cylinder of the run in this layout was dragged 2 cm by the opening finger and carried up
+// between the open fingers (the grasp's aged, friction-anchored contact points hooked it; 0/4
+// correct). The fingers now open from fresh contacts (World::set_gripper).
+TEST(LayoutTeach, RectangleMovedWithTheSpeedSettingsReleasesEveryObject) {
+  auto vs = test::layout_variants(study_scenario());
+  test::LayoutVariant v = vs[10];  // rectangle +y
+  ASSERT_EQ(v.name, "rectangle +y");
+  auto& ph = v.scenario.physics;
+  ph.object_sleeping = true, ph.skip_quiet = true, ph.solver_residual = 1e-10, ph.free_solver_iterations = 10, ph.free_step_factor = 2;
+  teach_and_score(v);
+}
+
 TEST(LayoutTeach, EverythingMovedAndRectangleTurnedExpertProgramScoresEveryObject) {
   const auto vs = test::layout_variants(study_scenario());
   teach_and_score(vs.back());
