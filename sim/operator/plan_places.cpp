@@ -35,6 +35,9 @@ Eigen::Vector3d resolve_place(const PlaceRef& p, const world::Scenario& s, const
 }
 
 namespace {
+// How far from a joint limit a plan place's posture must stay (docs/operator.md).
+constexpr double kJointLimitMargin_rad = 2.0 * M_PI / 180.0;
+
 std::string xyz_str(const Eigen::Vector3d& p) {
   std::ostringstream os;
   os.precision(3);
@@ -55,11 +58,27 @@ ReachCheck check_plan_reachable(const Plan& plan, const world::Scenario& s, cons
     if (c < 0 || c >= int(s.crosses.positions.size()))
       return {false, plan_file + ": setup.demonstration_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name +
                          "' (" + std::to_string(s.crosses.positions.size()) + " crosses)"};
-  auto reachable = [&](const Eigen::Vector3d& p, double yaw) { return guiding_posture(model, X_world_base, p, yaw).has_value(); };
+  // Reachable with room to move: a posture on a joint limit (e.g. the elbow fully bent for a
+  // set-down near the base) can be guided to, but no straight line can start or end there.
+  std::string limit_note;
+  auto reachable = [&](const Eigen::Vector3d& p, double yaw) {
+    const auto q = guiding_posture(model, X_world_base, p, yaw);
+    if (!q) {
+      limit_note = "no inverse kinematics solution";
+      return false;
+    }
+    for (int j = 0; j < 7; ++j)
+      if ((*q)[j] - model.q_lower()[j] < kJointLimitMargin_rad || model.q_upper()[j] - (*q)[j] < kJointLimitMargin_rad) {
+        limit_note = "joint " + std::to_string(j + 1) + " within " + std::to_string(int(std::lround(kJointLimitMargin_rad * 180 / M_PI))) +
+                     " deg of its limit";
+        return false;
+      }
+    return true;
+  };
   auto fail = [&](int line, const std::string& what, const Eigen::Vector3d& p) {
     return ReachCheck{false, plan_file + ":" + std::to_string(line) + ": " + what + " at " + xyz_str(p) +
-                                 " is out of the arm's reach in scenario '" + s.name +
-                                 "' (the layout puts it there; move that element closer to the robot base)"};
+                                 " is out of the arm's reach in scenario '" + s.name + "' (" + limit_note +
+                                 "; the layout puts it there: move that element within the arm's reach)"};
   };
   const Eigen::Vector3d home = resolve_place(plan.home_place, s);
   if (!reachable(home, kHeading)) return fail(plan.home_place.line, "home", home);
@@ -85,6 +104,15 @@ ReachCheck check_plan_reachable(const Plan& plan, const world::Scenario& s, cons
       for (const auto& X : objects) {
         const Eigen::Vector3d p = resolve_place(*st.at, s, X);
         if (!reachable(p, kHeading)) return fail(st.line, what + " (object near the rectangle's edge)", p);
+      }
+    } else if (st.at->frame == PlaceRef::Frame::Cross) {
+      // A taught loop over the crosses does this step at every cross, not only at the plan's.
+      for (int k = 0; k < int(s.crosses.positions.size()); ++k) {
+        PlaceRef at = *st.at;
+        at.cross = k;
+        const Eigen::Vector3d p = resolve_place(at, s);
+        if (!reachable(p, kHeading))
+          return fail(st.line, what + (k == st.at->cross ? std::string() : " (done at cross " + std::to_string(k) + " by the loop)"), p);
       }
     } else {
       const Eigen::Vector3d p = resolve_place(*st.at, s);

@@ -89,6 +89,26 @@ TEST(PlanPlaces, UnreachableLayoutIsNamedClearly) {
   EXPECT_NE(r2.message.find("does not exist"), std::string::npos) << r2.message;
 }
 
+// Crosses 5 cm nearer the base: the plan's cross (1) is fine, but the taught loop sets a cube down
+// on cross 0 as well, where the elbow would have to be bent to its 120 deg limit. Before this
+// check the teaching finished and the run stopped there ("straight line: joint limits", 1/4).
+TEST(PlanPlaces, EveryCrossTheLoopVisitsIsCheckedWithRoomToMove) {
+  auto plan = load_plan_file(shipped_plan_path());
+  ASSERT_TRUE(plan) << plan.error().message;
+  world::Scenario s = study_scenario();
+  for (auto& c : s.crosses.positions) c[0] -= 0.05;
+  const auto r = check_plan_reachable(*plan, s, model(), "the_plan.yaml");
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("cross_at"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("cross 0 by the loop"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("joint 4 within 2 deg of its limit"), std::string::npos) << r.message;
+  // 5 cm farther from the base the same crosses are fine.
+  world::Scenario far = study_scenario();
+  for (auto& c : far.crosses.positions) c[0] += 0.05;
+  const auto r2 = check_plan_reachable(*plan, far, model());
+  EXPECT_TRUE(r2.ok) << r2.message;
+}
+
 TEST(PlanPlaces, ScenarioWithoutAPlanBesideItGetsTheShippedPlan) {
   const auto dir = std::filesystem::temp_directory_path() / "ersa_plan_fallback";
   std::filesystem::create_directories(dir);
