@@ -174,6 +174,16 @@ Expected<Plan> load_plan_string(const std::string& text, const std::string& f) {
     }
     plan.occupied_crosses = file.setup.occupied_crosses;
     plan.demonstration_crosses = file.setup.demonstration_crosses;
+    // The demonstration's cubes are taken away once the loop is taught: on a cross of the setup
+    // that would take the setup's cube away too.
+    for (std::size_t i = 0; i < plan.demonstration_crosses.size(); ++i) {
+      const int k = plan.demonstration_crosses[i];
+      const std::string field = "setup.demonstration_crosses[" + std::to_string(i) + "]";
+      for (int c : plan.occupied_crosses)
+        if (c == k) r.fail(r.mark_of(field), field, "cross " + std::to_string(k) + " is already occupied by setup.occupied_crosses");
+      for (std::size_t j = 0; j < i; ++j)
+        if (plan.demonstration_crosses[j] == k) r.fail(r.mark_of(field), field, "cross " + std::to_string(k) + " is listed twice");
+    }
     plan.link_circle_height = file.link_circle_height;
     plan.max_session_time_s = file.max_session_time_s;
     if (file.cases.empty()) r.fail(r.mark_of("cases"), "cases", "need a non-empty list");

@@ -97,5 +97,22 @@ TEST(LoopPlan, DemonstrationOnlyOnALinkAndWithoutLinks) {
   EXPECT_NE(inner_link.error().message.find("demonstrate[0].do"), std::string::npos) << inner_link.error().message;
 }
 
+// The demonstration's cubes are cleared once the loop is taught; on a setup cross that would clear
+// the setup's cube as well, so the plan reader refuses it, naming the line and the field.
+TEST(LoopPlan, DemonstrationCrossesApartFromTheSetupsAndEachOnce) {
+  const std::string cases = "cases:\n  - name: a\n    teach_when: {state: start}\n    steps:\n"
+                            "      - {do: absolute_move, label: s1, at: {world: [0.5, 0, 0.5]}}\n";
+  auto overlap = load_plan_string("version: 1\nsetup:\n  occupied_crosses: [1]\n  demonstration_crosses: [2, 1]\n" + cases, "p.yaml");
+  ASSERT_FALSE(overlap);
+  EXPECT_NE(overlap.error().message.find("p.yaml:4"), std::string::npos) << overlap.error().message;
+  EXPECT_NE(overlap.error().message.find("setup.demonstration_crosses[1]"), std::string::npos) << overlap.error().message;
+  EXPECT_NE(overlap.error().message.find("already occupied"), std::string::npos) << overlap.error().message;
+  auto twice = load_plan_string("version: 1\nsetup:\n  demonstration_crosses: [2, 2]\n" + cases, "p.yaml");
+  ASSERT_FALSE(twice);
+  EXPECT_NE(twice.error().message.find("listed twice"), std::string::npos) << twice.error().message;
+  auto fine = load_plan_string("version: 1\nsetup:\n  occupied_crosses: [1]\n  demonstration_crosses: [2]\n" + cases, "p.yaml");
+  EXPECT_TRUE(fine) << fine.error().message;
+}
+
 }  // namespace
 }  // namespace ersa::op
