@@ -77,5 +77,36 @@ int main(int argc, char** argv) {
   const double w1 = cpu() - c1;
   std::printf("state messages: %.0f/s can be built per CPU second (%.0f us each, %.1f kB each); the page gets 50/s\n", n / w1, 1e6 * w1 / n,
               size / double(n) / 1024.0);
+  // Response of the arm at rest to one drag (deterministic, simulated time): the server's share
+  // of the input-to-motion latency, apart from the network and the browser. The page's first
+  // mouse event of a drag moves the hand point by a few mm (the browser test: 3.75 mm steps).
+  for (double tau : {cfg.target_tau_s, 0.01, 0.0}) {
+    for (double step_mm : {1.0, 3.75}) {
+      ersa::train::TrainConfig c2 = cfg;
+      c2.render_wrist = false;
+      c2.target_tau_s = tau;
+      ersa::train::TrainSession r(*scenario, c2);
+      const int cl = r.connect();
+      std::int64_t sq = 0;
+      auto m2 = [&](const std::string& body) { r.receive(cl, "{\"seq\":" + std::to_string(++sq) + "," + body + "}"); };
+      const Eigen::Vector3d g = r.world().X_world_tcp().translation() + Eigen::Vector3d(0, 0, 0.06);
+      std::snprintf(buf, sizeof buf, "\"type\":\"grab\",\"point\":[%g,%g,%g]", g.x(), g.y(), g.z());
+      m2(buf);
+      for (int k = 0; k < static_cast<int>(1.0 / r.dt()); ++k) r.step();  // a standstill with the hand on
+      const Eigen::Vector3d p0 = r.world().X_world_tcp().translation();
+      std::snprintf(buf, sizeof buf, "\"type\":\"drag\",\"offset\":[%g,0,0],\"twist\":0", 1e-3 * step_mm);
+      m2(buf);
+      const double t0s = r.time();
+      double t_first = -1, t_02 = -1;
+      for (int k = 0; k < static_cast<int>(0.5 / r.dt()) && t_02 < 0; ++k) {
+        r.step();
+        const double d = (r.world().X_world_tcp().translation() - p0).norm();
+        if (t_first < 0 && d > 1e-5) t_first = r.time() - t0s;
+        if (d > 2e-4) t_02 = r.time() - t0s;
+      }
+      std::printf("response to a %.2f mm drag at rest, target low-pass %.0f ms: TCP moved 0.01 mm after %.0f ms, 0.2 mm after %.0f ms (simulated)\n",
+                  step_mm, 1e3 * tau, 1e3 * t_first, 1e3 * t_02);
+    }
+  }
   return 0;
 }

@@ -57,10 +57,16 @@
     staticCount = msg.static_count;
     robotCount = msg.robot_count;
   }
+  // Returns whether anything drawn changed: a state of a resting cell needs no new frame (a
+  // software-GL browser spends a core on each one, and that CPU is what the next drag waits for).
   function applyDrawables(d) {
+    let changed = d.length !== objects.length;
     for (let k = 0; k < d.length; ++k) {
       const e = d[k];
       let o = objects[k];
+      const last = o && o.userData.last;
+      if (last && last.length === e.length && last.every((v, i) => v === e[i])) continue;
+      changed = true;
       if (!o || o.userData.mesh !== e[0]) {
         if (o) scene.remove(o);
         const mat = new THREE.MeshLambertMaterial({ color: new THREE.Color(e[11], e[12], e[13]) });
@@ -75,9 +81,11 @@
       o.quaternion.set(e[4], e[5], e[6], e[7]);
       o.scale.set(e[8], e[9], e[10]);
       o.material.color.setRGB(e[11], e[12], e[13]);
+      o.userData.last = e;
     }
     for (let k = d.length; k < objects.length; ++k) if (objects[k]) scene.remove(objects[k]);
     objects.length = d.length;
+    return changed;
   }
 
   function resize() {
@@ -148,7 +156,11 @@
   }
 
   const statusEl = document.getElementById('status');
-  function setStatus(s) { statusEl.textContent = s; }
+  // Only real changes touch the DOM: states come 100 times a second, and each DOM change costs a
+  // style, layout and paint pass that delays the next message.
+  function setText(el, s) { if (el.textContent !== s) el.textContent = s; }
+  function setDisplay(el, v) { if (el.style.display !== v) el.style.display = v; }
+  function setStatus(s) { setText(statusEl, s); }
 
   // Latency: from the first mouse event that moves a still hand to the first state showing the TCP moved.
   let pendingMotion = null;  // {t0, tcp}
@@ -165,11 +177,11 @@
       if (!geometries.length) return;  // the scene message comes first
       E.state = m;
       E.stateCount++;
-      applyDrawables(m.d);
-      dirty = true;
+      { const now = performance.now(); if (E.lastStateAt !== undefined) (E.stateGaps = E.stateGaps || []).push(now - E.lastStateAt); E.lastStateAt = now; }
+      if (applyDrawables(m.d)) dirty = true;
       if (pendingMotion) {
         const d = Math.hypot(m.tcp[0] - pendingMotion.tcp[0], m.tcp[1] - pendingMotion.tcp[1], m.tcp[2] - pendingMotion.tcp[2]);
-        if (pendingMotion.seq && m.seq >= pendingMotion.seq && pendingMotion.ack === undefined) pendingMotion.ack = performance.now() - pendingMotion.t0;
+        if (pendingMotion.seq && m.seq >= pendingMotion.seq && pendingMotion.ack === undefined) { pendingMotion.ack = performance.now() - pendingMotion.t0; (E.latencyParts = E.latencyParts || []).push({ handler: pendingMotion.th - pendingMotion.t0, round_trip: performance.now() - pendingMotion.th, ev: E.moveEvent }); }
         if (d > 0.0002) {
           E.latencies.push(performance.now() - pendingMotion.t0);
           E.ackLatencies.push(pendingMotion.ack === undefined ? NaN : pendingMotion.ack);
@@ -177,9 +189,9 @@
         }
       }
       const warn = document.getElementById('warn');
-      if (m.behind) { warn.style.display = 'block'; warn.textContent = 'the simulation cannot keep up with real time'; }
-      else if (m.running) { warn.style.display = 'block'; warn.textContent = 'the robot is moving by itself'; }
-      else warn.style.display = 'none';
+      if (m.behind) { setDisplay(warn, 'block'); setText(warn, 'the simulation cannot keep up with real time'); }
+      else if (m.running) { setDisplay(warn, 'block'); setText(warn, 'the robot is moving by itself'); }
+      else setDisplay(warn, 'none');
       setStatus(`t = ${m.t.toFixed(1)} s · ${E.role === 'hand' ? 'you guide the arm' : 'viewer only (another page has the hand)'}` +
                 (m.grabbed ? ` · hand force ${Math.hypot(...m.force).toFixed(0)} N` : ''));
       E.ready = true;
@@ -283,7 +295,7 @@
     send({ type: 'drag', offset: [o.x, o.y, o.z], twist: grab.twist });
   }
   function beginMotionTimer(ev) {
-    if (!pendingMotion && E.state && !grab.moved) { pendingMotion = { t0: ev.timeStamp || performance.now(), tcp: E.state.tcp.slice() }; grab.moved = true; }
+    if (!pendingMotion && E.state && !grab.moved) { pendingMotion = { t0: ev.timeStamp || performance.now(), th: performance.now(), tcp: E.state.tcp.slice() }; grab.moved = true; }
   }
   function endGrab() {
     send({ type: 'release' });
@@ -305,7 +317,12 @@
     marker.visible = true;
     send({ type: 'grab', point: [p.x, p.y, p.z] });
   });
-  document.addEventListener('mousemove', ev => {
+  // pointerrawupdate (Chromium, secure contexts such as localhost) is dispatched as the input
+  // arrives; mousemove is aligned to animation frames, which a software-GL browser draws slowly,
+  // and that wait was most of the input-to-motion latency. Either way the same handler.
+  const MOVE_EVENT = 'onpointerrawupdate' in window ? 'pointerrawupdate' : 'mousemove';
+  E.moveEvent = MOVE_EVENT;
+  document.addEventListener(MOVE_EVENT, ev => {
     if (!grab) return;
     const r = ray(ev);
     if (ev.shiftKey) {

@@ -188,6 +188,10 @@ struct Server::Impl {
 
   void accept() {
     acceptor.async_accept([this](beast::error_code ec, tcp::socket s) {
+      // Small messages both ways (drags in, states out): without TCP_NODELAY, Nagle's algorithm
+      // holds a state back until the page's delayed ACK, tens of ms of input-to-motion latency.
+      beast::error_code nd;
+      if (!ec) s.set_option(tcp::no_delay(true), nd);
       if (!ec) std::make_shared<Http>(*this, std::move(s))->read();
       if (acceptor.is_open()) accept();
     });

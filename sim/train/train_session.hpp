@@ -60,9 +60,9 @@ struct TrainConfig {
   std::string scenario_name;          // for the session header (the scenario file as used)
   double sample_rate_hz = 200.0;      // joint-state stream, as `ersa teach`
   op::HandConfig hand = mouse_hand_config();
-  double target_tau_s = 0.03;         // low-pass of the mouse target (the page sends it in 16 ms jumps)
+  double target_tau_s = 0.01;         // low-pass of the mouse target (the page sends it in 10-16 ms jumps); 30 ms cost 13 ms of latency
   double max_reach_m = 0.12;          // the hand's target is kept this close to the grip point (with the force cap)
-  double state_rate_hz = 50.0;        // pose stream to the page (>= 30 Hz)
+  double state_rate_hz = 100.0;       // pose stream to the page (>= 30 Hz; 100 Hz halves the wait for the state that shows a motion)
   double wrist_rate_hz = 2.0;         // server-rendered wrist camera image
   int wrist_width = 320, wrist_height = 240;
   double grab_radius_m = 0.25;        // a press this far from the TCP grabs nothing (not the gripper)

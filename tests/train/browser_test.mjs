@@ -178,6 +178,20 @@ try {
   await release();
   check(await waitLog('gesture circle: gesture: circle', 6000, mark), "the server's log shows a recognized circle");
 
+  // ---------------------------------------------------------------- input-to-motion latency
+  // Nudges of the resting arm: grab, hold still, move the hand 4 mm in one mouse event (as a
+  // drag's first event does), release. Each gives one latency sample (event to the first state
+  // with the TCP moved 0.2 mm); a dozen make the median mean something.
+  for (let k = 0; k < 12; ++k) {
+    const before = (await E(() => window.ersa.latencies.length));
+    g = await grab();
+    await sleep(500);
+    const dir = k % 2 ? -1 : 1;
+    await moveThrough([[g[0] + 0.004 * dir, g[1], g[2]]], 1);
+    for (let t = 0; t < 2000 && (await E(() => window.ersa.latencies.length)) === before; t += 50) await sleep(50);
+    await release();
+  }
+
   const figures = {
     latency_ms: lat, latency_median_ms: lat.slice().sort((a, b) => a - b)[Math.floor(lat.length / 2)],
     state_messages: await E(() => window.ersa.stateCount),
@@ -187,8 +201,11 @@ try {
   figures.latency_ms = all;
   figures.latency_median_ms = all.slice().sort((a, b) => a - b)[Math.floor(all.length / 2)];
   figures.latency_max_ms = Math.max(...all);
+  figures.latency_p90_ms = all.slice().sort((a, b) => a - b)[Math.floor(all.length * 0.9)];
   // The pipeline alone: mouse event to the first state message that has applied that drag.
   figures.ack_latency_ms = await E(() => window.ersa.ackLatencies.slice());
+  figures.latency_parts = await E(() => window.ersa.latencyParts || []);
+  { const g = await E(() => window.ersa.stateGaps || []); g.sort((a, b) => a - b); figures.state_gap_ms = { n: g.length, median: g[Math.floor(g.length / 2)], p90: g[Math.floor(g.length * 0.9)], p99: g[Math.floor(g.length * 0.99)], max: g[g.length - 1] }; }
   fs.writeFileSync(path.join(work, 'browser_figures.json'), JSON.stringify(figures, null, 2) + '\n');
   console.log('figures:', JSON.stringify(figures));
   await page.screenshot({ path: path.join(work, 'after_gestures.png') });
