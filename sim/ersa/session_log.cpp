@@ -1,6 +1,8 @@
 #include "ersa/session_log.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <istream>
 #include <ostream>
@@ -334,9 +336,9 @@ void SessionWriter::FileCloser::operator()(std::FILE* f) const {
 
 Expected<SessionWriter> SessionWriter::open(const std::string& path, const Header& header) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) return make_error(path + ": cannot open for writing");
+  if (!f) return make_error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
   try {
-    return SessionWriter(std::unique_ptr<std::FILE, FileCloser>(f), header);
+    return SessionWriter(std::unique_ptr<std::FILE, FileCloser>(f), path, header);
   } catch (const std::exception& e) {
     return make_error(path + ": " + e.what());
   }
@@ -344,8 +346,8 @@ Expected<SessionWriter> SessionWriter::open(const std::string& path, const Heade
 
 SessionWriter::SessionWriter(std::ostream& out, const Header& header) : out_(&out) { write_header(header); }
 
-SessionWriter::SessionWriter(std::unique_ptr<std::FILE, FileCloser> file, const Header& header)
-    : file_(std::move(file)) {
+SessionWriter::SessionWriter(std::unique_ptr<std::FILE, FileCloser> file, std::string path, const Header& header)
+    : file_(std::move(file)), path_(std::move(path)) {
   write_header(header);
 }
 
@@ -377,8 +379,10 @@ void SessionWriter::write_line(const ojson& j) {
   std::string s = j.dump();
   s.push_back('\n');
   if (file_) {
+    errno = 0;
     if (std::fwrite(s.data(), 1, s.size(), file_.get()) != s.size() || std::fflush(file_.get()) != 0) {
-      throw std::runtime_error("session log: write failed");
+      // A full disk ends the session here, with the file and the reason; what is on disk stays.
+      throw std::runtime_error("session log " + path_ + ": write failed (" + std::strerror(errno ? errno : EIO) + ")");
     }
   } else if (out_) {
     out_->write(s.data(), static_cast<std::streamsize>(s.size()));

@@ -147,12 +147,13 @@ class SessionWriter {
   struct FileCloser {
     void operator()(std::FILE* f) const;
   };
-  SessionWriter(std::unique_ptr<std::FILE, FileCloser> file, const Header& header);
+  SessionWriter(std::unique_ptr<std::FILE, FileCloser> file, std::string path, const Header& header);
   void write_header(const Header& header);
   void write_line(const nlohmann::ordered_json& j);
   void check_time(double t, bool is_sample);
 
   std::unique_ptr<std::FILE, FileCloser> file_;
+  std::string path_;  // for messages ("session log" when writing to a stream)
   std::ostream* out_ = nullptr;
   std::optional<double> last_t_;
   std::optional<double> last_sample_t_;

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -51,6 +52,32 @@ bool write_atomic(const fs::path& path, const std::string& text) {
     return false;
   }
   return true;
+}
+
+// Writes `text` to `path` (no rename); false with the reason when any byte did not reach the file.
+bool write_checked(const fs::path& path, const std::string& text, std::string& why) {
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) {
+    why = std::strerror(errno);
+    return false;
+  }
+  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (wrote && closed) return true;
+  why = std::strerror(wrote ? errno : write_errno);
+  return false;
+}
+
+// Whether the study directory's file system still takes a write: after a stage failed, a full
+// disk is the study's fault, not the participant's (the participant is left unfinished).
+bool directory_takes_writes(const fs::path& dir, std::string& why) {
+  const fs::path probe = dir / ".ersa-write-probe";
+  const bool ok = write_checked(probe, std::string(64 * 1024, '\0'), why);
+  std::error_code ec;
+  fs::remove(probe, ec);
+  return ok;
 }
 
 std::string read_text(const fs::path& p) {
@@ -261,7 +288,7 @@ int write_study_outputs(const std::string& dir_text, bool report) {
   const std::string name = meta.is_object() ? meta.value("name", std::string()) : std::string();
   bool ok = write_atomic(dir / "participants.csv", participants_csv(rows));
   ok = write_atomic(dir / "summary.json", make_summary(rows, name, rubric_label_of(dir)).dump(2) + "\n") && ok;
-  if (!ok) return 2;
+  if (!ok) return 1;  // the participants are kept; --summarize-only writes these again
   if (report) run_report(dir);
   return 0;
 }
@@ -359,12 +386,13 @@ int run_study(const StudyOptions& opt) {
     for (const char* suffix : {".tmp", ".old"}) fs::remove_all(final_dir.string() + suffix, ec);
     if (fs::is_regular_file(final_dir / "participant.json")) {
       bool redo = false;
-      if (opt.retry_failed) {
-        try {
-          redo = nlohmann::json::parse(read_text(final_dir / "participant.json")).value("status", "") != "ok";
-        } catch (...) {
-          redo = true;
-        }
+      try {
+        const auto status = nlohmann::json::parse(read_text(final_dir / "participant.json")).value("status", "");
+        redo = opt.retry_failed && status != "ok";
+      } catch (...) {
+        redo = true;  // half-written (a full disk before this check existed): never a result
+        std::cerr << "ersa study: " << (final_dir / "participant.json").string() << " is unreadable; participant " << p
+                  << " is run again\n";
       }
       if (!redo) {
         ++done_before;
@@ -407,6 +435,7 @@ int run_study(const StudyOptions& opt) {
   std::vector<Task> running;
   std::size_t next = 0;
   int finished = 0, failed = 0;
+  std::string io_failure;  // the study's own output cannot be written (a full disk): stop
   const double t0 = now_s();
   double last_progress = 0;
 
@@ -481,18 +510,29 @@ int run_study(const StudyOptions& opt) {
     if (ok) t.row.reason.clear();
     nlohmann::json j = to_json(t.row);
     const fs::path final_dir = out / "participants" / pdir_name(t.plan.p);
-    std::ofstream f(t.tmp / "participant.json");
-    f << j.dump(2) << "\n";
-    f.close();
+    std::string why;
     std::error_code e2;
-    fs::rename(t.tmp, final_dir, e2);
-    if (e2) std::cerr << "ersa study: cannot finish " << final_dir.string() << ": " << e2.message() << "\n";
+    // The directory is renamed only after participant.json is complete on disk: a participant
+    // exists completely or not at all, whatever fails while it is written.
+    if (!write_checked(t.tmp / "participant.json", j.dump(2) + "\n", why)) {
+      io_failure = "cannot write " + (t.tmp / "participant.json").string() + ": " + why;
+    } else {
+      fs::rename(t.tmp, final_dir, e2);
+      if (e2) io_failure = "cannot finish " + final_dir.string() + ": " + e2.message();
+    }
+    t.stage = Stage::Done;
+    if (!io_failure.empty()) return;
     ++finished;
     if (!ok) ++failed;
-    t.stage = Stage::Done;
   };
 
   auto fail = [&](Task& t, const std::string& stage, const std::string& why) {
+    if (std::string probe_why; !directory_takes_writes(out / "participants", probe_why)) {
+      io_failure = "the study directory takes no more writes (" + probe_why + "); " + stage + " of participant " +
+                   std::to_string(t.plan.p) + " failed with: " + why;
+      t.stage = Stage::Done;  // left as pNNNN.tmp: redone by the next run
+      return;
+    }
     t.row.failed_stage = stage;
     t.row.reason = stage + ": " + why;
     // Keep what the failed stage wrote (logs, partial output) for inspection; drop scores.
@@ -547,7 +587,7 @@ int run_study(const StudyOptions& opt) {
     std::fflush(stderr);
   };
 
-  while ((next < todo.size() || !running.empty()) && !g_stop) {
+  while ((next < todo.size() || !running.empty()) && !g_stop && io_failure.empty()) {
     while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size()) {
       Task t;
       t.plan = todo[next++];
@@ -580,6 +620,18 @@ int run_study(const StudyOptions& opt) {
     usleep(20000);
   }
 
+  if (!io_failure.empty()) {
+    for (auto& t : running)
+      if (t.pid > 0) {
+        kill(-t.pid, SIGKILL);
+        waitpid(t.pid, nullptr, 0);
+      }
+    if (tty) std::fprintf(stderr, "\n");
+    std::cerr << "ersa study: stopped: " << io_failure << ". " << finished
+              << " participants finished in this run and are kept; the unfinished ones are redone when the same "
+                 "command is run again (make room first).\n";
+    return 1;
+  }
   if (g_stop) {
     for (auto& t : running)
       if (t.pid > 0) {

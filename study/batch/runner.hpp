@@ -23,8 +23,9 @@ struct StudyOptions {
   std::string version;   // "ersa 0.1.0"
 };
 
-// Exit code: 0 the study ran (failed participants are results, not errors), 2 bad input, 130
-// interrupted.
+// Exit code: 0 the study ran (failed participants are results, not errors), 1 its results could
+// not be written (a full disk: finished participants are kept, the rest redone on a rerun), 2 bad
+// input, 130 interrupted.
 int run_study(const StudyOptions& opt);
 
 // `ersa study merge`: joins shard directories of one study into `out`. Exit 0 / 1 (shards do not

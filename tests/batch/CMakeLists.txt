@@ -19,3 +19,9 @@ add_test(NAME batch.calibrate_tiny
                  ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_tiny.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/calibrate_tiny)
 set_tests_properties(batch.calibrate_tiny PROPERTIES LABELS batch TIMEOUT 3600)
+# A full disk while a study runs (stand-in participants, a 1 MiB tmpfs; skipped where no tmpfs
+# can be mounted). Seconds.
+add_test(NAME batch.full_disk
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+set_tests_properties(batch.full_disk PROPERTIES LABELS batch TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -249,6 +249,57 @@ TEST(Runner, RerunSkipsFinishedParticipantsAndShardsMergeToTheSameStudy) {
   EXPECT_EQ(run_study(options(g, d / "whole")), 2);
 }
 
+// Fault injection (issue 19): a participant process killed while it writes each of its output
+// files. The kill is a failure with its reason, the half-written file is never read as a result,
+// and --retry-failed brings the study to the same rows and summary as an uninterrupted run.
+TEST(Runner, AParticipantKilledWhileWritingEachFileIsRedoneToTheSameRows) {
+  const fs::path d = scratch_dir("kill_writes");
+  auto f = write_study(d, "participants: 4\nbase_seed: 5\npopulation: {profiles: [typical]}\n");
+  ASSERT_EQ(run_study(options(f, d / "clean")), 0);
+  const std::string clean_csv = read_file(d / "clean" / "participants.csv");
+  const std::string clean_summary = read_file(d / "clean" / "summary.json");
+  // The stand-in writes teach.json, program.json, program.dot (teach) and result.json (run).
+  for (const std::string point : {"teach:1", "teach:2", "teach:3", "run:1"}) {
+    SCOPED_TRACE(point);
+    const std::string tag = point.substr(0, point.find(':')) + point.substr(point.find(':') + 1);
+    const fs::path out = d / ("killed_" + tag);
+    setenv("FAKE_ERSA_KILL_AT", point.c_str(), 1);
+    setenv("FAKE_ERSA_KILL_ONCE", (d / ("marker_" + tag)).c_str(), 1);
+    const int rc = run_study(options(f, out));
+    unsetenv("FAKE_ERSA_KILL_AT");
+    unsetenv("FAKE_ERSA_KILL_ONCE");
+    ASSERT_EQ(rc, 0);
+    ASSERT_TRUE(fs::exists(d / ("marker_" + tag))) << "the fault was not injected";
+    const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+    EXPECT_EQ(summary["failed"].get<int>(), 1);
+    const std::string csv = read_file(out / "participants.csv");
+    EXPECT_NE(csv.find(point.substr(0, point.find(':')) + ": killed by signal 9 (SIGKILL)"), std::string::npos) << csv;
+    EXPECT_NE(csv, clean_csv);
+    auto again = options(f, out);
+    again.retry_failed = true;
+    ASSERT_EQ(run_study(again), 0);
+    EXPECT_EQ(read_file(out / "participants.csv"), clean_csv);
+    EXPECT_EQ(read_file(out / "summary.json"), clean_summary);
+  }
+}
+
+// A participant.json cut short (as a full disk left it before writes were checked) is not a
+// finished participant: a plain rerun does it again.
+TEST(Runner, AnUnreadableParticipantFileIsRunAgain) {
+  const fs::path d = scratch_dir("half_written");
+  auto f = write_study(d, "participants: 3\nbase_seed: 9\npopulation: {profiles: [typical]}\n");
+  ASSERT_EQ(run_study(options(f, d / "out")), 0);
+  const std::string clean_csv = read_file(d / "out" / "participants.csv");
+  const fs::path pj = d / "out" / "participants" / "p0002" / "participant.json";
+  const std::string text = read_file(pj);
+  std::ofstream(pj, std::ios::trunc) << text.substr(0, text.size() / 2);
+  setenv("FAKE_ERSA_COUNT_DIR", (d / "count").c_str(), 1);
+  ASSERT_EQ(run_study(options(f, d / "out")), 0);
+  unsetenv("FAKE_ERSA_COUNT_DIR");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d / "count"), fs::directory_iterator()), 2);  // teach + run of p2
+  EXPECT_EQ(read_file(d / "out" / "participants.csv"), clean_csv);
+}
+
 // ---------------------------------------------------------------- design experiments (issue 14)
 
 TEST(DesignStats, PermutationTestIsExactForSmallGroups) {

@@ -4,12 +4,35 @@
 Implements just enough of `ersa teach`, `ersa program` and `ersa run` to exercise the runner:
 outputs are deterministic functions of the seed. FAKE_ERSA_SLEEP (seconds) slows each stage;
 FAKE_ERSA_COUNT_DIR, when set, gets one file per stage started (to count what was done twice).
+FAKE_ERSA_KILL_AT=STAGE:K (with FAKE_ERSA_KILL_ONCE=FILE) is a fault: the first stage STAGE
+(teach, program or run) that starts while FILE does not exist creates FILE, writes half of its
+K-th output file (1-based) and kills itself with SIGKILL, as a participant killed while writing.
 """
 import json
 import os
 import re
+import signal
 import sys
 import time
+
+_writes = 0
+
+
+def write_out(path, text):
+    """Writes one output file; the place where FAKE_ERSA_KILL_AT kills the process."""
+    global _writes
+    _writes += 1
+    kill_at = os.environ.get("FAKE_ERSA_KILL_AT", "")
+    once = os.environ.get("FAKE_ERSA_KILL_ONCE")
+    if kill_at and once and kill_at == f"{sys.argv[1]}:{_writes}" and not os.path.exists(once):
+        open(once, "w").close()
+        with open(path, "w") as f:
+            f.write(text[: len(text) // 2])
+            f.flush()
+            os.fsync(f.fileno())
+            os.kill(os.getpid(), signal.SIGKILL)
+    with open(path, "w") as f:
+        f.write(text)
 
 
 def arg(name, default=None):
@@ -52,12 +75,9 @@ def main():
                  "errors": errors,
                  "hints_by_kind": {"next_action": hints} if hints else {}, "repairs": seed % 2,
                  "outcome": "completed"}
-        with open(os.path.join(out, "teach.json"), "w") as f:
-            json.dump(teach, f)
-        with open(os.path.join(out, "program.json"), "w") as f:
-            json.dump({"seed": seed, "good": seed % 5 != 0}, f)
-        with open(os.path.join(out, "program.dot"), "w") as f:
-            f.write("digraph p { q0 -> q1; }\n")
+        write_out(os.path.join(out, "teach.json"), json.dumps(teach))
+        write_out(os.path.join(out, "program.json"), json.dumps({"seed": seed, "good": seed % 5 != 0}))
+        write_out(os.path.join(out, "program.dot"), "digraph p { q0 -> q1; }\n")
         return 0
     if cmd == "run":
         prog = json.load(open(arg("--program")))
@@ -70,8 +90,7 @@ def main():
         res = {"format": "ersa-run-result", "version": 1, "objects_total": total, "objects_correct": correct,
                "end_reason": "idle", "objects": objects,
                "pacu": {"level": 0, "program": "correct" if prog["good"] else "partial", "note": "fake ersa"}}
-        with open(os.path.join(out, "result.json"), "w") as f:
-            json.dump(res, f)
+        write_out(os.path.join(out, "result.json"), json.dumps(res))
         return 0
     print("fake ersa: unknown command", cmd, file=sys.stderr)
     return 2
