@@ -621,8 +621,12 @@ void Programmer::undo_command(Ctx& c) {
   restore_snapshot(e.before);
   // Reverse what the robot did by itself; what the operator did by guiding stays as it is.
   bool robot_moved = false;
-  if (e.kind == CommandKind::Gripper || (e.kind == CommandKind::Restore && !robot_.current_pose().X_world_tcp.isApprox(
-                                                                                e.robot_before.X_world_tcp, 1e-12))) {
+  if (e.kind == CommandKind::Gripper) {
+    move_back(c, e.robot_before);
+    robot_moved = true;
+  } else if (e.kind == CommandKind::Restore &&
+             !robot_.current_pose().X_world_tcp.isApprox(e.robot_before.X_world_tcp, 1e-12)) {
+    // The reverse of the motion the restore itself just made.
     const MoveOutcome m = robot_.move_to(e.robot_before);
     robot_moved = true;
     if (m != MoveOutcome::Reached)
@@ -632,6 +636,40 @@ void Programmer::undo_command(Ctx& c) {
             {{"undone", std::string(to_string(e.kind))}, {"state", state_name(current_)}, {"was", state_name(was)},
              {"removed_states", states_before - spec_.states.size()},
              {"removed_transitions", transitions_before - spec_.transitions.size()}, {"robot_moved", robot_moved}});
+}
+
+MoveOutcome Programmer::move_back(Ctx& c, const Pose& target) {
+  const Pose now = robot_.current_pose();
+  const Eigen::Vector3d a = now.X_world_tcp.translation(), b = target.X_world_tcp.translation();
+  const double h = config_.undo_clearance_m;
+  // Over the clearance height unless not guided away sideways (within the unrecorded-motion
+  // distance, e.g. still where the command was given, or straight above it). The last move is
+  // the same single move to the state's pose with the tool as before (the robot port moves, then
+  // toggles the tool there), so with h = 0 nothing changes.
+  std::vector<Pose> vias;
+  if (h > 0 && (a - b).head<2>().norm() > config_.unrecorded_motion_m) {
+    const double z = std::max(a.z(), b.z()) + h;
+    Pose up = now, across = target;
+    up.X_world_tcp.translation().z() = z;
+    across.X_world_tcp.translation().z() = z;
+    across.tool = now.tool;  // what it holds stays held until it is back
+    vias = {up, across};
+  }
+  static constexpr const char* kVia[] = {"up to the clearance height", "across at the clearance height"};
+  for (std::size_t i = 0; i < vias.size(); ++i) {
+    const MoveOutcome m = robot_.move_to(vias[i]);
+    if (m == MoveOutcome::Reached) continue;
+    if (m != MoveOutcome::Unreachable) {  // stopped on the way (a collision, a timeout): stay there
+      c.warn(feedback::kMoveFailed, "the robot could not move back (" + std::string(to_string(m)) + ", " + kVia[i] + ")");
+      return m;
+    }
+    c.warn(feedback::kMoveFailed, "the robot could not move back over the clearance height (unreachable); it moved back directly");
+    break;
+  }
+  const MoveOutcome m = robot_.move_to(target);
+  if (m != MoveOutcome::Reached)
+    c.warn(feedback::kMoveFailed, "the robot could not move back (" + std::string(to_string(m)) + ")");
+  return m;
 }
 
 void Programmer::run_command(Ctx& c) {

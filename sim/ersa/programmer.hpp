@@ -149,6 +149,12 @@ struct ProgrammerConfig {
     o.stop_when_stuck = true;
     return o;
   }();
+  // UNDO of a GRIPPER command puts the robot back where the command was given (the program's state
+  // is that pose). The operator may have guided the arm far away since; > 0: the robot goes up to
+  // this height above the higher of the two poses, across, and down, instead of straight through
+  // the cell holding what it holds (world z up). 0 (default for now): straight back. Not the default
+  // yet because the virtual operator's repair rewind relies on the straight move (docs/programming.md).
+  double undo_clearance_m = 0.0;
   // Restore-before-save warning: RESTORE of a pose variable that no path from the start saves.
   bool warn_restore_before_save = true;
   // Loops rolled from two demonstrated iterations (loop_roll.hpp): when they correspond.
@@ -167,6 +173,7 @@ struct ProgrammerConfig {
     v("link_tie_tolerance_m", link_tie_tolerance_m, {.unit = "m", .min = 0, .max = 0.5, .doc = "states this close to the nearest one (to a circle's centre) tie; the lowest index wins"});
     v("unrecorded_motion_m", unrecorded_motion_m, {.unit = "m", .min = 0, .doc = "warn when the arm was guided further than this since the state's pose was recorded"});
     v("unrecorded_motion_rad", unrecorded_motion_rad, {.unit = "rad", .min = 0, .doc = "... or turned further than this"});
+    v("undo_clearance_m", undo_clearance_m, {.unit = "m", .min = 0, .max = 2, .doc = "UNDO of a GRIPPER moves the robot back over this height above the higher of the two poses (0: straight back)"});
     v("warn_restore_before_save", warn_restore_before_save, {.doc = "warn when a RESTORE uses a pose variable no path from the start has saved"});
     v("run", run, {.doc = "RUN while programming (stops at the first state with no transition for what is seen)"});
     v("loop_roll", loop_roll, {.doc = "loops rolled from two demonstrated iterations: when the last transitions taught repeat the ones before them (docs/programming.md)"});
@@ -248,6 +255,8 @@ class Programmer {
   void branch_command(Ctx& c);
   void variable_command(Ctx& c);
   void undo_command(Ctx& c);
+  // Moves the robot back to `target` for an undo: over the clearance height when it is elsewhere.
+  MoveOutcome move_back(Ctx& c, const Pose& target);
   void run_command(Ctx& c);
   void roll_loop_command(Ctx& c);
 

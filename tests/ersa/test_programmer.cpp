@@ -770,6 +770,65 @@ TEST(ProgrammerUndo, EachCommandKind) {
   }
 }
 
+// UNDO of a GRIPPER after the operator guided the arm away: the robot goes up over the clearance
+// height, across, down to where the command was given, and only there toggles the tool back.
+TEST(ProgrammerUndo, GripperUndoneFarAwayGoesBackOverTheClearanceHeight) {
+  for (double clearance : {0.10, 0.0}) {
+    SCOPED_TRACE("clearance " + std::to_string(clearance));
+    MiniCell cell(tcp_down(0.4, 0.0, 0.6));
+    ProgrammerConfig cfg;
+    cfg.undo_clearance_m = clearance;
+    Programmer p(cell, cell, cfg);
+    cell.guide_to(tcp_down(0.5, 0.05, 0.05));  // down at a cross
+    ASSERT_TRUE(p.apply(K::AbsoluteMove).applied);
+    ASSERT_TRUE(p.apply(K::Gripper).applied);  // close
+    cell.guide_to(tcp_down(0.3, -0.2, 0.25));  // carried away by hand
+    cell.targets.clear();
+    ASSERT_TRUE(p.apply(K::Undo).applied);
+    const auto& m = cell.targets;
+    if (clearance == 0.0) {
+      ASSERT_EQ(m.size(), 1u);  // straight back, the tool toggled there (the robot port's order)
+    } else {
+      ASSERT_EQ(m.size(), 3u);
+      // Up where it is, across at 0.25 + 0.10 m, still holding; then down to the state's pose.
+      EXPECT_NEAR(m[0].X_world_tcp.translation().x(), 0.3, 1e-12);
+      EXPECT_NEAR(m[0].X_world_tcp.translation().z(), 0.35, 1e-12);
+      EXPECT_NEAR(m[1].X_world_tcp.translation().x(), 0.5, 1e-12);
+      EXPECT_NEAR(m[1].X_world_tcp.translation().y(), 0.05, 1e-12);
+      EXPECT_NEAR(m[1].X_world_tcp.translation().z(), 0.35, 1e-12);
+      EXPECT_EQ(m[0].tool, ToolState::Closed);
+      EXPECT_EQ(m[1].tool, ToolState::Closed) << "the tool toggled before the robot was back";
+    }
+    expect_iso_near(m.back().X_world_tcp, tcp_down(0.5, 0.05, 0.05), 1e-12);
+    EXPECT_EQ(m.back().tool, ToolState::Open);
+    expect_iso_near(cell.current_pose().X_world_tcp, tcp_down(0.5, 0.05, 0.05), 1e-12);
+  }
+  // Right above where it was given (or still there): straight down, no detour.
+  MiniCell cell(tcp_down(0.4, 0.0, 0.6));
+  ProgrammerConfig cfg;
+  cfg.undo_clearance_m = 0.10;
+  Programmer p(cell, cell, cfg);
+  cell.guide_to(tcp_down(0.5, 0.05, 0.05));
+  ASSERT_TRUE(p.apply(K::AbsoluteMove).applied);
+  ASSERT_TRUE(p.apply(K::Gripper).applied);
+  cell.guide_to(tcp_down(0.503, 0.05, 0.2));
+  cell.targets.clear();
+  ASSERT_TRUE(p.apply(K::Undo).applied);
+  EXPECT_EQ(cell.targets.size(), 1u);
+  // The clearance height out of reach: straight back, with a warning.
+  cell.guide_to(tcp_down(0.5, 0.05, 0.05));
+  ASSERT_TRUE(p.apply(K::Gripper).applied);
+  cell.guide_to(tcp_down(0.3, -0.2, 0.25));
+  cell.fail_next = true;
+  const CommandResult u = p.apply(K::Undo);
+  ASSERT_TRUE(u.applied);
+  bool warned = false;
+  for (const auto& e : u.events) warned |= e.message.find("clearance height") != std::string::npos;
+  EXPECT_TRUE(warned);
+  expect_iso_near(cell.current_pose().X_world_tcp, tcp_down(0.5, 0.05, 0.05), 1e-12);
+  EXPECT_EQ(cell.current_pose().tool, ToolState::Open);
+}
+
 TEST(ProgrammerUndo, RepeatedUndoGoesBackToTheEmptyProgram) {
   MiniCell cell(tcp_down(0.4, 0.0, 0.6));
   Programmer p(cell, cell);

@@ -29,7 +29,9 @@ struct Tally {
 };
 
 // One gesture session: reach to a place, rest, gesture, rest; `n` gestures cycling the kinds.
-void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally& tally) {
+// `rest_after` is the range of the rest between a gesture's end and the next reach.
+void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally& tally,
+                     std::pair<double, double> rest_after = {0.7, 1.1}) {
   auto w = world::World::create(study());
   ASSERT_TRUE(w) << w.error().message;
   world::World& world = **w;
@@ -62,7 +64,7 @@ void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally
     path.reach(p, M_PI + rng.uniform(-0.4, 0.4), HandPath::reach_duration(d, rng.uniform(0.3, 0.6)));
     path.hold(rng.uniform(1.0, 1.4));  // the arm settles (orientation last), then a standstill
     performed.push_back(append_gesture(path, kinds[i % 5], style, rng, p));
-    path.hold(rng.uniform(0.7, 1.1));
+    path.hold(rng.uniform(rest_after.first, rest_after.second));
   }
   driver.run_until(path.end_time(), &path, sample);
   for (auto& e : rec.finish()) events.push_back(e);
@@ -110,6 +112,24 @@ TEST(PhysicalGestures, RecognizedFromTheWorldsJointStates) {
   std::printf("physical gestures: %d/%d correct (%.1f %%), %d false, max tilt %.3f rad, max twist translation %.1f mm\n",
               tally.correct, tally.intended, 100 * acc, tally.false_gestures, tally.max_tilt, 1000 * tally.max_translation_twist);
   EXPECT_GE(acc, 0.98);
+  EXPECT_EQ(tally.false_gestures, 0);
+}
+
+// Issue 16: a rest of 0.3 s after a gesture must suffice, however the gesture ends (people do not
+// wait longer before they reach on). The same sessions with 0.3-0.4 s between a gesture's end and
+// the next reach. The issue's goal is >= 99 % per class; measured (session 8) 44/45: one circle
+// (seed 3) merged with the reach after it into guiding, as the arm still settles when the hand
+// moves on. The bound below guards what is reached, not the goal (docs/gestures.md).
+TEST(PhysicalGestures, AShortRestAfterTheGestureSuffices) {
+  Tally tally;
+  GestureStyle typical;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) gesture_session(seed, typical, 15, tally, {0.3, 0.4});
+  for (const auto& [k, v] : tally.confusion) std::printf("%-22s %d\n", k.c_str(), v);
+  const double acc = double(tally.correct) / tally.intended;
+  std::printf("physical gestures, 0.3-0.4 s rests after: %d/%d correct (%.1f %%), %d false\n", tally.correct,
+              tally.intended, 100 * acc, tally.false_gestures);
+  RecordProperty("accuracy_short_rest", std::to_string(acc));
+  EXPECT_GE(acc, 0.95);
   EXPECT_EQ(tally.false_gestures, 0);
 }
 
