@@ -588,7 +588,7 @@ int run_study(const StudyOptions& opt) {
   };
 
   while ((next < todo.size() || !running.empty()) && !g_stop && io_failure.empty()) {
-    while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size()) {
+    while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && io_failure.empty()) {
       Task t;
       t.plan = todo[next++];
       t.tmp = out / "participants" / (pdir_name(t.plan.p) + ".tmp");
