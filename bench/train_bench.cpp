@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   // Response of the arm at rest to one drag (deterministic, simulated time): the server's share
   // of the input-to-motion latency, apart from the network and the browser. The page's first
   // mouse event of a drag moves the hand point by a few mm (the browser test: 3.75 mm steps).
-  for (double tau : {cfg.target_tau_s, 0.01, 0.0}) {
+  for (double tau : {0.03, 0.01, 0.0}) {  // session 7's low-pass, the shipped one (TrainConfig), none
     for (double step_mm : {1.0, 3.75}) {
       ersa::train::TrainConfig c2 = cfg;
       c2.render_wrist = false;
@@ -104,8 +104,9 @@ int main(int argc, char** argv) {
         if (t_first < 0 && d > 1e-5) t_first = r.time() - t0s;
         if (d > 2e-4) t_02 = r.time() - t0s;
       }
-      std::printf("response to a %.2f mm drag at rest, target low-pass %.0f ms: TCP moved 0.01 mm after %.0f ms, 0.2 mm after %.0f ms (simulated)\n",
-                  step_mm, 1e3 * tau, 1e3 * t_first, 1e3 * t_02);
+      auto when = [](double t) { return t < 0 ? std::string("not within 0.5 s") : "after " + std::to_string(std::lround(1e3 * t)) + " ms"; };
+      std::printf("response to a %.2f mm drag at rest, target low-pass %.0f ms: TCP moved 0.01 mm %s, 0.2 mm %s (simulated)\n",
+                  step_mm, 1e3 * tau, when(t_first).c_str(), when(t_02).c_str());
     }
   }
   return 0;

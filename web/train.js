@@ -177,7 +177,7 @@
       if (!geometries.length) return;  // the scene message comes first
       E.state = m;
       E.stateCount++;
-      { const now = performance.now(); if (E.lastStateAt !== undefined) (E.stateGaps = E.stateGaps || []).push(now - E.lastStateAt); E.lastStateAt = now; }
+      { const now = performance.now(); if (E.lastStateAt !== undefined) { const g = (E.stateGaps = E.stateGaps || []); g.push(now - E.lastStateAt); if (g.length > 5000) g.splice(0, g.length - 5000); } E.lastStateAt = now; }
       if (applyDrawables(m.d)) dirty = true;
       if (pendingMotion) {
         const d = Math.hypot(m.tcp[0] - pendingMotion.tcp[0], m.tcp[1] - pendingMotion.tcp[1], m.tcp[2] - pendingMotion.tcp[2]);

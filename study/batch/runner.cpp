@@ -36,24 +36,6 @@ namespace {
 volatile sig_atomic_t g_stop = 0;
 void on_stop_signal(int) { g_stop = 1; }
 
-bool write_atomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out || !(out << text) || !out.flush()) {
-      std::cerr << "ersa study: cannot write " << path.string() << "\n";
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::cerr << "ersa study: cannot write " << path.string() << ": " << ec.message() << "\n";
-    return false;
-  }
-  return true;
-}
-
 // Writes `text` to `path` (no rename); false with the reason when any byte did not reach the file.
 bool write_checked(const fs::path& path, const std::string& text, std::string& why) {
   errno = 0;
@@ -67,6 +49,20 @@ bool write_checked(const fs::path& path, const std::string& text, std::string& w
   const bool closed = std::fclose(f) == 0;
   if (wrote && closed) return true;
   why = std::strerror(wrote ? errno : write_errno);
+  return false;
+}
+
+// The whole file or the old one: written beside, checked, then renamed over.
+bool write_atomic(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  std::string why;
+  std::error_code ec;
+  if (write_checked(tmp, text, why)) {
+    fs::rename(tmp, path, ec);
+    if (!ec) return true;
+    why = ec.message();
+  }
+  std::cerr << "ersa study: cannot write " << path.string() << ": " << why << "\n";
   return false;
 }
 
@@ -620,25 +616,23 @@ int run_study(const StudyOptions& opt) {
     usleep(20000);
   }
 
-  if (!io_failure.empty()) {
+  auto stop_running = [&] {
     for (auto& t : running)
       if (t.pid > 0) {
         kill(-t.pid, SIGKILL);
         waitpid(t.pid, nullptr, 0);
       }
     if (tty) std::fprintf(stderr, "\n");
+  };
+  if (!io_failure.empty()) {
+    stop_running();
     std::cerr << "ersa study: stopped: " << io_failure << ". " << finished
               << " participants finished in this run and are kept; the unfinished ones are redone when the same "
                  "command is run again (make room first).\n";
     return 1;
   }
   if (g_stop) {
-    for (auto& t : running)
-      if (t.pid > 0) {
-        kill(-t.pid, SIGKILL);
-        waitpid(t.pid, nullptr, 0);
-      }
-    if (tty) std::fprintf(stderr, "\n");
+    stop_running();
     std::cerr << "ersa study: interrupted; " << finished << " participants finished in this run. Rerun the same "
                  "command to continue (finished participants are kept, unfinished ones are redone).\n";
     return 130;
