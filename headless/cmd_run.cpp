@@ -22,6 +22,7 @@
 #include "render/frame_io.hpp"
 #include "study/schedule.hpp"
 #include "world/scenario_yaml.hpp"
+#include "cell/motion_recorder.hpp"
 #include "world/world.hpp"
 
 namespace ersa::cli {
@@ -32,7 +33,7 @@ struct RunArgs {
   std::string scenario, program, out, schedule, arrivals, perception = "wrist_camera", rubric;
   std::uint64_t seed = 0;
   bool seed_given = false, frames = false, video = false, video_wrist = false;
-  std::optional<double> time_limit, idle_timeout;
+  std::optional<double> time_limit, idle_timeout, motion_rate;
   std::vector<std::string> overrides;
 };
 
@@ -94,7 +95,18 @@ int run_command(const RunArgs& a) {
   constexpr double kFramePeriod = 0.1;  // s of simulated time: 10 frames per simulated second
   double next_frame_t = 0.0;
   if (a.video) video = std::make_unique<study::RunVideo>((dir / "run.mp4").string(), 1.0 / kFramePeriod);
+  // The joint trajectory and object poses for replay (`ersa train --replay DIR`) and analysis.
+  std::unique_ptr<cell::MotionRecorder> motion;
+  std::string motion_error;
   cfg.on_physics_step = [&](const world::World& w) {
+    if (a.motion_rate && !motion && motion_error.empty()) {
+      try {
+        motion = std::make_unique<cell::MotionRecorder>((dir / "motion.jsonl").string(), w, *a.motion_rate);
+      } catch (const std::exception& e) {
+        motion_error = e.what();
+      }
+    }
+    if (motion) motion->sample(w);
     if ((!a.frames && !video) || w.time() + 1e-9 < next_frame_t) return;
     while (next_frame_t <= w.time() + 1e-9) next_frame_t += kFramePeriod;
     if (!film) film = std::make_unique<study::CameraRecorder>(w, "study");
@@ -151,6 +163,8 @@ int run_command(const RunArgs& a) {
   result.keyframes->count = static_cast<int>(out->run.trace.size());
   if (a.frames) result.frames = study::MediaReport{.available = true, .directory = "frames", .count = frame_no, .rate_hz = 1.0 / kFramePeriod};
   if (!video_error.empty()) return std::cerr << me << video_error << "\n", kExitUsage;
+  if (motion && !motion->close()) motion_error = motion->error();
+  if (!motion_error.empty()) return std::cerr << me << motion_error << "\n", kExitUsage;
   if (video) {
     video->close();
     result.video = study::VideoReport{.file = "run.mp4", .cameras = a.video_wrist ? "study+wrist" : "study", .frames = video->frames(),
@@ -188,6 +202,10 @@ void add_run(CLI::App& root, Command& cmd) {
   app->add_flag("--frames", a->frames, "also write the study camera as PNG frames, 10 per simulated second (DIR/frames/)");
   app->add_flag("--video", a->video, "write DIR/run.mp4: the study camera, 10 frames per simulated second");
   app->add_flag("--video-wrist", a->video_wrist, "with --video: the wrist camera beside the study camera")->needs("--video");
+  app->add_option("--motion", a->motion_rate,
+                  "write DIR/motion.jsonl: joint trajectory, gripper and object poses at this rate (Hz of simulated time, "
+                  "e.g. 25) for `ersa train --replay DIR` (docs/formats/motion.md)")
+      ->check(CLI::Range(0.1, 1000.0));
   app->add_option("--time-limit", a->time_limit, "simulated seconds before the run is stopped (system.run.time_limit, default 900)");
   app->add_option("--idle-timeout", a->idle_timeout, "simulated seconds without a transition that end the run (system.run.idle_timeout, default 5)");
   add_set_option(app, a->overrides);

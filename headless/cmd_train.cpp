@@ -1,5 +1,6 @@
 // ersa train SCENARIO.yaml [--port 8080] [--bind 127.0.0.1] [--out DIR] [--tutorial] [--seed N]
 //            [--schedule FILE] [--quit-after S]
+// ersa replay RUN_DIR [--port 8080] [--bind 127.0.0.1] [--quit-after S]
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -18,6 +19,7 @@
 #include "study/pacu.hpp"
 #include "study/result_json.hpp"
 #include "study/schedule.hpp"
+#include "train/replay_session.hpp"
 #include "train/server.hpp"
 #include "train/train_session.hpp"
 #include "train/tutorial.hpp"
@@ -27,6 +29,44 @@ namespace ersa::cli {
 namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
+
+// Serves the page for a session until Ctrl-C or quit_after wall-clock seconds; prints the URL.
+int serve(train::StreamSession& session, const std::string& bind, int port_option, const std::string& web_root,
+          double quit_after, const char* me, const std::string& what) {
+  train::ServerConfig sc;
+  sc.bind = bind;
+  sc.port = static_cast<unsigned short>(port_option);
+  sc.web_root = web_root;
+  train::Server server(sc, session);
+  unsigned short port = 0;
+  try {
+    port = server.listen();
+  } catch (const std::exception& e) {
+    return std::cerr << me << e.what() << "\n", kExitUsage;
+  }
+  const bool loopback = bind == "127.0.0.1" || bind == "::1";
+  std::cout << me << "open http://" << (bind == "0.0.0.0" ? "127.0.0.1" : bind) << ":" << port << "/\n"
+            << me << "listening on " << bind << ":" << port
+            << (loopback ? " (this machine only; --bind 0.0.0.0 to allow others)" : " (reachable from other machines)") << "\n"
+            << me << what << std::endl;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::atomic<bool> stop{false};
+  const auto t0 = std::chrono::steady_clock::now();
+  std::thread watch([&] {
+    while (!stop) {
+      if (g_stop || (quit_after > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > quit_after))
+        stop = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  server.run(stop, [me](const std::string& line) { std::cout << me << line << std::endl; });
+  watch.join();
+  const auto& st = server.stats();
+  std::cout << me << "step loop busy " << (st.wall_s > 0 ? 100.0 * st.step_busy_s / st.wall_s : 0) << "% of wall time, "
+            << st.state_messages << " state messages, " << st.behind_batches << " stalls over 0.1 s dropped" << std::endl;
+  return kExitOk;
+}
 }  // namespace
 
 void add_train(CLI::App& root, Command& cmd) {
@@ -128,44 +168,56 @@ void add_train(CLI::App& root, Command& cmd) {
     });
     if (o->tutorial) session.start_tutorial();
 
-    train::ServerConfig sc;
-    sc.bind = o->bind;
-    sc.port = static_cast<unsigned short>(o->port);
-    sc.web_root = web_root;
-    train::Server server(sc, session);
-    unsigned short port = 0;
-    try {
-      port = server.listen();
-    } catch (const std::exception& e) {
-      return std::cerr << me << e.what() << "\n", kExitUsage;
-    }
-    const bool loopback = o->bind == "127.0.0.1" || o->bind == "::1";
-    std::cout << "ersa train: open http://" << (o->bind == "0.0.0.0" ? "127.0.0.1" : o->bind) << ":" << port << "/\n"
-              << "ersa train: listening on " << o->bind << ":" << port
-              << (loopback ? " (this machine only; --bind 0.0.0.0 to allow others)" : " (reachable from other machines)") << "\n"
-              << "ersa train: writing " << o->out << "/ ; Ctrl-C ends the session" << std::endl;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    std::atomic<bool> stop{false};
-    const auto t0 = std::chrono::steady_clock::now();
-    std::thread watch([&] {
-      while (!stop) {
-        if (g_stop || (o->quit_after > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o->quit_after))
-          stop = true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-    });
-    server.run(stop, [](const std::string& line) { std::cout << "ersa train: " << line << std::endl; });
-    watch.join();
+    if (const int rc = serve(session, o->bind, o->port, web_root, o->quit_after, me,
+                             "writing " + o->out + "/ ; Ctrl-C ends the session");
+        rc != kExitOk)
+      return rc;
     session.finish();
-    const auto& st = server.stats();
-    std::cout << "ersa train: session ended after " << session.time() << " s simulated; step loop busy "
-              << (st.wall_s > 0 ? 100.0 * st.step_busy_s / st.wall_s : 0) << "% of wall time, " << st.state_messages
-              << " state messages, " << st.behind_batches << " stalls over 0.1 s dropped -> " << o->out << std::endl;
+    std::cout << "ersa train: session ended after " << session.time() << " s simulated -> " << o->out << std::endl;
     return kExitOk;
   };
 }
 
 ERSA_REGISTER_COMMAND(65, add_train);
+
+void add_replay(CLI::App& root, Command& cmd) {
+  auto* app = root.add_subcommand(
+      "replay",
+      "Watch a recorded run in the training page: the cell as it moved, a time slider with play/pause, the\n"
+      "program diagram with the state the program was in highlighted. DIR is the output of\n"
+      "`ersa run --motion HZ --out DIR` (it needs motion.jsonl, trace.jsonl, program.json, scenario.yaml).\n"
+      "Serves the page on --bind:--port and prints the URL; every page only watches. Ctrl-C ends it.");
+  struct Options {
+    std::string dir, bind = "127.0.0.1", web_root;
+    int port = 8080;
+    double quit_after = 0;
+  };
+  auto o = std::make_shared<Options>();
+  app->add_option("dir", o->dir, "a run's output directory")->required();
+  app->add_option("--port", o->port, "TCP port (0: any free port)")->capture_default_str();
+  app->add_option("--bind", o->bind, "address to listen on (0.0.0.0: every interface)")->capture_default_str();
+  app->add_option("--web-root", o->web_root, "the page's files (default: the installed web/)");
+  app->add_option("--quit-after", o->quit_after, "stop after this many wall-clock seconds (0: run until Ctrl-C)");
+  cmd.app = app;
+  cmd.run = [o]() {
+    const char* me = "ersa replay: ";
+    if (o->port < 0 || o->port > 65535) return std::cerr << me << "--port must be 0..65535\n", kExitUsage;
+    const std::string web_root = o->web_root.empty() ? ersa::data::path("web") : o->web_root;
+    if (!std::filesystem::exists(web_root + "/index.html"))
+      return std::cerr << me << web_root << "/index.html: the page is missing\n", kExitUsage;
+    std::unique_ptr<train::ReplaySession> session;
+    try {
+      session = std::make_unique<train::ReplaySession>(o->dir);
+    } catch (const std::exception& e) {
+      return std::cerr << me << e.what() << "\n", kExitUsage;
+    }
+    char what[160];
+    std::snprintf(what, sizeof what, "replaying %.1f s (%zu frames, %zu transitions); Ctrl-C ends it", session->duration(),
+                  session->motion().frames.size(), session->steps().size());
+    return serve(*session, o->bind, o->port, web_root, o->quit_after, me, what);
+  };
+}
+
+ERSA_REGISTER_COMMAND(66, add_replay);
 
 }  // namespace ersa::cli

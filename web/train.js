@@ -166,7 +166,10 @@
   let pendingMotion = null;  // {t0, tcp}
 
   const HANDLERS = {
-    hello(m) { E.role = m.role; E.scenario = m.scenario; showTutorial(m.tutorial); },
+    hello(m) {
+      E.role = m.role; E.scenario = m.scenario;
+      if (m.replay) startReplay(m.replay); else showTutorial(m.tutorial);
+    },
     role(m) { E.role = m.role; },
     released(m) {  // the robot moved by itself: the hand was taken off the gripper
       if (grab) { grab = null; E.grabbed = false; marker.visible = false; orbit.enabled = true; dirty = true; }
@@ -192,8 +195,9 @@
       if (m.behind) { setDisplay(warn, 'block'); setText(warn, 'the simulation cannot keep up with real time'); }
       else if (m.running) { setDisplay(warn, 'block'); setText(warn, 'the robot is moving by itself'); }
       else setDisplay(warn, 'none');
-      setStatus(`t = ${m.t.toFixed(1)} s · ${E.role === 'hand' ? 'you guide the arm' : 'viewer only (another page has the hand)'}` +
-                (m.grabbed ? ` · hand force ${Math.hypot(...m.force).toFixed(0)} N` : ''));
+      if (m.replay) showReplayState(m.replay);
+      else setStatus(`t = ${m.t.toFixed(1)} s · ${E.role === 'hand' ? 'you guide the arm' : 'viewer only (another page has the hand)'}` +
+                     (m.grabbed ? ` · hand force ${Math.hypot(...m.force).toFixed(0)} N` : ''));
       E.ready = true;
     },
     feedback(m) { addFeedback(m.event.kind, m.event.code, m.event.message); E.feedback.push(m.event); },
@@ -205,7 +209,8 @@
       // Keep the current (highlighted) state in sight in a long program.
       const cur = dia.querySelector('[fill="#ffd54f"]');
       if (cur) { const r = cur.getBoundingClientRect(), c = dia.getBoundingClientRect(); dia.scrollTop += r.top - c.top - c.height / 2; }
-      document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions, current: ${m.current}` : '';
+      document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions${E.replay ? '' : ', current: ' + m.current}` : '';
+      if (E.replay && E.replay.state) highlightState(E.replay.state.state_index);
     },
     tutorial(m) { showTutorial(m.state); },
     hint(m) { E.hint = m; document.getElementById('hint').textContent = `Hint ${m.hints} (${m.kind.replace(/_/g, ' ')}): ${m.answer}`; },
@@ -213,6 +218,62 @@
     score(m) { E.score = m.result; showScore(m.result); },
     pong(m) { E.rtt = performance.now() - m.t; },
   };
+
+  // ---------------------------------------------------------------- replay of a recorded run
+  // (`ersa replay DIR`): a slider over the recording, play/pause and speed; the state the program
+  // was in is highlighted in the diagram. Nothing is guided: every page only watches.
+  let sliderHeld = false;
+  function startReplay(r) {
+    E.replay = { info: r, state: null };
+    for (const id of ['buttons-panel', 'tutorial-panel', 'score-panel']) document.getElementById(id).hidden = true;
+    document.getElementById('replay-panel').hidden = false;
+    document.getElementById('help').textContent = 'Replay: drag the slider or press space to play/pause · mouse: orbit (left), pan (right), zoom (wheel)';
+    document.getElementById('replay-dir').textContent = r.dir;
+    const slider = document.getElementById('replay-slider');
+    slider.max = r.duration;
+    const marks = document.getElementById('replay-marks');
+    marks.innerHTML = '';
+    for (const st of r.steps) { const o = document.createElement('option'); o.value = st.t; marks.appendChild(o); }
+    slider.addEventListener('pointerdown', () => { sliderHeld = true; });
+    slider.addEventListener('pointerup', () => { sliderHeld = false; });
+    slider.addEventListener('input', () => send({ type: 'seek', t: parseFloat(slider.value) }));
+    const speed = document.getElementById('replay-speed');
+    const play = document.getElementById('replay-play');
+    play.addEventListener('click', () => togglePlay());
+    speed.addEventListener('change', () => { if (E.replay.state && E.replay.state.playing) send({ type: 'play', playing: true, speed: parseFloat(speed.value) }); });
+    window.addEventListener('keydown', ev => { if (ev.key === ' ' && E.replay) { ev.preventDefault(); togglePlay(); } });
+  }
+  function togglePlay() {
+    const playing = !(E.replay.state && E.replay.state.playing);
+    send({ type: 'play', playing, speed: parseFloat(document.getElementById('replay-speed').value) });
+  }
+  function highlightState(index) {
+    const dia = document.getElementById('diagram');
+    for (const el of dia.querySelectorAll('.replay-current')) { el.classList.remove('replay-current'); el.setAttribute('fill', el.dataset.fill || 'none'); }
+    for (const g of dia.querySelectorAll('g.node')) {
+      const t = g.querySelector('title');
+      if (!t || t.textContent !== 's' + index) continue;
+      for (const shape of g.querySelectorAll('ellipse, polygon')) {
+        shape.dataset.fill = shape.getAttribute('fill') || 'none';
+        shape.setAttribute('fill', '#ffd54f');
+        shape.classList.add('replay-current');
+      }
+      // Keep it in sight in a long program.
+      const r = g.getBoundingClientRect(), c = dia.getBoundingClientRect();
+      if (r.top < c.top || r.bottom > c.bottom) dia.scrollTop += r.top - c.top - c.height / 2;
+    }
+  }
+  function showReplayState(r) {
+    const prev = E.replay.state;
+    E.replay.state = r;
+    const slider = document.getElementById('replay-slider');
+    if (!sliderHeld) slider.value = r.t;
+    document.getElementById('replay-play').textContent = r.playing ? '❚❚' : '▶';
+    setText(document.getElementById('replay-time'), `t = ${r.t.toFixed(2)} of ${r.duration.toFixed(1)} s · state ${r.state}` +
+            (r.step >= 0 ? ` · after transition ${r.step + 1} of ${E.replay.info.steps.length}` : ' · before the first transition'));
+    setStatus(`replay · t = ${r.t.toFixed(1)} s · ${r.playing ? 'playing' : 'paused'}`);
+    if (!prev || prev.state_index !== r.state_index) highlightState(r.state_index);
+  }
 
   function addFeedback(kind, code, message) {
     const li = document.createElement('li');

@@ -1,5 +1,7 @@
 #include "cell/world_scene.hpp"
 
+#include "cell/motion_record.hpp"
+
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -133,15 +135,31 @@ WorldScene::WorldScene(const world::World& world, WorldSceneOptions options) : o
 }
 
 void WorldScene::update(const world::World& world) {
-  update_robot(world);
+  update_robot(world, world.q(), 0.5 * world.finger_opening());
   update_objects(world);
 }
 
-void WorldScene::update_robot(const world::World& world) {
-  const auto& model = world.robot_model();
+void WorldScene::update(const world::World& world, const MotionFrame& frame) {
+  update_robot(world, frame.q, frame.finger);
+  std::size_t n = 0;
+  for (const auto& o : frame.objects) {
+    if (o.class_index < 0 || std::size_t(o.class_index) >= classes_.size()) continue;
+    const ClassLook& look = classes_[std::size_t(o.class_index)];
+    const std::size_t k = objects_begin_ + n++;
+    if (k >= scene_.drawables.size()) scene_.drawables.emplace_back();
+    auto& d = scene_.drawables[k];
+    d.mesh = look.mesh;
+    d.rgba = look.rgba;
+    d.scale = look.scale;
+    d.X_world_drawable = o.X_world_object;
+  }
+  scene_.drawables.resize(objects_begin_ + n);
+}
+
+void WorldScene::update_robot(const world::World& world, const robot::Vector7d& q, double finger) {
   // Forward kinematics of the robot model (the same as X_world_tcp() and the camera pose), fingers
   // at their mean opening (the gear constraint keeps them equal).
-  robot::link_poses(model, *data_, world.q(), 0.5 * world.finger_opening());
+  robot::link_poses(world.robot_model(), *data_, q, finger);
   for (std::size_t i = 0; i < X_world_link_.size(); ++i) X_world_link_[i] = world.X_world_base() * data_->X_base_link[i];
   for (const auto& p : robot_)
     scene_.drawables[p.drawable].X_world_drawable = X_world_link_[std::size_t(p.link)] * p.X_link_geometry;

@@ -14,6 +14,8 @@
 
 namespace ersa::cell {
 
+struct MotionFrame;
+
 struct WorldSceneOptions {
   bool draw_robot = true;
   int max_objects = 64;               // drawables reserved for objects (more are still drawn, with one reallocation)
@@ -33,6 +35,10 @@ class WorldScene {
   // Rewrites the robot's link poses and the objects' poses from the world's current state.
   // No allocation while the number of objects stays within options.max_objects.
   void update(const world::World& world);
+  // The same from a recorded frame (cell/motion_record.hpp) instead of the world's state: the
+  // world gives only the robot model and its base. Objects of a class the scene does not know
+  // are not drawn.
+  void update(const world::World& world, const MotionFrame& frame);
 
   const render::RenderScene& scene() const { return scene_; }
   render::RenderScene& scene() { return scene_; }
@@ -54,7 +60,7 @@ class WorldScene {
     Eigen::Vector4f rgba = Eigen::Vector4f::Ones();
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   };
-  void update_robot(const world::World& world);
+  void update_robot(const world::World& world, const robot::Vector7d& q, double finger);
   void update_objects(const world::World& world);
 
   WorldSceneOptions options_;

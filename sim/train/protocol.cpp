@@ -26,7 +26,7 @@ Parsed drop(std::string why) { return Parsed{std::nullopt, std::move(why)}; }
 }  // namespace
 
 std::string_view type_name(const ClientPayload& p) {
-  static constexpr std::string_view names[] = {"grab", "drag", "release", "button", "hint", "tutorial", "score", "ping"};
+  static constexpr std::string_view names[] = {"grab", "drag", "release", "button", "hint", "tutorial", "score", "ping", "seek", "play"};
   return names[p.index()];
 }
 
@@ -83,6 +83,21 @@ Parsed parse_client_message(std::string_view text, std::int64_t& last_seq, const
   } else if (type == "ping") {
     Ping p;
     if (j.contains("t") && j["t"].is_number()) p.client_time = j["t"].get<double>();
+    m.payload = p;
+  } else if (type == "seek") {
+    if (!j.contains("t") || !j["t"].is_number() || !std::isfinite(j["t"].get<double>())) return drop("seek: 't' must be a finite number");
+    const double t = j["t"].get<double>();
+    if (t < -1.0 || t > 1e7) return drop("seek: 't' outside [-1, 1e7] s");
+    m.payload = Seek{t};
+  } else if (type == "play") {
+    Play p;
+    if (!j.contains("playing") || !j["playing"].is_boolean()) return drop("play: missing boolean field 'playing'");
+    p.playing = j["playing"].get<bool>();
+    if (j.contains("speed")) {
+      if (!j["speed"].is_number() || !std::isfinite(j["speed"].get<double>())) return drop("play: 'speed' must be a finite number");
+      p.speed = j["speed"].get<double>();
+      if (!(p.speed > 0.0 && p.speed <= 16.0)) return drop("play: 'speed' outside (0, 16]");
+    }
     m.payload = p;
   } else {
     return drop("unknown message type '" + type + "'");

@@ -41,7 +41,16 @@ struct Ping {
   double client_time = 0.0;  // echoed back (round-trip time in the page)
 };
 
-using ClientPayload = std::variant<Grab, Drag, Release, Button, HintRequest, TutorialAction, ScoreRequest, Ping>;
+// Replay only (`ersa train --replay`): go to a time of the recording; play or pause it.
+struct Seek {
+  double t = 0.0;  // s, clamped to the recording by the replay
+};
+struct Play {
+  bool playing = true;
+  double speed = 1.0;  // playback speed, (0, 16]
+};
+
+using ClientPayload = std::variant<Grab, Drag, Release, Button, HintRequest, TutorialAction, ScoreRequest, Ping, Seek, Play>;
 
 struct ClientMessage {
   std::int64_t seq = 0;

@@ -1,5 +1,6 @@
 #include "train/server.hpp"
 
+#include <utility>  // before Boost.Asio, which uses std::exchange without it
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -46,7 +47,7 @@ struct Inbound {
 
 struct Server::Impl {
   ServerConfig cfg;
-  TrainSession& session;
+  StreamSession& session;
   asio::io_context io;
   tcp::acceptor acceptor{io};
   std::mutex mu;
@@ -57,7 +58,7 @@ struct Server::Impl {
   struct Ws;
   std::map<int, std::shared_ptr<Ws>> sockets;  // network thread only
 
-  Impl(ServerConfig c, TrainSession& s) : cfg(std::move(c)), session(s) {}
+  Impl(ServerConfig c, StreamSession& s) : cfg(std::move(c)), session(s) {}
 
   void push(Inbound e) {
     std::lock_guard<std::mutex> l(mu);
@@ -198,7 +199,7 @@ struct Server::Impl {
   }
 };
 
-Server::Server(ServerConfig config, TrainSession& session) : impl_(std::make_unique<Impl>(std::move(config), session)) {}
+Server::Server(ServerConfig config, StreamSession& session) : impl_(std::make_unique<Impl>(std::move(config), session)) {}
 Server::~Server() = default;
 
 unsigned short Server::listen() {

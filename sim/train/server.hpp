@@ -10,7 +10,7 @@
 #include <string>
 
 #include "train/pacer.hpp"
-#include "train/train_session.hpp"
+#include "train/stream_session.hpp"
 
 namespace ersa::train {
 
@@ -26,7 +26,7 @@ struct ServerConfig {
 
 class Server {
  public:
-  Server(ServerConfig config, TrainSession& session);
+  Server(ServerConfig config, StreamSession& session);
   ~Server();
   // Binds and listens (throws std::runtime_error naming the address on failure); returns the port.
   unsigned short listen();

@@ -1,5 +1,7 @@
 #include "train/train_session.hpp"
 
+#include "train/page_messages.hpp"
+
 #include "operator/diagnosis.hpp"
 #include "operator/plan_places.hpp"
 
@@ -69,23 +71,7 @@ class LivePort : public ersa::RobotPort {
 json vec(const Eigen::Vector3d& v, double scale = 1e4) {
   return json::array({std::round(v.x() * scale) / scale, std::round(v.y() * scale) / scale, std::round(v.z() * scale) / scale});
 }
-double r4(double v) { return std::round(v * 1e4) / 1e4; }
-
-std::string run_dot_svg(const std::string& dot_text, const std::string& tmp_path) {
-  {
-    std::ofstream f(tmp_path);
-    f << dot_text;
-  }
-  std::string cmd = "dot -Tsvg '" + tmp_path + "' 2>/dev/null";
-  std::string svg;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) svg.append(buf, n);
-    if (pclose(p) != 0) svg.clear();
-  }
-  return svg;
-}
+double r4(double v) { return round4(v); }
 
 }  // namespace
 
@@ -247,6 +233,8 @@ void TrainSession::handle(int client, const ClientMessage& m) {
     write_outputs();
   } else if (const auto* p = std::get_if<Ping>(&m.payload)) {
     send(client, {{"type", "pong"}, {"t", p->client_time}, {"sim_t", world_->time()}});
+  } else if (std::holds_alternative<Seek>(m.payload) || std::holds_alternative<Play>(m.payload)) {
+    drop(client, std::string(type_name(m.payload)) + ": only a replay plays back (ersa train --replay DIR)");
   }
 }
 
@@ -344,7 +332,7 @@ void TrainSession::program_changed() {
   std::string svg;
   if (cfg_.diagram_svg) {
     const std::string tmp = (cfg_.out_dir.empty() ? std::filesystem::temp_directory_path().string() : cfg_.out_dir) + "/.live.dot";
-    svg = run_dot_svg(dot, tmp);
+    svg = dot_to_svg(dot, tmp);
   }
   const auto& spec = session_->programmer().spec();
   send(-1, {{"type", "program"},
@@ -403,34 +391,11 @@ json TrainSession::tutorial_json() const {
           {"steps", steps}};
 }
 
-std::string TrainSession::scene_message() const {
-  const auto& rs = scene_->scene();
-  json meshes = json::array();
-  for (const auto& m : rs.meshes()) {
-    json p = json::array(), n = json::array(), i = json::array();
-    for (const auto& v : m->positions)
-      for (int k = 0; k < 3; ++k) p.push_back(std::round(v[k] * 1e5) / 1e5);
-    for (const auto& v : m->normals)
-      for (int k = 0; k < 3; ++k) n.push_back(std::round(v[k] * 1e3) / 1e3);
-    for (auto idx : m->indices) i.push_back(idx);
-    meshes.push_back({{"p", p}, {"n", n}, {"i", i}});
-  }
-  return json{{"type", "scene"},
-              {"meshes", meshes},
-              {"static_count", scene_->static_drawable_count()},
-              {"robot_count", scene_->robot_drawable_count()}}
-      .dump();
-}
+std::string TrainSession::scene_message() const { return train::scene_message(*scene_); }
 
 std::string TrainSession::state_message(bool behind) {
   scene_->update(*world_);
-  json d = json::array();
-  for (const auto& dr : scene_->scene().drawables) {
-    const Eigen::Vector3d& t = dr.X_world_drawable.translation();
-    const Eigen::Quaterniond q(dr.X_world_drawable.linear());
-    d.push_back({dr.mesh, r4(t.x()), r4(t.y()), r4(t.z()), r4(q.x()), r4(q.y()), r4(q.z()), r4(q.w()), r4(dr.scale.x()),
-                 r4(dr.scale.y()), r4(dr.scale.z()), r4(dr.rgba[0]), r4(dr.rgba[1]), r4(dr.rgba[2]), r4(dr.rgba[3])});
-  }
+  json d = drawables_json(*scene_);
   const Eigen::Isometry3d X = world_->X_world_tcp();
   json q = json::array();
   for (int i = 0; i < 7; ++i) q.push_back(r4(world_->q()[i]));

@@ -24,6 +24,7 @@
 #include "operator/plan.hpp"
 #include "operator/session_settings.hpp"
 #include "train/protocol.hpp"
+#include "train/stream_session.hpp"
 #include "train/tutorial.hpp"
 #include "world/scenario.hpp"
 
@@ -74,17 +75,12 @@ struct TrainConfig {
   double home_yaw = M_PI;                 // the participant's heading (docs/operator.md)
 };
 
-struct Outgoing {
-  int client = -1;      // -1: every client
-  std::string data;
-  bool binary = false;  // wrist image (JPEG bytes)
-};
 
 // What "Score" does (cmd_train.cpp binds it to the study's cell run on the test schedule): the
 // result.json object for the program, with the hints asked so far.
 using ScoreFn = std::function<nlohmann::json(const ersa::Program& program, int hints, int undos)>;
 
-class TrainSession {
+class TrainSession : public StreamSession {
  public:
   // Throws std::runtime_error when the world cannot be built or the outputs not opened.
   TrainSession(const world::Scenario& scenario, TrainConfig config, const op::Plan* plan = nullptr,
@@ -93,26 +89,26 @@ class TrainSession {
 
   // Connections. The first is the hand; later ones view only (a viewer becomes the hand when
   // the hand leaves). Returns the client id.
-  int connect();
-  void disconnect(int client);
-  bool is_hand(int client) const { return client == hand_client_; }
+  int connect() override;
+  void disconnect(int client) override;
+  bool is_hand(int client) const override { return client == hand_client_; }
 
   // One text message from a client. Dropped messages are logged (log()) with the reason and
   // answered with a "dropped" message to that client; the session goes on.
-  void receive(int client, std::string_view text);
+  void receive(int client, std::string_view text) override;
 
   // One physics step with the hand's wrench; a joint-state sample every sample period.
-  void step();
-  double time() const;
-  double dt() const;
+  void step() override;
+  double time() const override;
+  double dt() const override;
 
   // State/wrist messages when due (by simulated time); called by the server after its steps.
-  void publish_due(bool behind);
-  std::vector<Outgoing> take_outbox();
+  void publish_due(bool behind) override;
+  std::vector<Outgoing> take_outbox() override;
 
   // Called after every physics step of a blocking robot motion (RUN, restore, gripper): the
   // server paces it and sends the state, so the view follows the run.
-  void set_blocking_hook(std::function<void()> hook) { blocking_hook_ = std::move(hook); }
+  void set_blocking_hook(std::function<void()> hook) override { blocking_hook_ = std::move(hook); }
   void set_score_fn(ScoreFn f) { score_fn_ = std::move(f); }
   void start_tutorial() { tutorial_progress_.start(); }
 
@@ -123,11 +119,11 @@ class TrainSession {
   const world::World& world() const { return *world_; }
   const op::ProgrammingSession& session() const { return *session_; }
   const std::vector<ersa::FeedbackEvent>& feedback() const;
-  const std::vector<std::string>& log() const { return log_; }
+  const std::vector<std::string>& log() const override { return log_; }
   bool grabbed() const { return grabbed_; }
   const Eigen::Vector3d& hand_force() const { return hand_.last_force(); }
   int hints() const { return hints_; }
-  std::int64_t state_messages() const { return state_messages_; }
+  std::int64_t state_messages() const override { return state_messages_; }
   std::int64_t last_applied_seq() const { return applied_seq_; }
   const TutorialProgress& tutorial() const { return tutorial_progress_; }
   std::string scene_message() const;   // meshes and drawables, sent once per connection

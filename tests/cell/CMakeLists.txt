@@ -1,6 +1,6 @@
 # The cell glue: render scene, cameras, golden images (tests/golden), perception in the world,
 # and the `ersa snapshot` command.
-add_executable(cell_tests world_scene_test.cpp golden_test.cpp perception_test.cpp)
+add_executable(cell_tests world_scene_test.cpp golden_test.cpp perception_test.cpp motion_record_test.cpp)
 target_link_libraries(cell_tests PRIVATE ersa_cell GTest::gtest_main opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(cell_tests PRIVATE
   ERSA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/cell"

@@ -14,12 +14,13 @@ add_library(ersa_fuzz_yaml STATIC
   ${CMAKE_SOURCE_DIR}/study/configuration.cpp
   ${CMAKE_SOURCE_DIR}/study/batch/study_spec.cpp
   ${CMAKE_SOURCE_DIR}/study/batch/seeds.cpp
-  ${CMAKE_SOURCE_DIR}/sim/train/protocol.cpp)
+  ${CMAKE_SOURCE_DIR}/sim/train/protocol.cpp
+  ${CMAKE_SOURCE_DIR}/sim/cell/motion_record.cpp)
 target_include_directories(ersa_fuzz_yaml PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sim ${CMAKE_SOURCE_DIR}/study)
 target_include_directories(ersa_fuzz_yaml SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
 target_link_libraries(ersa_fuzz_yaml PUBLIC ersa_core ersa_config ersa_data yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-set(_targets program session scenario plan profile schedule rubric study train_message)
+set(_targets program session scenario plan profile schedule rubric study train_message motion)
 set(_i 0)
 set(_fuzz_exes)
 foreach(name ${_targets})

@@ -18,6 +18,7 @@
 #include "study/configuration.hpp"
 #include "study/pacu.hpp"
 #include "study/schedule.hpp"
+#include "cell/motion_record.hpp"
 #include "train/protocol.hpp"
 #include "world/scenario_yaml.hpp"
 #endif
@@ -100,6 +101,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       start = end + 1;
     }
   }
+#elif ERSA_FUZZ_TARGET == 10
+  if (auto m = ersa::cell::parse_motion(text, "fuzz_motion.jsonl"); m) (void)m->at(0.5 * m->duration());
 #else
 #error "ERSA_FUZZ_TARGET"
 #endif

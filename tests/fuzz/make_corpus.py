@@ -83,4 +83,17 @@ msgs = ['{"type":"grab","seq":1,"point":[0.4,0.0,0.5]}', '{"type":"drag","seq":2
         '{"type":"tutorial","seq":6,"action":"next"}', '{"type":"score","seq":7}', '{"type":"ping","seq":8,"t":1.5}']
 put("train_message", "session.txt", "\n".join(msgs) + "\n")
 put("train_message", "bad.txt", '{"type":"drag","offset":[0,0,0]}\n{"type":"drag","seq":5,"offset":[0,0,0]}\n{"seq":1e400}\n' + "[" * 70 + "\n")
+put("train_message", "replay.txt", '{"type":"seek","seq":1,"t":12.5}\n{"type":"play","seq":2,"playing":true,"speed":4}\n'
+    '{"type":"play","seq":3,"playing":false}\n{"type":"seek","seq":4,"t":"x"}\n')
+# ---- motion recordings (ersa run --motion; docs/formats/motion.md)
+mh = '{"type":"header","format":"ersa-motion","version":1,"rate_hz":25,"joints":["a1","a2","a3","a4","a5","a6","a7"],"classes":["dip","place"]}'
+mf = '{"t":0.04,"q":[0,0.5,0,-1.4,0,1.24,0],"finger":0.04,"objects":[[1,1,0.5,0.05,0.02,0,0,0,1]]}'
+frames = [mf.replace('0.04', '%.2f' % (0.04 * (k + 1)), 1) for k in range(20)]
+put("motion", "run.jsonl", mh + "\n" + "\n".join(frames) + "\n")
+put("motion", "small.jsonl", mh + "\n" + mf + "\n")
+put("motion", "non_monotonic.jsonl", mh + "\n" + mf + "\n" + mf + "\n")
+put("motion", "bad_class.jsonl", mh + "\n" + mf.replace("[1,1,", "[1,7,") + "\n")
+put("motion", "bad_quat.jsonl", mh + "\n" + mf.replace(",0,0,0,1]]", ",0,0,0,3]]") + "\n")
+put("motion", "no_header.jsonl", mf + "\n")
+put("motion", "huge_t.jsonl", mh + "\n" + mf.replace("0.04", "1e400", 1) + "\n")
 print("corpora in", out)

@@ -1,7 +1,8 @@
 # The training mode: session logic without sockets (unit tests), then the real server and page in
 # headless Chromium driven by Playwright (browser test; npm ci from the committed lockfile).
-add_executable(train_tests test_protocol.cpp test_pacer_tutorial.cpp test_train_session.cpp)
+add_executable(train_tests test_protocol.cpp test_pacer_tutorial.cpp test_train_session.cpp test_replay_session.cpp)
 target_link_libraries(train_tests PRIVATE ersa_train GTest::gtest_main)
+target_compile_definitions(train_tests PRIVATE ERSA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/train")
 gtest_discover_tests(train_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT "LP_NUM_THREADS=1")
 
 find_program(ERSA_NPM npm)
@@ -31,3 +32,11 @@ add_test(NAME train_cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  ${CMAKE_BINARY_DIR}/tests/train/cli_out)
 set_tests_properties(train_cli_bad_input PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=1")
+# A recorded run replayed in the page (issue 18): ersa run --motion, ersa replay, seek/play/pause.
+add_test(NAME train_browser_replay
+         COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_replay_test.mjs
+                 --ersa $<TARGET_FILE:ersa> --node-modules ${_node_dir}/node_modules --chromium ${ERSA_CHROMIUM}
+                 --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
+                 --program ${CMAKE_SOURCE_DIR}/scenarios/programs/dip_or_place.json
+                 --work ${CMAKE_BINARY_DIR}/tests/train/browser_replay_out)
+set_tests_properties(train_browser_replay PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")

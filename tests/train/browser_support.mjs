@@ -26,9 +26,13 @@ export function makeChecker() {
 
 // `ersa train SCENARIO --port 0 --out OUT`: its log lines, the URL it printed, its exit.
 export async function startServer(name, ersa, scenario, out) {
+  return startServing(name, ersa, ['train', scenario, '--port', '0', '--out', out, '--quit-after', '1500']);
+}
+
+// Any serving command of ersa (train, replay) given its arguments.
+export async function startServing(name, ersa, argv) {
   const log = [];
-  const proc = spawn(ersa, ['train', scenario, '--port', '0', '--out', out, '--quit-after', '1500'],
-                     { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, LP_NUM_THREADS: '1' } });
+  const proc = spawn(ersa, argv, { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, LP_NUM_THREADS: '1' } });
   let url = null;
   const onLine = buf => {
     for (const line of buf.toString().split('\n')) {

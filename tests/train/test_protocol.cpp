@@ -23,6 +23,15 @@ TEST(TrainProtocol, AcceptsEachTypeAndAdvancesTheSequence) {
     EXPECT_TRUE(q.message) << m << ": " << q.drop_reason;
   }
   EXPECT_EQ(last, 8);
+  // Replay only (ersa replay): seek and play/pause.
+  p = parse_client_message(R"({"type":"seek","seq":9,"t":12.25})", last);
+  ASSERT_TRUE(p.message) << p.drop_reason;
+  EXPECT_DOUBLE_EQ(std::get<Seek>(p.message->payload).t, 12.25);
+  p = parse_client_message(R"({"type":"play","seq":10,"playing":true,"speed":4})", last);
+  ASSERT_TRUE(p.message) << p.drop_reason;
+  EXPECT_TRUE(std::get<Play>(p.message->payload).playing);
+  EXPECT_DOUBLE_EQ(std::get<Play>(p.message->payload).speed, 4.0);
+  EXPECT_EQ(type_name(p.message->payload), "play");
 }
 
 TEST(TrainProtocol, DropsJunkWithAReasonAndKeepsTheSequence) {
@@ -45,6 +54,11 @@ TEST(TrainProtocol, DropsJunkWithAReasonAndKeepsTheSequence) {
       {R"({"type":"button","seq":11,"button":"LAUNCH"})", "unknown button"},
       {R"({"type":"tutorial","seq":11,"action":"jump"})", "unknown action"},
       {R"({"type":"teleport","seq":11})", "unknown message type"},
+      {R"({"type":"seek","seq":11})", "'t' must be a finite number"},
+      {R"({"type":"seek","seq":11,"t":1e300})", "outside"},
+      {R"({"type":"play","seq":11})", "'playing'"},
+      {R"({"type":"play","seq":11,"playing":1})", "'playing'"},
+      {R"({"type":"play","seq":11,"playing":true,"speed":0})", "'speed' outside"},
       {std::string(5000, ' '), "oversized"},
   };
   for (const auto& c : cases) {

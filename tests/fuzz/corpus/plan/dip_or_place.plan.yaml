@@ -17,6 +17,10 @@ setup:
   # The researcher puts a cube on the rightmost cross before the session, so the "cross occupied"
   # case can be taught with the first cube (as in the study's instructions).
   occupied_crosses: [0]
+  # A participant who demonstrates loops twice (profile loops: demonstrate_twice) needs the second
+  # iteration to see what the first saw: a cube on cross 1 too, put there just before and taken
+  # away once the case is taught.
+  demonstration_crosses: [1]
 link_circle_height: 0.01          # circles are drawn 1 cm above the target state's place
 max_session_time_s: 1500
 
@@ -52,7 +56,14 @@ cases:
       - {do: absolute_move, label: cross_check, at: {cross: 0, z: 0.24}}
       - {do: branch, label: cross_occupied, expect: new_input}
       - {do: relative_move, label: cross_next, at: {cross: 1, z: 0.24}}
-      - {do: link, to: cross_check}
+      - do: link
+        to: cross_check
+        # Or, with loops: demonstrate_twice, the body once more (cross 1 is occupied as well),
+        # then LOOP: the programmer rolls the two iterations into this same loop, and the rest of
+        # the case is taught where the second iteration ended (its cross places one cross on).
+        demonstrate:
+          - {do: branch, at: {cross: 1, z: 0.24}, expect: new_input}
+          - {do: relative_move, at: {cross: 2, z: 0.24}}
       # Back over the free cross, where the program will be when it checks again: teach "free".
       - {do: guide, at: {cross: 1, z: 0.24}}
       - {do: branch, expect: s0}

@@ -75,6 +75,11 @@ attendant:
 physics:
   dt: 0.001
   solver_iterations: 50
+  # Speed settings (issue 15) are off: every step is a full Bullet step. docs/performance.md
+  # ("The speed settings: measured at the issue's size, not the default") says what they change;
+  # try them with --set physics.object_sleeping=true --set physics.skip_quiet=true
+  # --set physics.solver_residual=1e-10 --set physics.free_solver_iterations=10
+  # --set physics.free_step_factor=2.
   erp2: 0.2
   friction_erp: 0.2
   collision_margin: 0.001

@@ -1,0 +1,224 @@
+#include "train/replay_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "cell/world_scene.hpp"
+#include "ersa/dot.hpp"
+#include "ersa/program_json.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/robot_data.hpp"
+#include "train/page_messages.hpp"
+#include "world/scenario_yaml.hpp"
+#include "world/world.hpp"
+
+namespace ersa::train {
+namespace {
+
+using nlohmann::json;
+
+int state_index(const Program& p, const std::string& name) {
+  for (std::size_t i = 0; i < p.states().size(); ++i)
+    if (p.states()[i].name == name) return int(i);
+  return -1;
+}
+
+// DIR/trace.jsonl as `ersa run` writes it (one transition per line; docs/formats/run.md).
+std::vector<ReplayStep> read_trace(const std::string& path, const Program& program) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path + " (the run's transitions)");
+  std::vector<ReplayStep> steps;
+  std::string s;
+  int line = 0;
+  while (std::getline(in, s)) {
+    ++line;
+    if (s.empty()) continue;
+    const std::string at = path + ":" + std::to_string(line) + ": ";
+    const json j = json::parse(s, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) throw std::runtime_error(at + "not a JSON object");
+    if (j.contains("end") && !j.contains("t")) continue;  // the run's last line: how it ended
+    ReplayStep r;
+    if (!j.contains("t") || !j["t"].is_number() || !std::isfinite(j["t"].get<double>())) throw std::runtime_error(at + "t: expected a number");
+    r.t = j["t"].get<double>();
+    if (!steps.empty() && r.t < steps.back().t) throw std::runtime_error(at + "t: before the previous transition's");
+    for (const char* f : {"from", "to"})
+      if (!j.contains(f) || !j[f].is_string()) throw std::runtime_error(at + f + ": expected a state name");
+    r.from = state_index(program, j["from"].get<std::string>());
+    r.to = state_index(program, j["to"].get<std::string>());
+    if (r.from < 0 || r.to < 0) throw std::runtime_error(at + "a state that is not in the run's program.json");
+    if (j.contains("transition") && j["transition"].is_number_integer()) r.transition = j["transition"].get<int>();
+    if (j.contains("step") && j["step"].is_number_integer()) r.step = j["step"].get<int>();
+    steps.push_back(r);
+  }
+  return steps;
+}
+
+}  // namespace
+
+ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : cfg_(std::move(config)), dir_(run_dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(run_dir)) throw std::runtime_error(run_dir + ": not a directory (a run's output, `ersa run --motion HZ --out DIR`)");
+  const fs::path d(run_dir);
+  if (!fs::exists(d / "motion.jsonl"))
+    throw std::runtime_error((d / "motion.jsonl").string() + ": missing; record the run with `ersa run --motion 25 ...`");
+  auto scenario = world::load_scenario_file((d / "scenario.yaml").string());
+  if (!scenario) throw std::runtime_error(scenario.error().message);
+  auto program = load_program_file((d / "program.json").string());
+  if (!program) throw std::runtime_error(program.error().message);
+  program_ = std::move(*program);
+  auto motion = cell::read_motion_file((d / "motion.jsonl").string());
+  if (!motion) throw std::runtime_error(motion.error().message);
+  motion_ = std::move(*motion);
+  if (motion_.classes.size() != scenario->object_classes.size())
+    throw std::runtime_error((d / "motion.jsonl").string() + ": classes: " + std::to_string(motion_.classes.size()) +
+                             " in the header, the run's scenario has " + std::to_string(scenario->object_classes.size()));
+  for (std::size_t i = 0; i < motion_.classes.size(); ++i)
+    if (motion_.classes[i] != scenario->object_classes[i].name)
+      throw std::runtime_error((d / "motion.jsonl").string() + ": classes[" + std::to_string(i) + "]: '" + motion_.classes[i] +
+                               "', the run's scenario has '" + scenario->object_classes[i].name + "'");
+  steps_ = read_trace((d / "trace.jsonl").string(), program_);
+  auto w = world::World::create(*scenario);
+  if (!w) throw std::runtime_error(w.error().message);
+  world_ = std::move(*w);
+  scene_ = std::make_unique<cell::WorldScene>(*world_);
+  scene_msg_ = scene_message(*scene_);
+  std::string dot = program_to_dot(program_);
+  if (const auto lr = dot.find("rankdir=LR"); lr != std::string::npos) dot.replace(lr, 10, "rankdir=TB");
+  std::string svg;
+  if (cfg_.diagram_svg) svg = dot_to_svg(dot, (fs::temp_directory_path() / ("ersa-replay-" + std::to_string(::getpid()) + ".dot")).string());
+  program_msg_ = json{{"type", "program"},
+                      {"states", program_.states().size()},
+                      {"transitions", program_.transitions().size()},
+                      {"current", program_.states()[std::size_t(program_.initial_state())].name},
+                      {"svg", svg}}
+                     .dump();
+}
+
+ReplaySession::~ReplaySession() = default;
+
+int ReplaySession::state_at(double t, int* step_index) const {
+  auto it = std::upper_bound(steps_.begin(), steps_.end(), t, [](double x, const ReplayStep& s) { return x < s.t; });
+  const int k = int(it - steps_.begin()) - 1;
+  if (step_index) *step_index = k;
+  return k < 0 ? program_.initial_state() : steps_[std::size_t(k)].to;
+}
+
+void ReplaySession::send(int client, const json& j) { outbox_.push_back({client, j.dump(), false}); }
+
+void ReplaySession::drop(int client, const std::string& why) {
+  log_.push_back("client " + std::to_string(client) + ": dropped message: " + why);
+  send(client, {{"type", "dropped"}, {"reason", why}});
+}
+
+int ReplaySession::connect() {
+  const int id = next_client_++;
+  last_seq_[id] = 0;
+  json marks = json::array();
+  for (const auto& s : steps_) marks.push_back({{"t", round4(s.t)}, {"to", program_.states()[std::size_t(s.to)].name}});
+  send(id, {{"type", "hello"},
+            {"client", id},
+            {"role", "viewer"},
+            {"scenario", world_->scenario().name},
+            {"dt", cfg_.dt},
+            {"buttons", json::array()},
+            {"tutorial", nullptr},
+            {"replay", {{"dir", std::filesystem::path(dir_).filename().string()}, {"duration", round4(duration())},
+                        {"rate_hz", motion_.rate_hz}, {"steps", marks}}}});
+  outbox_.push_back({id, scene_msg_, false});
+  outbox_.push_back({id, program_msg_, false});
+  force_publish_ = true;
+  return id;
+}
+
+void ReplaySession::disconnect(int client) { last_seq_.erase(client); }
+
+void ReplaySession::receive(int client, std::string_view text) {
+  auto it = last_seq_.find(client);
+  if (it == last_seq_.end()) return;
+  Parsed p = parse_client_message(text, it->second, cfg_.protocol);
+  if (!p.message) return drop(client, p.drop_reason);
+  const ClientMessage& m = *p.message;
+  applied_seq_ = m.seq;
+  if (const auto* s = std::get_if<Seek>(&m.payload)) {
+    pos_ = std::clamp(s->t, 0.0, duration());
+    force_publish_ = true;
+  } else if (const auto* pl = std::get_if<Play>(&m.payload)) {
+    playing_ = pl->playing;
+    speed_ = pl->speed;
+    if (playing_ && pos_ >= duration()) pos_ = 0.0;  // play at the end starts again
+    force_publish_ = true;
+  } else if (const auto* pg = std::get_if<Ping>(&m.payload)) {
+    send(client, {{"type", "pong"}, {"t", pg->client_time}, {"sim_t", pos_}});
+  } else {
+    drop(client, std::string(type_name(m.payload)) + ": a replay is only watched (seek, play, pause)");
+  }
+}
+
+void ReplaySession::step() {
+  clock_ += cfg_.dt;
+  if (!playing_) return;
+  pos_ += cfg_.dt * speed_;
+  if (pos_ >= duration()) {
+    pos_ = duration();
+    playing_ = false;
+    force_publish_ = true;
+  }
+}
+
+std::string ReplaySession::state_message() {
+  const cell::MotionFrame& f = motion_.at(pos_);
+  scene_->update(*world_, f);
+  robot::RobotData data(world_->robot_model());
+  const Eigen::Vector3d tcp = world_->X_world_base() * robot::X_base_tcp(world_->robot_model(), data, f.q).translation();
+  json q = json::array();
+  for (int i = 0; i < 7; ++i) q.push_back(round4(f.q[i]));
+  int k = -1;
+  const int state = state_at(pos_, &k);
+  json tcp_j = json::array({round4(tcp.x()), round4(tcp.y()), round4(tcp.z())});
+  ++state_messages_;
+  return json{{"type", "state"},
+              {"t", round4(pos_)},
+              {"seq", applied_seq_},
+              {"tcp", tcp_j},
+              {"grip", tcp_j},
+              {"q", q},
+              {"grabbed", false},
+              {"force", json::array({0, 0, 0})},
+              {"target", tcp_j},
+              {"behind", false},
+              {"running", false},
+              {"d", drawables_json(*scene_)},
+              {"replay",
+               {{"t", round4(pos_)},
+                {"frame_t", round4(f.t)},
+                {"duration", round4(duration())},
+                {"playing", playing_},
+                {"speed", speed_},
+                {"state", program_.states()[std::size_t(state)].name},
+                {"state_index", state},
+                {"step", k},
+                {"transition", k >= 0 ? steps_[std::size_t(k)].transition : -1}}}}
+      .dump();
+}
+
+void ReplaySession::publish_due(bool) {
+  if (last_seq_.empty()) return;
+  const bool moved = pos_ != published_pos_;
+  if (!force_publish_ && !(moved && clock_ - last_state_clock_ >= 1.0 / cfg_.state_rate_hz - 1e-9)) return;
+  force_publish_ = false;
+  last_state_clock_ = clock_;
+  published_pos_ = pos_;
+  outbox_.push_back({-1, state_message(), false});
+}
+
+std::vector<Outgoing> ReplaySession::take_outbox() {
+  std::vector<Outgoing> out;
+  out.swap(outbox_);
+  return out;
+}
+
+}  // namespace ersa::train

@@ -1,0 +1,173 @@
+// The replay of a recorded run without a socket (train/replay_session.hpp): a run folder made
+// here (the shipped scenario and reference program, a motion recorded from a real World, a
+// trace naming the program's states), messages in as the page sends them, what the page would
+// receive out. Broken folders are refused naming the file.
+#include "ersa_source_dir.hpp"
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cell/motion_recorder.hpp"
+#include "train/replay_session.hpp"
+#include "world/scenario_yaml.hpp"
+#include "world/world.hpp"
+
+namespace ersa::train {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::string kRoot = ERSA_SOURCE_DIR;
+
+// scenario.yaml, program.json, motion.jsonl (1 s at 20 Hz of a real World) and trace.jsonl
+// (observe at 0.0 s, dip_above at 0.4 s, dip_at at 0.7 s, then the end line).
+std::string make_run(const std::string& name) {
+  const std::string dir = std::string(ERSA_TEST_OUTPUT_DIR) + "/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+  if (!s) throw std::runtime_error(s.error().message);
+  std::ofstream(dir + "/scenario.yaml") << world::scenario_to_yaml(*s);
+  fs::copy_file(kRoot + "/scenarios/programs/dip_or_place.json", dir + "/program.json");
+  auto w = world::World::create(*s);
+  if (!w) throw std::runtime_error(w.error().message);
+  (*w)->spawn_object("dip", Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.05, 0.031)));
+  cell::MotionRecorder rec(dir + "/motion.jsonl", **w, 20.0);
+  for (int k = 0; k < 1000; ++k) {
+    rec.sample(**w);
+    (*w)->step();
+  }
+  if (!rec.close()) throw std::runtime_error(rec.error());
+  std::ofstream(dir + "/trace.jsonl") << R"({"step":0,"t":0.0,"from":"start","to":"observe","transition":0})" "\n"
+                                      << R"({"step":1,"t":0.4,"from":"observe","to":"dip_above","transition":1})" "\n"
+                                      << R"({"step":2,"t":0.7,"from":"dip_above","to":"dip_at","transition":3})" "\n"
+                                      << R"({"end":"idle","message":"idle in state dip_at"})" "\n";
+  return dir;
+}
+
+ReplayConfig config() {
+  ReplayConfig c;
+  c.diagram_svg = false;
+  return c;
+}
+
+std::vector<json> texts(ReplaySession& r) {
+  std::vector<json> out;
+  for (auto& o : r.take_outbox()) out.push_back(json::parse(o.data));
+  return out;
+}
+
+json last_state(ReplaySession& r) {
+  r.publish_due(false);
+  json last;
+  for (auto& m : texts(r))
+    if (m["type"] == "state") last = m;
+  return last;
+}
+
+std::string msg(const json& j) { return j.dump(); }
+
+}  // namespace
+
+TEST(Replay, AViewerSeeksPlaysAndPausesTheRecording) {
+  ReplaySession r(make_run("replay_ok"), config());
+  EXPECT_NEAR(r.duration(), 0.95, 1e-9);  // 20 frames at k/20 s
+  EXPECT_EQ(r.steps().size(), 3u);
+  // States over time: the last transition's target, the initial state before the first.
+  int k = 0;
+  EXPECT_EQ(r.state_at(0.39, &k), r.steps()[0].to);
+  EXPECT_EQ(k, 0);
+  EXPECT_EQ(r.state_at(0.5, &k), r.steps()[1].to);
+  EXPECT_EQ(r.state_at(5.0, &k), r.steps()[2].to);
+  EXPECT_EQ(r.state_at(-1.0, &k), 0);  // "start", the reference's initial state
+  EXPECT_EQ(k, -1);
+
+  const int c = r.connect();
+  EXPECT_FALSE(r.is_hand(c));
+  auto hello = texts(r);
+  ASSERT_GE(hello.size(), 3u);
+  EXPECT_EQ(hello[0]["type"], "hello");
+  EXPECT_EQ(hello[0]["role"], "viewer");
+  EXPECT_EQ(hello[0]["replay"]["steps"].size(), 3u);
+  EXPECT_EQ(hello[1]["type"], "scene");
+  EXPECT_EQ(hello[2]["type"], "program");
+
+  // Seek: the state message is the recorded frame and the program's state then.
+  r.receive(c, msg({{"type", "seek"}, {"seq", 1}, {"t", 0.55}}));
+  json s = last_state(r);
+  ASSERT_FALSE(s.is_null());
+  EXPECT_DOUBLE_EQ(s["replay"]["t"].get<double>(), 0.55);
+  EXPECT_EQ(s["replay"]["state"], "dip_above");
+  EXPECT_EQ(s["replay"]["step"], 1);
+  const auto& f = r.motion().at(0.55);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(s["q"][i].get<double>(), f.q[i], 1e-4);
+  // Nothing changed: no new state message.
+  EXPECT_TRUE(last_state(r).is_null());
+  // Beyond the end: clamped.
+  r.receive(c, msg({{"type", "seek"}, {"seq", 2}, {"t", 99.0}}));
+  EXPECT_NEAR(last_state(r)["replay"]["t"].get<double>(), r.duration(), 1e-4);
+
+  // Play from the start at 2x: 0.2 s of the session's clock is 0.4 s of the recording.
+  r.receive(c, msg({{"type", "seek"}, {"seq", 3}, {"t", 0.0}}));
+  r.receive(c, msg({{"type", "play"}, {"seq", 4}, {"playing", true}, {"speed", 2.0}}));
+  for (int i = 0; i < 20; ++i) r.step();
+  EXPECT_NEAR(r.position(), 0.4, 1e-9);
+  EXPECT_TRUE(last_state(r)["replay"]["playing"].get<bool>());
+  for (int i = 0; i < 200; ++i) r.step();  // runs into the end and stops there
+  EXPECT_FALSE(r.playing());
+  EXPECT_DOUBLE_EQ(r.position(), r.duration());
+  // Play at the end starts again; pause holds.
+  r.receive(c, msg({{"type", "play"}, {"seq", 5}, {"playing", true}}));
+  EXPECT_DOUBLE_EQ(r.position(), 0.0);
+  r.step();
+  r.receive(c, msg({{"type", "play"}, {"seq", 6}, {"playing", false}}));
+  const double held = r.position();
+  for (int i = 0; i < 10; ++i) r.step();
+  EXPECT_DOUBLE_EQ(r.position(), held);
+
+  // Guiding, buttons and bad messages are dropped with the reason; the replay goes on.
+  (void)texts(r);
+  r.receive(c, msg({{"type", "button"}, {"seq", 7}, {"button", "GRIPPER"}}));
+  r.receive(c, msg({{"type", "seek"}, {"seq", 8}, {"t", "soon"}}));
+  r.receive(c, msg({{"type", "play"}, {"seq", 9}, {"playing", true}, {"speed", 100}}));
+  std::vector<std::string> reasons;
+  for (auto& m : texts(r))
+    if (m["type"] == "dropped") reasons.push_back(m["reason"]);
+  ASSERT_EQ(reasons.size(), 3u);
+  EXPECT_NE(reasons[0].find("only watched"), std::string::npos) << reasons[0];
+  EXPECT_NE(reasons[1].find("'t' must be a finite number"), std::string::npos) << reasons[1];
+  EXPECT_NE(reasons[2].find("'speed' outside (0, 16]"), std::string::npos) << reasons[2];
+  EXPECT_FALSE(r.playing());
+}
+
+TEST(Replay, BrokenRunFoldersAreRefusedNamingTheFile) {
+  const auto error_of = [](const std::string& dir) {
+    try {
+      ReplaySession r(dir, config());
+      return std::string("(accepted)");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_NE(error_of("/nonexistent-run").find("not a directory"), std::string::npos);
+  std::string d = make_run("replay_no_motion");
+  fs::remove(d + "/motion.jsonl");
+  EXPECT_NE(error_of(d).find("motion.jsonl: missing; record the run with `ersa run --motion"), std::string::npos) << error_of(d);
+  d = make_run("replay_bad_trace");
+  std::ofstream(d + "/trace.jsonl", std::ios::app) << R"({"step":3,"t":0.9,"from":"dip_at","to":"nowhere"})" "\n";
+  EXPECT_NE(error_of(d).find("trace.jsonl:5: a state that is not in the run's program.json"), std::string::npos) << error_of(d);
+  d = make_run("replay_no_trace");
+  fs::remove(d + "/trace.jsonl");
+  EXPECT_NE(error_of(d).find("trace.jsonl (the run's transitions)"), std::string::npos) << error_of(d);
+  d = make_run("replay_bad_motion");
+  std::ofstream(d + "/motion.jsonl", std::ios::app) << R"({"t":0.0,"q":[0,0,0,0,0,0,0],"finger":0,"objects":[]})" "\n";
+  EXPECT_NE(error_of(d).find("motion.jsonl:22: t: not after the previous frame's"), std::string::npos) << error_of(d);
+  d = make_run("replay_bad_program");
+  std::ofstream(d + "/program.json") << "{";
+  EXPECT_NE(error_of(d).find("program.json"), std::string::npos) << error_of(d);
+}
+
+}  // namespace ersa::train
