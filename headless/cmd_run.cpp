@@ -39,6 +39,9 @@ struct RunArgs {
 
 int run_command(const RunArgs& a) {
   const char* me = "ersa run: ";
+  // CLI11's range check lets NaN through (every comparison with it is false).
+  if (a.motion_rate && !(*a.motion_rate >= 0.1 && *a.motion_rate <= 1000.0))
+    return std::cerr << me << "--motion: expected a rate in [0.1, 1000] Hz, got " << *a.motion_rate << "\n", kExitUsage;
   std::vector<std::string> overrides = a.overrides;
   if (a.time_limit) overrides.insert(overrides.begin(), "system.run.time_limit=" + fields::format_number(*a.time_limit));
   if (a.idle_timeout) overrides.insert(overrides.begin(), "system.run.idle_timeout=" + fields::format_number(*a.idle_timeout));

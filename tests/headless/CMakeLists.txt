@@ -12,3 +12,7 @@ set_tests_properties(cli.limits schema.program_rules PROPERTIES LABELS headless 
 # Issue 18: every command shown in README.md and docs/ names a real subcommand and real options.
 add_test(NAME docs.commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_commands.py $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
 set_tests_properties(docs.commands PROPERTIES LABELS headless TIMEOUT 120)
+# Hostile values for every numeric option of every subcommand (issue 19): no crash, no hang, a reason.
+add_test(NAME cli.numeric_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_numeric_options_test.py $<TARGET_FILE:ersa>
+         ${CMAKE_BINARY_DIR}/tests/headless/numeric_options_out)
+set_tests_properties(cli.numeric_options PROPERTIES TIMEOUT 900)
