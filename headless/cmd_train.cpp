@@ -82,7 +82,7 @@ void add_train(CLI::App& root, Command& cmd) {
     int port = 8080;
     std::uint64_t seed = 1;
     bool tutorial = false;
-    double quit_after = 0;
+    double quit_after = 0, motion = 0;
     std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Options>();
@@ -97,11 +97,17 @@ void add_train(CLI::App& root, Command& cmd) {
   app->add_option("--tutorial-file", o->tutorial_file, "tutorial steps (default: scenarios/tutorial.yaml)");
   app->add_option("--web-root", o->web_root, "the page's files (default: the installed web/)");
   app->add_option("--quit-after", o->quit_after, "end the session after this many wall-clock seconds (0: run until Ctrl-C)");
+  app->add_option("--motion", o->motion,
+                  "also write DIR/motion.jsonl (joint trajectory, gripper, object poses at this rate, e.g. 25 Hz) so that "
+                  "`ersa replay DIR` shows the session afterwards");
   add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
     const char* me = "ersa train: ";
     if (o->port < 0 || o->port > 65535) return std::cerr << me << "--port must be 0..65535\n", kExitUsage;
+    if (o->motion != 0.0 && !(o->motion >= 0.1 && o->motion <= 1000.0))
+      return std::cerr << me << "--motion: expected a rate in [0.1, 1000] Hz, got " << o->motion << "\n", kExitUsage;
+    if (!(o->quit_after >= 0.0)) return std::cerr << me << "--quit-after: expected seconds >= 0, got " << o->quit_after << "\n", kExitUsage;
     auto conf = study::load_run_configuration(o->scenario, o->overrides);
     if (!conf) return std::cerr << me << conf.error().message << "\n", kExitUsage;
     const world::Scenario* scenario = &conf->scenario;
@@ -138,6 +144,7 @@ void add_train(CLI::App& root, Command& cmd) {
     train::TrainConfig cfg;
     cfg.seed = o->seed;
     cfg.out_dir = o->out;
+    cfg.motion_rate_hz = o->motion;
     cfg.scenario_name = o->out + "/scenario.yaml";
     cfg.settings = session_settings(conf->system);
     train::TrainSession session(used, cfg, plan ? &*plan : nullptr, &*tutorial);
@@ -202,6 +209,7 @@ void add_replay(CLI::App& root, Command& cmd) {
   cmd.run = [o]() {
     const char* me = "ersa replay: ";
     if (o->port < 0 || o->port > 65535) return std::cerr << me << "--port must be 0..65535\n", kExitUsage;
+    if (!(o->quit_after >= 0.0)) return std::cerr << me << "--quit-after: expected seconds >= 0, got " << o->quit_after << "\n", kExitUsage;
     const std::string web_root = o->web_root.empty() ? ersa::data::path("web") : o->web_root;
     if (!std::filesystem::exists(web_root + "/index.html"))
       return std::cerr << me << web_root << "/index.html: the page is missing\n", kExitUsage;

@@ -224,7 +224,8 @@
   // was in is highlighted in the diagram. Nothing is guided: every page only watches.
   let sliderHeld = false;
   function startReplay(r) {
-    E.replay = { info: r, state: null };
+    E.replay = { info: r, state: null, shownEvents: 0 };
+    document.getElementById('feedback').innerHTML = '';
     for (const id of ['buttons-panel', 'tutorial-panel', 'score-panel']) document.getElementById(id).hidden = true;
     document.getElementById('replay-panel').hidden = false;
     document.getElementById('help').textContent = 'Replay: drag the slider or press space to play/pause · mouse: orbit (left), pan (right), zoom (wheel)';
@@ -269,10 +270,21 @@
     const slider = document.getElementById('replay-slider');
     if (!sliderHeld) slider.value = r.t;
     document.getElementById('replay-play').textContent = r.playing ? '❚❚' : '▶';
+    const what = E.replay.info.kind === 'session' ? 'change of state' : 'transition';
     setText(document.getElementById('replay-time'), `t = ${r.t.toFixed(2)} of ${r.duration.toFixed(1)} s · state ${r.state}` +
-            (r.step >= 0 ? ` · after transition ${r.step + 1} of ${E.replay.info.steps.length}` : ' · before the first transition'));
+            (r.state_index < 0 ? ' (undone later)' : '') +
+            (r.step >= 0 ? ` · after ${what} ${r.step + 1} of ${E.replay.info.steps.length}` : ` · before the first ${what}`));
     setStatus(`replay · t = ${r.t.toFixed(1)} s · ${r.playing ? 'playing' : 'paused'}`);
-    if (!prev || prev.state_index !== r.state_index) highlightState(r.state_index);
+    if (!prev || prev.state_index !== r.state_index || prev.state !== r.state) highlightState(r.state_index);
+    // A session's feedback up to the slider's time (appended going forward, rebuilt going back).
+    const ev = E.replay.info.events || [];
+    let n = 0;
+    while (n < ev.length && ev[n].t <= r.t + 1e-9) ++n;
+    if (n !== E.replay.shownEvents) {
+      if (n < E.replay.shownEvents) { document.getElementById('feedback').innerHTML = ''; E.replay.shownEvents = 0; }
+      for (let k = E.replay.shownEvents; k < n; ++k) addFeedback(ev[k].kind, '', `${ev[k].t.toFixed(1)} s ${ev[k].message}`);
+      E.replay.shownEvents = n;
+    }
   }
 
   function addFeedback(kind, code, message) {

@@ -1,5 +1,7 @@
 #include "operator/virtual_operator.hpp"
 
+#include "cell/motion_recorder.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -138,6 +140,10 @@ class Session {
       if (!wr) throw std::runtime_error(wr.error().message);
       writer_ = std::make_unique<session::SessionWriter>(std::move(*wr));
       if (opt.keyframes) std::filesystem::create_directories(opt.out_dir + "/keyframes");
+      if (opt.motion_rate_hz > 0) {
+        motion_ = std::make_unique<cell::MotionRecorder>(opt.out_dir + "/motion.jsonl", *world_, opt.motion_rate_hz);
+        world_->set_step_observer([this](const world::World& w) { motion_->sample(w); });
+      }
     }
     labels_["start"] = "start";
     places_["start"] = resolve_place(plan.home_place, world_->scenario());
@@ -153,6 +159,10 @@ class Session {
     hands_off(0.5);
     session_->finish();
     stats_.teach_time_s = world_->time();
+    if (motion_) {
+      world_->set_step_observer({});
+      if (!motion_->close()) throw std::runtime_error(motion_->error());
+    }
     TeachResult r;
     r.program = session_->programmer().program();
     r.feedback = session_->feedback();
@@ -978,6 +988,7 @@ class Session {
   Hand hand_;
   std::unique_ptr<GuidingDriver> driver_;
   std::unique_ptr<session::SessionWriter> writer_;
+  std::unique_ptr<cell::MotionRecorder> motion_;
   double last_event_t_ = 0;
   std::vector<FeedbackEvent> inbox_;
   TeachStats stats_;

@@ -28,6 +28,7 @@ struct TeachOptions {
   std::string plan_file;           // for messages (the reachability check names its lines)
   double sample_rate_hz = 200.0;   // joint-state stream
   bool keyframes = true;           // study-camera PNG at each applied command (when out_dir is set)
+  double motion_rate_hz = 0.0;     // > 0: out_dir/motion.jsonl at this rate (docs/formats/motion.md; `ersa replay`)
   SessionSettings settings;        // the system being programmed (recognizer, programmer, motion, perception)
 };
 

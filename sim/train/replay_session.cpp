@@ -27,7 +27,7 @@ int state_index(const Program& p, const std::string& name) {
   return -1;
 }
 
-// DIR/trace.jsonl as `ersa run` writes it (one transition per line; docs/formats/run.md).
+// DIR/trace.jsonl as `ersa run` writes it (one transition per line; docs/running.md).
 std::vector<ReplayStep> read_trace(const std::string& path, const Program& program) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path + " (the run's transitions)");
@@ -47,14 +47,56 @@ std::vector<ReplayStep> read_trace(const std::string& path, const Program& progr
     if (!steps.empty() && r.t < steps.back().t) throw std::runtime_error(at + "t: before the previous transition's");
     for (const char* f : {"from", "to"})
       if (!j.contains(f) || !j[f].is_string()) throw std::runtime_error(at + f + ": expected a state name");
-    r.from = state_index(program, j["from"].get<std::string>());
-    r.to = state_index(program, j["to"].get<std::string>());
-    if (r.from < 0 || r.to < 0) throw std::runtime_error(at + "a state that is not in the run's program.json");
+    r.to_name = j["to"].get<std::string>();
+    r.to = state_index(program, r.to_name);
+    if (r.to < 0 || state_index(program, j["from"].get<std::string>()) < 0)
+      throw std::runtime_error(at + "a state that is not in the run's program.json");
     if (j.contains("transition") && j["transition"].is_number_integer()) r.transition = j["transition"].get<int>();
     if (j.contains("step") && j["step"].is_number_integer()) r.step = j["step"].get<int>();
     steps.push_back(r);
   }
   return steps;
+}
+
+// DIR/feedback.jsonl of a teaching session (`ersa teach`, `ersa train`): every event for the page,
+// and the programmer's state after each command that moved it (data.to of a new transition,
+// data.state of an undo or a test run). States undone later are not in the final program.
+void read_feedback(const std::string& path, const Program& program, std::vector<ReplayStep>& steps, std::vector<ReplayEvent>& events) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path + " (the session's feedback)");
+  std::string s;
+  int line = 0;
+  while (std::getline(in, s)) {
+    ++line;
+    if (s.empty()) continue;
+    const std::string at = path + ":" + std::to_string(line) + ": ";
+    const json j = json::parse(s, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) throw std::runtime_error(at + "not a JSON object");
+    if (!j.contains("t") || !j["t"].is_number() || !std::isfinite(j["t"].get<double>())) throw std::runtime_error(at + "t: expected a number");
+    ReplayEvent e;
+    e.t = j["t"].get<double>();
+    if (!events.empty() && e.t < events.back().t) throw std::runtime_error(at + "t: before the previous event's");
+    if (!j.contains("kind") || !j["kind"].is_string()) throw std::runtime_error(at + "kind: expected a string");
+    e.kind = j["kind"].get<std::string>();
+    if (j.contains("message") && j["message"].is_string()) e.message = j["message"].get<std::string>();
+    if (events.size() >= 100000) throw std::runtime_error(at + "more than 100000 feedback events");
+    events.push_back(e);
+    const json* data = j.contains("data") && j["data"].is_object() ? &j["data"] : nullptr;
+    if (!data) continue;
+    const std::string code = j.value("code", std::string());
+    std::string to;
+    if (e.kind == "applied" && data->contains("to") && (*data)["to"].is_string()) to = (*data)["to"].get<std::string>();
+    else if ((e.kind == "run" || (e.kind == "applied" && code == "undo")) && data->contains("state") && (*data)["state"].is_string())
+      to = (*data)["state"].get<std::string>();
+    if (to.empty()) continue;
+    ReplayStep r;
+    r.t = e.t;
+    r.step = int(steps.size());
+    if (data->contains("transition") && (*data)["transition"].is_number_integer()) r.transition = (*data)["transition"].get<int>();
+    r.to_name = to;
+    r.to = state_index(program, to);
+    steps.push_back(r);
+  }
 }
 
 }  // namespace
@@ -80,7 +122,12 @@ ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : 
     if (motion_.classes[i] != scenario->object_classes[i].name)
       throw std::runtime_error((d / "motion.jsonl").string() + ": classes[" + std::to_string(i) + "]: '" + motion_.classes[i] +
                                "', the run's scenario has '" + scenario->object_classes[i].name + "'");
-  steps_ = read_trace((d / "trace.jsonl").string(), program_);
+  if (fs::exists(d / "trace.jsonl") || !fs::exists(d / "feedback.jsonl")) {
+    steps_ = read_trace((d / "trace.jsonl").string(), program_);
+  } else {
+    session_ = true;
+    read_feedback((d / "feedback.jsonl").string(), program_, steps_, events_);
+  }
   auto w = world::World::create(*scenario);
   if (!w) throw std::runtime_error(w.error().message);
   world_ = std::move(*w);
@@ -100,11 +147,17 @@ ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : 
 
 ReplaySession::~ReplaySession() = default;
 
-int ReplaySession::state_at(double t, int* step_index) const {
+int ReplaySession::step_at(double t) const {
   auto it = std::upper_bound(steps_.begin(), steps_.end(), t, [](double x, const ReplayStep& s) { return x < s.t; });
-  const int k = int(it - steps_.begin()) - 1;
-  if (step_index) *step_index = k;
-  return k < 0 ? program_.initial_state() : steps_[std::size_t(k)].to;
+  return int(it - steps_.begin()) - 1;
+}
+
+std::string ReplaySession::state_name_at(double t, int* index) const {
+  const int k = step_at(t);
+  const int i = k < 0 ? program_.initial_state() : steps_[std::size_t(k)].to;
+  if (index) *index = i;
+  if (k >= 0) return steps_[std::size_t(k)].to_name;
+  return program_.valid_state(i) ? program_.states()[std::size_t(i)].name : std::string("start");
 }
 
 void ReplaySession::send(int client, const json& j) { outbox_.push_back({client, j.dump(), false}); }
@@ -118,7 +171,9 @@ int ReplaySession::connect() {
   const int id = next_client_++;
   last_seq_[id] = 0;
   json marks = json::array();
-  for (const auto& s : steps_) marks.push_back({{"t", round4(s.t)}, {"to", program_.states()[std::size_t(s.to)].name}});
+  for (const auto& s : steps_) marks.push_back({{"t", round4(s.t)}, {"to", s.to_name}});
+  json events = json::array();
+  for (const auto& e : events_) events.push_back({{"t", round4(e.t)}, {"kind", e.kind}, {"message", e.message}});
   send(id, {{"type", "hello"},
             {"client", id},
             {"role", "viewer"},
@@ -127,7 +182,8 @@ int ReplaySession::connect() {
             {"buttons", json::array()},
             {"tutorial", nullptr},
             {"replay", {{"dir", std::filesystem::path(dir_).filename().string()}, {"duration", round4(duration())},
-                        {"rate_hz", motion_.rate_hz}, {"steps", marks}}}});
+                        {"rate_hz", motion_.rate_hz}, {"kind", session_ ? "session" : "run"}, {"steps", marks},
+                        {"events", events}}}});
   outbox_.push_back({id, scene_msg_, false});
   outbox_.push_back({id, program_msg_, false});
   force_publish_ = true;
@@ -176,8 +232,9 @@ std::string ReplaySession::state_message() {
   const Eigen::Vector3d tcp = world_->X_world_base() * robot::X_base_tcp(world_->robot_model(), data, f.q).translation();
   json q = json::array();
   for (int i = 0; i < 7; ++i) q.push_back(round4(f.q[i]));
-  int k = -1;
-  const int state = state_at(pos_, &k);
+  const int k = step_at(pos_);
+  int state = -1;
+  const std::string state_name = state_name_at(pos_, &state);
   json tcp_j = json::array({round4(tcp.x()), round4(tcp.y()), round4(tcp.z())});
   ++state_messages_;
   return json{{"type", "state"},
@@ -198,7 +255,7 @@ std::string ReplaySession::state_message() {
                 {"duration", round4(duration())},
                 {"playing", playing_},
                 {"speed", speed_},
-                {"state", program_.states()[std::size_t(state)].name},
+                {"state", state_name},
                 {"state_index", state},
                 {"step", k},
                 {"transition", k >= 0 ? steps_[std::size_t(k)].transition : -1}}}}

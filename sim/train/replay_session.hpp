@@ -32,18 +32,27 @@ struct ReplayConfig {
   ProtocolConfig protocol;
 };
 
-// One transition of the run's trace (DIR/trace.jsonl).
+// A change of the program's current state: a transition of a run's trace (DIR/trace.jsonl), or
+// a command of a session that moved the programmer (DIR/feedback.jsonl: a new transition, an
+// undo, a test run).
 struct ReplayStep {
   double t = 0.0;
   int step = 0;
   int transition = -1;
-  int from = -1, to = -1;  // state indices of the program
+  int to = -1;          // state index in program.json; -1: a state the final program no longer has (undone)
+  std::string to_name;  // the state's name
+};
+
+// One feedback event of a session (shown in the page's feedback list up to the slider's time).
+struct ReplayEvent {
+  double t = 0.0;
+  std::string kind, message;
 };
 
 class ReplaySession : public StreamSession {
  public:
-  // Reads DIR/scenario.yaml, program.json, trace.jsonl and motion.jsonl; throws
-  // std::runtime_error naming the file (and line, field) that is missing or wrong.
+  // Reads DIR/scenario.yaml, program.json, motion.jsonl and trace.jsonl (a run) or feedback.jsonl
+  // (a session); throws std::runtime_error naming the file (and line, field) that is missing or wrong.
   explicit ReplaySession(const std::string& run_dir, ReplayConfig config = {});
   ~ReplaySession() override;
 
@@ -66,9 +75,13 @@ class ReplaySession : public StreamSession {
   double duration() const { return motion_.duration(); }
   const cell::MotionRecording& motion() const { return motion_; }
   const std::vector<ReplayStep>& steps() const { return steps_; }
-  // The state the program was in at time t (the initial state before the first transition) and
-  // the index into steps() of the transition taken last (-1 before the first).
-  int state_at(double t, int* step_index = nullptr) const;
+  const std::vector<ReplayEvent>& events() const { return events_; }
+  bool is_session() const { return session_; }
+  // The index into steps() of the last state change at or before t (-1 before the first: the
+  // program is in its initial state).
+  int step_at(double t) const;
+  // The state's name and index (-1: not in the final program) at time t.
+  std::string state_name_at(double t, int* index = nullptr) const;
   std::string state_message();
 
  private:
@@ -80,6 +93,8 @@ class ReplaySession : public StreamSession {
   Program program_;
   cell::MotionRecording motion_;
   std::vector<ReplayStep> steps_;
+  std::vector<ReplayEvent> events_;
+  bool session_ = false;
   std::unique_ptr<world::World> world_;  // the robot model and base, and the scene's static parts
   std::unique_ptr<cell::WorldScene> scene_;
   std::string scene_msg_, program_msg_;

@@ -2,6 +2,8 @@
 
 #include "train/page_messages.hpp"
 
+#include "cell/motion_recorder.hpp"
+
 #include "operator/diagnosis.hpp"
 #include "operator/plan_places.hpp"
 
@@ -117,6 +119,10 @@ TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, 
     writer_ = std::make_unique<session::SessionWriter>(std::move(*wr));
     feedback_out_.open(cfg_.out_dir + "/feedback.jsonl", std::ios::trunc);
     if (!feedback_out_) throw std::runtime_error(cfg_.out_dir + "/feedback.jsonl: cannot open");
+    if (cfg_.motion_rate_hz > 0) {
+      motion_ = std::make_unique<cell::MotionRecorder>(cfg_.out_dir + "/motion.jsonl", *world_, cfg_.motion_rate_hz);
+      world_->set_step_observer([this](const world::World& w) { motion_->sample(w); });
+    }
   }
   // The arm starts at the plan's home, gripper down, resting in guiding mode.
   const Eigen::Vector3d home = plan_ ? plan_->home : cfg_.home;
@@ -496,6 +502,10 @@ void TrainSession::finish() {
   for (auto& e : session_->finish()) heard(e);
   program_changed();
   write_outputs();
+  if (motion_) {
+    world_->set_step_observer({});
+    if (!motion_->close()) log_.push_back(motion_->error());
+  }
 }
 
 }  // namespace ersa::train

@@ -38,6 +38,7 @@ class SessionWriter;
 namespace ersa::cell {
 class CellPerception;
 class WorldScene;
+class MotionRecorder;
 struct CellCamera;
 }  // namespace ersa::cell
 namespace ersa::render {
@@ -60,6 +61,7 @@ struct TrainConfig {
   std::string out_dir;                // empty: nothing is written
   std::string scenario_name;          // for the session header (the scenario file as used)
   double sample_rate_hz = 200.0;      // joint-state stream, as `ersa teach`
+  double motion_rate_hz = 0.0;        // > 0: out_dir/motion.jsonl at this rate, for `ersa replay` (docs/formats/motion.md)
   op::HandConfig hand = mouse_hand_config();
   double target_tau_s = 0.01;         // low-pass of the mouse target (the page sends it in 10-16 ms jumps); 30 ms cost 13 ms of latency
   double max_reach_m = 0.12;          // the hand's target is kept this close to the grip point (with the force cap)
@@ -160,6 +162,7 @@ class TrainSession : public StreamSession {
   std::unique_ptr<cell::CellCamera> wrist_;
   op::Hand hand_;
   std::unique_ptr<session::SessionWriter> writer_;
+  std::unique_ptr<cell::MotionRecorder> motion_;
   std::ofstream feedback_out_;
 
   std::map<int, std::int64_t> last_seq_;  // per client

@@ -531,6 +531,11 @@ void World::read_state() {
 }
 
 void World::step() {
+  step_physics();
+  if (step_observer_) step_observer_(*this);
+}
+
+void World::step_physics() {
   ersa::stage::Scope stage(ersa::stage::Stage::Physics);
   btMultiBody* mb = bt_->mb.get();
   {

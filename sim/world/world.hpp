@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,6 +73,9 @@ class World {
 
   void step();
   void step_for(double seconds);
+  // Called after every step() with the world's new state (e.g. a motion recording); it must only
+  // read the world. An empty function removes it.
+  void set_step_observer(std::function<void(const World&)> observer) { step_observer_ = std::move(observer); }
   double time() const { return time_; }
   std::int64_t step_count() const { return steps_; }
   double dt() const { return scenario_.physics.dt; }
@@ -164,6 +168,7 @@ class World {
   struct Object;  // internal
 
  private:
+  void step_physics();  // step() without the observer
   void build_static();
   void build_room();  // the table's legs and the floor
   btCollisionObject* add_static_box(const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind);
@@ -200,6 +205,7 @@ class World {
   bool friction_on_ = false;
 
   double time_ = 0.0;
+  std::function<void(const World&)> step_observer_;
   std::int64_t steps_ = 0;
   Eigen::Isometry3d X_world_base_ = Eigen::Isometry3d::Identity();
   std::vector<int> arm_body_;      // body index of arm joint i

@@ -117,9 +117,59 @@ try {
   console.error('browser_replay_test: ' + (e.stack || e));
   checker.failures++;
 } finally {
-  await browser.close();
   const ex = await server.stop();
   check(ex && ex.code === 0, `the replay server ends cleanly on Ctrl-C (${JSON.stringify(ex)})`);
 }
+
+// ------------------------------------------------------------------ a teaching session
+// `ersa teach --motion 10` (an expert, no keyframes), replayed: the programmer's state from
+// feedback.jsonl and the feedback list following the slider.
+const teachDir = path.join(work, 'teach');
+const teach = spawnSync(args.ersa, ['teach', args.scenario, '--profile', 'expert', '-s', '3', '--no-keyframes', '--motion', '10',
+                                    '-o', teachDir], { encoding: 'utf8', env: { ...process.env, LP_NUM_THREADS: '1' } });
+check(teach.status === 0 && fs.existsSync(path.join(teachDir, 'motion.jsonl')), `ersa teach --motion 10 writes motion.jsonl (${(teach.stderr || '').trim().slice(0, 300)})`);
+if (teach.status === 0) {
+  const events = fs.readFileSync(path.join(teachDir, 'feedback.jsonl'), 'utf8').trim().split('\n').map(l => JSON.parse(l));
+  const server2 = await startServing('browser_replay_test', args.ersa, ['replay', teachDir, '--port', '0', '--quit-after', '900']);
+  try {
+    const page = await browser.context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', e => pageErrors.push(String(e)));
+    await page.goto(server2.url);
+    await page.waitForFunction(() => window.ersa && window.ersa.ready && window.ersa.replay && window.ersa.replay.state, null, { timeout: 60000 });
+    const E = (expr, arg) => page.evaluate(expr, arg);
+    check(await E(() => window.ersa.replay.info.kind) === 'session', 'the teaching folder replays as a session');
+    check(await E(() => window.ersa.replay.info.events.length) === events.length, `every feedback event is sent (${events.length})`);
+    // The middle of the session: the list shows the events so far; the state is the programmer's.
+    const applied = events.filter(e => e.kind === 'applied' && e.data && e.data.to);
+    const tm = applied[Math.floor(applied.length / 2)].t + 0.05;
+    const before = await E(() => window.ersa.stateCount);
+    await E(t => window.ersa.send({ type: 'seek', t }), tm);
+    await page.waitForFunction(([n, t]) => window.ersa.stateCount > n && Math.abs(window.ersa.replay.state.t - t) < 1e-3, [before, tm], { timeout: 20000 });
+    const shown = await E(() => document.querySelectorAll('#feedback li').length);
+    const expected = events.filter(e => e.t <= tm + 1e-9).length;
+    check(shown === expected, `the feedback list shows the ${expected} events up to t = ${tm.toFixed(1)} s (${shown})`);
+    // The programmer's state (docs/training.md "Replay"): data.to of a new transition, data.state
+    // of an undo or a test run, whichever came last.
+    const moves = events.filter(e => e.t <= tm + 1e-9 && e.data &&
+      ((e.kind === 'applied' && typeof e.data.to === 'string') || ((e.kind === 'run' || e.code === 'undo') && typeof e.data.state === 'string')));
+    const lastMove = moves.pop();
+    const want = typeof lastMove.data.to === 'string' && lastMove.kind === 'applied' ? lastMove.data.to : lastMove.data.state;
+    const st = await E(() => window.ersa.replay.state);
+    check(st.state === want, `the programmer's state then: ${want} (${st.state})`);
+    await E(t => window.ersa.send({ type: 'seek', t }), 0);
+    await page.waitForFunction(() => window.ersa.replay.state.t === 0, null, { timeout: 20000 });
+    check(await E(() => document.querySelectorAll('#feedback li').length) === events.filter(e => e.t <= 0).length, 'seeking back empties the list again');
+    fs.writeFileSync(path.join(work, 'replay_session_view.png'), await page.screenshot());
+    check(pageErrors.length === 0, `no errors in the session page (${pageErrors.join('; ')})`);
+  } catch (e) {
+    console.error('browser_replay_test (session): ' + (e.stack || e));
+    checker.failures++;
+  } finally {
+    const ex2 = await server2.stop();
+    check(ex2 && ex2.code === 0, `the session replay server ends cleanly (${JSON.stringify(ex2)})`);
+  }
+}
+await browser.close();
 console.log(`browser_replay_test: ${checker.failures} failure(s)`);
 process.exit(checker.failures || exitCode ? 1 : 0);

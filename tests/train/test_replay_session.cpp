@@ -77,13 +77,16 @@ TEST(Replay, AViewerSeeksPlaysAndPausesTheRecording) {
   EXPECT_NEAR(r.duration(), 0.95, 1e-9);  // 20 frames at k/20 s
   EXPECT_EQ(r.steps().size(), 3u);
   // States over time: the last transition's target, the initial state before the first.
-  int k = 0;
-  EXPECT_EQ(r.state_at(0.39, &k), r.steps()[0].to);
-  EXPECT_EQ(k, 0);
-  EXPECT_EQ(r.state_at(0.5, &k), r.steps()[1].to);
-  EXPECT_EQ(r.state_at(5.0, &k), r.steps()[2].to);
-  EXPECT_EQ(r.state_at(-1.0, &k), 0);  // "start", the reference's initial state
-  EXPECT_EQ(k, -1);
+  EXPECT_FALSE(r.is_session());
+  int i = -2;
+  EXPECT_EQ(r.step_at(0.39), 0);
+  EXPECT_EQ(r.state_name_at(0.39, &i), "observe");
+  EXPECT_EQ(i, r.steps()[0].to);
+  EXPECT_EQ(r.state_name_at(0.5), "dip_above");
+  EXPECT_EQ(r.state_name_at(5.0), "dip_at");
+  EXPECT_EQ(r.step_at(-1.0), -1);
+  EXPECT_EQ(r.state_name_at(-1.0, &i), "start");  // the reference's initial state
+  EXPECT_EQ(i, 0);
 
   const int c = r.connect();
   EXPECT_FALSE(r.is_hand(c));
@@ -141,6 +144,49 @@ TEST(Replay, AViewerSeeksPlaysAndPausesTheRecording) {
   EXPECT_NE(reasons[1].find("'t' must be a finite number"), std::string::npos) << reasons[1];
   EXPECT_NE(reasons[2].find("'speed' outside (0, 16]"), std::string::npos) << reasons[2];
   EXPECT_FALSE(r.playing());
+}
+
+// A teaching session's folder (ersa teach/train --motion): no trace.jsonl, the programmer's state
+// from feedback.jsonl, undone states named but not highlighted, every event sent for the list.
+TEST(Replay, ASessionShowsTheProgrammersStateAndItsFeedback) {
+  const std::string d = make_run("replay_session");
+  std::filesystem::remove(d + "/trace.jsonl");
+  std::ofstream(d + "/feedback.jsonl")
+      << R"({"t":0.1,"kind":"gesture","code":"pin_down","message":"gesture: pin down","data":{"gesture":"pin_down"}})" "\n"
+      << R"({"t":0.1,"kind":"applied","code":"absolute_move","message":"absolute move: new state observe","data":{"from":"start","to":"observe","transition":0}})" "\n"
+      << R"({"t":0.3,"kind":"applied","code":"relative_move","message":"relative move: new state s9","data":{"from":"observe","to":"s9","transition":1}})" "\n"
+      << R"({"t":0.5,"kind":"applied","code":"undo","message":"undo relative move to s9: back in state observe","data":{"state":"observe","was":"s9"}})" "\n"
+      << R"({"t":0.6,"kind":"applied","code":"branch","message":"branch: seeing a dip object","data":{"state":"observe"}})" "\n"
+      << R"({"t":0.8,"kind":"run","code":"run","message":"run: 2 steps","data":{"state":"dip_at","was":"observe"}})" "\n";
+  ReplaySession r(d, config());
+  EXPECT_TRUE(r.is_session());
+  ASSERT_EQ(r.steps().size(), 4u);  // new state, new state, undo, run (the branch moves nothing)
+  EXPECT_EQ(r.events().size(), 6u);
+  int i = -2;
+  EXPECT_EQ(r.state_name_at(0.05, &i), "start");
+  EXPECT_EQ(r.state_name_at(0.2, &i), "observe");
+  EXPECT_GE(i, 0);
+  EXPECT_EQ(r.state_name_at(0.4, &i), "s9");
+  EXPECT_EQ(i, -1) << "s9 was undone: not in the final program";
+  EXPECT_EQ(r.state_name_at(0.55), "observe");
+  EXPECT_EQ(r.state_name_at(0.9), "dip_at");
+  const int c = r.connect();
+  const auto hello = texts(r);
+  EXPECT_EQ(hello[0]["replay"]["kind"], "session");
+  EXPECT_EQ(hello[0]["replay"]["events"].size(), 6u);
+  EXPECT_EQ(hello[0]["replay"]["events"][3]["message"], "undo relative move to s9: back in state observe");
+  r.receive(c, msg({{"type", "seek"}, {"seq", 1}, {"t", 0.4}}));
+  const json s = last_state(r);
+  EXPECT_EQ(s["replay"]["state"], "s9");
+  EXPECT_EQ(s["replay"]["state_index"], -1);
+  // Events out of order are refused.
+  std::ofstream(d + "/feedback.jsonl", std::ios::app) << R"({"t":0.2,"kind":"applied","message":"late"})" "\n";
+  try {
+    ReplaySession bad(d, config());
+    ADD_FAILURE() << "accepted a feedback event before the previous one";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("feedback.jsonl:7: t: before the previous event's"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Replay, BrokenRunFoldersAreRefusedNamingTheFile) {
