@@ -266,12 +266,21 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 bool GestureRecognizer::is_home(const Eigen::Vector3d& p, double q, const Eigen::Vector3d& z, const PoseMean& ref, double exc_p,
                                 double exc_q, double exc_tilt) const {
   // Back where the motion started (a gesture returns; the turning point of a pin or twist is
-  // its largest excursion, so it never counts as home).
+  // its largest excursion, so it never counts as home). That holds in the motion's dominant
+  // dimension (position for a pin or a circle, the last joint for a twist; excursions measured
+  // in units of the smallest pin and twist); in the others the offset may also be what the
+  // gestures tolerate there (a hand's grip turns a little while circling: 9 deg was seen),
+  // else such a circle is not over before the hand has rested 0.3 s and is merged with the
+  // next reach.
   const RecognizerConfig& c = config_;
   const double ratio = c.end_home_ratio;
-  return (p - ref.p).norm() <= std::max(ratio * exc_p, 2.0 * c.end_rest_radius_m) &&
-         std::abs(q - ref.q_last) <= std::max(ratio * exc_q, 2.0 * c.end_rest_angle_rad) &&
-         angle_between(z, ref.q.toRotationMatrix().col(2)) <= std::max(ratio * exc_tilt, 2.0 * c.end_rest_angle_rad);
+  const bool position_dominant = exc_p / c.pin_min_depth_m >= exc_q / c.twist_min_angle_rad;
+  const double p_limit = std::max(ratio * exc_p, 2.0 * c.end_rest_radius_m);
+  const double q_limit = std::max(ratio * exc_q, 2.0 * c.end_rest_angle_rad);
+  const double tilt_limit = std::max({ratio * exc_tilt, 2.0 * c.end_rest_angle_rad, c.twist_max_tilt_rad});
+  return (p - ref.p).norm() <= (position_dominant ? p_limit : std::max(p_limit, c.twist_max_translation_m)) &&
+         std::abs(q - ref.q_last) <= (position_dominant ? std::max(q_limit, c.pin_max_twist_rad) : q_limit) &&
+         angle_between(z, ref.q.toRotationMatrix().col(2)) <= tilt_limit;
 }
 
 GestureEvent GestureRecognizer::end_motion(double t_end, double t_detected, int n) {

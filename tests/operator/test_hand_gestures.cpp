@@ -46,6 +46,7 @@ void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally
   std::vector<GestureEvent> events;
   auto sample = [&](const world::World& wd) {
     MotionSample s{wd.time(), fk.X_world_tcp(wd.q()), wd.q()[6]};
+    if (dump) { const auto& t = s.X_world_tcp.translation(); const auto z = s.X_world_tcp.linear().col(2); std::fprintf(dump, "%.4f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", s.t, t.x(), t.y(), t.z(), z.x(), z.y(), z.z(), s.q_last); }
     for (auto& e : rec.push(s)) events.push_back(e);
   };
   Rng rng(seed);
@@ -117,9 +118,10 @@ TEST(PhysicalGestures, RecognizedFromTheWorldsJointStates) {
 
 // Issue 16: a rest of 0.3 s after a gesture must suffice, however the gesture ends (people do not
 // wait longer before they reach on). The same sessions with 0.3-0.4 s between a gesture's end and
-// the next reach. The issue's goal is >= 99 % per class; measured (session 8) 44/45: one circle
-// (seed 3) merged with the reach after it into guiding, as the arm still settles when the hand
-// moves on. The bound below guards what is reached, not the goal (docs/gestures.md).
+// the next reach. Session 8 measured 44/45: a circle (seed 3) whose grip had turned 9 deg on the
+// way did not count as back home, so it merged with the next reach; since the home test allows in
+// a motion's secondary dimensions what the gestures tolerate there, 45/45 here and 180/180 over
+// seeds 1-12 (docs/gestures.md). The bound allows one miss in the 45.
 TEST(PhysicalGestures, AShortRestAfterTheGestureSuffices) {
   Tally tally;
   GestureStyle typical;
@@ -129,7 +131,7 @@ TEST(PhysicalGestures, AShortRestAfterTheGestureSuffices) {
   std::printf("physical gestures, 0.3-0.4 s rests after: %d/%d correct (%.1f %%), %d false\n", tally.correct,
               tally.intended, 100 * acc, tally.false_gestures);
   RecordProperty("accuracy_short_rest", std::to_string(acc));
-  EXPECT_GE(acc, 0.95);
+  EXPECT_GE(acc, 0.97);
   EXPECT_EQ(tally.false_gestures, 0);
 }
 
