@@ -46,7 +46,6 @@ void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally
   std::vector<GestureEvent> events;
   auto sample = [&](const world::World& wd) {
     MotionSample s{wd.time(), fk.X_world_tcp(wd.q()), wd.q()[6]};
-    if (dump) { const auto& t = s.X_world_tcp.translation(); const auto z = s.X_world_tcp.linear().col(2); std::fprintf(dump, "%.4f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", s.t, t.x(), t.y(), t.z(), z.x(), z.y(), z.z(), s.q_last); }
     for (auto& e : rec.push(s)) events.push_back(e);
   };
   Rng rng(seed);
