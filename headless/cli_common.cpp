@@ -1,6 +1,8 @@
 #include <cstdlib>
 #include "cli_common.hpp"
 
+#include <sstream>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -33,6 +35,19 @@ bool write_file_atomic(const std::string& path, const std::string& text) {
     return false;
   }
   return true;
+}
+
+void add_motion_option(CLI::App* app, std::optional<double>& hz, const std::string& what) {
+  app->add_option("--motion", hz,
+                  "write DIR/motion.jsonl: the joint trajectory, gripper and object poses of " + what +
+                      " at this rate (Hz of simulated time, e.g. 25) for `ersa replay DIR` (docs/formats/motion.md)");
+}
+
+std::string motion_rate_error(const std::optional<double>& hz) {
+  if (!hz || (*hz >= 0.1 && *hz <= 1000.0)) return {};
+  std::ostringstream os;
+  os << "--motion: expected a rate in [0.1, 1000] Hz, got " << *hz;
+  return os.str();
 }
 
 std::string participant_exe() {

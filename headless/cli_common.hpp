@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,13 @@ struct CommandRegistrar {
 // --set KEY=VALUE (repeatable): overrides any setting of the run configuration
 // (study/configuration.hpp), e.g. --set system.recognizer.pin_min_depth_m=0.02 --set physics.dt=0.002.
 void add_set_option(CLI::App* app, std::vector<std::string>& overrides);
+
+// --motion HZ (run, teach, train): DIR/motion.jsonl for `ersa replay DIR` (docs/formats/motion.md);
+// not given: nothing recorded. `what` says what is recorded ("the run", "the session").
+void add_motion_option(CLI::App* app, std::optional<double>& hz, const std::string& what);
+// Empty when hz is not given or within [0.1, 1000] Hz, else the message naming --motion (checked
+// by the command, not by CLI11's range, which lets NaN through).
+std::string motion_rate_error(const std::optional<double>& hz);
 
 // The binary each stage of a study or calibration runs: this very process's (/proc/self/exe, which
 // stays valid when the file is rebuilt or deleted during a long study, so every participant runs

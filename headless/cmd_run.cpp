@@ -39,9 +39,7 @@ struct RunArgs {
 
 int run_command(const RunArgs& a) {
   const char* me = "ersa run: ";
-  // CLI11's range check lets NaN through (every comparison with it is false).
-  if (a.motion_rate && !(*a.motion_rate >= 0.1 && *a.motion_rate <= 1000.0))
-    return std::cerr << me << "--motion: expected a rate in [0.1, 1000] Hz, got " << *a.motion_rate << "\n", kExitUsage;
+  if (const std::string e = motion_rate_error(a.motion_rate); !e.empty()) return std::cerr << me << e << "\n", kExitUsage;
   std::vector<std::string> overrides = a.overrides;
   if (a.time_limit) overrides.insert(overrides.begin(), "system.run.time_limit=" + fields::format_number(*a.time_limit));
   if (a.idle_timeout) overrides.insert(overrides.begin(), "system.run.idle_timeout=" + fields::format_number(*a.idle_timeout));
@@ -205,10 +203,7 @@ void add_run(CLI::App& root, Command& cmd) {
   app->add_flag("--frames", a->frames, "also write the study camera as PNG frames, 10 per simulated second (DIR/frames/)");
   app->add_flag("--video", a->video, "write DIR/run.mp4: the study camera, 10 frames per simulated second");
   app->add_flag("--video-wrist", a->video_wrist, "with --video: the wrist camera beside the study camera")->needs("--video");
-  app->add_option("--motion", a->motion_rate,
-                  "write DIR/motion.jsonl: joint trajectory, gripper and object poses at this rate (Hz of simulated time, "
-                  "e.g. 25) for `ersa train --replay DIR` (docs/formats/motion.md)")
-      ->check(CLI::Range(0.1, 1000.0));
+  add_motion_option(app, a->motion_rate, "the run");
   app->add_option("--time-limit", a->time_limit, "simulated seconds before the run is stopped (system.run.time_limit, default 900)");
   app->add_option("--idle-timeout", a->idle_timeout, "simulated seconds without a transition that end the run (system.run.idle_timeout, default 5)");
   add_set_option(app, a->overrides);

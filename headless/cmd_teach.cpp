@@ -35,7 +35,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     std::string scenario, profile = "typical", plan, out, reference;
     std::uint64_t seed = 1;
     bool no_keyframes = false;
-    double motion = 0.0;
+    std::optional<double> motion;
     std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Options>();
@@ -46,15 +46,11 @@ void add_teach(CLI::App& root, Command& cmd) {
   app->add_option("--plan", o->plan, "teaching plan (default: SCENARIO.plan.yaml beside the scenario, else the shipped plan)");
   app->add_option("--reference", o->reference, "reference program to compare with (default: scenarios/programs/NAME.json)");
   app->add_flag("--no-keyframes", o->no_keyframes, "do not render study-camera keyframes");
-  app->add_option("--motion", o->motion,
-                  "write DIR/motion.jsonl: joint trajectory, gripper and object poses at this rate (Hz of simulated time, "
-                  "e.g. 25) for `ersa replay DIR` (docs/formats/motion.md)");
+  add_motion_option(app, o->motion, "the session");
   add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
-    // Checked here rather than by CLI11's range, which lets NaN through.
-    if (o->motion != 0.0 && !(o->motion >= 0.1 && o->motion <= 1000.0))
-      return std::cerr << "ersa teach: --motion: expected a rate in [0.1, 1000] Hz, got " << o->motion << "\n", kExitUsage;
+    if (const std::string e = motion_rate_error(o->motion); !e.empty()) return std::cerr << "ersa teach: " << e << "\n", kExitUsage;
     auto conf = study::load_run_configuration(o->scenario, o->overrides);
     if (!conf) {
       std::cerr << "ersa teach: " << conf.error().message << "\n";
@@ -100,7 +96,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     opt.out_dir = o->out;
     opt.scenario_name = o->out + "/scenario.yaml";
     opt.keyframes = !o->no_keyframes;
-    opt.motion_rate_hz = o->motion;
+    opt.motion_rate_hz = o->motion.value_or(0.0);
     opt.settings = session_settings(conf->system);
     opt.plan_file = plan_file;
     auto r = op::teach(*scenario, *plan, *profile, opt);

@@ -82,7 +82,8 @@ void add_train(CLI::App& root, Command& cmd) {
     int port = 8080;
     std::uint64_t seed = 1;
     bool tutorial = false;
-    double quit_after = 0, motion = 0;
+    double quit_after = 0;
+    std::optional<double> motion;
     std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Options>();
@@ -97,16 +98,13 @@ void add_train(CLI::App& root, Command& cmd) {
   app->add_option("--tutorial-file", o->tutorial_file, "tutorial steps (default: scenarios/tutorial.yaml)");
   app->add_option("--web-root", o->web_root, "the page's files (default: the installed web/)");
   app->add_option("--quit-after", o->quit_after, "end the session after this many wall-clock seconds (0: run until Ctrl-C)");
-  app->add_option("--motion", o->motion,
-                  "also write DIR/motion.jsonl (joint trajectory, gripper, object poses at this rate, e.g. 25 Hz) so that "
-                  "`ersa replay DIR` shows the session afterwards");
+  add_motion_option(app, o->motion, "the session");
   add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
     const char* me = "ersa train: ";
     if (o->port < 0 || o->port > 65535) return std::cerr << me << "--port must be 0..65535\n", kExitUsage;
-    if (o->motion != 0.0 && !(o->motion >= 0.1 && o->motion <= 1000.0))
-      return std::cerr << me << "--motion: expected a rate in [0.1, 1000] Hz, got " << o->motion << "\n", kExitUsage;
+    if (const std::string e = motion_rate_error(o->motion); !e.empty()) return std::cerr << me << e << "\n", kExitUsage;
     if (!(o->quit_after >= 0.0)) return std::cerr << me << "--quit-after: expected seconds >= 0, got " << o->quit_after << "\n", kExitUsage;
     auto conf = study::load_run_configuration(o->scenario, o->overrides);
     if (!conf) return std::cerr << me << conf.error().message << "\n", kExitUsage;
@@ -144,7 +142,7 @@ void add_train(CLI::App& root, Command& cmd) {
     train::TrainConfig cfg;
     cfg.seed = o->seed;
     cfg.out_dir = o->out;
-    cfg.motion_rate_hz = o->motion;
+    cfg.motion_rate_hz = o->motion.value_or(0.0);
     cfg.scenario_name = o->out + "/scenario.yaml";
     cfg.settings = session_settings(conf->system);
     train::TrainSession session(used, cfg, plan ? &*plan : nullptr, &*tutorial);
@@ -190,9 +188,10 @@ ERSA_REGISTER_COMMAND(65, add_train);
 void add_replay(CLI::App& root, Command& cmd) {
   auto* app = root.add_subcommand(
       "replay",
-      "Watch a recorded run in the training page: the cell as it moved, a time slider with play/pause, the\n"
-      "program diagram with the state the program was in highlighted. DIR is the output of\n"
-      "`ersa run --motion HZ --out DIR` (it needs motion.jsonl, trace.jsonl, program.json, scenario.yaml).\n"
+      "Watch a recorded run or teaching session in the training page: the cell as it moved, a time slider\n"
+      "with play/pause, the program diagram with the state the program was in highlighted (and a session's\n"
+      "feedback). DIR is the output of `ersa run|teach|train --motion HZ --out DIR` (it needs motion.jsonl,\n"
+      "program.json, scenario.yaml and trace.jsonl or feedback.jsonl).\n"
       "Serves the page on --bind:--port and prints the URL; every page only watches. Ctrl-C ends it.");
   struct Options {
     std::string dir, bind = "127.0.0.1", web_root;

@@ -142,18 +142,20 @@ void WorldScene::update(const world::World& world) {
 void WorldScene::update(const world::World& world, const MotionFrame& frame) {
   update_robot(world, frame.q, frame.finger);
   std::size_t n = 0;
-  for (const auto& o : frame.objects) {
-    if (o.class_index < 0 || std::size_t(o.class_index) >= classes_.size()) continue;
-    const ClassLook& look = classes_[std::size_t(o.class_index)];
-    const std::size_t k = objects_begin_ + n++;
-    if (k >= scene_.drawables.size()) scene_.drawables.emplace_back();
-    auto& d = scene_.drawables[k];
-    d.mesh = look.mesh;
-    d.rgba = look.rgba;
-    d.scale = look.scale;
-    d.X_world_drawable = o.X_world_object;
-  }
+  for (const auto& o : frame.objects) put_object(n, o.class_index, o.X_world_object);
   scene_.drawables.resize(objects_begin_ + n);
+}
+
+void WorldScene::put_object(std::size_t& n, int class_index, const Eigen::Isometry3d& X_world_object) {
+  if (class_index < 0 || std::size_t(class_index) >= classes_.size()) return;
+  const ClassLook& look = classes_[std::size_t(class_index)];
+  const std::size_t k = objects_begin_ + n++;
+  if (k >= scene_.drawables.size()) scene_.drawables.emplace_back();
+  auto& d = scene_.drawables[k];
+  d.mesh = look.mesh;
+  d.rgba = look.rgba;
+  d.scale = look.scale;
+  d.X_world_drawable = X_world_object;
 }
 
 void WorldScene::update_robot(const world::World& world, const robot::Vector7d& q, double finger) {
@@ -170,15 +172,7 @@ void WorldScene::update_objects(const world::World& world) {
   // their reserved capacity. classes_ is indexed like scenario().object_classes.
   std::size_t n = 0;
   world.for_each_object_pose([&](int, int class_index, const Eigen::Isometry3d& X_world_object) {
-    if (class_index < 0 || std::size_t(class_index) >= classes_.size()) return;
-    const ClassLook& look = classes_[std::size_t(class_index)];
-    const std::size_t k = objects_begin_ + n++;
-    if (k >= scene_.drawables.size()) scene_.drawables.emplace_back();
-    auto& d = scene_.drawables[k];
-    d.mesh = look.mesh;
-    d.rgba = look.rgba;
-    d.scale = look.scale;
-    d.X_world_drawable = X_world_object;
+    put_object(n, class_index, X_world_object);
   });
   scene_.drawables.resize(objects_begin_ + n);
 }

@@ -62,6 +62,8 @@ class WorldScene {
   };
   void update_robot(const world::World& world, const robot::Vector7d& q, double finger);
   void update_objects(const world::World& world);
+  // The n-th object drawable (n counts up; a class the scene does not know is skipped).
+  void put_object(std::size_t& n, int class_index, const Eigen::Isometry3d& X_world_object);
 
   WorldSceneOptions options_;
   render::RenderScene scene_;

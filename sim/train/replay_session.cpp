@@ -27,11 +27,12 @@ int state_index(const Program& p, const std::string& name) {
   return -1;
 }
 
-// DIR/trace.jsonl as `ersa run` writes it (one transition per line; docs/running.md).
-std::vector<ReplayStep> read_trace(const std::string& path, const Program& program) {
+// Each non-empty line of a JSONL file as an object, with "FILE:LINE: " for messages; a line that is
+// not a JSON object is an error. `what` says what the file is, for a missing one.
+template <class F>
+void for_each_json_line(const std::string& path, const char* what, F&& f) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path + " (the run's transitions)");
-  std::vector<ReplayStep> steps;
+  if (!in) throw std::runtime_error("cannot open " + path + " (" + what + ")");
   std::string s;
   int line = 0;
   while (std::getline(in, s)) {
@@ -40,10 +41,22 @@ std::vector<ReplayStep> read_trace(const std::string& path, const Program& progr
     const std::string at = path + ":" + std::to_string(line) + ": ";
     const json j = json::parse(s, nullptr, false);
     if (j.is_discarded() || !j.is_object()) throw std::runtime_error(at + "not a JSON object");
-    if (j.contains("end") && !j.contains("t")) continue;  // the run's last line: how it ended
+    f(j, at);
+  }
+}
+
+double time_field(const json& j, const std::string& at) {
+  if (!j.contains("t") || !j["t"].is_number() || !std::isfinite(j["t"].get<double>())) throw std::runtime_error(at + "t: expected a number");
+  return j["t"].get<double>();
+}
+
+// DIR/trace.jsonl as `ersa run` writes it (one transition per line; docs/running.md).
+std::vector<ReplayStep> read_trace(const std::string& path, const Program& program) {
+  std::vector<ReplayStep> steps;
+  for_each_json_line(path, "the run's transitions", [&](const json& j, const std::string& at) {
+    if (j.contains("end") && !j.contains("t")) return;  // the run's last line: how it ended
     ReplayStep r;
-    if (!j.contains("t") || !j["t"].is_number() || !std::isfinite(j["t"].get<double>())) throw std::runtime_error(at + "t: expected a number");
-    r.t = j["t"].get<double>();
+    r.t = time_field(j, at);
     if (!steps.empty() && r.t < steps.back().t) throw std::runtime_error(at + "t: before the previous transition's");
     for (const char* f : {"from", "to"})
       if (!j.contains(f) || !j[f].is_string()) throw std::runtime_error(at + f + ": expected a state name");
@@ -54,7 +67,7 @@ std::vector<ReplayStep> read_trace(const std::string& path, const Program& progr
     if (j.contains("transition") && j["transition"].is_number_integer()) r.transition = j["transition"].get<int>();
     if (j.contains("step") && j["step"].is_number_integer()) r.step = j["step"].get<int>();
     steps.push_back(r);
-  }
+  });
   return steps;
 }
 
@@ -62,19 +75,9 @@ std::vector<ReplayStep> read_trace(const std::string& path, const Program& progr
 // and the programmer's state after each command that moved it (data.to of a new transition,
 // data.state of an undo or a test run). States undone later are not in the final program.
 void read_feedback(const std::string& path, const Program& program, std::vector<ReplayStep>& steps, std::vector<ReplayEvent>& events) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path + " (the session's feedback)");
-  std::string s;
-  int line = 0;
-  while (std::getline(in, s)) {
-    ++line;
-    if (s.empty()) continue;
-    const std::string at = path + ":" + std::to_string(line) + ": ";
-    const json j = json::parse(s, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) throw std::runtime_error(at + "not a JSON object");
-    if (!j.contains("t") || !j["t"].is_number() || !std::isfinite(j["t"].get<double>())) throw std::runtime_error(at + "t: expected a number");
+  for_each_json_line(path, "the session's feedback", [&](const json& j, const std::string& at) {
     ReplayEvent e;
-    e.t = j["t"].get<double>();
+    e.t = time_field(j, at);
     if (!events.empty() && e.t < events.back().t) throw std::runtime_error(at + "t: before the previous event's");
     if (!j.contains("kind") || !j["kind"].is_string()) throw std::runtime_error(at + "kind: expected a string");
     e.kind = j["kind"].get<std::string>();
@@ -82,13 +85,13 @@ void read_feedback(const std::string& path, const Program& program, std::vector<
     if (events.size() >= 100000) throw std::runtime_error(at + "more than 100000 feedback events");
     events.push_back(e);
     const json* data = j.contains("data") && j["data"].is_object() ? &j["data"] : nullptr;
-    if (!data) continue;
+    if (!data) return;
     const std::string code = j.value("code", std::string());
     std::string to;
     if (e.kind == "applied" && data->contains("to") && (*data)["to"].is_string()) to = (*data)["to"].get<std::string>();
     else if ((e.kind == "run" || (e.kind == "applied" && code == "undo")) && data->contains("state") && (*data)["state"].is_string())
       to = (*data)["state"].get<std::string>();
-    if (to.empty()) continue;
+    if (to.empty()) return;
     ReplayStep r;
     r.t = e.t;
     r.step = int(steps.size());
@@ -96,7 +99,7 @@ void read_feedback(const std::string& path, const Program& program, std::vector<
     r.to_name = to;
     r.to = state_index(program, to);
     steps.push_back(r);
-  }
+  });
 }
 
 }  // namespace
@@ -106,7 +109,7 @@ ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : 
   if (!fs::is_directory(run_dir)) throw std::runtime_error(run_dir + ": not a directory (a run's output, `ersa run --motion HZ --out DIR`)");
   const fs::path d(run_dir);
   if (!fs::exists(d / "motion.jsonl"))
-    throw std::runtime_error((d / "motion.jsonl").string() + ": missing; record the run with `ersa run --motion 25 ...`");
+    throw std::runtime_error((d / "motion.jsonl").string() + ": missing; record the run with `ersa run --motion 25 ...` (a session: `ersa teach|train --motion 25 ...`)");
   auto scenario = world::load_scenario_file((d / "scenario.yaml").string());
   if (!scenario) throw std::runtime_error(scenario.error().message);
   auto program = load_program_file((d / "program.json").string());
@@ -132,11 +135,17 @@ ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : 
   if (!w) throw std::runtime_error(w.error().message);
   world_ = std::move(*w);
   scene_ = std::make_unique<cell::WorldScene>(*world_);
+  data_ = std::make_unique<robot::RobotData>(world_->robot_model());
   scene_msg_ = scene_message(*scene_);
   std::string dot = program_to_dot(program_);
   if (const auto lr = dot.find("rankdir=LR"); lr != std::string::npos) dot.replace(lr, 10, "rankdir=TB");
   std::string svg;
-  if (cfg_.diagram_svg) svg = dot_to_svg(dot, (fs::temp_directory_path() / ("ersa-replay-" + std::to_string(::getpid()) + ".dot")).string());
+  if (cfg_.diagram_svg) {
+    const fs::path tmp = fs::temp_directory_path() / ("ersa-replay-" + std::to_string(::getpid()) + ".dot");
+    svg = dot_to_svg(dot, tmp.string());
+    std::error_code ec;
+    fs::remove(tmp, ec);
+  }
   program_msg_ = json{{"type", "program"},
                       {"states", program_.states().size()},
                       {"transitions", program_.transitions().size()},
@@ -228,8 +237,7 @@ void ReplaySession::step() {
 std::string ReplaySession::state_message() {
   const cell::MotionFrame& f = motion_.at(pos_);
   scene_->update(*world_, f);
-  robot::RobotData data(world_->robot_model());
-  const Eigen::Vector3d tcp = world_->X_world_base() * robot::X_base_tcp(world_->robot_model(), data, f.q).translation();
+  const Eigen::Vector3d tcp = world_->X_world_base() * robot::X_base_tcp(world_->robot_model(), *data_, f.q).translation();
   json q = json::array();
   for (int i = 0; i < 7; ++i) q.push_back(round4(f.q[i]));
   const int k = step_at(pos_);

@@ -19,6 +19,9 @@
 namespace ersa::cell {
 class WorldScene;
 }
+namespace ersa::robot {
+struct RobotData;
+}
 namespace world {
 class World;
 }
@@ -97,6 +100,7 @@ class ReplaySession : public StreamSession {
   bool session_ = false;
   std::unique_ptr<world::World> world_;  // the robot model and base, and the scene's static parts
   std::unique_ptr<cell::WorldScene> scene_;
+  std::unique_ptr<robot::RobotData> data_;  // forward kinematics of the TCP for the state message
   std::string scene_msg_, program_msg_;
   std::map<int, std::int64_t> last_seq_;
   int next_client_ = 1;

@@ -16,13 +16,6 @@ using namespace ersa::cell::test;
 
 namespace {
 
-std::string read_all(const std::string& path) {
-  std::ifstream f(path);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 const char* kHeader =
     R"({"type":"header","format":"ersa-motion","version":1,"rate_hz":25,"joints":["a1","a2","a3","a4","a5","a6","a7"],"classes":["dip","place"]})";
 const char* kFrame = R"({"t":0.04,"q":[0,0.5,0,-1.4,0,1.24,0],"finger":0.04,"objects":[[1,1,0.5,0.05,0.02,0,0,0,1]]})";
