@@ -48,6 +48,7 @@ constexpr double kHeading = M_PI;
 // 6 cm (the study's crosses are 10 cm apart) unless it is in the arrival rectangle.
 constexpr double kOnCrossRadius_m = 0.03;
 constexpr double kCrossClearRadius_m = 0.06;
+constexpr double kRegraspClearRadius_m = 0.05;  // objects this near the case object's place are taken away before it is put back
 
 const char* command_code(Action a) {
   switch (a) {
@@ -291,6 +292,7 @@ class Session {
     if (button == "RUN") ++stats_.runs;
     hand_.release();
     for (auto& e : session_->on_button(button, t)) heard(e);
+    if (world_->held_object() >= 0) last_held_ = world_->held_object();
     annotate(t, world_->time(), "button", {{"button", button}, {"why", why}});
     world_->arm_guiding();
     hand_.release();
@@ -659,6 +661,72 @@ class Session {
         if (on_cross(o, k)) world_->remove_object(o.id);
   }
 
+  // After a rewind the world must match the state teaching resumes in. Undos move the robot and
+  // replay the gripper, not what fell: a state reached with the gripper closed on the case's object
+  // can be resumed with the gripper closed on nothing (the object was let go later, e.g. by a
+  // restore whose save was forgotten, or put down by the undo of another case's grasp). Then the
+  // participant undoes on to before the case's grasp, the researcher puts an object of the case's
+  // class back where the case's object lay (and takes the lost one away), and teaching goes on
+  // from the grasp. `j` is the plan step teaching resumes at; it becomes the grasp step.
+  void regrasp_if_lost(const PlanCase& pc, int& j) {
+    if (world_->tool_state() != ToolState::Closed || world_->held_object() >= 0) return;
+    int grasp = -1;
+    for (int k = 0; k < j && k < int(pc.steps.size()); ++k)
+      if (pc.steps[k].action == Action::Gripper) grasp = k;
+    const auto it = case_object_.find(case_index_);
+    if (grasp < 0 || it == case_object_.end() || pc.sees.empty()) {
+      stats_.notes.push_back("resumed with the gripper closed on nothing; no grasp of this case to teach again");
+      return;
+    }
+    // The state the grasp was taught in: undo until the program is back there.
+    std::string before = pc.when_state;
+    for (int k = 0; k < grasp; ++k)
+      if (!pc.steps[k].label.empty() && pc.steps[k].action != Action::Branch && pc.steps[k].action != Action::Guide) before = pc.steps[k].label;
+    const auto target = labels_.find(before);
+    if (target == labels_.end()) {
+      stats_.notes.push_back("resumed with the gripper closed on nothing; the state before the grasp (" + before + ") is not known");
+      return;
+    }
+    const Programmer& pr = session_->programmer();
+    const auto state_name = [&] { return pr.spec().states[std::size_t(pr.current_state())].name; };
+    for (int guard = 0; state_name() != target->second && pr.undo_depth() > 0 && guard < 2 * int(pc.steps.size()); ++guard)
+      undo("the gripper is closed on nothing: undo back to before the grasp");
+    forget_undone_states();
+    applied_.clear();
+    if (state_name() != target->second) {
+      stats_.notes.push_back("resumed with the gripper closed on nothing and the grasp could not be undone");
+      return;
+    }
+    // The researcher: the gripper opened where an undo's move failed (a failed move leaves the
+    // tool as it is), the lost object away, and -- once the participant has guided the open
+    // gripper back to where the grasp was taught -- a fresh one where the case's object lay.
+    if (world_->tool_state() == ToolState::Closed) {
+      world_->set_gripper(ToolState::Open);
+      stats_.notes.push_back("the researcher opened the gripper (the undo of the grasp could not move back)");
+    }
+    if (last_held_ >= 0 && world_->object(last_held_) && world_->held_object() != last_held_) world_->remove_object(last_held_);
+    const Eigen::Vector3d p_case = it->second.first.translation();
+    for (const auto& o : world_->objects())
+      if ((o.X_world_object.translation() - p_case).norm() < kRegraspClearRadius_m) world_->remove_object(o.id);
+    current_label_ = before;
+    if (const auto y = yaws_.find(current_label_); y != yaws_.end()) yaw_ = y->second;
+    if (const auto p = places_.find(current_label_); p != places_.end()) guide_to(p->second, yaw_);
+    const int id = world_->spawn_object(pc.sees, it->second.first);
+    world_->arrivals().attend(*world_, id);  // its place in the rectangle stays reserved while it is carried
+    hands_off(0.3);  // the new object settles between the open fingers
+    stats_.notes.push_back("the gripper was closed on nothing: undid the grasp, the researcher put a " + pc.sees +
+                           " object back (" + std::to_string(id) + "), teaching again from " + pc.steps[grasp].label);
+    object_ = it->second.first;
+    object_yaw_ = it->second.second;
+    j = grasp;
+  }
+  // What no longer exists is forgotten (the plan labels of states undone).
+  void forget_undone_states() {
+    std::set<std::string> names;
+    for (const auto& st : session_->programmer().spec().states) names.insert(st.name);
+    for (auto it = labels_.begin(); it != labels_.end();) it = names.count(it->second) ? std::next(it) : labels_.erase(it);
+  }
+
   // Undo back to just before the save step of this case, guide back to where that state was
   // reached, and teach on from the save.
   int rewind_to_save(const PlanCase& pc) {
@@ -715,10 +783,7 @@ class Session {
       press("UNDO", "repair: branch again");
       d = diagnose(pr.program(), pr.current_state(), pr.pending().has_value(), plan_);
     }
-    // What no longer exists is forgotten.
-    std::set<std::string> names;
-    for (const auto& st : pr.spec().states) names.insert(st.name);
-    for (auto it = labels_.begin(); it != labels_.end();) it = names.count(it->second) ? std::next(it) : labels_.erase(it);
+    forget_undone_states();
     applied_.clear();
     branch_forgotten_ = false;
     pending_branch_ = pr.pending().has_value();
@@ -850,8 +915,12 @@ class Session {
     }
     case_first_applied_step_ = 0;
     if (!resumed && shift_case_ == ci) shift_case_ = -1, cross_shift_ = 0;
-    bool allow_errors = !resumed;  // a repaired step is done right
+    // A repaired step is done right, and so are the steps before it that a lost grasp makes the
+    // participant teach again.
+    int right_through = resumed ? j0 : -1;
+    if (resumed) regrasp_if_lost(pc, j0);
     for (int j = j0; j < int(pc.steps.size());) {
+      const bool allow_errors = j > right_through;
       if (world_->time() > plan_.max_session_time_s) {
         stats_.notes.push_back("session time limit");
         stats_.outcome = "time_limit";
@@ -865,13 +934,13 @@ class Session {
       }
       if (o == StepOutcome::Repair) return CaseOutcome::Repair;
       if (o == StepOutcome::Rewind) {
-        const int k = rewind_to_save(pc);
+        int k = rewind_to_save(pc);
         if (k < 0) return CaseOutcome::Failed;
-        allow_errors = false;  // now remembers the save
+        right_through = k;  // now remembers the save
+        regrasp_if_lost(pc, k);
         j = k;
         continue;
       }
-      allow_errors = true;
       ++j;
     }
     applied_.clear();
@@ -1002,6 +1071,7 @@ class Session {
   bool pending_branch_ = false, branch_forgotten_ = false;
   Eigen::Vector3d forgotten_branch_place_ = Eigen::Vector3d::Zero();
   std::map<std::string, double> yaws_;              // plan label -> gripper heading when it was taught
+  int last_held_ = -1;  // the object last seen in the gripper after a button (the one a rewind may have lost)
   std::map<int, std::pair<Eigen::Isometry3d, double>> case_object_;  // case -> the object it was taught with (pose, folded yaw)
   std::set<int> taught_;                            // cases taught (at least begun) before
   int case_index_ = 0;

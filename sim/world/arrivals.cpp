@@ -42,6 +42,16 @@ Arrivals::Arrivals(const Scenario& s) : s_(&s) {
   events_.reserve(2 * schedule_.size());
 }
 
+bool Arrivals::attend(const World& w, int id) {
+  const auto o = w.object(id);
+  if (!o) return false;
+  for (const auto& tr : tracked_)
+    if (tr.id == id) return true;
+  tracked_.push_back({id, o->role, o->X_world_object.translation().z()});
+  clear_ = false;
+  return true;
+}
+
 void Arrivals::update(World& w) {
   const auto& r = s_->arrival_rectangle;
   const auto& at = s_->attendant;

@@ -39,6 +39,10 @@ class Arrivals {
   std::size_t arrived() const { return next_; }
   bool rectangle_clear() const { return clear_; }
   void update(World& w);  // once per step, after the physics
+  // An object someone other than the schedule put in the rectangle (the researcher handing a lost
+  // object back) is attended like an arrival: while it is away the rectangle stays reserved for
+  // it, and a dip object put back is taken away. Does not advance the schedule. False: no such object.
+  bool attend(const World& w, int id);
 
  private:
   struct Tracked {

@@ -2,7 +2,8 @@
 // notice the restore-before-save warning finds out in the test run after teaching (the run stops
 // with "restore of pose variable 1 which is not set"), reads that feedback, undoes back to the
 // state the save belongs after, saves, re-teaches the rest, tests again, and ends with a correct
-// program. With no repairs allowed, the same participant gives up (an explicit outcome).
+// program. With no repairs allowed, the same participant gives up (an explicit outcome). A rewind
+// that leaves the gripper closed on nothing has the grasp taught again.
 // Whole teach sessions (~30-60 s CPU each; label operator_acceptance).
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
@@ -64,6 +65,33 @@ TEST(Repair, ForgottenSaveFoundByTheTestRunIsRepairedIntoACorrectProgram) {
   EXPECT_EQ(s.outcome, "completed") << notes;
   EXPECT_EQ(s.hints, 0) << "the run's feedback names the restore: the participant needs no hint; " << notes;
   EXPECT_TRUE(s.finished) << notes;
+  const Diagnosis d = diagnose(r->program, r->program.initial_state(), false, in.plan);
+  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
+  const CompareReport c = compare_programs(r->program, in.reference, reference_comparison_tolerance());
+  EXPECT_TRUE(c.same_structure) << notes;
+  EXPECT_TRUE(c.poses_within_tolerance) << notes;
+}
+
+// With UNDO of a GRIPPER going over a clearance height, the rewind through the place case puts the
+// run's cylinder down, and the undo of the dip's release closes the gripper on nothing: the state
+// after the dip's grasp is resumed with nothing held. The participant undoes the grasp too, the
+// researcher puts a cylinder back, and the grasp is taught again (without it every re-taught dip
+// was seen to miss and the participant gave up: docs/dev/issue17-note.md, session 9).
+TEST(Repair, AGraspLostInTheRewindIsTaughtAgainWithTheObjectPutBack) {
+  const Inputs in = inputs(2);
+  TeachOptions opt;
+  opt.seed = 2;
+  opt.keyframes = false;
+  opt.settings.session.programmer.undo_clearance_m = 0.10;
+  auto r = teach(in.scenario, in.plan, in.profile, opt);
+  ASSERT_TRUE(r) << r.error().message;
+  const TeachStats& s = r->stats;
+  const std::string notes = notes_of(s);
+  EXPECT_NE(notes.find("the gripper was closed on nothing: undid the grasp"), std::string::npos) << notes;
+  EXPECT_EQ(s.outcome, "completed") << notes;
+  EXPECT_EQ(s.repairs, 1) << notes;
+  EXPECT_EQ(s.test_runs, 2) << notes;
+  EXPECT_EQ(s.errors.count("missed_dip") ? s.errors.at("missed_dip") : 0, 0) << notes;
   const Diagnosis d = diagnose(r->program, r->program.initial_state(), false, in.plan);
   EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
   const CompareReport c = compare_programs(r->program, in.reference, reference_comparison_tolerance());

@@ -80,3 +80,29 @@ TEST(Arrivals, AttendantRule) {
   EXPECT_EQ(w.arrivals().arrived(), 3u);
   EXPECT_EQ(w.object_count(), 3u);  // cross 0, cross 1, the new dip object
 }
+
+// A dip object the researcher puts in the rectangle (not from the schedule) is attended like an
+// arrival: carried away, it keeps the rectangle reserved (no arrival lands where it will be put
+// back); put back, it is taken away and the schedule goes on.
+TEST(Arrivals, AnObjectPutInByHandIsAttendedLikeAnArrival) {
+  Scenario s = study_scenario();
+  s.arrivals.sequence = {"place"};
+  s.arrivals.first_delay = 1e6;  // nothing from the schedule until the handed object is back
+  auto wr = World::create(s);
+  ASSERT_TRUE(wr) << wr.error().message;
+  World& w = **wr;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.50, 0.05, 0.5 * s.find_class("dip")->height() + 0.0005);
+  const int id = w.spawn_object("dip", X);
+  EXPECT_FALSE(w.arrivals().attend(w, id + 100)) << "no such object";
+  ASSERT_TRUE(w.arrivals().attend(w, id));
+  ASSERT_TRUE(w.arrivals().attend(w, id)) << "attending twice is one object";
+  w.step_for(0.5);
+  const Eigen::Vector3d p0 = w.object(id)->X_world_object.translation();
+  ASSERT_TRUE(pick(w, id, 0.15));
+  EXPECT_FALSE(w.arrivals().rectangle_clear()) << "reserved while the object is carried";
+  ASSERT_TRUE(put_down(w, p0.x(), p0.y(), 0.20));
+  w.step_for(0.5);
+  EXPECT_FALSE(w.object(id).has_value()) << "the handed dip object, put back, is taken away like an arrival";
+  EXPECT_EQ(w.arrivals().arrived(), 0u) << "attending does not advance the schedule";
+}
