@@ -32,7 +32,7 @@ namespace {
 struct RunArgs {
   std::string scenario, program, out, schedule, arrivals, perception = "wrist_camera", rubric;
   std::uint64_t seed = 0;
-  bool seed_given = false, frames = false, video = false, video_wrist = false;
+  bool seed_given = false, frames = false, video = false, video_wrist = false, progress = false;
   std::optional<double> time_limit, idle_timeout, motion_rate;
   std::vector<std::string> overrides;
 };
@@ -84,6 +84,9 @@ int run_command(const RunArgs& a) {
 
   study::CellRunConfig cfg = conf->cell_run_config();
   const bool tty = isatty(2);
+  // --progress when stderr is a log: a line at most every 10 simulated seconds (on a terminal one
+  // line rewritten at every transition).
+  double next_progress_t = 0.0;
   std::ofstream live((dir / "trace.jsonl.partial").string(), std::ios::trunc);
   // Keyframes from the study camera after every transition; with --frames, 10 frames per
   // simulated second. Rendering only reads the world, so results do not depend on it.
@@ -136,8 +139,11 @@ int run_command(const RunArgs& a) {
                 .dump()
          << "\n"
          << std::flush;
-    if (tty) std::cerr << "\r" << me << "t=" << int(w.time()) << " s, " << r.step + 1 << " transitions, "
-                       << w.arrivals().arrived() << "/" << w.arrivals().schedule().size() << " arrived   " << std::flush;
+    if (tty || (a.progress && w.time() >= next_progress_t)) {
+      std::cerr << (tty ? "\r" : "") << me << "t=" << int(w.time()) << " s, " << r.step + 1 << " transitions, "
+                << w.arrivals().arrived() << "/" << w.arrivals().schedule().size() << " arrived" << (tty ? "   " : "\n") << std::flush;
+      next_progress_t = w.time() + 10.0;
+    }
   };
   std::unique_ptr<world::World> final_world;
   auto out = study::run_in_cell(*scenario, *program, perception, cfg, &final_world);
@@ -203,6 +209,7 @@ void add_run(CLI::App& root, Command& cmd) {
   app->add_flag("--frames", a->frames, "also write the study camera as PNG frames, 10 per simulated second (DIR/frames/)");
   app->add_flag("--video", a->video, "write DIR/run.mp4: the study camera, 10 frames per simulated second");
   app->add_flag("--video-wrist", a->video_wrist, "with --video: the wrist camera beside the study camera")->needs("--video");
+  app->add_flag("--progress", a->progress, "progress on stderr also when it is not a terminal (a line every 10 simulated seconds)");
   add_motion_option(app, a->motion_rate, "the run");
   app->add_option("--time-limit", a->time_limit, "simulated seconds before the run is stopped (system.run.time_limit, default 900)");
   app->add_option("--idle-timeout", a->idle_timeout, "simulated seconds without a transition that end the run (system.run.idle_timeout, default 5)");

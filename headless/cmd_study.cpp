@@ -32,6 +32,7 @@ void add_study(CLI::App& root, Command& cmd) {
   app->add_option("--replay", opt->replay_dir, "score the recorded sessions DIR/*.jsonl instead of teaching");
   app->add_flag("--retry-failed", opt->retry_failed, "run failed participants again (finished ones are kept)");
   app->add_flag("--no-report", *no_report, "skip the report step (figures, report.html)");
+  app->add_flag("--progress", opt->progress, "progress on stderr, a line per finished participant, also when stderr is not a terminal");
   app->add_flag("--summarize-only", *summarize,
                 "only rewrite participants.csv, summary.json and the report of --out from its participants");
 

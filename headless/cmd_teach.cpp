@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "cli_common.hpp"
 #include "ersa/fields_json.hpp"
@@ -34,7 +35,7 @@ void add_teach(CLI::App& root, Command& cmd) {
   struct Options {
     std::string scenario, profile = "typical", plan, out, reference;
     std::uint64_t seed = 1;
-    bool no_keyframes = false;
+    bool no_keyframes = false, progress = false;
     std::optional<double> motion;
     std::vector<std::string> overrides;
   };
@@ -46,6 +47,7 @@ void add_teach(CLI::App& root, Command& cmd) {
   app->add_option("--plan", o->plan, "teaching plan (default: SCENARIO.plan.yaml beside the scenario, else the shipped plan)");
   app->add_option("--reference", o->reference, "reference program to compare with (default: scenarios/programs/NAME.json)");
   app->add_flag("--no-keyframes", o->no_keyframes, "do not render study-camera keyframes");
+  app->add_flag("--progress", o->progress, "progress on stderr also when it is not a terminal (a line per case, test run and 30 simulated seconds)");
   add_motion_option(app, o->motion, "the session");
   add_set_option(app, o->overrides);
   cmd.app = app;
@@ -99,7 +101,20 @@ void add_teach(CLI::App& root, Command& cmd) {
     opt.motion_rate_hz = o->motion.value_or(0.0);
     opt.settings = session_settings(conf->system);
     opt.plan_file = plan_file;
+    // On a terminal one line rewritten in place; in a log (--progress) a line when the case or the
+    // test runs change and every 30 simulated seconds.
+    const bool tty = isatty(2);
+    op::TeachProgress shown{-1e9, "\n", -1, -1, -1, -1};
+    if (tty || o->progress)
+      opt.progress = [tty, &shown](const op::TeachProgress& p) {
+        if (!tty && p.plan_case == shown.plan_case && p.test_runs == shown.test_runs && p.t < shown.t + 30.0) return;
+        std::cerr << (tty ? "\r\033[K" : "") << "ersa teach: t=" << int(p.t) << " s, case " << (p.plan_case.empty() ? "-" : p.plan_case)
+                  << ", " << p.commands_applied << " commands, " << p.hints << " hints, " << p.undos << " undos, "
+                  << p.test_runs << " test runs" << (tty ? "" : "\n") << std::flush;
+        shown = p;
+      };
     auto r = op::teach(*scenario, *plan, *profile, opt);
+    if (tty) std::cerr << "\n";
     if (!r) {
       std::cerr << "ersa teach: " << r.error().message << "\n";
       return kExitUsage;

@@ -294,6 +294,9 @@ class Session {
     for (auto& e : session_->on_button(button, t)) heard(e);
     if (world_->held_object() >= 0) last_held_ = world_->held_object();
     annotate(t, world_->time(), "button", {{"button", button}, {"why", why}});
+    if (opt_.progress)
+      opt_.progress({world_->time(), case_index_ >= 0 && case_index_ < int(plan_.cases.size()) ? plan_.cases[std::size_t(case_index_)].name : std::string(),
+                     stats_.commands_applied, stats_.hints, stats_.undos, stats_.test_runs});
     world_->arm_guiding();
     hand_.release();
     hands_off(0.3);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +22,13 @@
 
 namespace ersa::op {
 
+// Where a teaching session is, for a progress display (called after every button press).
+struct TeachProgress {
+  double t = 0;            // simulated time (s)
+  std::string plan_case;   // the case being taught ("" before the first)
+  int commands_applied = 0, hints = 0, undos = 0, test_runs = 0;
+};
+
 struct TeachOptions {
   std::uint64_t seed = 1;
   std::string out_dir;             // empty: nothing is written
@@ -30,6 +38,7 @@ struct TeachOptions {
   bool keyframes = true;           // study-camera PNG at each applied command (when out_dir is set)
   double motion_rate_hz = 0.0;     // > 0: out_dir/motion.jsonl at this rate (docs/formats/motion.md; `ersa replay`)
   SessionSettings settings;        // the system being programmed (recognizer, programmer, motion, perception)
+  std::function<void(const TeachProgress&)> progress;  // optional; must not touch the session
 };
 
 struct TeachStats {

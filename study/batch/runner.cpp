@@ -570,16 +570,21 @@ int run_study(const StudyOptions& opt) {
     finalize(t, true);
   };
 
+  // On a terminal one line rewritten in place; in a log (--progress) a line per finished participant.
+  int last_reported = -1;
   auto progress = [&](bool force) {
-    if (!tty) return;
+    if (!tty && !opt.progress) return;
     const double now = now_s();
-    if (!force && now - last_progress < 0.5) return;
+    if (tty ? (!force && now - last_progress < 0.5) : (finished == last_reported && !force)) return;
+    if (!tty && finished == last_reported) return;
     last_progress = now;
+    last_reported = finished;
     const int remaining = static_cast<int>(todo.size()) - finished;
     const double elapsed = now - t0;
     const std::string eta = finished > 0 ? fmt_duration(elapsed / finished * remaining) : "?";
-    std::fprintf(stderr, "\r\033[Kersa study: %d/%d done (%d failed), %zu running, %s elapsed, ETA %s",
-                 done_before + finished, mine, failed, running.size(), fmt_duration(elapsed).c_str(), eta.c_str());
+    std::fprintf(stderr, "%sersa study: %d/%d done (%d failed), %zu running, %s elapsed, ETA %s%s", tty ? "\r\033[K" : "",
+                 done_before + finished, mine, failed, running.size(), fmt_duration(elapsed).c_str(), eta.c_str(),
+                 tty ? "" : "\n");
     std::fflush(stderr);
   };
 

@@ -19,6 +19,7 @@ struct StudyOptions {
   std::string replay_dir;  // non-empty: participants are DIR/*.jsonl, scored via `ersa program`
   bool retry_failed = false;
   bool report = true;
+  bool progress = false;  // a line per finished participant on stderr when it is not a terminal (on one: always, in place)
   std::string exe;       // the ersa binary to start for each stage
   std::string version;   // "ersa 0.1.0"
 };

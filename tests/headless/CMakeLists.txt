@@ -16,3 +16,8 @@ set_tests_properties(docs.commands PROPERTIES LABELS headless TIMEOUT 120)
 add_test(NAME cli.numeric_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_numeric_options_test.py $<TARGET_FILE:ersa>
          ${CMAKE_BINARY_DIR}/tests/headless/numeric_options_out)
 set_tests_properties(cli.numeric_options PROPERTIES TIMEOUT 900)
+# Issue 18: --progress lines on stderr for teach and run (one session and two runs, ~60 s CPU);
+# CPU-limited, the wall TIMEOUT only a far guard.
+add_test(NAME cli.progress COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py 400 --
+         ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.progress PROPERTIES LABELS headless TIMEOUT 1800)
