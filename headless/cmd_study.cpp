@@ -32,6 +32,7 @@ void add_study(CLI::App& root, Command& cmd) {
   app->add_option("--replay", opt->replay_dir, "score the recorded sessions DIR/*.jsonl instead of teaching");
   app->add_flag("--retry-failed", opt->retry_failed, "run failed participants again (finished ones are kept)");
   app->add_flag("--no-report", *no_report, "skip the report step (figures, report.html)");
+  add_motion_option(app, opt->motion_rate_hz, "every participant's teaching session and scored run");
   app->add_flag("--progress", opt->progress, "progress on stderr, a line per finished participant, also when stderr is not a terminal");
   app->add_flag("--summarize-only", *summarize,
                 "only rewrite participants.csv, summary.json and the report of --out from its participants");
@@ -74,6 +75,7 @@ void add_study(CLI::App& root, Command& cmd) {
       std::cerr << "ersa study: a study file is required (ersa study STUDY.yaml --out DIR)\n";
       return kExitUsage;
     }
+    if (const std::string e = motion_rate_error(opt->motion_rate_hz); !e.empty()) return std::cerr << "ersa study: " << e << "\n", kExitUsage;
     if (!shard->empty() && !batch::parse_shard(*shard, opt->shard_index, opt->shard_count)) {
       std::cerr << "ersa study: --shard: expected I/N with 1 <= I <= N, got '" << *shard << "'\n";
       return kExitUsage;

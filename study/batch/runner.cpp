@@ -459,6 +459,7 @@ int run_study(const StudyOptions& opt) {
       }
       if (t.plan.condition)
         for (const auto& [k, v] : t.plan.condition->set) spec.argv.insert(spec.argv.end(), {"--set", k + "=" + v});
+      if (opt.motion_rate_hz && !replay) spec.argv.insert(spec.argv.end(), {"--motion", format_double(*opt.motion_rate_hz)});
     } else {
       spec.argv = {opt.exe, "run", s.scenario, "--program", (t.tmp / "teach" / "program.json").string(), "--out",
                    (t.tmp / "run").string(), "--seed", std::to_string(t.plan.test_seed)};
@@ -476,6 +477,7 @@ int run_study(const StudyOptions& opt) {
       }
       if (t.plan.condition)
         for (const auto& [k, v] : t.plan.condition->set) spec.argv.insert(spec.argv.end(), {"--set", k + "=" + v});
+      if (opt.motion_rate_hz) spec.argv.insert(spec.argv.end(), {"--motion", format_double(*opt.motion_rate_hz)});
     }
     std::string err;
     t.pid = spawn_process(spec, err);

@@ -49,13 +49,19 @@ cmp "$work/whole/participants.csv" "$work/killed/participants.csv" || fail "kill
 cmp "$work/whole/summary.json" "$work/killed/summary.json" || fail "killed+rerun summary differs"
 
 echo "== 3. forced crash"
-"$ersa" study "$src/tests/batch/data/accept_crash.yaml" --out "$work/crash" --jobs 2 --no-report --progress 2> "$work/crash.err"
+"$ersa" study "$src/tests/batch/data/accept_crash.yaml" --out "$work/crash" --jobs 2 --no-report --progress --motion 2 2> "$work/crash.err"
 # --progress in a log: one line per finished participant, the last one 3/3.
 grep -Eq '^ersa study: 3/3 done \(1 failed\), 0 running, ' "$work/crash.err" || { cat "$work/crash.err"; fail "no progress line 3/3"; }
 [ "$(grep -c '^ersa study: [0-9]/3 done' "$work/crash.err")" = 3 ] || { cat "$work/crash.err"; fail "not one progress line per participant"; }
 $py "$src/tests/batch/check_summary.py" "$work/crash" 3
 grep -q '^2,expert,.*,failed,teach: killed by signal 11 (SIGSEGV)' "$work/crash/participants.csv" || fail "crash row"
 [ "$(grep -c ',ok,' "$work/crash/participants.csv")" = 2 ] || fail "the others did not complete"
+# --motion: each finished participant's session and run can be replayed.
+for p in p0001 p0003; do
+  for f in teach/motion.jsonl run/motion.jsonl; do
+    head -1 "$work/crash/participants/$p/$f" | grep -q '"format":"ersa-motion"' || fail "$p/$f missing (--motion)"
+  done
+done
 
 echo "== 4. two shards through GNU parallel, merged"
 parallel --will-cite -j 2 "$ersa" study "$study" --out "$work/shard{}" --shard {}/2 --no-report ::: 1 2
