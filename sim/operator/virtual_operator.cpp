@@ -667,18 +667,26 @@ class Session {
   // After a rewind the world must match the state teaching resumes in. Undos move the robot and
   // replay the gripper, not what fell: a state reached with the gripper closed on the case's object
   // can be resumed with the gripper closed on nothing (the object was let go later, e.g. by a
-  // restore whose save was forgotten, or put down by the undo of another case's grasp). Then the
+  // restore whose save was forgotten, or put down by the undo of another case's grasp), open (an
+  // undo's move failed, which leaves the tool as it is) or holding another case's object (the undo
+  // of that case's grasp could not move back). Then the
   // participant undoes on to before the case's grasp, the researcher puts an object of the case's
   // class back where the case's object lay (and takes the lost one away), and teaching goes on
   // from the grasp. `j` is the plan step teaching resumes at; it becomes the grasp step.
   void regrasp_if_lost(const PlanCase& pc, int& j) {
-    if (world_->tool_state() != ToolState::Closed || world_->held_object() >= 0) return;
-    int grasp = -1;
+    // The plan's GRIPPER steps toggle, from open at the case's start: after an odd number the
+    // state holds the case's object.
+    int grasp = -1, grippers = 0;
     for (int k = 0; k < j && k < int(pc.steps.size()); ++k)
-      if (pc.steps[k].action == Action::Gripper) grasp = k;
+      if (pc.steps[k].action == Action::Gripper) grasp = k, ++grippers;
+    if (grippers % 2 == 0 || pc.sees.empty()) return;
+    const int held = world_->held_object();
+    const auto held_state = held >= 0 ? world_->object(held) : std::nullopt;
+    if (held_state && held_state->class_name == pc.sees) return;
+    const std::string lost = held_state ? "a " + held_state->class_name + " object instead of a " + pc.sees + " object" : "nothing";
     const auto it = case_object_.find(case_index_);
-    if (grasp < 0 || it == case_object_.end() || pc.sees.empty()) {
-      stats_.notes.push_back("resumed with the gripper closed on nothing; no grasp of this case to teach again");
+    if (it == case_object_.end()) {
+      stats_.notes.push_back("resumed with the gripper holding " + lost + "; the case's object is not known");
       return;
     }
     // The state the grasp was taught in: undo until the program is back there.
@@ -687,17 +695,17 @@ class Session {
       if (!pc.steps[k].label.empty() && pc.steps[k].action != Action::Branch && pc.steps[k].action != Action::Guide) before = pc.steps[k].label;
     const auto target = labels_.find(before);
     if (target == labels_.end()) {
-      stats_.notes.push_back("resumed with the gripper closed on nothing; the state before the grasp (" + before + ") is not known");
+      stats_.notes.push_back("resumed with the gripper holding " + lost + "; the state before the grasp (" + before + ") is not known");
       return;
     }
     const Programmer& pr = session_->programmer();
     const auto state_name = [&] { return pr.spec().states[std::size_t(pr.current_state())].name; };
     for (int guard = 0; state_name() != target->second && pr.undo_depth() > 0 && guard < 2 * int(pc.steps.size()); ++guard)
-      undo("the gripper is closed on nothing: undo back to before the grasp");
+      undo("the gripper holds " + lost + ": undo back to before the grasp");
     forget_undone_states();
     applied_.clear();
     if (state_name() != target->second) {
-      stats_.notes.push_back("resumed with the gripper closed on nothing and the grasp could not be undone");
+      stats_.notes.push_back("resumed with the gripper holding " + lost + " and the grasp could not be undone");
       return;
     }
     // The researcher: the gripper opened where an undo's move failed (a failed move leaves the
@@ -706,6 +714,7 @@ class Session {
     if (world_->tool_state() == ToolState::Closed) {
       world_->set_gripper(ToolState::Open);
       stats_.notes.push_back("the researcher opened the gripper (the undo of the grasp could not move back)");
+      hands_off(0.5);  // what it held drops
     }
     if (last_held_ >= 0 && world_->object(last_held_) && world_->held_object() != last_held_) world_->remove_object(last_held_);
     const Eigen::Vector3d p_case = it->second.first.translation();
@@ -717,7 +726,7 @@ class Session {
     const int id = world_->spawn_object(pc.sees, it->second.first);
     world_->arrivals().attend(*world_, id);  // its place in the rectangle stays reserved while it is carried
     hands_off(0.3);  // the new object settles between the open fingers
-    stats_.notes.push_back("the gripper was closed on nothing: undid the grasp, the researcher put a " + pc.sees +
+    stats_.notes.push_back("the gripper held " + lost + ": undid the grasp, the researcher put a " + pc.sees +
                            " object back (" + std::to_string(id) + "), teaching again from " + pc.steps[grasp].label);
     object_ = it->second.first;
     object_yaw_ = it->second.second;

@@ -573,12 +573,11 @@ int run_study(const StudyOptions& opt) {
   };
 
   // On a terminal one line rewritten in place; in a log (--progress) a line per finished participant.
-  int last_reported = -1;
+  int last_reported = 0;  // a log gets its first line when the first participant is finished
   auto progress = [&](bool force) {
     if (!tty && !opt.progress) return;
     const double now = now_s();
-    if (tty ? (!force && now - last_progress < 0.5) : (finished == last_reported && !force)) return;
-    if (!tty && finished == last_reported) return;
+    if (tty ? (!force && now - last_progress < 0.5) : finished == last_reported) return;
     last_progress = now;
     last_reported = finished;
     const int remaining = static_cast<int>(todo.size()) - finished;

@@ -5,9 +5,11 @@ Usage: /usr/bin/python3 study/report/make_report.py STUDY_DIR [--no-diagrams]
 
 Reads STUDY_DIR/participants.csv, summary.json, study.json and study.yaml (written by
 `ersa study`), writes STUDY_DIR/figures/{pacu_levels,profiles}.{png,svg}, STUDY_DIR/diagrams/
-pNNNN.svg (the program diagrams, when Graphviz `dot` is installed) and STUDY_DIR/report.html.
-Needs Debian's python3 with matplotlib and numpy (python3-matplotlib, python3-numpy); the
-figures' look follows the paper's Fig. 3 (one panel per measure, box plots with the mean marked).
+pNNNN.svg (the program diagrams, when Graphviz `dot` is installed; where the scored run failed is
+drawn orange) and STUDY_DIR/report.html (fits 1280 px, wide tables scroll; a failed program's
+cause beside its level; groups under 5 shown without a box). Needs Debian's python3 with
+matplotlib, numpy and yaml (python3-matplotlib, python3-numpy, python3-yaml); the figures' look
+follows the paper's Fig. 3 (one panel per measure, box plots with the mean marked).
 """
 import csv
 import html
@@ -20,12 +22,14 @@ import subprocess
 import sys
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
+MIN_BOX = 5  # fewer participants than this in a group: no box plot, no interval said to mean much
 PAPER_PACU_MEAN = 2.43  # Sauer & Henrich (RAAD 2021), n = 7 (FACTS.md)
 RUBRIC_NOTE_DEFAULT = ("project's own assumption: MINERIC's exact PAC-U levels are not public")
 
@@ -65,20 +69,37 @@ def profiles_of(rows, dir_=None):
     for r in rows:
         if r["profile"] not in seen:
             seen.append(r["profile"])
-    order = []
-    path = os.path.join(dir_, "study.yaml") if dir_ else None
-    if path and os.path.exists(path):
-        in_profiles = False
-        for line in open(path):
-            if re.match(r"^\s*profiles:\s*$", line):
-                in_profiles = True
-                continue
-            m = re.match(r"^\s*-\s*(?:\{\s*)?name:\s*([^,}\s]+)", line)
-            if in_profiles and m:
-                order.append(m.group(1))
-            elif in_profiles and re.match(r"^\S", line):
-                in_profiles = False
+    doc = study_file(dir_)
+    population = doc.get("population") if isinstance(doc.get("population"), dict) else {}
+    listed = population.get("profiles") or doc.get("profiles") or []
+    order = [str(p.get("name")) for p in listed if isinstance(p, dict)]
     return [p for p in order if p in seen] + sorted(p for p in seen if p not in order)
+
+
+def study_file(dir_):
+    """The resolved study file (study.yaml, read with a YAML library); {} when absent or unreadable."""
+    path = os.path.join(dir_, "study.yaml") if dir_ else None
+    if not path or not os.path.exists(path):
+        return {}
+    try:
+        with open(path) as f:
+            doc = yaml.safe_load(f)
+    except yaml.YAMLError:
+        return {}
+    return doc if isinstance(doc, dict) else {}
+
+
+def without_machine_paths(text, dir_):
+    """The study file as shown in the report: absolute paths of this machine shortened to what
+    follows the checkout (scenarios/..., tests/...) or to the file name, so a report can be shared."""
+    def short(m):
+        path = m.group(0)
+        for anchor in ("/scenarios/", "/tests/", "/assets/", "/share/ersa/"):
+            i = path.rfind(anchor)
+            if i >= 0:
+                return path[i + 1:] if anchor != "/share/ersa/" else path[i + len(anchor):]
+        return os.path.basename(path)
+    return re.sub(r"(?<![\w.])/(?:[\w.+-]+/)+[\w.+-]+", short, text)
 
 
 def save(fig, dir_, name):
@@ -139,7 +160,11 @@ def fig_profiles(rows, profiles, dir_):
             vals = [get(r) for r in rows if r["profile"] == p and r["status"] == "ok"]
             data.append([v for v in vals if v is not None])
         positions = np.arange(1, len(profiles) + 1)
-        nonempty = [d if d else [np.nan] for d in data]
+        # A box needs a few participants: smaller groups show their dots (and the mean) only.
+        nonempty = [d if len(d) >= MIN_BOX else [np.nan] for d in data]
+        for x, d in zip(positions, data):
+            if 0 < len(d) < MIN_BOX:
+                ax.scatter([x], [float(np.mean(d))], marker="D", s=25, facecolor="white", edgecolor="black", zorder=4)
         ax.boxplot(nonempty, positions=positions, widths=0.55, showmeans=True, medianprops={"color": "black"},
                    meanprops={"marker": "D", "markerfacecolor": "white", "markeredgecolor": "black",
                               "markersize": 5},
@@ -154,7 +179,9 @@ def fig_profiles(rows, profiles, dir_):
         labels = []
         for p in profiles:
             nf = sum(1 for r in rows if r["profile"] == p and r["status"] != "ok")
-            labels.append(f"{p}\n({nf} failed)" if nf else p)
+            n_ok = sum(1 for r in rows if r["profile"] == p and r["status"] == "ok")
+            tick = f"{p}\n({nf} failed)" if nf else p
+            labels.append(tick + (f"\nn = {n_ok}: no box" if n_ok < MIN_BOX else ""))
         ax.set_xticklabels(labels, rotation=30 if len(profiles) > 3 else 0, fontsize=8)
         top = max((max(d) for d in data if d), default=1.0)
         if key in ("teach_time_s", "hints"):  # counts and durations: from 0, as in the paper's panels
@@ -176,8 +203,81 @@ def inline_svg(path):
     return text[start:] if start >= 0 else text
 
 
+# The diagrams' edge colours (sim/ersa/dot.cpp, after the paper's Fig. 2) and the failure mark.
+LEGEND = [("#2e9e3e", "absolute move"), ("#2b5fd9", "relative move"), ("#d62728", "move relative to the object"),
+          ("#17becf", "save"), ("#c41fc4", "restore"), ("black", "gripper / no update")]
+FAIL_COLOUR = "#ff7f0e"
+
+
+def run_failure(dir_, p):
+    """What went wrong in participant p's scored run: (cause text, the failing transition as (index,
+    from, to) or None, the state a failed run stopped in or None); (None, None, None) for a run that
+    handled every object."""
+    base = os.path.join(dir_, "participants", f"p{p:04d}", "run")
+    try:
+        with open(os.path.join(base, "result.json")) as f:
+            res = json.load(f)
+    except (OSError, ValueError):
+        return None, None, None
+    end, total, correct = res.get("end_reason", ""), res.get("objects_total", 0), res.get("objects_correct", 0)
+    if correct == total and end in ("final", "idle"):
+        return None, None, None
+    parts = []
+    if end not in ("final", "idle"):
+        parts.append(f"{end}: {res.get('end_message', '')}".strip(": "))
+    wrong = {}
+    for o in res.get("objects", []):
+        if o.get("outcome") != "correct":
+            key = f"{o.get('class', '?')} {o.get('outcome', '?')}"
+            wrong[key] = wrong.get(key, 0) + 1
+    if wrong:
+        parts.append(f"{correct}/{total} correct; " + ", ".join(f"{k} ×{n}" if n > 1 else k for k, n in wrong.items()))
+    transition, state = None, None
+    try:
+        with open(os.path.join(base, "trace.jsonl")) as f:
+            steps = [json.loads(line) for line in f if line.strip()]
+    except (OSError, ValueError):
+        steps = []
+    fired = [s for s in steps if "transition" in s]
+    failed = [s for s in fired if s.get("outcome") not in (None, "reached")]
+    # A program error names its transition: "transition #10 (dip_via --epsilon/restore--> dip_restored): ..."
+    named = re.match(r"transition #(\d+) \((\S+) --.*?--> (\S+)\)", res.get("end_message", ""))
+    if failed:
+        transition = (failed[-1]["transition"], failed[-1].get("from"), failed[-1].get("to"))
+    elif named:
+        transition = (int(named.group(1)), named.group(2), named.group(3))
+    else:
+        state = fired[-1]["to"] if fired else None  # where the run stopped
+    return "; ".join(parts), transition, state
+
+
+def marked_dot(text, transition, state):
+    """program.dot with the failing transition ((index, from, to): the edge between those states,
+    the index choosing among parallel ones) or the state the run ended in drawn thick orange."""
+    node_of = dict((m.group(2), m.group(1)) for m in re.finditer(r'^\s*(\w+) \[label="([^"]*)"', text, re.M))
+    lines = text.splitlines()
+    edges = []  # (line number, transition ordinal, from node, to node)
+    for i, line in enumerate(lines):
+        m = re.match(r"^\s*(\w+) -> (\w+) \[", line)
+        if m and m.group(1) != "__start":
+            edges.append((i, len(edges), m.group(1), m.group(2)))
+    mark = None
+    if transition is not None:
+        index, frm, to = transition
+        pair = [e for e in edges if e[2] == node_of.get(frm) and e[3] == node_of.get(to)]
+        mark = next((e[0] for e in pair if e[1] == index), pair[0][0] if pair else None)
+    if mark is not None:
+        lines[mark] = lines[mark].replace("];", f', color="{FAIL_COLOUR}", fontcolor="{FAIL_COLOUR}", penwidth=3.5];')
+    elif state is not None and state in node_of:
+        for i, line in enumerate(lines):
+            if re.match(rf"^\s*{re.escape(node_of[state])} \[", line):
+                lines[i] = line.replace("];", f', color="{FAIL_COLOUR}", penwidth=3.5];')
+    return "\n".join(lines) + "\n"
+
+
 def make_diagrams(dir_, rows):
-    """program.dot -> diagrams/pNNNN.svg when Graphviz is there; returns {participant: relpath}."""
+    """program.dot -> diagrams/pNNNN.svg when Graphviz is there, the failing transition (or the
+    state a failed run stopped in) marked; returns {participant: relpath}."""
     dot = shutil.which("dot")
     out = {}
     for r in rows:
@@ -189,14 +289,30 @@ def make_diagrams(dir_, rows):
         if dot:
             os.makedirs(os.path.join(dir_, "diagrams"), exist_ok=True)
             dst = os.path.join(dir_, "diagrams", f"p{p:04d}.svg")
-            if not os.path.exists(dst) or os.path.getmtime(dst) < os.path.getmtime(src):
-                res = subprocess.run([dot, "-Tsvg", src, "-o", dst], capture_output=True, timeout=60)
+            _, transition, state = run_failure(dir_, p)
+            with open(src) as f:
+                text = marked_dot(f.read(), transition, state)
+            # Drawn again only when what is drawn changed (a rerun of the report on a large study).
+            dot_copy = os.path.join(dir_, "diagrams", f"p{p:04d}.dot")
+            same = False
+            if os.path.exists(dst) and os.path.exists(dot_copy):
+                with open(dot_copy) as f:
+                    same = f.read() == text
+            if not same:
+                res = subprocess.run([dot, "-Tsvg", "-o", dst], input=text.encode(), capture_output=True, timeout=60)
                 if res.returncode == 0:
-                    rel = f"diagrams/p{p:04d}.svg"
-            else:
+                    with open(dot_copy, "w") as f:
+                        f.write(text)
+            if os.path.exists(dst) and os.path.exists(dot_copy):
                 rel = f"diagrams/p{p:04d}.svg"
         out[p] = rel
     return out
+
+
+def legend_html():
+    items = "".join(f'<span class="key"><span style="background:{c}"></span>{html.escape(t)}</span>' for c, t in LEGEND)
+    return (f'<p class="legend">Program diagrams: {items}<span class="key"><span style="background:{FAIL_COLOUR};'
+            f'height:5px"></span>where the scored run failed (the transition, or the state it stopped in)</span></p>')
 
 
 def keyframe_links(dir_, p):
@@ -230,8 +346,11 @@ def stat_cell(d, digits=2, median=False):
     s = fmt(d["mean"], digits)
     if d.get("sd") is not None:
         s += f" ± {fmt(d['sd'], digits)}"
-    if d.get("ci"):
-        s += f"<br><small>CI {fmt(d['ci'][0], digits)} – {fmt(d['ci'][1], digits)}</small>"
+    if d["n"] < 2:
+        s += f"<br><small>n = {d['n']}: no interval</small>"
+    elif d.get("ci"):
+        s += f"<br><small>CI {fmt(d['ci'][0], digits)} – {fmt(d['ci'][1], digits)}"
+        s += f" (n = {d['n']}: rough)</small>" if d["n"] < MIN_BOX else "</small>"
     return s
 
 
@@ -334,7 +453,7 @@ def participant_table(dir_, rows, diagrams):
             "<th>teach time [s]</th><th>objects</th><th>end</th>"
             + "".join(f"<th>{html.escape(c[7:])}</th>" for c in err_cols)
             + "<th>program diagram</th><th>keyframes</th><th>files</th></tr>")
-    out = ["<table>", head]
+    out = ['<div class="wide"><table>', head]
     for r in rows:
         p = int(r["participant"])
         status = html.escape(r["status"])
@@ -342,19 +461,27 @@ def participant_table(dir_, rows, diagrams):
             status = f'<span class="bad" title="{html.escape(r["reason"])}">failed</span><br><small>{html.escape(r["reason"])}</small>'
         objects = f"{r['objects_correct']}/{r['objects_total']}" if r["objects_total"] else "—"
         diag = f'<a href="{html.escape(diagrams[p])}">program</a>' if p in diagrams else "—"
+        cause = run_failure(dir_, p)[0] if r["status"] == "ok" else None
+        level = r["pacu_level"] or "—"
+        if cause:
+            level += '<br><small class="cause">' + html.escape(cause) + "</small>"
         out.append(
             f"<tr><td>{p}</td><td>{html.escape(r['profile'])}</td><td>{r['seed']}</td><td>{status}</td>"
-            f"<td>{r['pacu_level'] or '—'}</td><td>{r['hints'] or '—'}</td><td>{r['undos'] or '—'}</td>"
+            f"<td>{level}</td><td>{r['hints'] or '—'}</td><td>{r['undos'] or '—'}</td>"
             f"<td>{fmt(num(r['teach_time_s']), 1)}</td><td>{objects}</td><td>{html.escape(r['end_reason']) or '—'}</td>"
             + "".join(f"<td>{r[c] or '—'}</td>" for c in err_cols)
             + f"<td>{diag}</td><td>{keyframe_links(dir_, p)}</td>"
             f'<td><a href="participants/p{p:04d}/">directory</a></td></tr>')
-    out.append("</table>")
+    out.append("</table></div>")
     return "\n".join(out)
 
 
 CSS = """
-body{font-family:sans-serif;margin:2em;max-width:80em;color:#222}
+body{font-family:sans-serif;margin:1em 2em;max-width:1240px;color:#222}
+.wide{overflow-x:auto;max-width:100%} .wide table{margin:0.5em 0}
+small.cause{color:#a33;display:inline-block;max-width:22em;text-align:left}
+.legend .key{display:inline-block;margin-right:1.2em;white-space:nowrap}
+.legend .key span{display:inline-block;width:1.6em;height:3px;vertical-align:middle;margin-right:0.35em}
 table{border-collapse:collapse;margin:1em 0;font-size:90%}
 th,td{border:1px solid #bbb;padding:3px 7px;text-align:right;vertical-align:top}
 th{background:#eee} td:nth-child(2){text-align:left}
@@ -377,10 +504,12 @@ def main(argv):
     diagrams = {} if "--no-diagrams" in argv else make_diagrams(dir_, rows)
     version = ""
     if os.path.exists(os.path.join(dir_, "version.txt")):
-        version = open(os.path.join(dir_, "version.txt")).read().strip()
+        with open(os.path.join(dir_, "version.txt")) as f:
+            version = f.read().strip()
     study_yaml = ""
     if os.path.exists(os.path.join(dir_, "study.yaml")):
-        study_yaml = open(os.path.join(dir_, "study.yaml")).read()
+        with open(os.path.join(dir_, "study.yaml")) as f:
+            study_yaml = without_machine_paths(f.read(), dir_)
     rubric_note = summary.get("rubric_note") or RUBRIC_NOTE_DEFAULT
     ci = summary.get("pacu_ci")
     headline = (f"PAC-U-style level mean <b>{fmt(summary.get('pacu_mean'))}</b>"
@@ -414,6 +543,7 @@ Confidence intervals: {html.escape(summary.get('ci_method', ''))}.</p>
 <h2>Participants</h2>
 <p>Rows as in <a href="participants.csv">participants.csv</a>; summary in <a href="summary.json">summary.json</a>.
 Program diagrams and keyframes link into the study directory (keep it together with this file).</p>
+{legend_html() if diagrams else ""}
 {participant_table(dir_, rows, diagrams)}
 <h2>Study file (resolved)</h2>
 <pre>{html.escape(study_yaml)}</pre>

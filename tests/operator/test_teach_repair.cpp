@@ -87,7 +87,7 @@ TEST(Repair, AGraspLostInTheRewindIsTaughtAgainWithTheObjectPutBack) {
   ASSERT_TRUE(r) << r.error().message;
   const TeachStats& s = r->stats;
   const std::string notes = notes_of(s);
-  EXPECT_NE(notes.find("the gripper was closed on nothing: undid the grasp"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("the gripper held nothing: undid the grasp"), std::string::npos) << notes;
   EXPECT_EQ(s.outcome, "completed") << notes;
   EXPECT_EQ(s.repairs, 1) << notes;
   EXPECT_EQ(s.test_runs, 2) << notes;

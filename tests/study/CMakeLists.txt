@@ -20,3 +20,6 @@ set_tests_properties(study.run_cli PROPERTIES TIMEOUT 300 LABELS study)
 add_executable(test_study_cell_outcomes test_cell_outcomes.cpp)
 target_link_libraries(test_study_cell_outcomes PRIVATE ersa_study GTest::gtest_main)
 gtest_discover_tests(test_study_cell_outcomes DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT LP_NUM_THREADS=1)
+# Issue 18: the study report on a small fixture study (layout, causes, marked diagrams, paths).
+add_test(NAME study.report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(study.report PROPERTIES TIMEOUT 300)
