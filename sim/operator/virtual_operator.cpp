@@ -274,6 +274,19 @@ class Session {
     run(path);
   }
 
+  // Back to an earlier state's place after undos: a person lifts what the arm holds out of the
+  // container (and clear of the table's objects) before moving it sideways, and lowers it at the
+  // place, rather than dragging it through the rim.
+  void guide_back_to(const Eigen::Vector3d& p_goal, double yaw) {
+    const double z_safe = world_->scenario().container.rim_height + 0.15;
+    const Eigen::Vector3d p0 = world_->X_world_tcp().translation();
+    if (p0.z() < z_safe && std::hypot(p_goal.x() - p0.x(), p_goal.y() - p0.y()) > 0.05) {
+      guide_to(Eigen::Vector3d(p0.x(), p0.y(), z_safe), yaw_);
+      guide_to(Eigen::Vector3d(p_goal.x(), p_goal.y(), std::max(z_safe, p_goal.z())), yaw);
+    }
+    guide_to(p_goal, yaw);
+  }
+
   void gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label) {
     HandPath path = new_path();
     PerformedGesture g = append_gesture(path, kind, prof_.gestures, rng_, circle_center, botch, gesture_limits_);
@@ -722,7 +735,7 @@ class Session {
       if ((o.X_world_object.translation() - p_case).norm() < kRegraspClearRadius_m) world_->remove_object(o.id);
     current_label_ = before;
     if (const auto y = yaws_.find(current_label_); y != yaws_.end()) yaw_ = y->second;
-    if (const auto p = places_.find(current_label_); p != places_.end()) guide_to(p->second, yaw_);
+    if (const auto p = places_.find(current_label_); p != places_.end()) guide_back_to(p->second, yaw_);
     const int id = world_->spawn_object(pc.sees, it->second.first);
     world_->arrivals().attend(*world_, id);  // its place in the rectangle stays reserved while it is carried
     hands_off(0.3);  // the new object settles between the open fingers
@@ -747,7 +760,7 @@ class Session {
       if (pc.steps[k].action == Action::Save) save = k;
     if (save < 0) return -1;
     while (!applied_.empty() && applied_.back().step > save && applied_.back().step >= case_first_applied_step_) undo("rewind to the forgotten save");
-    if (!applied_.empty()) guide_to(applied_.back().p_arm, applied_.back().yaw);
+    if (!applied_.empty()) guide_back_to(applied_.back().p_arm, applied_.back().yaw);
     return save;
   }
 
@@ -812,7 +825,7 @@ class Session {
         pr.spec().states[pr.current_state()].name == d.at_state) {
       const auto p = places_.find(current_label_);
       const auto y = yaws_.find(current_label_);
-      if (p != places_.end()) guide_to(p->second, y != yaws_.end() ? y->second : kHeading);
+      if (p != places_.end()) guide_back_to(p->second, y != yaws_.end() ? y->second : kHeading);
       resume_in_place_ = true;
     } else {
       resume_in_place_ = false;
