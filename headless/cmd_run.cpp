@@ -44,7 +44,18 @@ int run_command(const RunArgs& a) {
   if (a.time_limit) overrides.insert(overrides.begin(), "system.run.time_limit=" + fields::format_number(*a.time_limit));
   if (a.idle_timeout) overrides.insert(overrides.begin(), "system.run.idle_timeout=" + fields::format_number(*a.idle_timeout));
   auto conf = study::load_run_configuration(a.scenario, overrides);
-  if (!conf) return std::cerr << me << conf.error().message << "\n", kExitUsage;
+  if (!conf) {
+    // --time-limit and --idle-timeout are settings given the short way: a refusal names the option.
+    std::string msg = conf.error().message;
+    const auto name_option = [&](bool given, const std::string& setting, const std::string& option) {
+      // "--set KEY:1:1: KEY: why" -> "--option (KEY): why"
+      const std::string from = "--set " + setting + ":1:1: " + setting + ": ";
+      if (given && msg.rfind(from, 0) == 0) msg = option + " (" + setting + "): " + msg.substr(from.size());
+    };
+    name_option(a.time_limit.has_value(), "system.run.time_limit", "--time-limit");
+    name_option(a.idle_timeout.has_value(), "system.run.idle_timeout", "--idle-timeout");
+    return std::cerr << me << msg << "\n", kExitUsage;
+  }
   world::Scenario* scenario = &conf->scenario;
   auto program = load_program_file(a.program);
   if (!program) return std::cerr << me << program.error().message << "\n", kExitUsage;

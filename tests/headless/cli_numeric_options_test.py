@@ -66,8 +66,8 @@ for name, setting in [("--motion", "--motion"), ("--time-limit", "time_limit"), 
     for v in ["nan", "-nan", "-1", "0", "1e400", "1e308"]:
         runs += 1
         r = subprocess.run([ersa, *real_run, name, v], capture_output=True, text=True, env=env, timeout=300)
-        if r.returncode != 2 or setting not in r.stderr:
-            problems.append(f"ersa run (real inputs) {name} {v!r}: exit {r.returncode}, expected 2 naming {setting}; stderr: {r.stderr[-300:]}")
+        if r.returncode != 2 or setting not in r.stderr or not r.stderr.startswith(f"ersa run: {name}"):
+            problems.append(f"ersa run (real inputs) {name} {v!r}: exit {r.returncode}, expected 2 naming {name} and {setting}; stderr: {r.stderr[-300:]}")
 for p in problems:
     print("FAIL", p)
 print(f"cli numeric options: {options} options of {len(subs)} subcommands, {runs} runs, {len(problems)} problems")
