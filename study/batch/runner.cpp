@@ -435,6 +435,24 @@ int run_study(const StudyOptions& opt) {
   const double t0 = now_s();
   double last_progress = 0;
 
+  // On a terminal one line rewritten in place; in a log (--progress) a line per finished participant.
+  int last_reported = 0;  // a log gets its first line when the first participant is finished
+  auto progress = [&](bool force) {
+    if (!tty && !opt.progress) return;
+    const double now = now_s();
+    if (tty ? (!force && now - last_progress < 0.5) : finished == last_reported) return;
+    const auto active = std::count_if(running.begin(), running.end(), [](const Task& t) { return t.stage != Stage::Done; });
+    last_progress = now;
+    last_reported = finished;
+    const int remaining = static_cast<int>(todo.size()) - finished;
+    const double elapsed = now - t0;
+    const std::string eta = finished > 0 ? fmt_duration(elapsed / finished * remaining) : "?";
+    std::fprintf(stderr, "%sersa study: %d/%d done (%d failed), %ld running, %s elapsed, ETA %s%s", tty ? "\r\033[K" : "",
+                 done_before + finished, mine, failed, static_cast<long>(active), fmt_duration(elapsed).c_str(), eta.c_str(),
+                 tty ? "" : "\n");
+    std::fflush(stderr);
+  };
+
   auto start_stage = [&](Task& t) -> bool {
     SpawnSpec spec;
     const std::string stage = stage_name(t, replay);
@@ -522,6 +540,7 @@ int run_study(const StudyOptions& opt) {
     if (!io_failure.empty()) return;
     ++finished;
     if (!ok) ++failed;
+    if (!tty) progress(false);  // a log: exactly one line per finished participant
   };
 
   auto fail = [&](Task& t, const std::string& stage, const std::string& why) {
@@ -572,22 +591,6 @@ int run_study(const StudyOptions& opt) {
     finalize(t, true);
   };
 
-  // On a terminal one line rewritten in place; in a log (--progress) a line per finished participant.
-  int last_reported = 0;  // a log gets its first line when the first participant is finished
-  auto progress = [&](bool force) {
-    if (!tty && !opt.progress) return;
-    const double now = now_s();
-    if (tty ? (!force && now - last_progress < 0.5) : finished == last_reported) return;
-    last_progress = now;
-    last_reported = finished;
-    const int remaining = static_cast<int>(todo.size()) - finished;
-    const double elapsed = now - t0;
-    const std::string eta = finished > 0 ? fmt_duration(elapsed / finished * remaining) : "?";
-    std::fprintf(stderr, "%sersa study: %d/%d done (%d failed), %zu running, %s elapsed, ETA %s%s", tty ? "\r\033[K" : "",
-                 done_before + finished, mine, failed, running.size(), fmt_duration(elapsed).c_str(), eta.c_str(),
-                 tty ? "" : "\n");
-    std::fflush(stderr);
-  };
 
   while ((next < todo.size() || !running.empty()) && !g_stop && io_failure.empty()) {
     while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && io_failure.empty()) {
@@ -601,6 +604,7 @@ int run_study(const StudyOptions& opt) {
       }
       running.push_back(std::move(t));
     }
+    progress(false);  // here, so "running" counts the participants just started
     const double now = now_s();
     for (auto& t : running) {
       if (t.pid < 0) continue;
@@ -618,7 +622,6 @@ int run_study(const StudyOptions& opt) {
     }
     running.erase(std::remove_if(running.begin(), running.end(), [](const Task& t) { return t.stage == Stage::Done; }),
                   running.end());
-    progress(false);
     usleep(20000);
   }
 
