@@ -48,7 +48,8 @@ constexpr double kHeading = M_PI;
 // 6 cm (the study's crosses are 10 cm apart) unless it is in the arrival rectangle.
 constexpr double kOnCrossRadius_m = 0.03;
 constexpr double kCrossClearRadius_m = 0.06;
-constexpr double kRegraspClearRadius_m = 0.05;  // objects this near the case object's place are taken away before it is put back
+constexpr double kRegraspClearRadius_m = 0.05;
+constexpr double kRectangleEdge_m = 0.05;  // beyond the rectangle's border, wider than the attendant's 2 cm keep-clear margin  // objects this near the case object's place are taken away before it is put back
 
 const char* command_code(Action a) {
   switch (a) {
@@ -867,6 +868,29 @@ class Session {
     }
   }
 
+  // No object arrives: the researcher looks at the rectangle. An object knocked to its edge (e.g. by
+  // a circle drawn low over a state taught there) is outside what the participant takes as "in the
+  // rectangle" but near enough that the attendant puts nothing beside it; the researcher takes it
+  // away so the next one can come. True when something was taken away.
+  bool clear_rectangle_edge() {
+    const auto& r = world_->scenario().arrival_rectangle;
+    const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
+    bool cleared = false;
+    for (const auto& o : world_->objects()) {
+      const Eigen::Vector3d p = o.X_world_object.translation();
+      const double dx = p.x() - r.center[0], dy = p.y() - r.center[1];
+      const double lx = std::abs(c * dx + sn * dy), ly = std::abs(-sn * dx + c * dy);
+      const bool near = lx < 0.5 * r.size[0] + kRectangleEdge_m && ly < 0.5 * r.size[1] + kRectangleEdge_m && p.z() < 0.1;
+      const bool seen_inside = std::abs(dx) < 0.5 * r.size[0] && std::abs(dy) < 0.5 * r.size[1];  // as object_in_rectangle
+      if (near && !seen_inside && world_->held_object() != o.id) {
+        world_->remove_object(o.id);
+        stats_.notes.push_back("researcher took object " + std::to_string(o.id) + " away from the rectangle's edge");
+        cleared = true;
+      }
+    }
+    return cleared;
+  }
+
   // Teaches the plan from case c, step j (resumed: the program is already where that step goes).
   bool teach_from(int c, int j, bool resumed) {
     for (;;) {
@@ -908,7 +932,7 @@ class Session {
         // Run until the program is stuck in the situation this case teaches.
         bool found = false;
         for (int r = 0; r < 8 && !found && world_->time() < plan_.max_session_time_s; ++r) {
-          if (!wait_for_object(30.0)) break;
+          if (!wait_for_object(30.0) && !(clear_rectangle_edge() && wait_for_object(30.0))) break;
           inbox_.clear();
           press("RUN", "run until stuck");
           const auto obj = object_in_rectangle();

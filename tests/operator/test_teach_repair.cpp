@@ -99,6 +99,26 @@ TEST(Repair, AGraspLostInTheRewindIsTaughtAgainWithTheObjectPutBack) {
   EXPECT_TRUE(c.poses_within_tolerance) << notes;
 }
 
+// warning_ab's participant 47 (session 10): a wrong link circled low over the dip's grasp knocks the
+// cube that just arrived to the rectangle's edge, where the participant no longer sees it in the
+// rectangle and the attendant puts nothing beside it. The researcher takes it away, the next
+// object arrives, and the session completes (before: "never stuck at observe", gave up).
+TEST(Repair, ACubeKnockedToTheRectanglesEdgeIsTakenAwayByTheResearcher) {
+  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+  auto p = load_plan_file(shipped_plan_path());
+  auto f = load_profile_file(kRoot + "/tests/operator/data/knocked_cube_participant.yaml");
+  ASSERT_TRUE(s && p && f);
+  TeachOptions opt;
+  opt.seed = 259623772;
+  opt.keyframes = false;
+  auto r = teach(*s, *p, *f, opt);
+  ASSERT_TRUE(r) << r.error().message;
+  const std::string notes = notes_of(r->stats);
+  EXPECT_NE(notes.find("away from the rectangle's edge"), std::string::npos) << notes;
+  EXPECT_EQ(r->stats.outcome, "completed") << notes;
+  EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
+}
+
 TEST(Repair, WithoutRepairsTheParticipantGivesUp) {
   const Inputs in = inputs(0);
   TeachOptions opt;
