@@ -48,8 +48,8 @@ constexpr double kHeading = M_PI;
 // 6 cm (the study's crosses are 10 cm apart) unless it is in the arrival rectangle.
 constexpr double kOnCrossRadius_m = 0.03;
 constexpr double kCrossClearRadius_m = 0.06;
-constexpr double kRegraspClearRadius_m = 0.05;
-constexpr double kRectangleEdge_m = 0.05;  // beyond the rectangle's border, wider than the attendant's 2 cm keep-clear margin  // objects this near the case object's place are taken away before it is put back
+constexpr double kRegraspClearRadius_m = 0.05;  // objects this near the case object's place are taken away before it is put back
+constexpr double kRectangleEdge_m = 0.05;       // beyond the rectangle's border, wider than the attendant's 2 cm keep-clear margin
 
 const char* command_code(Action a) {
   switch (a) {
@@ -321,12 +321,15 @@ class Session {
     std::string cls;
     Eigen::Isometry3d X;
   };
-  std::optional<SeenObject> object_in_rectangle() const {
+  // Where the participant takes an object to be "in the rectangle" (its footprint, axis-aligned).
+  bool inside_rectangle(const Eigen::Vector3d& p) const {
     const auto& r = world_->scenario().arrival_rectangle;
+    return std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1];
+  }
+  std::optional<SeenObject> object_in_rectangle() const {
     for (const auto& o : world_->objects()) {
       const Eigen::Vector3d p = o.X_world_object.translation();
-      if (std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1] &&
-          p.z() < 0.06 && o.v_world.norm() < 0.01)
+      if (inside_rectangle(p) && p.z() < 0.06 && o.v_world.norm() < 0.01)
         return SeenObject{o.class_name, o.X_world_object};
     }
     return std::nullopt;
@@ -881,8 +884,7 @@ class Session {
       const double dx = p.x() - r.center[0], dy = p.y() - r.center[1];
       const double lx = std::abs(c * dx + sn * dy), ly = std::abs(-sn * dx + c * dy);
       const bool near = lx < 0.5 * r.size[0] + kRectangleEdge_m && ly < 0.5 * r.size[1] + kRectangleEdge_m && p.z() < 0.1;
-      const bool seen_inside = std::abs(dx) < 0.5 * r.size[0] && std::abs(dy) < 0.5 * r.size[1];  // as object_in_rectangle
-      if (near && !seen_inside && world_->held_object() != o.id) {
+      if (near && !inside_rectangle(p) && world_->held_object() != o.id) {
         world_->remove_object(o.id);
         stats_.notes.push_back("researcher took object " + std::to_string(o.id) + " away from the rectangle's edge");
         cleared = true;

@@ -591,7 +591,6 @@ int run_study(const StudyOptions& opt) {
     finalize(t, true);
   };
 
-
   while ((next < todo.size() || !running.empty()) && !g_stop && io_failure.empty()) {
     while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && io_failure.empty()) {
       Task t;

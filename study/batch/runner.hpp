@@ -20,8 +20,8 @@ struct StudyOptions {
   std::string replay_dir;  // non-empty: participants are DIR/*.jsonl, scored via `ersa program`
   bool retry_failed = false;
   bool report = true;
-  bool progress = false;
-  std::optional<double> motion_rate_hz;  // given: every teach and run stage writes motion.jsonl at this rate (`ersa replay`)  // a line per finished participant on stderr when it is not a terminal (on one: always, in place)
+  bool progress = false;  // a line per finished participant on stderr when it is not a terminal (on one: always, in place)
+  std::optional<double> motion_rate_hz;  // given: every teach and run stage writes motion.jsonl at this rate (`ersa replay`)
   std::string exe;       // the ersa binary to start for each stage
   std::string version;   // "ersa 0.1.0"
 };

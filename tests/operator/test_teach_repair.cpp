@@ -47,6 +47,16 @@ std::string notes_of(const TeachStats& s) {
   return n;
 }
 
+// The repaired program is the task's: the researcher's diagnosis finds nothing, and it has the
+// reference program's structure with poses in tolerance.
+void expect_reference_program(const Program& program, const Inputs& in, const std::string& notes) {
+  const Diagnosis d = diagnose(program, program.initial_state(), false, in.plan);
+  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
+  const CompareReport c = compare_programs(program, in.reference, reference_comparison_tolerance());
+  EXPECT_TRUE(c.same_structure) << notes;
+  EXPECT_TRUE(c.poses_within_tolerance) << notes;
+}
+
 }  // namespace
 
 TEST(Repair, ForgottenSaveFoundByTheTestRunIsRepairedIntoACorrectProgram) {
@@ -65,11 +75,7 @@ TEST(Repair, ForgottenSaveFoundByTheTestRunIsRepairedIntoACorrectProgram) {
   EXPECT_EQ(s.outcome, "completed") << notes;
   EXPECT_EQ(s.hints, 0) << "the run's feedback names the restore: the participant needs no hint; " << notes;
   EXPECT_TRUE(s.finished) << notes;
-  const Diagnosis d = diagnose(r->program, r->program.initial_state(), false, in.plan);
-  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
-  const CompareReport c = compare_programs(r->program, in.reference, reference_comparison_tolerance());
-  EXPECT_TRUE(c.same_structure) << notes;
-  EXPECT_TRUE(c.poses_within_tolerance) << notes;
+  expect_reference_program(r->program, in, notes);
 }
 
 // With UNDO of a GRIPPER going over a clearance height, the rewind through the place case puts the
@@ -92,11 +98,7 @@ TEST(Repair, AGraspLostInTheRewindIsTaughtAgainWithTheObjectPutBack) {
   EXPECT_EQ(s.repairs, 1) << notes;
   EXPECT_EQ(s.test_runs, 2) << notes;
   EXPECT_EQ(s.errors.count("missed_dip") ? s.errors.at("missed_dip") : 0, 0) << notes;
-  const Diagnosis d = diagnose(r->program, r->program.initial_state(), false, in.plan);
-  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
-  const CompareReport c = compare_programs(r->program, in.reference, reference_comparison_tolerance());
-  EXPECT_TRUE(c.same_structure) << notes;
-  EXPECT_TRUE(c.poses_within_tolerance) << notes;
+  expect_reference_program(r->program, in, notes);
 }
 
 // warning_ab's participant 47 (session 10): a wrong link circled low over the dip's grasp knocks the
