@@ -4,6 +4,7 @@
 #include "robot/robot_model.hpp"
 #include <nlohmann/json.hpp>
 #include <iostream>
+#include <unistd.h>
 #include <memory>
 
 #include "cli_common.hpp"
@@ -22,19 +23,26 @@ void add_program(CLI::App& root, Command& cmd) {
       "Replay a programming session in the simulated cell and rebuild the ERSA program from it: the arm\n"
       "follows the recorded joint angles, buttons are pressed at their recorded times, perception is the\n"
       "wrist camera's. Gestures are recognized from the joint angles alone (annotations are ignored).\n"
-      "Writes DIR/program.json, DIR/program.dot, DIR/feedback.jsonl and DIR/teach.json (session length,\n"
-      "undos; hints, errors and gesture accuracy when the log has intent annotations) (docs/operator.md).");
+      "Writes DIR/program.json, DIR/program.dot, DIR/feedback.jsonl, DIR/programs.jsonl (the program after\n"
+      "each change), DIR/teach.json (session length, undos; hints, errors and gesture accuracy when the log\n"
+      "has intent annotations), scenario.yaml (as used), config.yaml and with --motion HZ DIR/motion.jsonl, so that `ersa replay DIR` shows the\n"
+      "replay (docs/operator.md).");
   struct Options {
     std::string session, scenario, out;
     std::vector<std::string> overrides;
+    std::optional<double> motion;
+    bool progress = false;
   };
   auto o = std::make_shared<Options>();
   app->add_option("session", o->session, "session log (JSON Lines, docs/formats/session.md)")->required();
   app->add_option("--scenario", o->scenario, "scenario YAML the session was recorded in (for `ersa teach`: DIR/scenario.yaml)")->required();
   app->add_option("-o,--out", o->out, "output directory")->required();
   add_set_option(app, o->overrides);
+  add_motion_option(app, o->motion, "the replay");
+  app->add_flag("--progress", o->progress, "progress on stderr also when it is not a terminal (a line per 30 s of the session)");
   cmd.app = app;
   cmd.run = [o]() {
+    if (const std::string e = motion_rate_error(o->motion); !e.empty()) return std::cerr << "ersa program: " << e << "\n", kExitUsage;
     auto log = session::read_session_file(o->session);
     if (!log) {
       std::cerr << "ersa program: " << log.error().message << "\n";
@@ -50,12 +58,29 @@ void add_program(CLI::App& root, Command& cmd) {
       std::cerr << "ersa program: " << saved.error().message << "\n";
       return kExitUsage;
     }
-    auto r = op::replay_session(*log, *scenario, session_settings(conf->system));
+    // The scenario as used (what `ersa replay DIR` builds the cell from, as for teach and run).
+    if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(*scenario))) {
+      std::cerr << "ersa program: cannot write " << o->out << "/scenario.yaml\n";
+      return kExitUsage;
+    }
+    op::ReplayOptions ro;
+    if (o->motion) ro.motion_rate_hz = *o->motion, ro.motion_path = o->out + "/motion.jsonl";
+    // On a terminal one line rewritten in place; in a log (--progress) a line per 30 s of the session.
+    const bool tty = isatty(2);
+    double shown = -1e9;
+    if (tty || o->progress)
+      ro.progress = [tty, &shown](double t, double t_end) {
+        if (t < shown + (tty ? 1.0 : 30.0) && t < t_end) return;
+        shown = t;
+        std::cerr << (tty ? "\r\033[K" : "") << "ersa program: t=" << int(t) << " of " << int(t_end) << " s" << (tty ? "" : "\n") << std::flush;
+      };
+    auto r = op::replay_session(*log, *scenario, session_settings(conf->system), ro);
+    if (tty) std::cerr << "\n";
     if (!r) {
       std::cerr << "ersa program: " << o->session << ": " << r.error().message << "\n";
       return kExitUsage;
     }
-    auto w = op::write_program_outputs(o->out, r->program, r->feedback);
+    auto w = op::write_program_outputs(o->out, r->program, r->feedback, r->program_versions);
     if (!w) {
       std::cerr << "ersa program: " << w.error().message << "\n";
       return kExitUsage;

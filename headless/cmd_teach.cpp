@@ -31,7 +31,7 @@ void add_teach(CLI::App& root, Command& cmd) {
       "by hand, makes haptic gestures and presses buttons, following the scenario's teaching plan\n"
       "(SCENARIO.plan.yaml) with the behaviour of a profile (scenarios/profiles/NAME.yaml).\n"
       "Writes DIR/session.jsonl (with intent annotations), program.json, program.dot, feedback.jsonl,\n"
-      "teach.json (teach_time_s, hints, undos, errors by type), scenario.yaml (as used) and keyframes/.");
+      "programs.jsonl (the program after each change), teach.json (teach_time_s, hints, undos, errors by type), scenario.yaml (as used) and keyframes/.");
   struct Options {
     std::string scenario, profile = "typical", plan, out, reference;
     std::uint64_t seed = 1;
@@ -119,7 +119,7 @@ void add_teach(CLI::App& root, Command& cmd) {
       std::cerr << "ersa teach: " << r.error().message << "\n";
       return kExitUsage;
     }
-    auto w = op::write_program_outputs(o->out, r->program, r->feedback);
+    auto w = op::write_program_outputs(o->out, r->program, r->feedback, r->program_versions);
     if (!w) {
       std::cerr << "ersa teach: " << w.error().message << "\n";
       return kExitUsage;

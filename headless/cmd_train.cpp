@@ -76,7 +76,7 @@ void add_train(CLI::App& root, Command& cmd) {
       "gestures and presses the gripper's buttons, with the same recognizer and programmer as `ersa teach`.\n"
       "Serves the page and a WebSocket on --bind:--port (127.0.0.1 by default: this machine only) and prints\n"
       "the URL. Writes DIR/session.jsonl (source trainee; `ersa program` replays it), program.json, .dot,\n"
-      "feedback.jsonl, teach.json, result.json (after Score), scenario.yaml. Ctrl-C ends the session.");
+      "feedback.jsonl, programs.jsonl, teach.json, result.json (after Score), scenario.yaml. Ctrl-C ends the session.");
   struct Options {
     std::string scenario, out = "train-session", bind = "127.0.0.1", plan, schedule, tutorial_file, web_root;
     int port = 8080;

@@ -209,7 +209,9 @@
       // Keep the current (highlighted) state in sight in a long program.
       const cur = dia.querySelector('[fill="#ffd54f"]');
       if (cur) { const r = cur.getBoundingClientRect(), c = dia.getBoundingClientRect(); dia.scrollTop += r.top - c.top - c.height / 2; }
-      document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions${E.replay ? '' : ', current: ' + m.current}` : '';
+      // A replayed session draws the program as it was at the slider's time (one of its versions).
+      const version = E.replay && m.versions > 1 ? ` · as it was at ${m.version_t.toFixed(1)} s (version ${m.version + 1} of ${m.versions})` : '';
+      document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions${E.replay ? version : ', current: ' + m.current}` : '';
       if (E.replay && E.replay.state) highlightState(E.replay.state.state_index);
     },
     tutorial(m) { showTutorial(m.state); },
@@ -272,7 +274,7 @@
     document.getElementById('replay-play').textContent = r.playing ? '❚❚' : '▶';
     const what = E.replay.info.kind === 'session' ? 'change of state' : 'transition';
     setText(document.getElementById('replay-time'), `t = ${r.t.toFixed(2)} of ${r.duration.toFixed(1)} s · state ${r.state}` +
-            (r.state_index < 0 ? ' (undone later)' : '') +
+            (r.undone_later ? ' (undone later)' : '') +
             (r.step >= 0 ? ` · after ${what} ${r.step + 1} of ${E.replay.info.steps.length}` : ` · before the first ${what}`));
     setStatus(`replay · t = ${r.t.toFixed(1)} s · ${r.playing ? 'playing' : 'paused'}`);
     if (!prev || prev.state_index !== r.state_index || prev.state !== r.state) highlightState(r.state_index);

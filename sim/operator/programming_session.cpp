@@ -63,6 +63,7 @@ void ProgrammingSession::after_command(const Command& c, const CommandResult& r)
   const bool robot_moved = c.kind == CommandKind::Restore || c.kind == CommandKind::Gripper ||
                            c.kind == CommandKind::Run || c.kind == CommandKind::Undo;
   if (robot_moved && r.applied) recognizer_.reset();
+  if (r.applied) add_program_version(versions_, c.t.value_or(robot_.now()), programmer_->program());
 }
 
 std::vector<FeedbackEvent> ProgrammingSession::on_sample(const session::Sample& s) {
@@ -74,6 +75,7 @@ std::vector<FeedbackEvent> ProgrammingSession::on_sample(const session::Sample& 
   if (!programmer_) {
     programmer_ = std::make_unique<Programmer>(*sampled_, perception_, config_.programmer);
     feedback_seen_ = 0;
+    add_program_version(versions_, s.t, programmer_->program());
   }
   for (const GestureEvent& e : recognizer_.push({s.t, X, q[6]})) {
     stage::Scope programmer(stage::Stage::Programmer);

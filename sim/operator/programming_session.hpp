@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "ersa/program_history.hpp"
 #include "ersa/programmer.hpp"
 #include "ersa/recognizer.hpp"
 #include "ersa/session_log.hpp"
@@ -49,6 +50,9 @@ class ProgrammingSession {
   const GestureRecognizer& recognizer() const { return recognizer_; }
   // Every feedback event so far (the programmer's, in order).
   const std::vector<FeedbackEvent>& feedback() const;
+  // The program after each command that changed it (the first: the initial state at the first
+  // sample), for DIR/programs.jsonl and a replay's diagram at time t.
+  const std::vector<ProgramVersion>& program_versions() const { return versions_; }
 
  private:
   class SampledRobot;
@@ -65,6 +69,7 @@ class ProgrammingSession {
   GestureRecognizer recognizer_;
   std::unique_ptr<Programmer> programmer_;
   std::vector<GestureEvent> gestures_;
+  std::vector<ProgramVersion> versions_;
   std::size_t feedback_seen_ = 0;
   static const std::vector<FeedbackEvent> kEmpty;
 };

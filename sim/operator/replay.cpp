@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "cell/cell_perception.hpp"
+#include "cell/motion_recorder.hpp"
 #include "ersa/dot.hpp"
 #include "ersa/program_json.hpp"
 #include "operator/programming_session.hpp"
@@ -13,7 +14,7 @@
 namespace ersa::op {
 
 Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario,
-                                      const SessionSettings& settings) {
+                                      const SessionSettings& settings, const ReplayOptions& options) {
   if (log.samples.empty()) return Error{"session has no samples"};
   auto created = world::World::create(scenario);
   if (!created) return created.error();
@@ -42,6 +43,11 @@ Expected<ReplayResult> replay_session(const session::SessionLog& log, const worl
   };
   world.set_joint_friction_enabled(false);
   world.reset_arm(q_of(log.samples.front()));
+  std::unique_ptr<cell::MotionRecorder> motion;
+  if (options.motion_rate_hz > 0) {
+    motion = std::make_unique<cell::MotionRecorder>(options.motion_path, world, options.motion_rate_hz);
+    world.set_step_observer([&motion](const world::World& w) { motion->sample(w); });
+  }
   // The live session started its clock with the world; wait until the first sample's time.
   const double eps = 0.25 * world.dt();
   ReplayResult out;
@@ -55,11 +61,17 @@ Expected<ReplayResult> replay_session(const session::SessionLog& log, const worl
     while (world.time() + eps < s.t) world.step();
     session.on_sample(s);
     ++out.samples;
+    if (options.progress) options.progress(s.t, log.samples.back().t);
   }
   for (; b < log.buttons.size(); ++b, ++out.buttons) session.on_button(log.buttons[b].button, log.buttons[b].t);
   session.finish();
+  if (motion) {
+    world.set_step_observer({});
+    if (!motion->close()) return Error{motion->error()};
+  }
   out.program = session.programmer().program();
   out.feedback = session.feedback();
+  out.program_versions = session.program_versions();
   for (const auto& g : session.gestures()) out.gestures += g.verdict == SegmentVerdict::Gesture;
   out.sim_time_s = world.time();
   out.physics_faults = world.fault_report();
@@ -67,7 +79,8 @@ Expected<ReplayResult> replay_session(const session::SessionLog& log, const worl
 }
 
 Expected<bool> write_program_outputs(const std::string& dir, const Program& program,
-                                     const std::vector<FeedbackEvent>& feedback) {
+                                     const std::vector<FeedbackEvent>& feedback,
+                                     const std::vector<ProgramVersion>& versions) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{dir + ": cannot create directory: " + ec.message()};
@@ -78,9 +91,16 @@ Expected<bool> write_program_outputs(const std::string& dir, const Program& prog
     f << program_to_dot(program);
     if (!f) return Error{dir + "/program.dot: write failed"};
   }
-  std::ofstream f(dir + "/feedback.jsonl");
-  for (const auto& e : feedback) f << to_json(e).dump() << "\n";
-  if (!f) return Error{dir + "/feedback.jsonl: write failed"};
+  {
+    std::ofstream f(dir + "/feedback.jsonl");
+    for (const auto& e : feedback) f << to_json(e).dump() << "\n";
+    if (!f) return Error{dir + "/feedback.jsonl: write failed"};
+  }
+  if (!versions.empty()) {
+    std::ofstream f(dir + "/programs.jsonl");
+    for (const auto& v : versions) f << program_version_line(v) << "\n";
+    if (!f) return Error{dir + "/programs.jsonl: write failed"};
+  }
   return true;
 }
 

@@ -168,6 +168,7 @@ class Session {
     TeachResult r;
     r.program = session_->programmer().program();
     r.feedback = session_->feedback();
+    r.program_versions = session_->program_versions();
     r.stats = stats_;
     r.physics_faults = world_->fault_report();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

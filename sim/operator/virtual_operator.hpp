@@ -12,6 +12,7 @@
 
 #include "ersa/expected.hpp"
 #include "ersa/program.hpp"
+#include "ersa/program_history.hpp"
 #include "ersa/programmer.hpp"
 #include "operator/plan.hpp"
 #include "operator/program_compare.hpp"
@@ -61,6 +62,7 @@ struct TeachStats {
 struct TeachResult {
   Program program;
   std::vector<FeedbackEvent> feedback;
+  std::vector<ProgramVersion> program_versions;  // the program after each command that changed it
   TeachStats stats;
   double wall_time_s = 0;
   std::vector<world::PhysicsFaultEntry> physics_faults;  // of the session's world

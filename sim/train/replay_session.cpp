@@ -131,13 +131,31 @@ ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : 
     session_ = true;
     read_feedback((d / "feedback.jsonl").string(), program_, steps_, events_);
   }
+  if (session_ && fs::exists(d / "programs.jsonl")) {
+    auto versions = read_program_history_file((d / "programs.jsonl").string());
+    if (!versions) throw std::runtime_error(versions.error().message);
+    versions_ = std::move(*versions);
+  }
+  if (versions_.empty()) versions_.push_back({0.0, program_});
+  version_msgs_.assign(versions_.size(), std::string());
+  for (ReplayStep& s : steps_) {
+    s.in_final = state_index(program_, s.to_name) >= 0;
+    s.to = state_index(versions_[version_at(versions_, s.t)].program, s.to_name);
+  }
   auto w = world::World::create(*scenario);
   if (!w) throw std::runtime_error(w.error().message);
   world_ = std::move(*w);
   scene_ = std::make_unique<cell::WorldScene>(*world_);
   data_ = std::make_unique<robot::RobotData>(world_->robot_model());
   scene_msg_ = scene_message(*scene_);
-  std::string dot = program_to_dot(program_);
+}
+
+const std::string& ReplaySession::program_message(std::size_t i) {
+  namespace fs = std::filesystem;
+  i = std::min(i, versions_.size() - 1);
+  if (!version_msgs_[i].empty()) return version_msgs_[i];
+  const Program& p = versions_[i].program;
+  std::string dot = program_to_dot(p);
   if (const auto lr = dot.find("rankdir=LR"); lr != std::string::npos) dot.replace(lr, 10, "rankdir=TB");
   std::string svg;
   if (cfg_.diagram_svg) {
@@ -146,12 +164,16 @@ ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : 
     std::error_code ec;
     fs::remove(tmp, ec);
   }
-  program_msg_ = json{{"type", "program"},
-                      {"states", program_.states().size()},
-                      {"transitions", program_.transitions().size()},
-                      {"current", program_.states()[std::size_t(program_.initial_state())].name},
-                      {"svg", svg}}
-                     .dump();
+  version_msgs_[i] = json{{"type", "program"},
+                          {"states", p.states().size()},
+                          {"transitions", p.transitions().size()},
+                          {"current", p.valid_state(p.initial_state()) ? p.states()[std::size_t(p.initial_state())].name : std::string()},
+                          {"version", i},
+                          {"versions", versions_.size()},
+                          {"version_t", round4(versions_[i].t)},
+                          {"svg", svg}}
+                         .dump();
+  return version_msgs_[i];
 }
 
 ReplaySession::~ReplaySession() = default;
@@ -163,10 +185,11 @@ int ReplaySession::step_at(double t) const {
 
 std::string ReplaySession::state_name_at(double t, int* index) const {
   const int k = step_at(t);
-  const int i = k < 0 ? program_.initial_state() : steps_[std::size_t(k)].to;
+  const Program& drawn = versions_[version_at(versions_, t)].program;
+  const int i = k < 0 ? drawn.initial_state() : steps_[std::size_t(k)].to;
   if (index) *index = i;
   if (k >= 0) return steps_[std::size_t(k)].to_name;
-  return program_.valid_state(i) ? program_.states()[std::size_t(i)].name : std::string("start");
+  return drawn.valid_state(i) ? drawn.states()[std::size_t(i)].name : std::string("start");
 }
 
 void ReplaySession::send(int client, const json& j) { outbox_.push_back({client, j.dump(), false}); }
@@ -181,6 +204,8 @@ int ReplaySession::connect() {
   last_seq_[id] = 0;
   json marks = json::array();
   for (const auto& s : steps_) marks.push_back({{"t", round4(s.t)}, {"to", s.to_name}});
+  json versions = json::array();
+  for (const auto& v : versions_) versions.push_back(round4(v.t));
   json events = json::array();
   for (const auto& e : events_) events.push_back({{"t", round4(e.t)}, {"kind", e.kind}, {"message", e.message}});
   send(id, {{"type", "hello"},
@@ -191,10 +216,11 @@ int ReplaySession::connect() {
             {"buttons", json::array()},
             {"tutorial", nullptr},
             {"replay", {{"dir", std::filesystem::path(dir_).filename().string()}, {"duration", round4(duration())},
-                        {"rate_hz", motion_.rate_hz}, {"kind", session_ ? "session" : "run"}, {"steps", marks},
+                        {"rate_hz", motion_.rate_hz}, {"kind", session_ ? "session" : "run"}, {"steps", marks}, {"versions", versions},
                         {"events", events}}}});
   outbox_.push_back({id, scene_msg_, false});
-  outbox_.push_back({id, program_msg_, false});
+  shown_version_ = version_at(versions_, pos_);
+  outbox_.push_back({id, program_message(shown_version_), false});
   force_publish_ = true;
   return id;
 }
@@ -265,6 +291,8 @@ std::string ReplaySession::state_message() {
                 {"speed", speed_},
                 {"state", state_name},
                 {"state_index", state},
+                {"undone_later", k >= 0 && !steps_[std::size_t(k)].in_final},
+                {"version", version_at(versions_, pos_)},
                 {"step", k},
                 {"transition", k >= 0 ? steps_[std::size_t(k)].transition : -1}}}}
       .dump();
@@ -277,6 +305,11 @@ void ReplaySession::publish_due(bool) {
   force_publish_ = false;
   last_state_clock_ = clock_;
   published_pos_ = pos_;
+  // The diagram first, so the state is highlighted in the program as it was then.
+  if (const std::size_t v = version_at(versions_, pos_); v != shown_version_) {
+    shown_version_ = v;
+    outbox_.push_back({-1, program_message(v), false});
+  }
   outbox_.push_back({-1, state_message(), false});
 }
 

@@ -13,6 +13,7 @@
 
 #include "cell/motion_record.hpp"
 #include "ersa/program.hpp"
+#include "ersa/program_history.hpp"
 #include "train/protocol.hpp"
 #include "train/stream_session.hpp"
 
@@ -42,8 +43,10 @@ struct ReplayStep {
   double t = 0.0;
   int step = 0;
   int transition = -1;
-  int to = -1;          // state index in program.json; -1: a state the final program no longer has (undone)
+  int to = -1;          // state index in the program drawn at t (-1: not in it; without programs.jsonl
+                        // the final program, which no longer has a state undone later)
   std::string to_name;  // the state's name
+  bool in_final = true;  // the final program (program.json) has the state
 };
 
 // One feedback event of a session (shown in the page's feedback list up to the slider's time).
@@ -55,7 +58,8 @@ struct ReplayEvent {
 class ReplaySession : public StreamSession {
  public:
   // Reads DIR/scenario.yaml, program.json, motion.jsonl and trace.jsonl (a run) or feedback.jsonl
-  // (a session); throws std::runtime_error naming the file (and line, field) that is missing or wrong.
+  // (a session; with programs.jsonl, when there, the diagram is the program as it was at the
+  // slider's time); throws std::runtime_error naming the file (and line, field) that is missing or wrong.
   explicit ReplaySession(const std::string& run_dir, ReplayConfig config = {});
   ~ReplaySession() override;
 
@@ -83,8 +87,13 @@ class ReplaySession : public StreamSession {
   // The index into steps() of the last state change at or before t (-1 before the first: the
   // program is in its initial state).
   int step_at(double t) const;
-  // The state's name and index (-1: not in the final program) at time t.
+  // The state's name at time t and its index in the program drawn at t (-1: not in it).
   std::string state_name_at(double t, int* index = nullptr) const;
+  // The program's versions (one, the final program, when the folder has no programs.jsonl).
+  const std::vector<ProgramVersion>& versions() const { return versions_; }
+  std::size_t version_at_time(double t) const { return version_at(versions_, t); }
+  // The "program" message of version i (its diagram drawn once, when first asked for).
+  const std::string& program_message(std::size_t i);
   std::string state_message();
 
  private:
@@ -101,7 +110,10 @@ class ReplaySession : public StreamSession {
   std::unique_ptr<world::World> world_;  // the robot model and base, and the scene's static parts
   std::unique_ptr<cell::WorldScene> scene_;
   std::unique_ptr<robot::RobotData> data_;  // forward kinematics of the TCP for the state message
-  std::string scene_msg_, program_msg_;
+  std::vector<ProgramVersion> versions_;
+  std::vector<std::string> version_msgs_;  // program messages, "" until drawn
+  std::size_t shown_version_ = 0;          // the version the pages have
+  std::string scene_msg_;
   std::map<int, std::int64_t> last_seq_;
   int next_client_ = 1;
   double clock_ = 0.0, pos_ = 0.0, speed_ = 1.0, last_state_clock_ = -1e9, published_pos_ = -1.0;

@@ -119,6 +119,8 @@ TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, 
     writer_ = std::make_unique<session::SessionWriter>(std::move(*wr));
     feedback_out_.open(cfg_.out_dir + "/feedback.jsonl", std::ios::trunc);
     if (!feedback_out_) throw std::runtime_error(cfg_.out_dir + "/feedback.jsonl: cannot open");
+    versions_out_.open(cfg_.out_dir + "/programs.jsonl", std::ios::trunc);
+    if (!versions_out_) throw std::runtime_error(cfg_.out_dir + "/programs.jsonl: cannot open");
     if (cfg_.motion_rate_hz > 0) {
       motion_ = std::make_unique<cell::MotionRecorder>(cfg_.out_dir + "/motion.jsonl", *world_, cfg_.motion_rate_hz);
       world_->set_step_observer([this](const world::World& w) { motion_->sample(w); });
@@ -327,6 +329,10 @@ void TrainSession::program_changed() {
   if (!cfg_.out_dir.empty()) {
     (void)ersa::save_program_file(p, cfg_.out_dir + "/program.json");
     std::ofstream(cfg_.out_dir + "/program.dot") << dot;
+    const auto& versions = session_->program_versions();
+    for (; versions_written_ < versions.size(); ++versions_written_)
+      versions_out_ << ersa::program_version_line(versions[versions_written_]) << "\n";
+    versions_out_.flush();
     write_outputs();
   }
   // The page's diagram: top to bottom (it fits the side panel; a long program scrolls) with the

@@ -164,6 +164,8 @@ class TrainSession : public StreamSession {
   std::unique_ptr<session::SessionWriter> writer_;
   std::unique_ptr<cell::MotionRecorder> motion_;
   std::ofstream feedback_out_;
+  std::ofstream versions_out_;  // programs.jsonl, a line per program version as it is made
+  std::size_t versions_written_ = 0;
 
   std::map<int, std::int64_t> last_seq_;  // per client
   int next_client_ = 1, hand_client_ = -1;

@@ -330,6 +330,26 @@ def keyframe_links(dir_, p):
     return " · ".join(links) if links else "—"
 
 
+def replay_commands(dir_, p):
+    """`ersa replay` commands (run from the study folder) for the participant's recorded session
+    and run (`ersa study --motion HZ` records them); the replay is a page the command serves."""
+    cmds = []
+    for stage in ("teach", "run"):
+        rel = f"participants/p{p:04d}/{stage}"
+        if os.path.exists(os.path.join(dir_, rel, "motion.jsonl")):
+            cmds.append(f'<code title="run in the study folder; open the URL it prints">ersa replay {html.escape(rel)}</code>')
+    return "<br>".join(cmds) if cmds else "—"
+
+
+def replay_note(dir_, rows):
+    any_motion = any(os.path.exists(os.path.join(dir_, "participants", f"p{int(r['participant']):04d}", s, "motion.jsonl"))
+                     for r in rows for s in ("teach", "run"))
+    if any_motion:
+        return ("A participant's session or scored run is watched in the training page with a time slider: run the "
+                "<em>replay</em> column's command in the study folder and open the URL it prints.")
+    return "No replays: the study was run without <code>--motion HZ</code> (e.g. <code>ersa study FILE --motion 10</code> records them)."
+
+
 def fmt(v, digits=2):
     if v is None:
         return "—"
@@ -452,7 +472,7 @@ def participant_table(dir_, rows, diagrams):
     head = ("<tr><th>#</th><th>profile</th><th>seed</th><th>status</th><th>level</th><th>hints</th><th>undos</th>"
             "<th>teach time [s]</th><th>objects</th><th>end</th>"
             + "".join(f"<th>{html.escape(c[7:])}</th>" for c in err_cols)
-            + "<th>program diagram</th><th>keyframes</th><th>files</th></tr>")
+            + "<th>program diagram</th><th>keyframes</th><th>replay</th><th>files</th></tr>")
     out = ['<div class="wide"><table>', head]
     for r in rows:
         p = int(r["participant"])
@@ -470,7 +490,7 @@ def participant_table(dir_, rows, diagrams):
             f"<td>{level}</td><td>{r['hints'] or '—'}</td><td>{r['undos'] or '—'}</td>"
             f"<td>{fmt(num(r['teach_time_s']), 1)}</td><td>{objects}</td><td>{html.escape(r['end_reason']) or '—'}</td>"
             + "".join(f"<td>{r[c] or '—'}</td>" for c in err_cols)
-            + f"<td>{diag}</td><td>{keyframe_links(dir_, p)}</td>"
+            + f"<td>{diag}</td><td>{keyframe_links(dir_, p)}</td><td class=\"cmd\">{replay_commands(dir_, p)}</td>"
             f'<td><a href="participants/p{p:04d}/">directory</a></td></tr>')
     out.append("</table></div>")
     return "\n".join(out)
@@ -479,6 +499,7 @@ def participant_table(dir_, rows, diagrams):
 CSS = """
 body{font-family:sans-serif;margin:1em 2em;max-width:1240px;color:#222}
 .wide{overflow-x:auto;max-width:100%} .wide table{margin:0.5em 0}
+td.cmd{text-align:left;white-space:nowrap}
 small.cause{color:#a33;display:inline-block;max-width:22em;text-align:left}
 .legend .key{display:inline-block;margin-right:1.2em;white-space:nowrap}
 .legend .key span{display:inline-block;width:1.6em;height:3px;vertical-align:middle;margin-right:0.35em}
@@ -542,7 +563,8 @@ Confidence intervals: {html.escape(summary.get('ci_method', ''))}.</p>
 {design_section(summary, rows)}
 <h2>Participants</h2>
 <p>Rows as in <a href="participants.csv">participants.csv</a>; summary in <a href="summary.json">summary.json</a>.
-Program diagrams and keyframes link into the study directory (keep it together with this file).</p>
+Program diagrams and keyframes link into the study directory (keep it together with this file).
+{replay_note(dir_, rows)}</p>
 {legend_html() if diagrams else ""}
 {participant_table(dir_, rows, diagrams)}
 <h2>Study file (resolved)</h2>

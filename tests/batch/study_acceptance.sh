@@ -61,7 +61,13 @@ for p in p0001 p0003; do
   for f in teach/motion.jsonl run/motion.jsonl; do
     head -1 "$work/crash/participants/$p/$f" | grep -q '"format":"ersa-motion"' || fail "$p/$f missing (--motion)"
   done
+  # The program's versions for the replay's diagram at time t (docs/formats/programs.md).
+  [ -s "$work/crash/participants/$p/teach/programs.jsonl" ] || fail "$p/teach/programs.jsonl missing"
 done
+# The report gives each recorded participant's replay command, none for the crashed one.
+$py "$src/study/report/make_report.py" "$work/crash" > /dev/null
+grep -q 'ersa replay participants/p0001/teach</code><br><code[^>]*>ersa replay participants/p0001/run' "$work/crash/report.html" || fail "report: no replay commands for p0001"
+grep -q 'ersa replay participants/p0002/' "$work/crash/report.html" && fail "report: a replay command for the crashed p0002"
 
 echo "== 4. two shards through GNU parallel, merged"
 parallel --will-cite -j 2 "$ersa" study "$study" --out "$work/shard{}" --shard {}/2 --no-report ::: 1 2

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "ersa/program_history.hpp"
 #include "ersa/program_json.hpp"
 #include "ersa/session_log.hpp"
 #include "ersa/validator.hpp"
@@ -103,6 +104,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 #elif ERSA_FUZZ_TARGET == 10
   if (auto m = ersa::cell::parse_motion(text, "fuzz_motion.jsonl"); m) (void)m->at(0.5 * m->duration());
+#elif ERSA_FUZZ_TARGET == 11
+  if (auto h = ersa::parse_program_history(text, "fuzz_programs.jsonl"); h && !h->empty())
+    (void)ersa::version_at(*h, 0.5 * (h->front().t + h->back().t));
 #else
 #error "ERSA_FUZZ_TARGET"
 #endif

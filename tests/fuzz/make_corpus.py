@@ -96,4 +96,16 @@ put("motion", "bad_class.jsonl", mh + "\n" + mf.replace("[1,1,", "[1,7,") + "\n"
 put("motion", "bad_quat.jsonl", mh + "\n" + mf.replace(",0,0,0,1]]", ",0,0,0,3]]") + "\n")
 put("motion", "no_header.jsonl", mf + "\n")
 put("motion", "huge_t.jsonl", mh + "\n" + mf.replace("0.04", "1e400", 1) + "\n")
+# ---- program versions (ersa teach/train/program: programs.jsonl; docs/formats/programs.md)
+import json as _json
+_ref = _json.load(open(os.path.join(root, "scenarios", "programs", "dip_or_place.json")))
+def _cut(n):
+    p = dict(_ref)
+    p["transitions"] = _ref["transitions"][:n]
+    return p
+_lines = [_json.dumps({"t": 0.5 * k, "program": _cut(k)}, separators=(",", ":")) for k in range(0, 28, 3)]
+put("program_history", "session.jsonl", "\n".join(_lines) + "\n")
+put("program_history", "small.jsonl", _lines[0] + "\n" + _lines[1] + "\n")
+put("program_history", "back.jsonl", _lines[2] + "\n" + _lines[1] + "\n")
+put("program_history", "unknown.jsonl", '{"t":1,"program":{},"x":2}\n{"t":"1"}\n[1]\n' + "[" * 70 + "\n")
 print("corpora in", out)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # --progress (issue 18): with stderr not a terminal, `ersa teach` and `ersa run` say nothing on
 # stderr unless asked; with --progress they write progress lines (teach: a line per case and test
-# run; run: one every 10 simulated seconds). `ersa study --progress` is checked in
+# run; run: one every 10 simulated seconds; program: one per 30 s of the session). `ersa study --progress` is checked in
 # batch.study_acceptance (a line per finished participant).
 set -u
 ersa="$1"; root="$2"; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -21,6 +21,27 @@ for want in 'case dip, ' 'case place, ' ', 1 test runs$'; do
 done
 lines=$(wc -l < "$tmp/teach.err")
 [ "$lines" -le 40 ] || { echo "FAIL: $lines progress lines for one session (a line per case, test run and 30 s expected)"; fail=1; }
+
+# `ersa program` (a session log replayed in the cell): progress lines when asked, and with
+# --motion a folder `ersa replay` serves (motion.jsonl, programs.jsonl for the diagram at time t).
+"$ersa" program "$tmp/teach/session.jsonl" --scenario "$tmp/teach/scenario.yaml" --out "$tmp/prog" --progress --motion 5 \
+  > /dev/null 2> "$tmp/prog.err" || { echo "FAIL: program --progress --motion"; cat "$tmp/prog.err"; fail=1; }
+grep -Eq '^ersa program: t=[0-9]+ of [0-9]+ s$' "$tmp/prog.err" || { echo "FAIL: no program progress line:"; cat "$tmp/prog.err"; fail=1; }
+n=$(grep -c '^ersa program: ' "$tmp/prog.err")
+[ "$n" -ge 2 ] && [ "$n" -le 20 ] || { echo "FAIL: $n program progress lines (one per 30 s of the session expected)"; fail=1; }
+head -1 "$tmp/prog/motion.jsonl" | grep -q '"format":"ersa-motion"' || { echo "FAIL: program --motion wrote no motion.jsonl"; fail=1; }
+/usr/bin/python3 - "$tmp/prog" "$tmp/teach" <<'PY' || fail=1
+import json, sys
+prog, teach = sys.argv[1], sys.argv[2]
+def versions(d):
+    return [json.loads(l) for l in open(d + "/programs.jsonl") if l.strip()]
+pv, tv = versions(prog), versions(teach)
+final = json.load(open(prog + "/program.json"))
+ok = len(pv) == len(tv) and pv[-1]["program"]["transitions"] == final["transitions"] and all(a["t"] <= b["t"] for a, b in zip(pv, pv[1:]))
+print("programs.jsonl: %d versions replayed, %d taught" % (len(pv), len(tv)) if ok else "FAIL: programs.jsonl of the replay (%d) vs teach (%d)" % (len(pv), len(tv)))
+sys.exit(0 if ok else 1)
+PY
+"$ersa" replay "$tmp/prog" --port 0 --quit-after 1 > "$tmp/replay.out" 2>&1 || { echo "FAIL: ersa replay of the program folder:"; cat "$tmp/replay.out"; fail=1; }
 
 [ $fail = 0 ] && echo "ok: progress on stderr only when asked, the results unchanged"
 exit $fail

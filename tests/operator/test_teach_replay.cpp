@@ -71,6 +71,20 @@ TEST(TeachReplay, ReplayedSessionRebuildsTheSameProgram) {
   const CompareReport c = compare_programs(replayed->program, taught->program, tol);
   for (const auto& d : c.differences) ADD_FAILURE() << d;
   EXPECT_TRUE(c.ok());
+  // The program's versions (programs.jsonl, a replay's diagram at time t): one per command that
+  // changed the program, the last one the final program, and the replay makes them at the same
+  // times with the same structure.
+  const auto& tv = taught->program_versions;
+  const auto& rv = replayed->program_versions;
+  ASSERT_GE(tv.size(), 15u) << "at least one version per state taught";
+  EXPECT_EQ(tv.front().program.states().size(), 1u) << "the first version: the initial state alone";
+  EXPECT_TRUE(compare_programs(tv.back().program, taught->program, tol).ok()) << "the last version is the final program";
+  ASSERT_EQ(rv.size(), tv.size());
+  for (std::size_t i = 0; i < tv.size(); ++i) {
+    EXPECT_NEAR(rv[i].t, tv[i].t, 0.011) << "version " << i;
+    EXPECT_EQ(rv[i].program.transitions().size(), tv[i].program.transitions().size()) << "version " << i;
+    if (i > 0) EXPECT_GE(tv[i].t, tv[i - 1].t);
+  }
 }
 
 }  // namespace

@@ -39,6 +39,21 @@ class Report(unittest.TestCase):
         self.assertIsNotNone(m, f"no row for participant {p}")
         return m.group(0)
 
+    def test_replays_are_offered_only_where_recorded(self):
+        # The fixture has no motion.jsonl: the report says how to record replays, offers none.
+        self.assertIn("No replays: the study was run without <code>--motion HZ</code>", self.html)
+        self.assertNotIn("ersa replay participants/", self.html)
+        d = os.path.join(self.tmp, "with_motion")
+        shutil.copytree(FIXTURE, d)
+        open(os.path.join(d, "participants", "p0002", "teach", "motion.jsonl"), "w").close()
+        self.assertEqual(report.main(["make_report.py", d]), 0)
+        with open(os.path.join(d, "report.html")) as f:
+            page = f.read()
+        self.assertIn("ersa replay participants/p0002/teach</code>", page)
+        self.assertNotIn("ersa replay participants/p0002/run", page)
+        self.assertNotIn("ersa replay participants/p0001/", page)
+        self.assertIn("run the <em>replay</em> column's command in the study folder", page)
+
     def test_page_fits_1280_px_and_wide_tables_scroll(self):
         self.assertIn("max-width:1240px", self.html)
         self.assertRegex(self.html, r"\.wide\{overflow-x:auto")

@@ -157,6 +157,24 @@ if (teach.status === 0) {
     const want = typeof lastMove.data.to === 'string' && lastMove.kind === 'applied' ? lastMove.data.to : lastMove.data.state;
     const st = await E(() => window.ersa.replay.state);
     check(st.state === want, `the programmer's state then: ${want} (${st.state})`);
+    // The diagram is the program as it was then (programs.jsonl): its transitions drawn, the
+    // state highlighted in it. Then at the end the final program.
+    const versions = fs.readFileSync(path.join(teachDir, 'programs.jsonl'), 'utf8').trim().split('\n').map(l => JSON.parse(l));
+    const then = versions.filter(v => v.t <= tm + 1e-9).pop().program;
+    const final = JSON.parse(fs.readFileSync(path.join(teachDir, 'program.json'), 'utf8'));
+    check(then.transitions.length < final.transitions.length, `the program at t = ${tm.toFixed(1)} s has fewer transitions (${then.transitions.length}) than the final one (${final.transitions.length})`);
+    await page.waitForFunction(n => window.ersa.program && window.ersa.program.transitions === n, then.transitions.length, { timeout: 20000 });
+    const drawn = await E(() => ({ edges: document.querySelectorAll('#diagram g.edge').length, info: document.getElementById('program-info').textContent,
+                                   lit: [...document.querySelectorAll('#diagram .replay-current')].map(e => e.closest('g.node').querySelector('title').textContent) }));
+    check(drawn.edges === then.transitions.length + 1, `the diagram draws the ${then.transitions.length} transitions of then and the start arrow (${drawn.edges})`);
+    check(/as it was at/.test(drawn.info), `the page says which version it draws (${drawn.info})`);
+    const idx = then.states.findIndex(q => q.name === want);
+    check(idx >= 0 && drawn.lit.length > 0 && drawn.lit.every(t => t === 's' + idx), `the state then is highlighted in that diagram (s${idx}: ${drawn.lit})`);
+    fs.writeFileSync(path.join(work, 'replay_session_middle.png'), await page.screenshot());
+    const end = await E(() => window.ersa.replay.info.duration);
+    await E(t => window.ersa.send({ type: 'seek', t }), end);
+    await page.waitForFunction(n => window.ersa.program && window.ersa.program.transitions === n, final.transitions.length, { timeout: 20000 });
+    check(await E(() => document.querySelectorAll('#diagram g.edge').length) === final.transitions.length + 1, 'at the end the final program is drawn');
     await E(t => window.ersa.send({ type: 'seek', t }), 0);
     await page.waitForFunction(() => window.ersa.replay.state.t === 0, null, { timeout: 20000 });
     check(await E(() => document.querySelectorAll('#feedback li').length) === events.filter(e => e.t <= 0).length, 'seeking back empties the list again');

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cell/motion_recorder.hpp"
+#include "ersa/program_history.hpp"
+#include "ersa/program_json.hpp"
 #include "train/replay_session.hpp"
 #include "world/scenario_yaml.hpp"
 #include "world/world.hpp"
@@ -186,6 +188,89 @@ TEST(Replay, ASessionShowsTheProgrammersStateAndItsFeedback) {
     ADD_FAILURE() << "accepted a feedback event before the previous one";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("feedback.jsonl:7: t: before the previous event's"), std::string::npos) << e.what();
+  }
+}
+
+// With programs.jsonl (what teach, train and program write) the diagram is the program as it was
+// at the slider's time: a state undone later is drawn and highlighted while it existed, and the
+// page gets the version's program message before the state message when the slider crosses one.
+TEST(Replay, ASessionDrawsTheProgramAsItWasAtTheSlidersTime) {
+  const std::string d = make_run("replay_versions");
+  std::filesystem::remove(d + "/trace.jsonl");
+  std::ofstream(d + "/feedback.jsonl")
+      << R"({"t":0.1,"kind":"applied","code":"absolute_move","message":"absolute move: new state observe","data":{"from":"start","to":"observe","transition":0}})" "\n"
+      << R"({"t":0.3,"kind":"applied","code":"relative_move","message":"relative move: new state s9","data":{"from":"observe","to":"s9","transition":1}})" "\n"
+      << R"({"t":0.5,"kind":"applied","code":"undo","message":"undo relative move to s9: back in state observe","data":{"state":"observe","was":"s9"}})" "\n";
+  auto final_program = load_program_file(d + "/program.json");
+  ASSERT_TRUE(final_program) << final_program.error().message;
+  // start alone; start -> observe; + observe -> s9; undone: start -> observe again; the final program.
+  auto cut = [&](std::size_t n, bool with_s9) {
+    ProgramSpec s = final_program->spec();
+    s.transitions.resize(n);
+    if (with_s9) {
+      s.states.push_back({"s9", std::nullopt});
+      Transition t = final_program->transitions()[1];
+      t.from = 1, t.to = StateId(s.states.size() - 1);
+      s.transitions.push_back(t);
+    }
+    return Program(s);
+  };
+  std::vector<ProgramVersion> versions;
+  add_program_version(versions, 0.0, cut(0, false));
+  add_program_version(versions, 0.1, cut(1, false));
+  add_program_version(versions, 0.3, cut(1, true));
+  add_program_version(versions, 0.5, cut(1, false));
+  add_program_version(versions, 0.9, *final_program);
+  ASSERT_EQ(versions.size(), 5u);
+  {
+    std::ofstream f(d + "/programs.jsonl");
+    for (const auto& v : versions) f << program_version_line(v) << "\n";
+  }
+  ReplaySession r(d, config());
+  ASSERT_EQ(r.versions().size(), 5u);
+  int i = -2;
+  EXPECT_EQ(r.state_name_at(0.4, &i), "s9");
+  EXPECT_EQ(i, int(final_program->states().size())) << "s9 is drawn (the last state of the version at 0.4 s)";
+  EXPECT_EQ(r.state_name_at(0.2, &i), "observe");
+  EXPECT_EQ(i, 1);
+  const int c = r.connect();
+  const auto hello = texts(r);
+  ASSERT_GE(hello.size(), 3u);
+  EXPECT_EQ(hello[0]["replay"]["versions"].size(), 5u);
+  EXPECT_EQ(hello[2]["type"], "program");
+  EXPECT_EQ(hello[2]["version"], 0);
+  EXPECT_EQ(hello[2]["transitions"], 0);
+  r.receive(c, msg({{"type", "seek"}, {"seq", 1}, {"t", 0.4}}));
+  r.publish_due(false);
+  auto out = texts(r);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0]["type"], "program") << "the diagram of the time first";
+  EXPECT_EQ(out[0]["version"], 2);
+  EXPECT_EQ(out[0]["transitions"], 2);
+  EXPECT_EQ(out[0]["states"], final_program->states().size() + 1);
+  EXPECT_EQ(out[1]["replay"]["state"], "s9");
+  EXPECT_EQ(out[1]["replay"]["state_index"], int(final_program->states().size()));
+  EXPECT_EQ(out[1]["replay"]["undone_later"], true);
+  EXPECT_EQ(out[1]["replay"]["version"], 2);
+  // A seek within the same version sends no diagram again.
+  r.receive(c, msg({{"type", "seek"}, {"seq", 2}, {"t", 0.45}}));
+  r.publish_due(false);
+  out = texts(r);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0]["type"], "state");
+  r.receive(c, msg({{"type", "seek"}, {"seq", 3}, {"t", 0.95}}));
+  r.publish_due(false);
+  out = texts(r);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0]["transitions"], final_program->transitions().size());
+  EXPECT_EQ(out[1]["replay"]["undone_later"], false);
+  // A broken versions file is refused naming it.
+  std::ofstream(d + "/programs.jsonl", std::ios::app) << R"({"t":0.2,"program":{}})" "\n";
+  try {
+    ReplaySession bad(d, config());
+    ADD_FAILURE() << "accepted a version before the previous one";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("programs.jsonl:6: t: before the previous version's"), std::string::npos) << e.what();
   }
 }
 
