@@ -7,7 +7,12 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cell/cameras.hpp"
 #include "cell/world_scene.hpp"
+#include "render/renderer.hpp"
 #include "ersa/dot.hpp"
 #include "ersa/program_json.hpp"
 #include "robot/kinematics.hpp"
@@ -222,6 +227,7 @@ int ReplaySession::connect() {
   shown_version_ = version_at(versions_, pos_);
   outbox_.push_back({id, program_message(shown_version_), false});
   force_publish_ = true;
+  wrist_pos_ = -1.0;  // the new page gets the wrist image too
   return id;
 }
 
@@ -302,15 +308,46 @@ void ReplaySession::publish_due(bool) {
   if (last_seq_.empty()) return;
   const bool moved = pos_ != published_pos_;
   if (!force_publish_ && !(moved && clock_ - last_state_clock_ >= 1.0 / cfg_.state_rate_hz - 1e-9)) return;
+  const bool force_publish_was = force_publish_;
   force_publish_ = false;
   last_state_clock_ = clock_;
   published_pos_ = pos_;
+  const bool forced = force_publish_was;
   // The diagram first, so the state is highlighted in the program as it was then.
   if (const std::size_t v = version_at(versions_, pos_); v != shown_version_) {
     shown_version_ = v;
     outbox_.push_back({-1, program_message(v), false});
   }
-  outbox_.push_back({-1, state_message(), false});
+  outbox_.push_back({-1, state_message(), false});  // also puts the scene at the frame
+  // The wrist image: at a seek (or a new page) at once, while playing at most wrist_rate_hz.
+  if (cfg_.render_wrist && pos_ != wrist_pos_ && (forced || clock_ - last_wrist_clock_ >= 1.0 / cfg_.wrist_rate_hz - 1e-9)) {
+    last_wrist_clock_ = clock_;
+    wrist_pos_ = pos_;
+    publish_wrist();
+  }
+}
+
+void ReplaySession::publish_wrist() {
+  try {
+    if (!renderer_) {
+      auto cams = cell::cell_cameras(world_->scenario(), world_->robot_model());
+      const auto* c = cell::find_camera(cams, "wrist");
+      if (!c) throw std::runtime_error("no wrist camera");
+      wrist_ = std::make_unique<cell::CellCamera>(*c);
+      renderer_ = std::make_unique<render::Renderer>();
+    }
+    cell::CameraFrame frame;
+    cell::render_camera(*renderer_, *scene_, *wrist_, false, 0, frame);
+    cv::Mat small;
+    cv::resize(frame.colour, small, cv::Size(cfg_.wrist_width, cfg_.wrist_height), 0, 0, cv::INTER_AREA);
+    std::vector<unsigned char> jpg;
+    cv::imencode(".jpg", small, jpg, {cv::IMWRITE_JPEG_QUALITY, 80});
+    outbox_.push_back({-1, std::string(jpg.begin(), jpg.end()), true});
+    ++wrist_images_;
+  } catch (const std::exception& e) {
+    log_.push_back(std::string("wrist camera off: ") + e.what());
+    cfg_.render_wrist = false;
+  }
 }
 
 std::vector<Outgoing> ReplaySession::take_outbox() {

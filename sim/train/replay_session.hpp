@@ -19,6 +19,10 @@
 
 namespace ersa::cell {
 class WorldScene;
+struct CellCamera;
+}
+namespace ersa::render {
+class Renderer;
 }
 namespace ersa::robot {
 struct RobotData;
@@ -33,6 +37,11 @@ struct ReplayConfig {
   double dt = 0.01;             // s of the session's clock per step
   double state_rate_hz = 50.0;  // state messages per second while the picture changes
   bool diagram_svg = true;      // Graphviz for the diagram
+  // The wrist camera's image of the recorded frame (JPEG, as in training mode): at every seek and
+  // at most this often while playing; off in unit tests without OSMesa.
+  bool render_wrist = true;
+  double wrist_rate_hz = 5.0;
+  int wrist_width = 320, wrist_height = 240;
   ProtocolConfig protocol;
 };
 
@@ -75,6 +84,7 @@ class ReplaySession : public StreamSession {
   void set_blocking_hook(std::function<void()>) override {}
   const std::vector<std::string>& log() const override { return log_; }
   std::int64_t state_messages() const override { return state_messages_; }
+  std::int64_t wrist_images() const { return wrist_images_; }
 
   // Introspection (tests).
   double position() const { return pos_; }
@@ -98,6 +108,7 @@ class ReplaySession : public StreamSession {
 
  private:
   void send(int client, const nlohmann::json& j);
+  void publish_wrist();  // the wrist camera at the scene's current frame
   void drop(int client, const std::string& why);
 
   ReplayConfig cfg_;
@@ -118,7 +129,10 @@ class ReplaySession : public StreamSession {
   int next_client_ = 1;
   double clock_ = 0.0, pos_ = 0.0, speed_ = 1.0, last_state_clock_ = -1e9, published_pos_ = -1.0;
   bool playing_ = false, force_publish_ = true;
-  std::int64_t applied_seq_ = 0, state_messages_ = 0;
+  std::int64_t applied_seq_ = 0, state_messages_ = 0, wrist_images_ = 0;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<cell::CellCamera> wrist_;
+  double last_wrist_clock_ = -1e9, wrist_pos_ = -1.0;
   std::vector<Outgoing> outbox_;
   std::vector<std::string> log_;
 };

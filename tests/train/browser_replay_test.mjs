@@ -170,6 +170,11 @@ if (teach.status === 0) {
     check(/as it was at/.test(drawn.info), `the page says which version it draws (${drawn.info})`);
     const idx = then.states.findIndex(q => q.name === want);
     check(idx >= 0 && drawn.lit.length > 0 && drawn.lit.every(t => t === 's' + idx), `the state then is highlighted in that diagram (s${idx}: ${drawn.lit})`);
+    // The wrist camera's image of the recorded frame, as in training mode (bottom left of the view).
+    const wrist0 = await E(() => window.ersa.wristCount);
+    await E(t => window.ersa.send({ type: 'seek', t }), tm + 0.01);
+    await page.waitForFunction(n => window.ersa.wristCount > n, wrist0, { timeout: 20000 });
+    check(true, 'a seek brings the wrist image');
     fs.writeFileSync(path.join(work, 'replay_session_middle.png'), await page.screenshot());
     const end = await E(() => window.ersa.replay.info.duration);
     await E(t => window.ersa.send({ type: 'seek', t }), end);

@@ -8,10 +8,14 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "cell/motion_recorder.hpp"
 #include "ersa/program_history.hpp"
 #include "ersa/program_json.hpp"
+#include "operator/guiding_driver.hpp"
 #include "train/replay_session.hpp"
 #include "world/scenario_yaml.hpp"
 #include "world/world.hpp"
@@ -26,7 +30,9 @@ const std::string kRoot = ERSA_SOURCE_DIR;
 
 // scenario.yaml, program.json, motion.jsonl (1 s at 20 Hz of a real World) and trace.jsonl
 // (observe at 0.0 s, dip_above at 0.4 s, dip_at at 0.7 s, then the end line).
-std::string make_run(const std::string& name) {
+// over_rectangle: the arm held with the TCP 0.4 m above the object, gripper down (the wrist
+// camera sees it), instead of the scenario's initial posture.
+std::string make_run(const std::string& name, bool over_rectangle = false) {
   const std::string dir = std::string(ERSA_TEST_OUTPUT_DIR) + "/" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -37,6 +43,11 @@ std::string make_run(const std::string& name) {
   auto w = world::World::create(*s);
   if (!w) throw std::runtime_error(w.error().message);
   (*w)->spawn_object("dip", Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.05, 0.031)));
+  if (over_rectangle) {
+    auto q = op::guiding_posture((*w)->robot_model(), (*w)->X_world_base(), {0.5, 0.05, 0.43}, M_PI);
+    if (!q) throw std::runtime_error("no posture over the rectangle");
+    (*w)->reset_arm(*q);
+  }
   cell::MotionRecorder rec(dir + "/motion.jsonl", **w, 20.0);
   for (int k = 0; k < 1000; ++k) {
     rec.sample(**w);
@@ -53,6 +64,7 @@ std::string make_run(const std::string& name) {
 ReplayConfig config() {
   ReplayConfig c;
   c.diagram_svg = false;
+  c.render_wrist = false;
   return c;
 }
 
@@ -272,6 +284,63 @@ TEST(Replay, ASessionDrawsTheProgramAsItWasAtTheSlidersTime) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("programs.jsonl:6: t: before the previous version's"), std::string::npos) << e.what();
   }
+}
+
+// The wrist camera's image of the recorded frame (real OSMesa renderer, the arm held over the
+// object): one JPEG at a seek showing the object, at most wrist_rate_hz while playing, none while
+// paused and unmoved.
+TEST(Replay, TheWristImageIsDrawnAtASeekAndAtItsRateWhilePlaying) {
+  const std::string d = make_run("replay_wrist", true);
+  ReplayConfig cfg = config();
+  cfg.render_wrist = true;
+  cfg.wrist_rate_hz = 5.0;
+  ReplaySession r(d, cfg);
+  const int c = r.connect();
+  auto binaries = [&](std::vector<cv::Mat>* images = nullptr) {
+    int n = 0;
+    for (auto& o : r.take_outbox())
+      if (o.binary) {
+        ++n;
+        if (images) images->push_back(cv::imdecode(std::vector<unsigned char>(o.data.begin(), o.data.end()), cv::IMREAD_COLOR));
+      }
+    return n;
+  };
+  r.publish_due(false);
+  std::vector<cv::Mat> images;
+  ASSERT_EQ(binaries(&images), 1) << "a new page gets the wrist image";
+  ASSERT_FALSE(images[0].empty()) << "not a JPEG";
+  EXPECT_EQ(images[0].cols, 320);
+  EXPECT_EQ(images[0].rows, 240);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(images[0], mean, stddev);
+  cv::imwrite(d + "/wrist.png", images[0]);
+  EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 5.0) << "a picture, not a flat colour";
+  // The red dip cylinder below the camera, in the middle of the image (wrist.png beside the run).
+  cv::Mat red;
+  cv::inRange(images[0], cv::Scalar(0, 0, 150), cv::Scalar(90, 90, 255), red);
+  const int red_pixels = cv::countNonZero(red);
+  EXPECT_GT(red_pixels, 300) << "the dip object is not in the wrist image";
+  const cv::Moments m = cv::moments(red, true);
+  if (m.m00 > 0) {
+    EXPECT_NEAR(m.m10 / m.m00, 160, 40);
+    EXPECT_NEAR(m.m01 / m.m00, 120, 60);
+  }
+  for (int k = 0; k < 20; ++k) r.step(), r.publish_due(false);
+  EXPECT_EQ(binaries(), 0) << "paused and unmoved: no image";
+  r.receive(c, msg({{"type", "seek"}, {"seq", 1}, {"t", 0.5}}));
+  r.publish_due(false);
+  EXPECT_EQ(binaries(), 1) << "a seek draws at once";
+  r.receive(c, msg({{"type", "seek"}, {"seq", 2}, {"t", 0.0}}));
+  r.receive(c, msg({{"type", "play"}, {"seq", 3}, {"playing", true}, {"speed", 1.0}}));
+  int playing = 0;
+  for (int k = 0; k < 60 && r.playing(); ++k) {  // 0.6 s of the session's clock
+    r.step();
+    r.publish_due(false);
+    playing += binaries();
+  }
+  EXPECT_GE(playing, 3);
+  EXPECT_LE(playing, 4) << "at most 5 per second while playing";
+  EXPECT_EQ(r.wrist_images(), 2 + playing);
 }
 
 TEST(Replay, BrokenRunFoldersAreRefusedNamingTheFile) {
