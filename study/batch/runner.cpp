@@ -283,7 +283,9 @@ int write_study_outputs(const std::string& dir_text, bool report) {
   auto meta = read_meta(dir);
   const std::string name = meta.is_object() ? meta.value("name", std::string()) : std::string();
   bool ok = write_atomic(dir / "participants.csv", participants_csv(rows));
-  ok = write_atomic(dir / "summary.json", make_summary(rows, name, rubric_label_of(dir)).dump(2) + "\n") && ok;
+  SummaryOptions so;
+  so.paired = meta.is_object() && meta.value("design", std::string()) == "paired";
+  ok = write_atomic(dir / "summary.json", make_summary(rows, name, rubric_label_of(dir), so).dump(2) + "\n") && ok;
   if (!ok) return 1;  // the participants are kept; --summarize-only writes these again
   if (report) run_report(dir);
   return 0;
@@ -360,6 +362,7 @@ int run_study(const StudyOptions& opt) {
     meta["participants"] = s.participants;
     meta["replay"] = replay ? fs::absolute(opt.replay_dir).string() : std::string();
     meta["rubric_note"] = rubric.label;
+    if (s.paired) meta["design"] = "paired";
     meta["shards"] = nlohmann::json::array();
   }
   auto& shards = meta["shards"];
@@ -405,13 +408,15 @@ int run_study(const StudyOptions& opt) {
       plan.session = sessions[static_cast<std::size_t>(p - 1)];
       plan.profile = "replay";
     } else {
-      plan.spec = &s.profiles[static_cast<std::size_t>(assign_profile(weights, p, s.base_seed, s.assignment == "quota"))];
+      // The person's draws (paired: the same for each of the person's conditions).
+      const int person = s.person(p);
+      plan.spec = &s.profiles[static_cast<std::size_t>(assign_profile(weights, person, s.base_seed, s.assignment == "quota"))];
       plan.profile = plan.spec->name;
-      plan.seed = participant_seed(s.base_seed, p);
+      plan.seed = participant_seed(s.base_seed, person);
     }
     // Groups in turn (balanced, crossed with the profile assignment).
     if (!s.conditions.empty()) plan.condition = &s.conditions[static_cast<std::size_t>(p - 1) % s.conditions.size()];
-    plan.test_seed = test_seed(s.base_seed, p, s.test_seed == "shared");
+    plan.test_seed = test_seed(s.base_seed, s.person(p), s.test_seed == "shared");
     plan.crash = std::find(s.crash_participants.begin(), s.crash_participants.end(), p) != s.crash_participants.end();
     plan.hang = std::find(s.hang_participants.begin(), s.hang_participants.end(), p) != s.hang_participants.end();
     todo.push_back(plan);

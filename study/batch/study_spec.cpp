@@ -32,6 +32,8 @@ enum class TestSeed { Shared, PerParticipant };
 constexpr auto enum_table(TestSeed) {
   return std::array{std::pair{TestSeed::Shared, "shared"}, std::pair{TestSeed::PerParticipant, "per_participant"}};
 }
+enum class Design { Between, Paired };
+constexpr auto enum_table(Design) { return std::array{std::pair{Design::Between, "between"}, std::pair{Design::Paired, "paired"}}; }
 enum class Perception { WristCamera, GroundTruth };
 constexpr auto enum_table(Perception) {
   return std::array{std::pair{Perception::WristCamera, "wrist_camera"}, std::pair{Perception::GroundTruth, "ground_truth"}};
@@ -130,6 +132,7 @@ struct StudyFile {
   std::uint64_t base_seed = 0;
   PopulationFile population;
   std::vector<ConditionFile> conditions;
+  std::optional<Design> design;  // unset: between (kept out of study.yaml, so older studies keep their fingerprint)
   TestFile test;
   LimitsFile limits;
   std::string rubric;
@@ -142,7 +145,8 @@ struct StudyFile {
     v("participants", participants, {.min = 1, .max = 1000000, .required = true, .doc = "number of participants"});
     v("base_seed", base_seed, {.required = true, .doc = "every participant's seeds derive from it"});
     v("population", population, {.required = true, .doc = "who the participants are"});
-    v("conditions", conditions, {.doc = "between-groups design: participant p is in conditions[(p - 1) % n]"});
+    v("conditions", conditions, {.doc = "design experiment: participant p is in conditions[(p - 1) % n]"});
+    v("design", design, {.doc = "between (default): every participant another simulated person; paired: participants p with the same (p - 1) / n (n conditions) are one simulated person (same seed, profile draws and test) taught once in each condition, so the difference per person is the conditions' effect alone"});
     v("test", test, {.doc = "the test run of each participant's program"});
     v("limits", limits, {.doc = "wall-clock limits of the stages"});
     v("rubric", rubric, {.doc = "PAC-U-style rubric YAML (default: the built-in one)"});
@@ -239,6 +243,15 @@ StudySpec parse(const std::string& path) {
     }
     s.conditions.push_back(std::move(cs));
   }
+  s.paired = f.design && *f.design == Design::Paired;
+  if (s.paired) {
+    if (s.conditions.size() < 2) r.fail(r.mark_of("design"), "design", "paired needs at least two conditions");
+    else if (f.participants % static_cast<int>(s.conditions.size()) != 0)
+      r.fail(r.mark_of("participants"), "participants",
+             "a paired design runs every person in each of the " + std::to_string(s.conditions.size()) +
+                 " conditions: participants must be a multiple of " + std::to_string(s.conditions.size()) + ", got " +
+                 std::to_string(f.participants));
+  }
   s.perception = f.test.perception ? fields::enum_name(*f.test.perception) : "";
   s.run_time_limit_s = f.test.time_limit_s;
   if (!f.test.schedule.empty()) {
@@ -256,7 +269,8 @@ StudySpec parse(const std::string& path) {
   }
   // A between-groups design over several profiles: the quota's order can fall in step with the
   // conditions' (p - 1) % k, so that each condition gets other profiles. Say so when it does.
-  if (s.conditions.size() > 1 && s.profiles.size() > 1 && s.assignment == "quota") {
+  // (Paired: every person is in every condition, so nothing can be confounded.)
+  if (!s.paired && s.conditions.size() > 1 && s.profiles.size() > 1 && s.assignment == "quota") {
     std::vector<double> weights;
     for (const auto& p : s.profiles) weights.push_back(p.weight);
     const std::size_t k = s.conditions.size(), np = s.profiles.size();

@@ -55,6 +55,10 @@ struct StudySpec {
   std::string assignment = "quota";  // quota | random
   std::vector<ProfileSpec> profiles;
   std::vector<ConditionSpec> conditions;  // empty: one group; else participant p is in conditions[(p-1) % n]
+  // design: paired: participants p with the same (p - 1) / n are one simulated person (person()).
+  bool paired = false;
+  // The simulated person participant p is (1-based): p itself, or (p - 1) / n + 1 when paired.
+  int person(int p) const { return paired ? (p - 1) / static_cast<int>(conditions.size()) + 1 : p; }
   std::string profile_dir;       // where `vary` finds base profiles NAME.yaml (absolute; may be empty)
   std::string schedule;          // absolute path or empty (the scenario's own arrivals)
   std::string schedule_as_written;

@@ -202,6 +202,115 @@ nlohmann::json compare_groups(const std::vector<double>& a, const std::vector<do
   return j;
 }
 
+double wilcoxon_p(const std::vector<double>& d) {
+  std::vector<double> nz;
+  for (double x : d)
+    if (x != 0.0) nz.push_back(x);
+  const std::size_t n = nz.size();
+  if (n == 0) return 1.0;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) { return std::abs(nz[l]) < std::abs(nz[r]); });
+  double w_plus = 0, tie_term = 0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && std::abs(nz[order[j]]) == std::abs(nz[order[i]])) ++j;
+    const double rank = 0.5 * static_cast<double>(i + 1 + j);
+    const double t = static_cast<double>(j - i);
+    tie_term += t * t * t - t;
+    for (std::size_t k = i; k < j; ++k)
+      if (nz[order[k]] > 0) w_plus += rank;
+    i = j;
+  }
+  const double N = static_cast<double>(n);
+  const double mean = N * (N + 1) / 4;
+  const double var = N * (N + 1) * (2 * N + 1) / 24 - tie_term / 48;
+  if (!(var > 0)) return 1.0;
+  const double z = (w_plus - mean) / std::sqrt(var);
+  return std::clamp(std::erfc(std::abs(z) / std::sqrt(2.0)), 0.0, 1.0);
+}
+
+double sign_flip_p(const std::vector<double>& d, const SummaryOptions& opt, bool* exact, long* patterns) {
+  if (d.empty()) return NAN;
+  std::vector<double> nz;
+  for (double x : d)
+    if (x != 0.0) nz.push_back(x);
+  double observed = 0;
+  for (double x : nz) observed += x;
+  observed = std::abs(observed);  // |sum| (the zeros' signs change nothing): |mean| times n
+  const double tol = 1e-9 * std::max(1.0, observed);
+  const std::size_t m = nz.size();
+  if (m < 62 && static_cast<double>(1ull << m) <= static_cast<double>(opt.permutation_exact_limit)) {
+    long hits = 0;
+    const std::uint64_t all = 1ull << m;
+    for (std::uint64_t mask = 0; mask < all; ++mask) {
+      double s = 0;
+      for (std::size_t i = 0; i < m; ++i) s += (mask >> i & 1u) ? -nz[i] : nz[i];
+      hits += std::abs(s) >= observed - tol;
+    }
+    if (exact) *exact = true;
+    if (patterns) *patterns = static_cast<long>(all);
+    return static_cast<double>(hits) / static_cast<double>(all);
+  }
+  std::mt19937_64 rng(opt.permutation_seed);
+  long hits = 0;
+  for (int r = 0; r < opt.permutation_resamples; ++r) {
+    double s = 0;
+    for (double x : nz) s += (rng() & 1u) ? -x : x;
+    hits += std::abs(s) >= observed - tol;
+  }
+  if (exact) *exact = false;
+  if (patterns) *patterns = opt.permutation_resamples;
+  return static_cast<double>(hits + 1) / static_cast<double>(opt.permutation_resamples + 1);
+}
+
+nlohmann::json compare_paired(const std::vector<double>& a, const std::vector<double>& b, const SummaryOptions& opt) {
+  nlohmann::json j;
+  const std::size_t n = std::min(a.size(), b.size());
+  j["persons"] = n;
+  if (n == 0) return j;
+  std::vector<double> d(n);
+  int higher = 0, lower = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    d[i] = a[i] - b[i];
+    higher += d[i] > 0, lower += d[i] < 0;
+  }
+  j["mean_difference"] = mean_of(d);
+  j["higher_in_a"] = higher;
+  j["lower_in_a"] = lower;
+  j["same"] = static_cast<int>(n) - higher - lower;
+  std::mt19937_64 rng(opt.bootstrap_seed);
+  std::vector<double> ms(static_cast<std::size_t>(opt.bootstrap_resamples));
+  for (auto& v : ms) {
+    double s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += d[rng() % n];
+    v = s / static_cast<double>(n);
+  }
+  std::sort(ms.begin(), ms.end());
+  const double al = (1.0 - opt.confidence) / 2.0;
+  j["ci"] = {quantile_sorted(ms, al), quantile_sorted(ms, 1.0 - al)};
+  bool exact = false;
+  long patterns = 0;
+  j["p_sign_flip"] = sign_flip_p(d, opt, &exact, &patterns);
+  j["sign_flip"] = exact ? "exact: all " + std::to_string(patterns) + " sign patterns of the nonzero differences"
+                         : "Monte Carlo: " + std::to_string(patterns) + " random sign patterns, std::mt19937_64 seed " +
+                               std::to_string(opt.permutation_seed) + ", p = (hits + 1) / (resamples + 1)";
+  j["p_wilcoxon"] = wilcoxon_p(d);
+  nlohmann::json pw = nlohmann::json::array();
+  for (int k : opt.power_n) {
+    std::mt19937_64 r(opt.power_seed + static_cast<std::uint64_t>(k));
+    std::vector<double> x(static_cast<std::size_t>(k));
+    int detected = 0;
+    for (int s = 0; s < opt.power_studies; ++s) {
+      for (auto& v : x) v = d[r() % n];
+      detected += wilcoxon_p(x) < opt.power_alpha;
+    }
+    pw.push_back({{"participants", k}, {"power", static_cast<double>(detected) / opt.power_studies}});
+  }
+  j["power"] = pw;
+  return j;
+}
+
 namespace {
 
 nlohmann::json aggregate(const std::vector<const ParticipantRow*>& rows, const SummaryOptions& opt) {
@@ -334,6 +443,19 @@ nlohmann::json summary_numbers(const std::vector<ParticipantRow>& rows, const st
         nlohmann::json c = compare_groups(levels(order[x]), levels(order[y]), opt);
         c["a"] = order[x];
         c["b"] = order[y];
+        if (opt.paired) {
+          // One person per (p - 1) / n: the persons who completed with a level in both conditions.
+          const std::size_t k = order.size();
+          std::map<int, double> in_x, in_y;
+          for (const auto* r : by_condition[order[x]])
+            if (r->status == "ok" && r->pacu_level) in_x[(r->participant - 1) / static_cast<int>(k)] = *r->pacu_level;
+          for (const auto* r : by_condition[order[y]])
+            if (r->status == "ok" && r->pacu_level) in_y[(r->participant - 1) / static_cast<int>(k)] = *r->pacu_level;
+          std::vector<double> pa, pb;
+          for (const auto& [person, level] : in_x)
+            if (auto it = in_y.find(person); it != in_y.end()) pa.push_back(level), pb.push_back(it->second);
+          c["paired"] = compare_paired(pa, pb, opt);
+        }
         cmp.push_back(c);
       }
     j["comparisons"] = cmp;
@@ -345,6 +467,14 @@ nlohmann::json summary_numbers(const std::vector<ParticipantRow>& rows, const st
         "approximation with tie and continuity correction; power: " + std::to_string(opt.power_studies) +
         " simulated real studies of n per group drawn with replacement from the simulated groups, detected when the "
         "Mann-Whitney p < " + format_double(opt.power_alpha) + " (std::mt19937_64 seed " + std::to_string(opt.power_seed) + " + n)";
+    if (opt.paired)
+      j["comparison_method"] = j["comparison_method"].get<std::string>() +
+          ". paired (design: paired; participants p with the same (p - 1) / n are one person): the persons who completed "
+          "in both conditions; mean_difference = mean of a - b per person; ci: percentile bootstrap over persons; "
+          "p_sign_flip: two-sided sign-flip permutation test of |mean difference|; p_wilcoxon: two-sided Wilcoxon "
+          "signed-rank, zeros dropped, normal approximation with tie correction, no continuity correction; power: real "
+          "within-subject studies of n participants drawn from the persons' differences, detected when the Wilcoxon p < " +
+          format_double(opt.power_alpha);
   }
   return j;
 }

@@ -26,6 +26,10 @@ struct SummaryOptions {
   int power_studies = 2000;
   double power_alpha = 0.05;
   std::uint64_t power_seed = 20201002;
+  // A paired design (study file `design: paired`): participants p with the same (p - 1) / n, n the
+  // number of conditions, are one simulated person taught once in each condition; the comparisons
+  // then also pair them.
+  bool paired = false;
 };
 
 // Descriptive statistics of one variable: n, mean, sd (n-1), min, q1, median, q3, max and the
@@ -49,6 +53,21 @@ double permutation_p(const std::vector<double>& a, const std::vector<double>& b,
 double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b);
 // Probability that a study with n per group, drawn from these groups, gets p < alpha.
 double power_of(const std::vector<double>& a, const std::vector<double>& b, int n, const SummaryOptions& opt);
+
+// Paired design: a[i] and b[i] are one simulated person's levels in the two conditions. The mean
+// of the differences a[i] - b[i] with a percentile-bootstrap interval (persons resampled), how many
+// are higher, lower, the same; the two-sided sign-flip permutation test of |mean difference|
+// (exact over every sign pattern of the nonzero differences up to permutation_exact_limit, else
+// Monte Carlo); the two-sided Wilcoxon signed-rank test and the power of a real within-subject
+// study of n participants drawn from these persons, analysed with it.
+nlohmann::json compare_paired(const std::vector<double>& a, const std::vector<double>& b, const SummaryOptions& opt);
+// Two-sided Wilcoxon signed-rank p-value of the differences d: zero differences dropped
+// (Wilcoxon's method), mid-ranks for ties, normal approximation with the tie correction and no
+// continuity correction, as scipy.stats.wilcoxon(d, zero_method="wilcox", correction=False,
+// method="approx"); 1 when every difference is 0.
+double wilcoxon_p(const std::vector<double>& d);
+// Two-sided sign-flip permutation p-value of |mean(d)|.
+double sign_flip_p(const std::vector<double>& d, const SummaryOptions& opt, bool* exact = nullptr, long* patterns = nullptr);
 
 // summary.json, written through the declarations of summary_report.hpp.
 nlohmann::json make_summary(const std::vector<ParticipantRow>& rows, const std::string& study_name,

@@ -84,6 +84,38 @@ struct PowerReport {
   }
 };
 
+struct PairedPowerReport {
+  int participants = 0;
+  double power = 0;
+  template <class V>
+  void describe(V& v) {
+    v("participants", participants, {.min = 1, .required = true, .doc = "participants of the real within-subject study (each in both conditions)"});
+    v("power", power, {.min = 0, .max = 1, .required = true, .doc = "probability that it detects the difference (Wilcoxon p < alpha)"});
+  }
+};
+
+struct PairedReport {  // design: paired
+  int persons = 0;
+  std::optional<double> mean_difference, p_sign_flip, p_wilcoxon;
+  std::optional<int> higher_in_a, lower_in_a, same;
+  std::optional<std::array<double, 2>> ci;
+  std::optional<std::string> sign_flip;
+  std::optional<std::vector<PairedPowerReport>> power;
+  template <class V>
+  void describe(V& v) {
+    v("persons", persons, {.min = 0, .required = true, .doc = "simulated persons with a level in both conditions"});
+    v("mean_difference", mean_difference, {.doc = "mean over persons of level(a) - level(b)"});
+    v("ci", ci, {.doc = "bootstrap interval of the mean difference, persons resampled"});
+    v("higher_in_a", higher_in_a, {.min = 0, .doc = "persons with a higher level in a"});
+    v("lower_in_a", lower_in_a, {.min = 0, .doc = "persons with a lower level in a"});
+    v("same", same, {.min = 0, .doc = "persons with the same level in both"});
+    v("p_sign_flip", p_sign_flip, {.min = 0, .max = 1, .doc = "two-sided sign-flip permutation test of |mean difference|"});
+    v("sign_flip", sign_flip, {.doc = "exact or Monte Carlo, and how many sign patterns"});
+    v("p_wilcoxon", p_wilcoxon, {.min = 0, .max = 1, .doc = "two-sided Wilcoxon signed-rank test (asymptotic)"});
+    v("power", power, {.doc = "power of a real within-subject study of n participants"});
+  }
+};
+
 struct ComparisonReport {  // two conditions
   std::string a, b;
   int n_a = 0, n_b = 0;
@@ -91,6 +123,7 @@ struct ComparisonReport {  // two conditions
   std::optional<std::array<double, 2>> ci;
   std::optional<std::string> permutation;
   std::optional<std::vector<PowerReport>> power;
+  std::optional<PairedReport> paired;
   template <class V>
   void describe(V& v) {
     v("a", a, {.required = true, .doc = "first condition"});
@@ -105,6 +138,7 @@ struct ComparisonReport {  // two conditions
     v("permutation", permutation, {.doc = "exact or Monte Carlo, and how many splits"});
     v("p_mann_whitney", p_mann_whitney, {.min = 0, .max = 1, .doc = "two-sided Mann-Whitney U (asymptotic)"});
     v("power", power, {.doc = "power of a real study of n per group"});
+    v("paired", paired, {.doc = "design: paired: the same simulated persons in both conditions"});
   }
 };
 

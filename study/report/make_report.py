@@ -443,8 +443,12 @@ def design_section(summary, rows):
     if not comps:
         return ""
     groups = [(c, summary["conditions"][c]) for c in summary.get("condition_order", [])]
-    out = ["<h2>Design experiment</h2>",
-           "<p>Between groups: participant <i>p</i> is in condition (<i>p</i> − 1) mod <i>k</i> of the study file.</p>",
+    paired = any("paired" in c for c in comps)
+    design = ("<p>Paired: participants <i>p</i> with the same ⌊(<i>p</i> − 1) / <i>k</i>⌋ are one simulated person "
+              "(same seed, profile draws and test), taught once in each of the <i>k</i> conditions; the comparison "
+              "per person is below the between-groups one.</p>" if paired else
+              "<p>Between groups: participant <i>p</i> is in condition (<i>p</i> − 1) mod <i>k</i> of the study file.</p>")
+    out = ["<h2>Design experiment</h2>", design,
            group_table(groups, "condition"),
            "<table><tr><th>a vs b</th><th>n<sub>a</sub>, n<sub>b</sub></th><th>mean level a − b</th><th>95 % CI</th>"
            "<th>permutation p</th><th>Mann-Whitney p</th><th>SciPy (same data)</th></tr>"]
@@ -463,6 +467,22 @@ def design_section(summary, rows):
         out.append(f"<tr><td>{html.escape(c['a'])} vs {html.escape(c['b'])}</td>"
                    + "".join(f"<td>{fmt(p['power'])}</td>" for p in c.get("power", [])) + "</tr>")
     out.append("</table>")
+    if paired:
+        out.append("<h3>Per person (paired)</h3><table><tr><th>a vs b</th><th>persons</th><th>mean of a − b</th>"
+                   "<th>95 % CI</th><th>higher / same / lower in a</th><th>sign-flip p</th><th>Wilcoxon p</th>"
+                   + "".join(f"<th>power, {p['participants']} within-subject</th>" for p in comps[0]["paired"].get("power", []))
+                   + "</tr>")
+        for c in comps:
+            pr = c.get("paired")
+            if not pr:
+                continue
+            ci = pr.get("ci") or [None, None]
+            out.append(f"<tr><td>{html.escape(c['a'])} vs {html.escape(c['b'])}</td><td>{pr.get('persons')}</td>"
+                       f"<td>{fmt(pr.get('mean_difference'))}</td><td>{fmt(ci[0])} – {fmt(ci[1])}</td>"
+                       f"<td>{pr.get('higher_in_a', '—')} / {pr.get('same', '—')} / {pr.get('lower_in_a', '—')}</td>"
+                       f"<td>{fmt(pr.get('p_sign_flip'), 4)}</td><td>{fmt(pr.get('p_wilcoxon'), 4)}</td>"
+                       + "".join(f"<td>{fmt(p['power'])}</td>" for p in pr.get("power", [])) + "</tr>")
+        out.append("</table>")
     out.append(f"<p><small>{html.escape(summary.get('comparison_method', ''))}</small></p>")
     return "\n".join(out)
 

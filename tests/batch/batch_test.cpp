@@ -379,6 +379,78 @@ TEST(DesignStats, ConditionsInTheSummary) {
   EXPECT_FALSE(make_summary({}, "none", "r").contains("conditions"));
 }
 
+TEST(DesignStats, PairedTestsMatchScipy) {
+  // scipy.stats.wilcoxon(d, zero_method="wilcox", correction=False, method="approx").pvalue and
+  // scipy.stats.permutation_test((d,), |mean|, permutation_type="samples", n_resamples=inf) (SciPy 1.10.1)
+  EXPECT_NEAR(wilcoxon_p({1, 2, -1, 0, 3, 1, 1, -2}), 0.3008027423277617, 1e-12);
+  EXPECT_NEAR(wilcoxon_p({1, 1, 1, 0, 0, -1, 1, 2, 1, 1}), 0.034808478811867126, 1e-12);
+  EXPECT_EQ(wilcoxon_p({0, 0, 0}), 1.0) << "every difference 0";
+  bool exact = false;
+  long patterns = 0;
+  EXPECT_NEAR(sign_flip_p({1, 2, -1, 0, 3, 1, 1, -2}, {}, &exact, &patterns), 0.40625, 1e-12);
+  EXPECT_TRUE(exact);
+  EXPECT_EQ(patterns, 128) << "2^7 patterns of the nonzero differences";
+  EXPECT_NEAR(sign_flip_p({1, 1, 1, 0, 0, -1, 1, 2, 1, 1}, {}), 0.0625, 1e-12);
+  // The same person higher by one in a, every time: the paired test sees it at once, the mean
+  // difference is exact and its interval has no width.
+  const std::vector<double> b = {2, 3, 2, 4, 3, 2, 3, 2}, a = {3, 4, 3, 5, 4, 3, 4, 3};
+  const auto c = compare_paired(a, b, {});
+  EXPECT_EQ(c["persons"].get<int>(), 8);
+  EXPECT_DOUBLE_EQ(c["mean_difference"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(c["ci"][0].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(c["ci"][1].get<double>(), 1.0);
+  EXPECT_EQ(c["higher_in_a"].get<int>(), 8);
+  EXPECT_EQ(c["same"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(c["p_sign_flip"].get<double>(), 2.0 / 256.0);
+  EXPECT_EQ(c["power"][0]["participants"].get<int>(), 7);
+  EXPECT_DOUBLE_EQ(c["power"][3]["power"].get<double>(), 1.0) << "60 persons, all +1";
+  EXPECT_LT(compare_groups(a, b, {})["power"][0]["power"].get<double>(), c["power"][0]["power"].get<double>())
+      << "7 per group between groups sees less than 7 persons paired";
+}
+
+// design: paired (docs/formats/study.md): participants 2k-1 and 2k are one person (seed, profile
+// draws, test seed) in the two conditions; the summary pairs them; SciPy agrees.
+TEST(DesignStats, APairedStudyTeachesEachPersonInEveryConditionAndAgreesWithScipy) {
+  const fs::path d = scratch_dir("paired");
+  const std::string body =
+      "base_seed: 11\npopulation: {profiles: [typical]}\ndesign: paired\n"
+      "conditions:\n"
+      "  - {name: warning_on, set: {system.programmer.warn_restore_before_save: 'true'}}\n"
+      "  - {name: warning_off, set: {system.programmer.warn_restore_before_save: 'false'}}\n";
+  auto f = write_study(d, "participants: 12\n" + body);
+  ASSERT_EQ(run_study(options(f, d / "out")), 0);
+  const auto rows = read_study_rows((d / "out").string());
+  ASSERT_EQ(rows.size(), 12u);
+  for (std::size_t i = 0; i + 1 < rows.size(); i += 2) {
+    EXPECT_EQ(rows[i].seed, rows[i + 1].seed) << "participants " << rows[i].participant << " and " << rows[i + 1].participant;
+    EXPECT_EQ(rows[i].test_seed, rows[i + 1].test_seed);
+    EXPECT_EQ(rows[i].profile, rows[i + 1].profile);
+    EXPECT_EQ(rows[i].condition, "warning_on");
+    EXPECT_EQ(rows[i + 1].condition, "warning_off");
+    if (i >= 2) EXPECT_NE(rows[i].seed, rows[i - 2].seed) << "another person";
+  }
+  const auto s = nlohmann::json::parse(read_file(d / "out" / "summary.json"));
+  ASSERT_TRUE(s["comparisons"][0].contains("paired")) << s["comparisons"][0].dump();
+  const auto& pr = s["comparisons"][0]["paired"];
+  EXPECT_EQ(pr["persons"].get<int>(), 6);
+  EXPECT_NE(pr["sign_flip"].get<std::string>().find("exact"), std::string::npos);
+  // The stand-in gives one hint more with the warning off: never a higher level off than on.
+  EXPECT_EQ(pr["lower_in_a"].get<int>(), 0);
+  ASSERT_EQ(std::system("/usr/bin/python3 -c 'import scipy' 2> /dev/null"), 0) << "no SciPy (python3-scipy)";
+  const std::string cmd = std::string("/usr/bin/python3 ") + ERSA_SOURCE_DIR + "/tests/batch/check_design_stats.py " + (d / "out").string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  // Bad designs are refused naming the field.
+  auto odd = load_study_file(write_study(scratch_dir("paired_odd"), "participants: 13\n" + body).string());
+  ASSERT_FALSE(odd);
+  EXPECT_NE(odd.error().message.find("participants"), std::string::npos) << odd.error().message;
+  EXPECT_NE(odd.error().message.find("multiple of 2"), std::string::npos) << odd.error().message;
+  auto alone = load_study_file(
+      write_study(scratch_dir("paired_alone"), "participants: 4\nbase_seed: 1\npopulation: {profiles: [typical]}\ndesign: paired\n").string());
+  ASSERT_FALSE(alone);
+  EXPECT_NE(alone.error().message.find("design"), std::string::npos) << alone.error().message;
+  EXPECT_NE(alone.error().message.find("at least two conditions"), std::string::npos) << alone.error().message;
+}
+
 TEST(DesignStats, StandInStudyWithConditionsAgreesWithScipy) {
   const fs::path d = scratch_dir("design");
   auto f = write_study(d,

@@ -66,6 +66,27 @@ for c in s.get("comparisons", []):
     check(abs(lo - boot.confidence_interval.low) <= tol and abs(hi - boot.confidence_interval.high) <= tol,
           f"{name}: ci {c['ci']} vs scipy [{boot.confidence_interval.low}, {boot.confidence_interval.high}]")
     check(all(0.0 <= p["power"] <= 1.0 for p in c["power"]), f"{name}: power out of [0, 1]")
+    if "paired" in c:  # design: paired: participants with the same (p - 1) // n are one person
+        n = len(s["condition_order"])
+        by = {}
+        for r in rows:
+            if r["status"] == "ok" and r["pacu_level"] != "":
+                by.setdefault((int(r["participant"]) - 1) // n, {})[r["condition"]] = int(r["pacu_level"])
+        dd = np.array([v[c["a"]] - v[c["b"]] for _, v in sorted(by.items()) if c["a"] in v and c["b"] in v], dtype=float)
+        pr = c["paired"]
+        check(pr["persons"] == len(dd), f"{name}: paired persons {pr['persons']} != {len(dd)}")
+        check(math.isclose(pr["mean_difference"], dd.mean(), abs_tol=1e-12), f"{name}: paired mean_difference")
+        if np.any(dd != 0):
+            w = stats.wilcoxon(dd, zero_method="wilcox", correction=False, method="approx")
+            check(math.isclose(pr["p_wilcoxon"], w.pvalue, rel_tol=1e-9, abs_tol=1e-12),
+                  f"{name}: p_wilcoxon {pr['p_wilcoxon']} != scipy {w.pvalue}")
+        else:
+            check(pr["p_wilcoxon"] == 1.0, f"{name}: every difference 0, p_wilcoxon must be 1")
+        if pr["sign_flip"].startswith("exact"):
+            sf = stats.permutation_test((dd,), lambda x, axis: np.abs(np.mean(x, axis=axis)), permutation_type="samples",
+                                        alternative="greater", n_resamples=np.inf, vectorized=True)
+            check(math.isclose(pr["p_sign_flip"], sf.pvalue, abs_tol=1e-12), f"{name}: p_sign_flip {pr['p_sign_flip']} != scipy {sf.pvalue}")
+        check(pr["higher_in_a"] + pr["lower_in_a"] + pr["same"] == len(dd), f"{name}: paired counts")
 
 if errors:
     print("check_design_stats:", "; ".join(errors), file=sys.stderr)
