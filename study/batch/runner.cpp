@@ -310,6 +310,12 @@ int run_study(const StudyOptions& opt) {
   }
   const bool replay = !opt.replay_dir.empty();
   std::vector<fs::path> sessions;
+  if (replay && s.paired) {
+    // A recorded session is one person in one condition: there is nothing to pair it with.
+    std::cerr << "ersa study: --replay: " << s.file << " has design: paired; a replay study runs each recorded session "
+              << "once (remove design: paired)\n";
+    return 2;
+  }
   if (replay) {
     if (!fs::is_directory(opt.replay_dir)) {
       std::cerr << "ersa study: --replay: no such directory " << opt.replay_dir << "\n";

@@ -292,7 +292,8 @@ nlohmann::json compare_paired(const std::vector<double>& a, const std::vector<do
   bool exact = false;
   long patterns = 0;
   j["p_sign_flip"] = sign_flip_p(d, opt, &exact, &patterns);
-  j["sign_flip"] = exact ? "exact: all " + std::to_string(patterns) + " sign patterns of the nonzero differences"
+  j["sign_flip"] = exact ? (patterns == 1 ? std::string("exact: every difference is 0 (one sign pattern)")
+                                          : "exact: all " + std::to_string(patterns) + " sign patterns of the nonzero differences")
                          : "Monte Carlo: " + std::to_string(patterns) + " random sign patterns, std::mt19937_64 seed " +
                                std::to_string(opt.permutation_seed) + ", p = (hits + 1) / (resamples + 1)";
   j["p_wilcoxon"] = wilcoxon_p(d);

@@ -334,16 +334,18 @@ def replay_commands(dir_, p):
     """`ersa replay` commands (run from the study folder) for the participant's recorded session
     and run (`ersa study --motion HZ` records them); the replay is a page the command serves."""
     cmds = []
+    # What `ersa replay` needs (a crashed stage leaves a partial folder: no command for it).
+    needs = {"teach": ("motion.jsonl", "program.json", "scenario.yaml", "feedback.jsonl"),
+             "run": ("motion.jsonl", "program.json", "scenario.yaml", "trace.jsonl")}
     for stage in ("teach", "run"):
         rel = f"participants/p{p:04d}/{stage}"
-        if os.path.exists(os.path.join(dir_, rel, "motion.jsonl")):
+        if all(os.path.exists(os.path.join(dir_, rel, f)) for f in needs[stage]):
             cmds.append(f'<code title="run in the study folder; open the URL it prints">ersa replay {html.escape(rel)}</code>')
     return "<br>".join(cmds) if cmds else "—"
 
 
 def replay_note(dir_, rows):
-    any_motion = any(os.path.exists(os.path.join(dir_, "participants", f"p{int(r['participant']):04d}", s, "motion.jsonl"))
-                     for r in rows for s in ("teach", "run"))
+    any_motion = any(replay_commands(dir_, int(r["participant"])) != "—" for r in rows)
     if any_motion:
         return ("A participant's session or scored run is watched in the training page with a time slider: run the "
                 "<em>replay</em> column's command in the study folder and open the URL it prints.")

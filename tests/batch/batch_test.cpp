@@ -449,6 +449,11 @@ TEST(DesignStats, APairedStudyTeachesEachPersonInEveryConditionAndAgreesWithScip
   ASSERT_FALSE(alone);
   EXPECT_NE(alone.error().message.find("design"), std::string::npos) << alone.error().message;
   EXPECT_NE(alone.error().message.find("at least two conditions"), std::string::npos) << alone.error().message;
+  // A replay study runs each recorded session once: nothing to pair, refused before anything runs.
+  StudyOptions ro = options(f, d / "replayed");
+  ro.replay_dir = d.string();
+  EXPECT_EQ(run_study(ro), 2);
+  EXPECT_FALSE(fs::exists(d / "replayed" / "participants"));
 }
 
 TEST(DesignStats, StandInStudyWithConditionsAgreesWithScipy) {

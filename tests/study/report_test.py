@@ -45,13 +45,20 @@ class Report(unittest.TestCase):
         self.assertNotIn("ersa replay participants/", self.html)
         d = os.path.join(self.tmp, "with_motion")
         shutil.copytree(FIXTURE, d)
-        open(os.path.join(d, "participants", "p0002", "teach", "motion.jsonl"), "w").close()
+        # What `ersa replay` needs of a session folder (the report looks for the files only) ...
+        for f in ("motion.jsonl", "program.json", "scenario.yaml", "feedback.jsonl"):
+            open(os.path.join(d, "participants", "p0002", "teach", f), "a").close()
+        # ... and a run folder that lacks its trace (as a stage killed midway leaves it): no command.
+        for f in ("motion.jsonl", "program.json", "scenario.yaml"):
+            open(os.path.join(d, "participants", "p0003", "run", f), "a").close()
+        os.remove(os.path.join(d, "participants", "p0003", "run", "trace.jsonl"))
         self.assertEqual(report.main(["make_report.py", d]), 0)
         with open(os.path.join(d, "report.html")) as f:
             page = f.read()
         self.assertIn("ersa replay participants/p0002/teach</code>", page)
         self.assertNotIn("ersa replay participants/p0002/run", page)
         self.assertNotIn("ersa replay participants/p0001/", page)
+        self.assertNotIn("ersa replay participants/p0003/run", page, "a folder ersa replay cannot show")
         self.assertIn("run the <em>replay</em> column's command in the study folder", page)
 
     def test_page_fits_1280_px_and_wide_tables_scroll(self):
