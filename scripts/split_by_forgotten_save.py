@@ -39,3 +39,14 @@ for cond in sorted({r.get("condition") for r in rows if r.get("condition")}):
         print(f"{cond} forgetters: test runs {np.mean([r['teach'].get('test_runs', 0) for r in fs]):.2f}, "
               f"repairs {np.mean([r['teach'].get('repairs', 0) for r in fs]):.2f}, teaching {np.mean([r['teach_time_s'] for r in fs]):.0f} s, "
               f"hints {np.mean([r['hints'] for r in fs]):.2f}")
+# Who got the restore-before-save warning at all (feedback.jsonl), per condition and split.
+for cond in sorted({r.get("condition") for r in rows if r.get("condition")}):
+    got = {True: 0, False: 0}
+    for r in rows:
+        if r.get("condition") != cond or r["status"] != "ok":
+            continue
+        fb = os.path.join(d, "participants", "p%04d" % r["participant"], "teach", "feedback.jsonl")
+        warned = any(e.get("kind") == "warning" and e.get("code") == "restore_before_save"
+                     for e in (json.loads(l) for l in open(fb) if l.strip()))
+        got[r["errors"].get("forgot_save", 0) > 0] += warned
+    print(f"{cond}: restore-before-save warning in the feedback of {got[True]} who forgot a save, {got[False]} others")

@@ -11,12 +11,8 @@
 
 namespace ersa {
 
-namespace {
-std::string compact(const Program& p) { return nlohmann::ordered_json::parse(program_to_json(p)).dump(); }
-}  // namespace
-
 bool add_program_version(std::vector<ProgramVersion>& history, double t, const Program& program) {
-  if (!history.empty() && compact(history.back().program) == compact(program)) return false;
+  if (!history.empty() && program_to_json(history.back().program) == program_to_json(program)) return false;
   history.push_back({t, program});
   return true;
 }

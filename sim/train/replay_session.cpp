@@ -7,17 +7,13 @@
 #include <stdexcept>
 #include <unistd.h>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include "cell/cameras.hpp"
 #include "cell/world_scene.hpp"
-#include "render/renderer.hpp"
 #include "ersa/dot.hpp"
 #include "ersa/program_json.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/robot_data.hpp"
 #include "train/page_messages.hpp"
+#include "train/wrist_image.hpp"
 #include "world/scenario_yaml.hpp"
 #include "world/world.hpp"
 
@@ -329,20 +325,8 @@ void ReplaySession::publish_due(bool) {
 
 void ReplaySession::publish_wrist() {
   try {
-    if (!renderer_) {
-      auto cams = cell::cell_cameras(world_->scenario(), world_->robot_model());
-      const auto* c = cell::find_camera(cams, "wrist");
-      if (!c) throw std::runtime_error("no wrist camera");
-      wrist_ = std::make_unique<cell::CellCamera>(*c);
-      renderer_ = std::make_unique<render::Renderer>();
-    }
-    cell::CameraFrame frame;
-    cell::render_camera(*renderer_, *scene_, *wrist_, false, 0, frame);
-    cv::Mat small;
-    cv::resize(frame.colour, small, cv::Size(cfg_.wrist_width, cfg_.wrist_height), 0, 0, cv::INTER_AREA);
-    std::vector<unsigned char> jpg;
-    cv::imencode(".jpg", small, jpg, {cv::IMWRITE_JPEG_QUALITY, 80});
-    outbox_.push_back({-1, std::string(jpg.begin(), jpg.end()), true});
+    if (!wrist_) wrist_ = std::make_unique<WristImage>(cfg_.wrist_width, cfg_.wrist_height);
+    outbox_.push_back({-1, wrist_->jpeg(*world_, *scene_, 0), true});
     ++wrist_images_;
   } catch (const std::exception& e) {
     log_.push_back(std::string("wrist camera off: ") + e.what());

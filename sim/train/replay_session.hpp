@@ -16,13 +16,10 @@
 #include "ersa/program_history.hpp"
 #include "train/protocol.hpp"
 #include "train/stream_session.hpp"
+#include "train/wrist_image.hpp"
 
 namespace ersa::cell {
 class WorldScene;
-struct CellCamera;
-}
-namespace ersa::render {
-class Renderer;
 }
 namespace ersa::robot {
 struct RobotData;
@@ -130,8 +127,7 @@ class ReplaySession : public StreamSession {
   double clock_ = 0.0, pos_ = 0.0, speed_ = 1.0, last_state_clock_ = -1e9, published_pos_ = -1.0;
   bool playing_ = false, force_publish_ = true;
   std::int64_t applied_seq_ = 0, state_messages_ = 0, wrist_images_ = 0;
-  std::unique_ptr<render::Renderer> renderer_;
-  std::unique_ptr<cell::CellCamera> wrist_;
+  std::unique_ptr<WristImage> wrist_;
   double last_wrist_clock_ = -1e9, wrist_pos_ = -1.0;
   std::vector<Outgoing> outbox_;
   std::vector<std::string> log_;

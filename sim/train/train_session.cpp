@@ -11,11 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "cell/cameras.hpp"
 #include "cell/cell_perception.hpp"
 #include "cell/world_scene.hpp"
 #include "ersa/dot.hpp"
@@ -23,7 +20,6 @@
 #include "ersa/session_log.hpp"
 #include "operator/guiding_driver.hpp"
 #include "operator/programming_session.hpp"
-#include "render/renderer.hpp"
 #include "world/cell_robot_port.hpp"
 #include "world/world.hpp"
 
@@ -441,21 +437,9 @@ void TrainSession::publish_due(bool behind) {
 
 void TrainSession::publish_wrist() {
   try {
-    if (!renderer_) {
-      renderer_ = std::make_shared<render::Renderer>();
-      auto cams = cell::cell_cameras(world_->scenario(), world_->robot_model());
-      const auto* c = cell::find_camera(cams, "wrist");
-      if (!c) throw std::runtime_error("no wrist camera");
-      wrist_ = std::make_unique<cell::CellCamera>(*c);
-    }
+    if (!wrist_) wrist_ = std::make_unique<WristImage>(cfg_.wrist_width, cfg_.wrist_height);
     scene_->update(*world_);
-    cell::CameraFrame frame;
-    cell::render_camera(*renderer_, *scene_, *wrist_, false, cfg_.seed, frame);
-    cv::Mat small;
-    cv::resize(frame.colour, small, cv::Size(cfg_.wrist_width, cfg_.wrist_height), 0, 0, cv::INTER_AREA);
-    std::vector<unsigned char> jpg;
-    cv::imencode(".jpg", small, jpg, {cv::IMWRITE_JPEG_QUALITY, 80});
-    outbox_.push_back({-1, std::string(jpg.begin(), jpg.end()), true});
+    outbox_.push_back({-1, wrist_->jpeg(*world_, *scene_, cfg_.seed), true});
   } catch (const std::exception& e) {
     log_.push_back(std::string("wrist camera off: ") + e.what());
     cfg_.render_wrist = false;

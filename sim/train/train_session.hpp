@@ -26,6 +26,7 @@
 #include "train/protocol.hpp"
 #include "train/stream_session.hpp"
 #include "train/tutorial.hpp"
+#include "train/wrist_image.hpp"
 #include "world/scenario.hpp"
 
 namespace world {
@@ -39,11 +40,7 @@ namespace ersa::cell {
 class CellPerception;
 class WorldScene;
 class MotionRecorder;
-struct CellCamera;
 }  // namespace ersa::cell
-namespace ersa::render {
-class Renderer;
-}
 
 namespace ersa::op {
 class ProgrammingSession;
@@ -158,8 +155,7 @@ class TrainSession : public StreamSession {
   std::unique_ptr<cell::CellPerception> perception_;
   std::unique_ptr<op::ProgrammingSession> session_;
   std::unique_ptr<cell::WorldScene> scene_;
-  std::shared_ptr<render::Renderer> renderer_;
-  std::unique_ptr<cell::CellCamera> wrist_;
+  std::unique_ptr<WristImage> wrist_;
   op::Hand hand_;
   std::unique_ptr<session::SessionWriter> writer_;
   std::unique_ptr<cell::MotionRecorder> motion_;

@@ -173,8 +173,8 @@ if (teach.status === 0) {
     // The wrist camera's image of the recorded frame, as in training mode (bottom left of the view).
     const wrist0 = await E(() => window.ersa.wristCount);
     await E(t => window.ersa.send({ type: 'seek', t }), tm + 0.01);
-    await page.waitForFunction(n => window.ersa.wristCount > n, wrist0, { timeout: 20000 });
-    check(true, 'a seek brings the wrist image');
+    const wristCame = await page.waitForFunction(n => window.ersa.wristCount > n, wrist0, { timeout: 20000 }).then(() => true, () => false);
+    check(wristCame, 'a seek brings the wrist image');
     fs.writeFileSync(path.join(work, 'replay_session_middle.png'), await page.screenshot());
     const end = await E(() => window.ersa.replay.info.duration);
     await E(t => window.ersa.send({ type: 'seek', t }), end);

@@ -84,6 +84,16 @@ json last_state(ReplaySession& r) {
 
 std::string msg(const json& j) { return j.dump(); }
 
+// Why the folder is refused ("(accepted)" when it is not).
+std::string refusal_of(const std::string& dir) {
+  try {
+    ReplaySession r(dir, config());
+    return "(accepted)";
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+}
+
 }  // namespace
 
 TEST(Replay, AViewerSeeksPlaysAndPausesTheRecording) {
@@ -195,12 +205,7 @@ TEST(Replay, ASessionShowsTheProgrammersStateAndItsFeedback) {
   EXPECT_EQ(s["replay"]["state_index"], -1);
   // Events out of order are refused.
   std::ofstream(d + "/feedback.jsonl", std::ios::app) << R"({"t":0.2,"kind":"applied","message":"late"})" "\n";
-  try {
-    ReplaySession bad(d, config());
-    ADD_FAILURE() << "accepted a feedback event before the previous one";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("feedback.jsonl:7: t: before the previous event's"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal_of(d).find("feedback.jsonl:7: t: before the previous event's"), std::string::npos) << refusal_of(d);
 }
 
 // With programs.jsonl (what teach, train and program write) the diagram is the program as it was
@@ -278,12 +283,7 @@ TEST(Replay, ASessionDrawsTheProgramAsItWasAtTheSlidersTime) {
   EXPECT_EQ(out[1]["replay"]["undone_later"], false);
   // A broken versions file is refused naming it.
   std::ofstream(d + "/programs.jsonl", std::ios::app) << R"({"t":0.2,"program":{}})" "\n";
-  try {
-    ReplaySession bad(d, config());
-    ADD_FAILURE() << "accepted a version before the previous one";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("programs.jsonl:6: t: before the previous version's"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal_of(d).find("programs.jsonl:6: t: before the previous version's"), std::string::npos) << refusal_of(d);
 }
 
 // The wrist camera's image of the recorded frame (real OSMesa renderer, the arm held over the
@@ -344,30 +344,22 @@ TEST(Replay, TheWristImageIsDrawnAtASeekAndAtItsRateWhilePlaying) {
 }
 
 TEST(Replay, BrokenRunFoldersAreRefusedNamingTheFile) {
-  const auto error_of = [](const std::string& dir) {
-    try {
-      ReplaySession r(dir, config());
-      return std::string("(accepted)");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-  };
-  EXPECT_NE(error_of("/nonexistent-run").find("not a directory"), std::string::npos);
+  EXPECT_NE(refusal_of("/nonexistent-run").find("not a directory"), std::string::npos);
   std::string d = make_run("replay_no_motion");
   fs::remove(d + "/motion.jsonl");
-  EXPECT_NE(error_of(d).find("motion.jsonl: missing; record the run with `ersa run --motion"), std::string::npos) << error_of(d);
+  EXPECT_NE(refusal_of(d).find("motion.jsonl: missing; record the run with `ersa run --motion"), std::string::npos) << refusal_of(d);
   d = make_run("replay_bad_trace");
   std::ofstream(d + "/trace.jsonl", std::ios::app) << R"({"step":3,"t":0.9,"from":"dip_at","to":"nowhere"})" "\n";
-  EXPECT_NE(error_of(d).find("trace.jsonl:5: a state that is not in the run's program.json"), std::string::npos) << error_of(d);
+  EXPECT_NE(refusal_of(d).find("trace.jsonl:5: a state that is not in the run's program.json"), std::string::npos) << refusal_of(d);
   d = make_run("replay_no_trace");
   fs::remove(d + "/trace.jsonl");
-  EXPECT_NE(error_of(d).find("trace.jsonl (the run's transitions)"), std::string::npos) << error_of(d);
+  EXPECT_NE(refusal_of(d).find("trace.jsonl (the run's transitions)"), std::string::npos) << refusal_of(d);
   d = make_run("replay_bad_motion");
   std::ofstream(d + "/motion.jsonl", std::ios::app) << R"({"t":0.0,"q":[0,0,0,0,0,0,0],"finger":0,"objects":[]})" "\n";
-  EXPECT_NE(error_of(d).find("motion.jsonl:22: t: not after the previous frame's"), std::string::npos) << error_of(d);
+  EXPECT_NE(refusal_of(d).find("motion.jsonl:22: t: not after the previous frame's"), std::string::npos) << refusal_of(d);
   d = make_run("replay_bad_program");
   std::ofstream(d + "/program.json") << "{";
-  EXPECT_NE(error_of(d).find("program.json"), std::string::npos) << error_of(d);
+  EXPECT_NE(refusal_of(d).find("program.json"), std::string::npos) << refusal_of(d);
 }
 
 }  // namespace ersa::train
