@@ -894,6 +894,18 @@ class Session {
     return cleared;
   }
 
+  // Every object resting in the rectangle that is not of class `keep` and not held.
+  void take_away_from_rectangle(const std::string& keep) {
+    for (const auto& o : world_->objects()) {
+      const Eigen::Vector3d p = o.X_world_object.translation();
+      if (o.class_name != keep && inside_rectangle(p) && p.z() < 0.06 && world_->held_object() != o.id) {
+        world_->remove_object(o.id);
+        stats_.notes.push_back("researcher took the " + o.class_name + " object " + std::to_string(o.id) +
+                               " out of the rectangle (the case needs a " + keep + " object)");
+      }
+    }
+  }
+
   // Teaches the plan from case c, step j (resumed: the program is already where that step goes).
   bool teach_from(int c, int j, bool resumed) {
     for (;;) {
@@ -940,7 +952,13 @@ class Session {
           press("RUN", "run until stuck");
           const auto obj = object_in_rectangle();
           const std::string state = session_->programmer().spec().states[session_->programmer().current_state()].name;
-          found = obj && obj->cls == pc.sees && labels_.count(pc.when_state) && labels_[pc.when_state] == state;
+          const bool at_case_state = labels_.count(pc.when_state) && labels_[pc.when_state] == state;
+          found = obj && obj->cls == pc.sees && at_case_state;
+          // Stuck where the case begins, but with an object of another class: one the program has no
+          // branch for yet (an arrival order other than the plan's), or a leftover the camera does not
+          // report (left on the rectangle's border by an earlier regrasp). Running again would see
+          // the same; the researcher takes it away and the attendant brings the next.
+          if (!found && obj && at_case_state) take_away_from_rectangle(pc.sees);
         }
         if (!found) {
           stats_.notes.push_back("never stuck at " + pc.when_state + " with a " + pc.sees + " object");

@@ -121,6 +121,30 @@ TEST(Repair, ACubeKnockedToTheRectanglesEdgeIsTakenAwayByTheResearcher) {
   EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
 }
 
+// paper_population's participant 2 (session 11's held-out run): the researcher's regrasp swaps a
+// wrongly grasped cube for a dip cylinder, but the cylinder that had arrived meanwhile stays on the
+// rectangle's border, where the program's camera does not report it (the dip branch never fires for
+// it) and the attendant brings nothing beside it. Every run for the place case stops at observe with it: the researcher
+// takes the object the case is not about away, the next arrives (before: gave up, "never stuck at
+// observe with a place object").
+TEST(Repair, AnObjectOfAnotherClassWhereTheCaseBeginsIsTakenAwayByTheResearcher) {
+  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+  auto p = load_plan_file(shipped_plan_path());
+  auto f = load_profile_file(kRoot + "/tests/operator/data/leftover_cylinder_participant.yaml");
+  ASSERT_TRUE(s && p && f);
+  TeachOptions opt;
+  opt.seed = 280272720;
+  opt.keyframes = false;
+  auto r = teach(*s, *p, *f, opt);
+  ASSERT_TRUE(r) << r.error().message;
+  const std::string notes = notes_of(r->stats);
+  EXPECT_NE(notes.find("out of the rectangle (the case needs a place object)"), std::string::npos) << notes;
+  EXPECT_EQ(r->stats.outcome, "completed") << notes;
+  EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
+  const Diagnosis d = diagnose(r->program, r->program.initial_state(), false, *p);
+  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
+}
+
 TEST(Repair, WithoutRepairsTheParticipantGivesUp) {
   const Inputs in = inputs(0);
   TeachOptions opt;
