@@ -906,6 +906,22 @@ class Session {
     }
   }
 
+  // No object arrives (the attendant's list is used up): the researcher puts one of class `cls` in
+  // the middle of the rectangle, turned with it.
+  bool put_into_rectangle(const std::string& cls) {
+    const auto* c = world_->scenario().find_class(cls);
+    if (!c || object_in_rectangle()) return false;
+    const auto& r = world_->scenario().arrival_rectangle;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(r.center[0], r.center[1], 0.5 * c->height() + 0.0005);
+    X.linear() = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const int id = world_->spawn_object(cls, X);
+    world_->arrivals().attend(*world_, id);
+    stats_.notes.push_back("no object arrived: the researcher put a " + cls + " object (" + std::to_string(id) + ") into the rectangle");
+    hands_off(0.5);  // it settles
+    return object_in_rectangle().has_value();
+  }
+
   // Teaches the plan from case c, step j (resumed: the program is already where that step goes).
   bool teach_from(int c, int j, bool resumed) {
     for (;;) {
@@ -947,7 +963,7 @@ class Session {
         // Run until the program is stuck in the situation this case teaches.
         bool found = false;
         for (int r = 0; r < 8 && !found && world_->time() < plan_.max_session_time_s; ++r) {
-          if (!wait_for_object(30.0) && !(clear_rectangle_edge() && wait_for_object(30.0))) break;
+          if (!wait_for_object(30.0) && !(clear_rectangle_edge() && wait_for_object(30.0)) && !put_into_rectangle(pc.sees)) break;
           inbox_.clear();
           press("RUN", "run until stuck");
           const auto obj = object_in_rectangle();
@@ -973,7 +989,12 @@ class Session {
         current_label_ = pc.when_state;
         yaw_ = kHeading;
       } else if (!pc.sees.empty()) {
-        wait_for_object(30.0);
+        // The case is taught with an object of its class, whatever the attendant brought first.
+        for (int r = 0; r < 8 && world_->time() < plan_.max_session_time_s; ++r) {
+          if (!wait_for_object(30.0) && !put_into_rectangle(pc.sees)) break;
+          if (const auto o = object_in_rectangle(); o && o->cls == pc.sees) break;
+          take_away_from_rectangle(pc.sees);
+        }
       }
       if (auto o = object_in_rectangle()) {
         object_ = o->X;
