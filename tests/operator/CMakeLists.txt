@@ -27,3 +27,8 @@ if(TARGET ersa_study)
   target_link_libraries(operator_loop_tests PRIVATE ersa_operator ersa_study GTest::gtest_main)
   gtest_discover_tests(operator_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)
 endif()
+
+# Cases taught with objects of their class whatever arrives (two whole sessions, ~30 s CPU).
+add_executable(operator_arrival_tests test_teach_arrivals.cpp)
+target_link_libraries(operator_arrival_tests PRIVATE ersa_operator GTest::gtest_main)
+gtest_discover_tests(operator_arrival_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)
