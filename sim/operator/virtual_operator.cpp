@@ -322,10 +322,18 @@ class Session {
     std::string cls;
     Eigen::Isometry3d X;
   };
-  // Where the participant takes an object to be "in the rectangle" (its footprint, axis-aligned).
+  // A point in the arrival rectangle's own frame (turned by its yaw), as |x|, |y| from its centre.
+  Eigen::Vector2d rectangle_local_abs(const Eigen::Vector3d& p) const {
+    const auto& r = world_->scenario().arrival_rectangle;
+    const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
+    const double dx = p.x() - r.center[0], dy = p.y() - r.center[1];
+    return {std::abs(c * dx + sn * dy), std::abs(-sn * dx + c * dy)};
+  }
+  // Where the participant takes an object to be "in the rectangle" (its centre inside the outline).
   bool inside_rectangle(const Eigen::Vector3d& p) const {
     const auto& r = world_->scenario().arrival_rectangle;
-    return std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1];
+    const Eigen::Vector2d l = rectangle_local_abs(p);
+    return l.x() < 0.5 * r.size[0] && l.y() < 0.5 * r.size[1];
   }
   std::optional<SeenObject> object_in_rectangle() const {
     for (const auto& o : world_->objects()) {
@@ -848,11 +856,9 @@ class Session {
         if (c == k) return true;
       return false;
     };
-    const auto& r = sc.arrival_rectangle;
     for (const auto& o : world_->objects()) {
       const Eigen::Vector3d p = o.X_world_object.translation();
-      if (std::abs(p.x() - r.center[0]) < 0.5 * r.size[0] && std::abs(p.y() - r.center[1]) < 0.5 * r.size[1])
-        continue;  // an arrival, not the participant's
+      if (inside_rectangle(p)) continue;  // an arrival, not the participant's
       bool keep = true;
       for (std::size_t k = 0; k < sc.crosses.positions.size() && keep; ++k)
         if (near_cross(o, int(k), kCrossClearRadius_m) && !(is_setup(int(k)) && on_cross(o, int(k)))) keep = false;
@@ -878,13 +884,11 @@ class Session {
   // away so the next one can come. True when something was taken away.
   bool clear_rectangle_edge() {
     const auto& r = world_->scenario().arrival_rectangle;
-    const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
     bool cleared = false;
     for (const auto& o : world_->objects()) {
       const Eigen::Vector3d p = o.X_world_object.translation();
-      const double dx = p.x() - r.center[0], dy = p.y() - r.center[1];
-      const double lx = std::abs(c * dx + sn * dy), ly = std::abs(-sn * dx + c * dy);
-      const bool near = lx < 0.5 * r.size[0] + kRectangleEdge_m && ly < 0.5 * r.size[1] + kRectangleEdge_m && p.z() < 0.1;
+      const Eigen::Vector2d l = rectangle_local_abs(p);
+      const bool near = l.x() < 0.5 * r.size[0] + kRectangleEdge_m && l.y() < 0.5 * r.size[1] + kRectangleEdge_m && p.z() < 0.1;
       if (near && !inside_rectangle(p) && world_->held_object() != o.id) {
         world_->remove_object(o.id);
         stats_.notes.push_back("researcher took object " + std::to_string(o.id) + " away from the rectangle's edge");

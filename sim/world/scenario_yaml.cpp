@@ -121,11 +121,14 @@ std::optional<Problem> find_problem(const Scenario& s) {
   } else {
     for (const auto& k : s.object_classes) arriving.push_back(&k);
   }
+  // The offsets are in the rectangle's own frame (sim/world/arrivals.cpp), so the test is there too:
+  // against its world bounding box, a turned rectangle refused offsets along its long side and let
+  // others reach over its corners.
   for (const auto* k : arriving) {
     const double rad = k->footprint_radius();
-    const Box2 reach = box_around(r.center, a.position_range[0] + rad, a.position_range[1] + rad);
-    if (!reach.inside(rect))
-      return Problem{"arrivals.position_range", "an object of class '" + k->name + "' could arrive (partly) outside the arrival rectangle"};
+    if (a.position_range[0] + rad > 0.5 * r.size[0] || a.position_range[1] + rad > 0.5 * r.size[1])
+      return Problem{"arrivals.position_range", "an object of class '" + k->name + "' could arrive (partly) outside the arrival rectangle (offset + footprint radius " +
+                                                    fmt(rad) + " m must stay within half its size " + fmt(0.5 * r.size[0]) + " x " + fmt(0.5 * r.size[1]) + " m, in its own frame)"};
   }
   // cameras
   std::set<std::string> cams;

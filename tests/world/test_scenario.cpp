@@ -70,6 +70,20 @@ TEST(Scenario, RoundTrip) {
   EXPECT_FALSE(*back == *s);  // the comparison can fail
 }
 
+// Arrival offsets are in the turned rectangle's own frame: along its long side they fit however it
+// is turned (tests/world/data/object_over_turned_rectangle_corner.yaml is the refused other half).
+TEST(Scenario, ArrivalOffsetsAlongATurnedRectanglesLongSideFit) {
+  const std::string doc = "version: 1\narrival_rectangle: {size: [0.30, 0.10], yaw: 1.5707963267948966}\n"
+                          "arrivals: {position_range: [0.10, 0.01]}\n";
+  auto s = load_scenario_string(doc, "turned");
+  ASSERT_TRUE(s) << s.error().message;
+  auto wide = load_scenario_string("version: 1\narrival_rectangle: {size: [0.30, 0.10], yaw: 1.5707963267948966}\n"
+                                   "arrivals: {position_range: [0.10, 0.04]}\n",
+                                   "turned_wide");
+  ASSERT_FALSE(wide);
+  EXPECT_NE(wide.error().message.find("arrivals.position_range"), std::string::npos) << wide.error().message;
+}
+
 TEST(Scenario, MissingFile) {
   auto s = load_scenario_file("/nonexistent/x.yaml");
   ASSERT_FALSE(s);
