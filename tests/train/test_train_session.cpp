@@ -175,7 +175,7 @@ TEST(TrainSession, DraggingMovesTheArmWithinTheForceCap) {
 }
 
 TEST(TrainSession, GesturesThroughDragMessagesAreRecognizedAndTheSessionReplaysToTheSameProgram) {
-  const std::string out = (std::filesystem::current_path() / "train_session_out").string();
+  const std::string out = (std::filesystem::path(ERSA_TEST_OUTPUT_DIR) / "train_session_out").string();
   std::filesystem::remove_all(out);
   const world::Scenario sc = study();
   Tutorial tut;
@@ -270,7 +270,7 @@ TEST(TrainSession, AHintAfterAMoveDiagnosesTheProgramTaughtSoFar) {
   auto plan = op::load_plan_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.plan.yaml");
   ASSERT_TRUE(plan) << plan.error().message;
   // With an output directory: the hint is also written to the session log.
-  const std::string out = (std::filesystem::current_path() / "train_hint_out").string();
+  const std::string out = (std::filesystem::path(ERSA_TEST_OUTPUT_DIR) / "train_hint_out").string();
   std::filesystem::remove_all(out);
   TrainSession s(study(), test_config(out), &*plan);
   Page page(s);
