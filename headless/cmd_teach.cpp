@@ -96,7 +96,7 @@ void add_teach(CLI::App& root, Command& cmd) {
     op::TeachOptions opt;
     opt.seed = o->seed;
     opt.out_dir = o->out;
-    opt.scenario_name = o->out + "/scenario.yaml";
+    opt.scenario_name = "scenario.yaml";  // the copy beside session.jsonl, relative to its folder
     opt.keyframes = !o->no_keyframes;
     opt.motion_rate_hz = o->motion.value_or(0.0);
     opt.settings = session_settings(conf->system);

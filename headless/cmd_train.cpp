@@ -143,7 +143,7 @@ void add_train(CLI::App& root, Command& cmd) {
     cfg.seed = o->seed;
     cfg.out_dir = o->out;
     cfg.motion_rate_hz = o->motion.value_or(0.0);
-    cfg.scenario_name = o->out + "/scenario.yaml";
+    cfg.scenario_name = "scenario.yaml";  // the copy beside session.jsonl, relative to its folder
     cfg.settings = session_settings(conf->system);
     train::TrainSession session(used, cfg, plan ? &*plan : nullptr, &*tutorial);
     const std::string out = o->out;

@@ -19,6 +19,15 @@ cmp -s "$tmp/run0/result.json" "$tmp/run1/result.json" || { echo "FAIL: --progre
 for want in 'case dip, ' 'case place, ' ', 1 test runs$'; do
   grep -Eq "^ersa teach: t=[0-9]+ s, .*$want" "$tmp/teach.err" || { echo "FAIL: no teach progress line with '$want':"; cat "$tmp/teach.err"; fail=1; }
 done
+# Paths in outputs are relative to the output folder (issue 18): the header names the copy beside it.
+/usr/bin/python3 - "$tmp/teach" <<'PY' || fail=1
+import json, os, sys
+d = sys.argv[1]
+h = json.loads(open(os.path.join(d, "session.jsonl")).readline())
+ok = h["scenario"] == "scenario.yaml" and os.path.isfile(os.path.join(d, h["scenario"]))
+print("session header scenario: %s" % h["scenario"] if ok else "FAIL: session header scenario %r" % h["scenario"])
+sys.exit(0 if ok else 1)
+PY
 lines=$(wc -l < "$tmp/teach.err")
 [ "$lines" -le 40 ] || { echo "FAIL: $lines progress lines for one session (a line per case, test run and 30 s expected)"; fail=1; }
 
