@@ -31,7 +31,8 @@ void add_teach(CLI::App& root, Command& cmd) {
       "by hand, makes haptic gestures and presses buttons, following the scenario's teaching plan\n"
       "(SCENARIO.plan.yaml) with the behaviour of a profile (scenarios/profiles/NAME.yaml).\n"
       "Writes DIR/session.jsonl (with intent annotations), program.json, program.dot, feedback.jsonl,\n"
-      "programs.jsonl (the program after each change), teach.json (teach_time_s, hints, undos, errors by type), scenario.yaml (as used) and keyframes/.");
+      "programs.jsonl (the program after each change), teach.json (teach_time_s, hints, undos, errors by type), scenario.yaml (as used),\n"
+      "reference.json (the reference program compared with, when there is one) and keyframes/.");
   struct Options {
     std::string scenario, profile = "typical", plan, out, reference;
     std::uint64_t seed = 1;
@@ -163,7 +164,14 @@ void add_teach(CLI::App& root, Command& cmd) {
       if (rp) {
         const auto tol = op::reference_comparison_tolerance();
         const auto c = op::compare_programs(r->program, *rp, tol);
-        j.reference = {{"file", ref}, {"same_structure", c.same_structure}, {"poses_within_tolerance", c.poses_within_tolerance},
+        // A copy beside teach.json: paths in outputs are relative to the output folder and exist.
+        std::error_code ec;
+        std::filesystem::copy_file(ref, o->out + "/reference.json", std::filesystem::copy_options::overwrite_existing, ec);
+        if (ec) {
+          std::cerr << "ersa teach: cannot copy the reference program " << ref << " to " << o->out << "/reference.json: " << ec.message() << "\n";
+          return kExitUsage;
+        }
+        j.reference = {{"file", "reference.json"}, {"same_structure", c.same_structure}, {"poses_within_tolerance", c.poses_within_tolerance},
                        {"max_position_error_m", c.max_position_error_m}, {"max_angle_error_rad", c.max_angle_error_rad},
                        {"differences", c.differences}};
       }

@@ -19,13 +19,17 @@ cmp -s "$tmp/run0/result.json" "$tmp/run1/result.json" || { echo "FAIL: --progre
 for want in 'case dip, ' 'case place, ' ', 1 test runs$'; do
   grep -Eq "^ersa teach: t=[0-9]+ s, .*$want" "$tmp/teach.err" || { echo "FAIL: no teach progress line with '$want':"; cat "$tmp/teach.err"; fail=1; }
 done
-# Paths in outputs are relative to the output folder (issue 18): the header names the copy beside it.
+# Paths in outputs are relative to the output folder (issue 18): the header and teach.json name copies beside them.
 /usr/bin/python3 - "$tmp/teach" <<'PY' || fail=1
 import json, os, sys
 d = sys.argv[1]
 h = json.loads(open(os.path.join(d, "session.jsonl")).readline())
 ok = h["scenario"] == "scenario.yaml" and os.path.isfile(os.path.join(d, h["scenario"]))
 print("session header scenario: %s" % h["scenario"] if ok else "FAIL: session header scenario %r" % h["scenario"])
+ref = json.load(open(os.path.join(d, "teach.json")))["reference"]["file"]
+ok_ref = ref == "reference.json" and json.load(open(os.path.join(d, ref)))["format"] == "ersa-program"
+print("teach.json reference: %s" % ref if ok_ref else "FAIL: teach.json reference file %r" % ref)
+ok = ok and ok_ref
 sys.exit(0 if ok else 1)
 PY
 lines=$(wc -l < "$tmp/teach.err")
