@@ -8,6 +8,7 @@
 #include "ersa_source_dir.hpp"
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
+#include "operator/virtual_operator.hpp"
 #include "world/scenario_yaml.hpp"
 
 namespace ersa::op::test {
@@ -28,6 +29,13 @@ inline Profile shipped_profile(const std::string& name) {
   auto p = load_profile_file(profile_path(name));
   if (!p) throw std::runtime_error(p.error().message);
   return *p;
+}
+
+// A session's teach.json notes on one line, for failure messages.
+inline std::string notes_of(const TeachStats& s) {
+  std::string n;
+  for (const auto& x : s.notes) n += x + "; ";
+  return n;
 }
 
 }  // namespace ersa::op::test

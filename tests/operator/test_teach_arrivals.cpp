@@ -14,11 +14,7 @@
 namespace ersa::op {
 namespace {
 
-std::string notes_of(const TeachStats& s) {
-  std::string n;
-  for (const auto& x : s.notes) n += x + "; ";
-  return n;
-}
+using test::notes_of;
 
 TeachResult teach_expert_with_arrivals(const std::vector<std::string>& sequence) {
   world::Scenario scenario = test::study_scenario();

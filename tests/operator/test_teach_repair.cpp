@@ -8,6 +8,8 @@
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
+#include "shipped_inputs.hpp"
+
 #include "ersa/program_json.hpp"
 #include "operator/diagnosis.hpp"
 #include "operator/plan.hpp"
@@ -41,10 +43,19 @@ Inputs inputs(int max_repairs) {
   return in;
 }
 
-std::string notes_of(const TeachStats& s) {
-  std::string n;
-  for (const auto& x : s.notes) n += x + "; ";
-  return n;
+using test::notes_of;
+
+// A participant whose profile a study drew (tests/operator/data/NAME.yaml), teaching the shipped
+// scenario with the shipped plan and its session seed.
+TeachResult teach_drawn_participant(const std::string& profile_name, std::uint64_t seed) {
+  auto f = load_profile_file(kRoot + "/tests/operator/data/" + profile_name + ".yaml");
+  if (!f) throw std::runtime_error(f.error().message);
+  TeachOptions opt;
+  opt.seed = seed;
+  opt.keyframes = false;
+  auto r = teach(test::study_scenario(), test::shipped_plan(), *f, opt);
+  if (!r) throw std::runtime_error(r.error().message);
+  return std::move(*r);
 }
 
 // The repaired program is the task's: the researcher's diagnosis finds nothing, and it has the
@@ -106,18 +117,10 @@ TEST(Repair, AGraspLostInTheRewindIsTaughtAgainWithTheObjectPutBack) {
 // rectangle and the attendant puts nothing beside it. The researcher takes it away, the next
 // object arrives, and the session completes (before: "never stuck at observe", gave up).
 TEST(Repair, ACubeKnockedToTheRectanglesEdgeIsTakenAwayByTheResearcher) {
-  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
-  auto p = load_plan_file(shipped_plan_path());
-  auto f = load_profile_file(kRoot + "/tests/operator/data/knocked_cube_participant.yaml");
-  ASSERT_TRUE(s && p && f);
-  TeachOptions opt;
-  opt.seed = 259623772;
-  opt.keyframes = false;
-  auto r = teach(*s, *p, *f, opt);
-  ASSERT_TRUE(r) << r.error().message;
-  const std::string notes = notes_of(r->stats);
+  const TeachResult r = teach_drawn_participant("knocked_cube_participant", 259623772);
+  const std::string notes = notes_of(r.stats);
   EXPECT_NE(notes.find("away from the rectangle's edge"), std::string::npos) << notes;
-  EXPECT_EQ(r->stats.outcome, "completed") << notes;
+  EXPECT_EQ(r.stats.outcome, "completed") << notes;
   EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
 }
 
@@ -128,20 +131,12 @@ TEST(Repair, ACubeKnockedToTheRectanglesEdgeIsTakenAwayByTheResearcher) {
 // takes the object the case is not about away, the next arrives (before: gave up, "never stuck at
 // observe with a place object").
 TEST(Repair, AnObjectOfAnotherClassWhereTheCaseBeginsIsTakenAwayByTheResearcher) {
-  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
-  auto p = load_plan_file(shipped_plan_path());
-  auto f = load_profile_file(kRoot + "/tests/operator/data/leftover_cylinder_participant.yaml");
-  ASSERT_TRUE(s && p && f);
-  TeachOptions opt;
-  opt.seed = 280272720;
-  opt.keyframes = false;
-  auto r = teach(*s, *p, *f, opt);
-  ASSERT_TRUE(r) << r.error().message;
-  const std::string notes = notes_of(r->stats);
+  const TeachResult r = teach_drawn_participant("leftover_cylinder_participant", 280272720);
+  const std::string notes = notes_of(r.stats);
   EXPECT_NE(notes.find("out of the rectangle (the case needs a place object)"), std::string::npos) << notes;
-  EXPECT_EQ(r->stats.outcome, "completed") << notes;
+  EXPECT_EQ(r.stats.outcome, "completed") << notes;
   EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
-  const Diagnosis d = diagnose(r->program, r->program.initial_state(), false, *p);
+  const Diagnosis d = diagnose(r.program, r.program.initial_state(), false, test::shipped_plan());
   EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
 }
 
