@@ -76,6 +76,21 @@ if(NOT ERSA_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
 endif()
 
 include_directories(${CMAKE_BINARY_DIR}/generated)  # tests and benchmarks only
+
+# Time limits of the tests (ctest TIMEOUTs and the CPU budgets of tests/support/cpu_budget.py)
+# are measured on the default build; the sanitizer build runs the same tests several times
+# slower (docs/reliability.md), so every limit is given through ersa_test_seconds and scaled.
+set(_ersa_default_scale 1)
+if(ERSA_SANITIZE)
+  set(_ersa_default_scale 4)
+endif()
+set(ERSA_TEST_TIME_SCALE ${_ersa_default_scale} CACHE STRING
+    "Factor on every test time limit (1; 4 under ERSA_SANITIZE)")
+function(ersa_test_seconds out_var seconds)
+  math(EXPR scaled "${seconds} * ${ERSA_TEST_TIME_SCALE}")
+  set(${out_var} ${scaled} PARENT_SCOPE)
+endfunction()
+
 if(ERSA_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)

@@ -1,27 +1,33 @@
 # Batch studies: unit tests with a stand-in participant (seconds) and acceptance tests with the
 # real `ersa teach` / `ersa run` (a few minutes).
+ersa_test_seconds(timeout_120 120)
+ersa_test_seconds(timeout_300 300)
+ersa_test_seconds(timeout_3600 3600)
+ersa_test_seconds(timeout_7200 7200)
 add_executable(batch_test batch_test.cpp calibration_test.cpp batch_support.cpp)
 target_link_libraries(batch_test PRIVATE ersa_batch GTest::gtest_main)
-gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT 120)
+gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT ${timeout_120})
 # Limited by CPU time, not wall time (issue 19: it timed out at 900 s wall on a busy machine):
 # ERSA_STUDY_ACCEPTANCE_CPU_S of CPU for the whole process tree (measured: docs/reliability.md);
 # the wall TIMEOUT is only a far guard against a hang that sleeps.
 set(ERSA_STUDY_ACCEPTANCE_CPU_S 2400 CACHE STRING "CPU-time budget (s) of batch.study_acceptance")
+ersa_test_seconds(study_acceptance_cpu_s ${ERSA_STUDY_ACCEPTANCE_CPU_S})
 add_test(NAME batch.study_acceptance
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${ERSA_STUDY_ACCEPTANCE_CPU_S} --
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${study_acceptance_cpu_s} --
                  ${CMAKE_CURRENT_SOURCE_DIR}/study_acceptance.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/acceptance)
-set_tests_properties(batch.study_acceptance PROPERTIES LABELS batch TIMEOUT 7200)
+set_tests_properties(batch.study_acceptance PROPERTIES LABELS batch TIMEOUT ${timeout_7200})
 # ersa calibrate end to end on a tiny budget with the real participant (6 sessions); CPU-limited.
 set(ERSA_CALIBRATE_TINY_CPU_S 1500 CACHE STRING "CPU-time budget (s) of batch.calibrate_tiny")
+ersa_test_seconds(calibrate_tiny_cpu_s ${ERSA_CALIBRATE_TINY_CPU_S})
 add_test(NAME batch.calibrate_tiny
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${ERSA_CALIBRATE_TINY_CPU_S} --
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${calibrate_tiny_cpu_s} --
                  ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_tiny.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/calibrate_tiny)
-set_tests_properties(batch.calibrate_tiny PROPERTIES LABELS batch TIMEOUT 3600)
+set_tests_properties(batch.calibrate_tiny PROPERTIES LABELS batch TIMEOUT ${timeout_3600})
 # A full disk while a study runs (stand-in participants, a 1 MiB tmpfs; skipped where no tmpfs
 # can be mounted). Seconds.
 add_test(NAME batch.full_disk
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
-set_tests_properties(batch.full_disk PROPERTIES LABELS batch TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(batch.full_disk PROPERTIES LABELS batch TIMEOUT ${timeout_300} SKIP_RETURN_CODE 77)

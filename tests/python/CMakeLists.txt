@@ -1,6 +1,7 @@
 # import ersa (python/): Python's unittest over the binding, with the build tree's package.
+ersa_test_seconds(timeout_300 300)
 if(TARGET _ersa)
   add_test(NAME python.binding COMMAND /usr/bin/python3 -m unittest -v test_ersa WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(python.binding PROPERTIES LABELS python TIMEOUT 300
+  set_tests_properties(python.binding PROPERTIES LABELS python TIMEOUT ${timeout_300}
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ERSA_SOURCE_DIR=${CMAKE_SOURCE_DIR};MAKE_SESSION=$<TARGET_FILE:make_gesture_session>")
 endif()

@@ -1,9 +1,14 @@
 # The training mode: session logic without sockets (unit tests), then the real server and page in
 # headless Chromium driven by Playwright (browser test; npm ci from the committed lockfile).
+ersa_test_seconds(timeout_300 300)
+ersa_test_seconds(timeout_600 600)
+ersa_test_seconds(timeout_900 900)
+ersa_test_seconds(timeout_1200 1200)
+ersa_test_seconds(timeout_1800 1800)
 add_executable(train_tests test_protocol.cpp test_pacer_tutorial.cpp test_train_session.cpp test_replay_session.cpp)
 target_link_libraries(train_tests PRIVATE ersa_train GTest::gtest_main)
 target_compile_definitions(train_tests PRIVATE ERSA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/train")
-gtest_discover_tests(train_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT "LP_NUM_THREADS=1")
+gtest_discover_tests(train_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout_900} ENVIRONMENT "LP_NUM_THREADS=1")
 
 find_program(ERSA_NPM npm)
 find_program(ERSA_NODE node)
@@ -11,7 +16,7 @@ set(ERSA_CHROMIUM /usr/bin/chromium)
 set(_node_dir ${CMAKE_BINARY_DIR}/tests/train/node)
 add_test(NAME train_browser_npm_ci
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.sh ${CMAKE_CURRENT_SOURCE_DIR}/node ${_node_dir})
-set_tests_properties(train_browser_npm_ci PROPERTIES FIXTURES_SETUP train_node TIMEOUT 600)
+set_tests_properties(train_browser_npm_ci PROPERTIES FIXTURES_SETUP train_node TIMEOUT ${timeout_600})
 add_test(NAME train_browser
          COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
                  --ersa $<TARGET_FILE:ersa> --node-modules ${_node_dir}/node_modules --chromium ${ERSA_CHROMIUM}
@@ -20,18 +25,18 @@ add_test(NAME train_browser
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_out)
 # A person's hand in real time: alone on the machine within ctest (a busy core makes the page's
 # mouse events arrive late and the server drop its backlog, docs/training.md).
-set_tests_properties(train_browser PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1200 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
+set_tests_properties(train_browser PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_1200} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
 # A scripted trainee teaches the dip case through the page, then Score (minutes: wall-clock paced).
 add_test(NAME train_browser_dip
          COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_dip_test.mjs
                  --ersa $<TARGET_FILE:ersa> --node-modules ${_node_dir}/node_modules --chromium ${ERSA_CHROMIUM}
                  --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_dip_out)
-set_tests_properties(train_browser_dip PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 1800 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
+set_tests_properties(train_browser_dip PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_1800} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
 add_test(NAME train_cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  ${CMAKE_BINARY_DIR}/tests/train/cli_out)
-set_tests_properties(train_cli_bad_input PROPERTIES TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=1")
+set_tests_properties(train_cli_bad_input PROPERTIES TIMEOUT ${timeout_300} ENVIRONMENT "LP_NUM_THREADS=1")
 # A recorded run replayed in the page (issue 18): ersa run --motion, ersa replay, seek/play/pause.
 add_test(NAME train_browser_replay
          COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_replay_test.mjs
@@ -39,4 +44,4 @@ add_test(NAME train_browser_replay
                  --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
                  --program ${CMAKE_SOURCE_DIR}/scenarios/programs/dip_or_place.json
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_replay_out)
-set_tests_properties(train_browser_replay PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
+set_tests_properties(train_browser_replay PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_900} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")

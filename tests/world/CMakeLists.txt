@@ -1,3 +1,4 @@
+ersa_test_seconds(timeout_600 600)
 add_executable(test_world_scenario test_scenario.cpp)
 target_link_libraries(test_world_scenario PRIVATE ersa_world GTest::gtest_main)
 gtest_discover_tests(test_world_scenario DISCOVERY_TIMEOUT 60)
@@ -12,7 +13,7 @@ gtest_discover_tests(test_world_arrivals DISCOVERY_TIMEOUT 60)
 
 add_executable(test_world_release test_release.cpp)
 target_link_libraries(test_world_release PRIVATE ersa_world GTest::gtest_main)
-gtest_discover_tests(test_world_release DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(test_world_release DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout_600})
 
 add_executable(test_world_alloc test_world_alloc.cpp)
 target_link_libraries(test_world_alloc PRIVATE ersa_world GTest::gtest_main)
