@@ -86,6 +86,17 @@ if(ERSA_SANITIZE)
 endif()
 set(ERSA_TEST_TIME_SCALE ${_ersa_default_scale} CACHE STRING
     "Factor on every test time limit (1; 4 under ERSA_SANITIZE)")
+# The Python interpreter is not built with the sanitizers: for the instrumented extension their
+# runtime has to be loaded first, and libstdc++ right after it, or the runtime's interception of
+# C++ throws finds no __cxa_throw to forward to (tests/python, tests/install).
+set(ERSA_PYTHON_SANITIZER_PRELOAD "")
+if(ERSA_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE _asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                  OUTPUT_VARIABLE _cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(ERSA_PYTHON_SANITIZER_PRELOAD "${_asan_runtime}:${_cxx_runtime}")
+endif()
 function(ersa_test_seconds out_var seconds)
   math(EXPR scaled "${seconds} * ${ERSA_TEST_TIME_SCALE}")
   set(${out_var} ${scaled} PARENT_SCOPE)

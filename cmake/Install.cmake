@@ -7,6 +7,14 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# A sanitizer build's libraries call the sanitizers' runtime: a project linking the installed
+# libraries has to link it too, so the exported targets say so.
+if(ERSA_SANITIZE)
+  foreach(lib ersa_core ersa_data ersa_config ersa_robot ersa_world ersa_render ersa_perception ersa_cell)
+    target_link_options(${lib} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+  endforeach()
+endif()
+
 # ersa::core: the robot-agnostic engine (model, validator, interpreter, recognizer, programmer,
 # session log); Eigen and nlohmann-json only.
 set_target_properties(ersa_core PROPERTIES EXPORT_NAME core)

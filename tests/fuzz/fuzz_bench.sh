@@ -7,7 +7,7 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$src/build/fuzz} runs=${2:-1000000} secs=${3:-3600}
 shift 3 2> /dev/null || shift $#
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(program session scenario plan profile schedule rubric study train_message)
+[ ${#targets[@]} -gt 0 ] || targets=(program session scenario plan profile schedule rubric study train_message motion program_history)
 export ERSA_DATA_DIR=$build/share/ersa ASAN_OPTIONS=detect_leaks=1
 printf '%-10s %10s %8s %8s %8s %s\n' target execs cov ft seconds findings
 for t in "${targets[@]}"; do

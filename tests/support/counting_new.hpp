@@ -11,6 +11,13 @@
 // see that pairing through the inlined allocators and warns.
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer a library may allocate through the sanitizer's own operator new (seen:
+// LLVM inside llvmpipe) and free through the replacement below; both are malloc underneath, so
+// the mismatch report is not a fault. Options in ASAN_OPTIONS still apply on top of these.
+extern "C" const char* __asan_default_options() { return "alloc_dealloc_mismatch=0"; }
+#endif
+
 namespace ersa::test {
 inline std::atomic<long> g_allocations{0};
 inline thread_local long t_allocations = 0;  // of the calling thread only (not a library's workers)
