@@ -53,6 +53,10 @@ std::string motion_rate_error(const std::optional<double>& hz);
 // the same code); ERSA_STUDY_EXE overrides it (tests: a stand-in participant).
 std::string participant_exe();
 
+// "ersa 0.1.0 (commit 0123456789ab)": what `--version` prints and a study's version.txt holds
+// (headless/version.cpp; the commit is the source tree's at build time, "-dirty" with changes).
+std::string version_text();
+
 // Writes text to path atomically (temporary file + rename); returns false with a message on stderr.
 bool write_file_atomic(const std::string& path, const std::string& text);
 

@@ -26,7 +26,7 @@ void add_calibrate(CLI::App& root, Command& cmd) {
   cmd.run = [=]() {
     batch::CalibrationOptions o = *opt;
     o.exe = participant_exe();
-    o.version = std::string("ersa ") + ERSA_VERSION;
+    o.version = version_text();
     return batch::run_calibration(o);
   };
 }

@@ -50,7 +50,7 @@ void add_study(CLI::App& root, Command& cmd) {
 
   cmd.app = app;
   cmd.run = [=]() {
-    const std::string version = std::string("ersa ") + ERSA_VERSION;
+    const std::string version = version_text();
     if (merge->parsed()) return batch::merge_studies(*dirs, *merge_out, !*merge_no_report, version);
     if (*check_only) {
       if (opt->study_file.empty()) {

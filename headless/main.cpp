@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success, 1 input judged and found wanting (e.g. an invalid program), 2 bad usage or\n"
       "unreadable input.",
       "ersa"};
-  app.set_version_flag("--version", std::string("ersa ") + ERSA_VERSION);
+  app.set_version_flag("--version", version_text());
   app.require_subcommand(1);
   auto registry = command_registry();
   std::stable_sort(registry.begin(), registry.end(), [](auto& a, auto& b) { return a.order < b.order; });

@@ -10,6 +10,10 @@ expect() {  # expect CODE DESCRIPTION -- command...
   else echo "ok: $what"; fi
 }
 ref="$root/scenarios/programs/dip_or_place.json"
+# The version names the commit the binary was built from (what a study's version.txt keeps).
+expect 0 "--version" -- "$ersa" --version
+grep -Eq '^ersa [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]{7,}(-dirty)?|unknown)\)$' "$tmp/out" \
+  || { echo "FAIL: --version without the commit: $(cat "$tmp/out")"; fail=1; }
 expect 0 "reference program is valid" -- "$ersa" validate "$ref"
 expect 0 "--json" -- "$ersa" validate --json "$ref"
 /usr/bin/python3 -c "import json,sys; d=json.load(open('$tmp/out')); sys.exit(0 if d['valid'] else 1)" || { echo "FAIL: --json output"; fail=1; }
