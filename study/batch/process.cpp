@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 namespace ersa::batch {
@@ -30,12 +32,19 @@ pid_t spawn_process(const SpawnSpec& spec, std::string& error) {
     if (in >= 0) close(in);
     return -1;
   }
+  rlimit cpu{RLIM_INFINITY, RLIM_INFINITY};
+  if (spec.cpu_limit_s > 0) {
+    const double soft = std::ceil(spec.cpu_limit_s);  // the kernel counts whole seconds
+    cpu.rlim_cur = soft < 1e15 ? static_cast<rlim_t>(soft) : RLIM_INFINITY;
+    cpu.rlim_max = cpu.rlim_cur == RLIM_INFINITY ? RLIM_INFINITY : cpu.rlim_cur + 10;
+  }
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);  // the study died between fork and prctl
+    if (spec.cpu_limit_s > 0) setrlimit(RLIMIT_CPU, &cpu);
     // Default signal dispositions for the child (the study installs its own handlers).
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);

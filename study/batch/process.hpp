@@ -13,10 +13,13 @@ struct SpawnSpec {
   std::vector<std::string> argv;  // argv[0] is the executable path
   std::string stdout_path;        // created/truncated
   std::string stderr_path;
+  // CPU seconds the child may use (RLIMIT_CPU: SIGXCPU when reached, SIGKILL 10 s later); 0: none.
+  // A limit in CPU time, unlike a wall-clock one, does not depend on what else the machine runs.
+  double cpu_limit_s = 0;
 };
 
 // Starts the child in its own process group (so a timeout kills everything it started) with
-// stdin from /dev/null; the child is killed if the study process dies (PR_SET_PDEATHSIG).
+// stdin from /dev/null and its CPU limit; the child is killed if the study process dies (PR_SET_PDEATHSIG).
 // Returns the pid, or -1 with `error` set.
 pid_t spawn_process(const SpawnSpec& spec, std::string& error);
 

@@ -33,6 +33,10 @@ namespace fs = std::filesystem;
 namespace ersa::batch {
 namespace {
 
+// A stage's limits.teach_s / run_s are CPU seconds; a stage still running after this many times
+// its limit in wall time is taken as hung without using the CPU (stopped, waiting) and killed.
+constexpr double kWallGuardFactor = 4.0;
+
 volatile sig_atomic_t g_stop = 0;
 void on_stop_signal(int) { g_stop = 1; }
 
@@ -508,6 +512,11 @@ int run_study(const StudyOptions& opt) {
         for (const auto& [k, v] : t.plan.condition->set) spec.argv.insert(spec.argv.end(), {"--set", k + "=" + v});
       if (opt.motion_rate_hz) spec.argv.insert(spec.argv.end(), {"--motion", format_double(*opt.motion_rate_hz)});
     }
+    // The stage's limit is CPU time (the same on a busy machine as on an idle one, so the same
+    // seeds give the same rows); the wall-clock guard at kWallGuardFactor times it catches a
+    // stage that hangs without using the CPU.
+    const double limit_s = t.stage == Stage::Teach ? s.teach_limit_s : s.run_limit_s;
+    spec.cpu_limit_s = limit_s;
     std::string err;
     t.pid = spawn_process(spec, err);
     if (t.pid < 0) {
@@ -515,7 +524,7 @@ int run_study(const StudyOptions& opt) {
       return false;
     }
     t.started = now_s();
-    t.deadline = t.started + (t.stage == Stage::Teach ? s.teach_limit_s : s.run_limit_s);
+    t.deadline = t.started + kWallGuardFactor * limit_s;
     t.timed_out = false;
     t.crash_at = -1;
     if (t.stage == Stage::Teach && t.plan.crash) t.crash_at = t.started + s.crash_after_s;
@@ -572,10 +581,16 @@ int run_study(const StudyOptions& opt) {
     const std::string stage = stage_name(t, replay);
     kill(-t.pid, SIGKILL);  // anything the stage left running in its group
     t.pid = -1;
+    const double limit_s = t.stage == Stage::Teach ? s.teach_limit_s : s.run_limit_s;
     if (t.timed_out) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "timeout: not finished after %g s wall (%g x its CPU limit; killed)",
+                    kWallGuardFactor * limit_s, kWallGuardFactor);
+      return fail(t, stage, buf);
+    }
+    if (WIFSIGNALED(ws) && WTERMSIG(ws) == SIGXCPU) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "timeout after %g s (killed)",
-                    t.stage == Stage::Teach ? s.teach_limit_s : s.run_limit_s);
+      std::snprintf(buf, sizeof buf, "CPU limit of %g s reached (killed)", std::ceil(limit_s));
       return fail(t, stage, buf);
     }
     if (!(WIFEXITED(ws) && WEXITSTATUS(ws) == 0)) {

@@ -107,8 +107,8 @@ struct LimitsFile {
   double teach_s = 1800.0, run_s = 900.0;
   template <class V>
   void describe(V& v) {
-    v("teach_s", teach_s, {.unit = "s", .min = 0, .min_open = true, .doc = "wall-clock limit of a teach stage"});
-    v("run_s", run_s, {.unit = "s", .min = 0, .min_open = true, .doc = "wall-clock limit of a run stage"});
+    v("teach_s", teach_s, {.unit = "s", .min = 0, .min_open = true, .doc = "CPU-time limit of a teach stage (wall-clock guard: 4 times it)"});
+    v("run_s", run_s, {.unit = "s", .min = 0, .min_open = true, .doc = "CPU-time limit of a run stage (wall-clock guard: 4 times it)"});
   }
 };
 
@@ -148,7 +148,7 @@ struct StudyFile {
     v("conditions", conditions, {.doc = "design experiment: participant p is in conditions[(p - 1) % n]"});
     v("design", design, {.doc = "between (default): every participant another simulated person; paired: participants p with the same (p - 1) / n (n conditions) are one simulated person (same seed, profile draws and test) taught once in each condition, so the difference per person is the conditions' effect alone"});
     v("test", test, {.doc = "the test run of each participant's program"});
-    v("limits", limits, {.doc = "wall-clock limits of the stages"});
+    v("limits", limits, {.doc = "CPU-time limits of the stages"});
     v("rubric", rubric, {.doc = "PAC-U-style rubric YAML (default: the built-in one)"});
     v("debug", debug, {.doc = "fault injection for tests"});
   }

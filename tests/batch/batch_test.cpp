@@ -201,7 +201,7 @@ TEST(Runner, SmallStudyWithStandInParticipantsAndItsSummary) {
 TEST(Runner, CrashAndHangAreFailuresAndTheOthersComplete) {
   const fs::path d = scratch_dir("faults");
   auto f = write_study(d,
-                       "participants: 5\nbase_seed: 7\npopulation: {profiles: [typical]}\nlimits: {teach_s: 2}\n"
+                       "participants: 5\nbase_seed: 7\npopulation: {profiles: [typical]}\nlimits: {teach_s: 0.5}\n"
                        "debug: {crash_participants: [3], hang_participants: [4]}\n");
   ASSERT_EQ(run_study(options(f, d / "out", 3)), 0);
   const auto rows = read_file(d / "out" / "participants.csv");
@@ -210,7 +210,23 @@ TEST(Runner, CrashAndHangAreFailuresAndTheOthersComplete) {
   EXPECT_EQ(summary["completed"].get<int>(), 3);
   EXPECT_NE(rows.find("\n3,typical,"), std::string::npos);
   EXPECT_NE(rows.find("failed,teach: killed by signal 11 (SIGSEGV)"), std::string::npos) << rows;
-  EXPECT_NE(rows.find("failed,teach: timeout after 2 s (killed)"), std::string::npos) << rows;
+  // A stopped process uses no CPU: the wall-clock guard (4 x the CPU limit) ends it.
+  EXPECT_NE(rows.find("failed,teach: timeout: not finished after 2 s wall (4 x its CPU limit; killed)"),
+            std::string::npos)
+      << rows;
+}
+
+// The stage limits are CPU time: a participant that computes without end is stopped by the
+// kernel at its limit (RLIMIT_CPU), however long that takes on a busy machine.
+TEST(Runner, AStageThatUsesTheCpuWithoutEndMeetsItsCpuLimit) {
+  const fs::path d = scratch_dir("cpu_limit");
+  auto f = write_study(d, "participants: 1\nbase_seed: 7\npopulation: {profiles: [typical]}\nlimits: {teach_s: 1}\n");
+  setenv("FAKE_ERSA_SPIN", "1", 1);
+  const int rc = run_study(options(f, d / "out"));
+  unsetenv("FAKE_ERSA_SPIN");
+  ASSERT_EQ(rc, 0);
+  const auto rows = read_file(d / "out" / "participants.csv");
+  EXPECT_NE(rows.find("failed,teach: CPU limit of 1 s reached (killed)"), std::string::npos) << rows;
 }
 
 TEST(Runner, RerunSkipsFinishedParticipantsAndShardsMergeToTheSameStudy) {

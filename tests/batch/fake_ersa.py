@@ -3,6 +3,7 @@
 
 Implements just enough of `ersa teach`, `ersa program` and `ersa run` to exercise the runner:
 outputs are deterministic functions of the seed. FAKE_ERSA_SLEEP (seconds) slows each stage;
+FAKE_ERSA_SPIN=1 makes the teach stage use the CPU without end (to meet its CPU limit);
 FAKE_ERSA_COUNT_DIR, when set, gets one file per stage started (to count what was done twice).
 FAKE_ERSA_KILL_AT=STAGE:K (with FAKE_ERSA_KILL_ONCE=FILE) is a fault: the first stage STAGE
 (teach, program or run) that starts while FILE does not exist creates FILE, writes half of its
@@ -51,6 +52,8 @@ def main():
         with open(os.path.join(count_dir, f"{cmd}-{os.getpid()}-{time.time_ns()}"), "w") as f:
             f.write(" ".join(sys.argv[1:]))
     time.sleep(float(os.environ.get("FAKE_ERSA_SLEEP", "0")))
+    while cmd == "teach" and os.environ.get("FAKE_ERSA_SPIN") == "1":
+        pass
     if cmd in ("teach", "program"):
         profile = arg("--profile", "replay")
         if cmd == "program":
