@@ -21,6 +21,16 @@ for t in "${targets[@]}"; do
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log.txt" | grep -o '[0-9]*$')
   cov=$(grep -oE 'cov: [0-9]+' "$work/log.txt" | tail -1 | grep -oE '[0-9]+')
   ft=$(grep -oE 'ft: [0-9]+' "$work/log.txt" | tail -1 | grep -oE '[0-9]+')
-  found=$(ls "$work" | grep -E '^(crash|leak|timeout|oom|slow-unit)-' | tr '\n' ' ')
+  # A timeout is wall time: on a loaded machine an input can exceed it without being slow. Each
+  # timeout or slow input is replayed alone and its CPU time printed beside it.
+  found=""
+  for a in $(ls "$work" | grep -E '^(crash|leak|timeout|oom|slow-unit)-'); do
+    case $a in
+      timeout-*|slow-unit-*)
+        /usr/bin/time -f '%U %S' -o "$work/$a.cpu" "$build/tests/fuzz/fuzz_$t" -timeout=100 "$work/$a" > "$work/$a.replay" 2>&1
+        found+="$a (replayed alone: $(awk '{printf "%.2f s CPU", $1 + $2}' "$work/$a.cpu")) " ;;
+      *) found+="$a " ;;
+    esac
+  done
   printf '%-10s %10s %8s %8s %8s %s\n' "$t" "${execs:-?}" "${cov:-?}" "${ft:-?}" "$((end - start))" "${found:-none (exit $rc)}"
 done
