@@ -89,7 +89,9 @@ set(ERSA_TEST_TIME_SCALE ${_ersa_default_scale} CACHE STRING
 # The Python interpreter is not built with the sanitizers: for the instrumented extension their
 # runtime has to be loaded first, and libstdc++ right after it, or the runtime's interception of
 # C++ throws finds no __cxa_throw to forward to (tests/python, tests/install).
+# The interpreter's own allocations at exit are not ours to report: ASAN_OPTIONS for it.
 set(ERSA_PYTHON_SANITIZER_PRELOAD "")
+set(ERSA_PYTHON_ASAN_OPTIONS "detect_leaks=0:abort_on_error=1")
 if(ERSA_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                   OUTPUT_VARIABLE _asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)

@@ -191,6 +191,7 @@ struct Task {
   Stage stage = Stage::Teach;
   pid_t pid = -1;
   double started = 0, deadline = 0, crash_at = -1;
+  double cpu_limit_s = 0;     // of the running stage
   bool timed_out = false;
   ParticipantRow row;
 };
@@ -515,8 +516,8 @@ int run_study(const StudyOptions& opt) {
     // The stage's limit is CPU time (the same on a busy machine as on an idle one, so the same
     // seeds give the same rows); the wall-clock guard at kWallGuardFactor times it catches a
     // stage that hangs without using the CPU.
-    const double limit_s = t.stage == Stage::Teach ? s.teach_limit_s : s.run_limit_s;
-    spec.cpu_limit_s = limit_s;
+    t.cpu_limit_s = t.stage == Stage::Teach ? s.teach_limit_s : s.run_limit_s;
+    spec.cpu_limit_s = t.cpu_limit_s;
     std::string err;
     t.pid = spawn_process(spec, err);
     if (t.pid < 0) {
@@ -524,7 +525,7 @@ int run_study(const StudyOptions& opt) {
       return false;
     }
     t.started = now_s();
-    t.deadline = t.started + kWallGuardFactor * limit_s;
+    t.deadline = t.started + kWallGuardFactor * t.cpu_limit_s;
     t.timed_out = false;
     t.crash_at = -1;
     if (t.stage == Stage::Teach && t.plan.crash) t.crash_at = t.started + s.crash_after_s;
@@ -581,16 +582,15 @@ int run_study(const StudyOptions& opt) {
     const std::string stage = stage_name(t, replay);
     kill(-t.pid, SIGKILL);  // anything the stage left running in its group
     t.pid = -1;
-    const double limit_s = t.stage == Stage::Teach ? s.teach_limit_s : s.run_limit_s;
     if (t.timed_out) {
       char buf[128];
       std::snprintf(buf, sizeof buf, "timeout: not finished after %g s wall (%g x its CPU limit; killed)",
-                    kWallGuardFactor * limit_s, kWallGuardFactor);
+                    kWallGuardFactor * t.cpu_limit_s, kWallGuardFactor);
       return fail(t, stage, buf);
     }
     if (WIFSIGNALED(ws) && WTERMSIG(ws) == SIGXCPU) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "CPU limit of %g s reached (killed)", std::ceil(limit_s));
+      std::snprintf(buf, sizeof buf, "CPU limit of %g s reached (killed)", std::ceil(t.cpu_limit_s));
       return fail(t, stage, buf);
     }
     if (!(WIFEXITED(ws) && WEXITSTATUS(ws) == 0)) {

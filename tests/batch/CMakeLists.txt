@@ -6,13 +6,7 @@ ersa_test_seconds(timeout_3600 3600)
 ersa_test_seconds(timeout_7200 7200)
 add_executable(batch_test batch_test.cpp calibration_test.cpp batch_support.cpp)
 target_link_libraries(batch_test PRIVATE ersa_batch GTest::gtest_main)
-set(batch_test_env "")
-if(ERSA_SANITIZE)
-  # The fault injection sends SIGSEGV to a participant's process; AddressSanitizer's handler
-  # would turn it into its own report and SIGABRT, so the stand-ins die of the signal itself.
-  set(batch_test_env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:handle_segv=0")
-endif()
-gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT ${timeout_120} ${batch_test_env})
+gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT ${timeout_120})
 # Limited by CPU time, not wall time (issue 19: it timed out at 900 s wall on a busy machine):
 # ERSA_STUDY_ACCEPTANCE_CPU_S of CPU for the whole process tree (measured: docs/reliability.md);
 # the wall TIMEOUT is only a far guard against a hang that sleeps.

@@ -5,4 +5,4 @@ ersa_test_seconds(timeout_900 900)
 add_test(NAME install.package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT ${timeout_900}
-                     ENVIRONMENT "ERSA_TEST_PYTHON_PRELOAD=${ERSA_PYTHON_SANITIZER_PRELOAD}")
+                     ENVIRONMENT "ERSA_TEST_PYTHON_PRELOAD=${ERSA_PYTHON_SANITIZER_PRELOAD};ERSA_TEST_PYTHON_ASAN_OPTIONS=${ERSA_PYTHON_ASAN_OPTIONS}")

@@ -69,9 +69,10 @@ echo "ok: the installed ersa validates, configures and renders with the installe
 # 4. The installed Python package finds the installed data (the robot model for recognize).
 ls "$prefix"/lib/python3/dist-packages/ersa/_ersa*.so > /dev/null || fail "the Python module is not installed"
 # A sanitizer build's module needs the sanitizer runtime preloaded into the interpreter
-# (ERSA_TEST_PYTHON_PRELOAD, set by tests/install/CMakeLists.txt; empty otherwise).
+# with its options (ERSA_TEST_PYTHON_PRELOAD and ERSA_TEST_PYTHON_ASAN_OPTIONS, set by
+# tests/install/CMakeLists.txt; the preload is empty otherwise).
 py_env=()
-[ -z "${ERSA_TEST_PYTHON_PRELOAD:-}" ] || py_env=(LD_PRELOAD="$ERSA_TEST_PYTHON_PRELOAD" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
+[ -z "${ERSA_TEST_PYTHON_PRELOAD:-}" ] || py_env=(LD_PRELOAD="$ERSA_TEST_PYTHON_PRELOAD" ASAN_OPTIONS="${ERSA_TEST_PYTHON_ASAN_OPTIONS:-}")
 env -u ERSA_DATA_DIR "${py_env[@]}" PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
 import ersa, os
 p = ersa.load_program('$prefix/share/ersa/scenarios/programs/dip_or_place.json')

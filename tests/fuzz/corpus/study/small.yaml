@@ -15,6 +15,6 @@ population:
 test:
   seed: shared               # every participant faces the same arrivals (as in the real study)
 limits:
-  teach_s: 1200              # wall seconds before a participant's teach process is killed
+  teach_s: 1200              # CPU seconds before a participant's teach process is killed
   run_s: 900
 rubric: ../rubric.yaml

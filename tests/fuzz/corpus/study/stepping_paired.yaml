@@ -1,0 +1,27 @@
+# Does the physics stepping change what a study finds? The same 20 simulated people (bench20's
+# proportions) each teach and are tested twice, once with the reference stepping (every dt a full
+# Bullet step) and once with the speed settings (docs/performance.md, issue 15); the summary pairs
+# them per person. Run (about 10 min on 2 cores):
+#   ersa study scenarios/studies/stepping_paired.yaml --out out/stepping --jobs 2
+version: 1
+name: stepping_paired
+scenario: ../dip_or_place.yaml
+participants: 40
+base_seed: 20
+population:
+  profiles:
+    - {name: expert, weight: 1}
+    - {name: typical, weight: 2}
+    - {name: novice, weight: 1}
+conditions:
+  - name: reference
+    set: {physics.object_sleeping: false, physics.skip_quiet: false, physics.solver_residual: 0,
+          physics.free_solver_iterations: 0, physics.free_step_factor: 1}
+  - name: speed
+    set: {physics.object_sleeping: true, physics.skip_quiet: true, physics.solver_residual: 1.0e-10,
+          physics.free_solver_iterations: 10, physics.free_step_factor: 2}
+design: paired
+test:
+  seed: shared
+limits: {teach_s: 1800, run_s: 900}
+rubric: ../rubric.yaml
