@@ -56,7 +56,7 @@ CalibrationSpec parse(const std::string& path) {
   s.dir = fs::absolute(fs::path(path)).parent_path().string();
   if (f.name.empty()) f.name = fs::path(path).stem().string();
   s.study = resolve_path(s.dir, f.study);
-  if (!fs::is_regular_file(s.study)) r.fail(r.mark_of("study"), "study", "no such file: " + s.study);
+  if (auto why = file_problem(s.study); !why.empty()) r.fail(r.mark_of("study"), "study", why);
   if (f.parameters.empty()) r.fail(r.mark_of("parameters"), "parameters", "expected at least one parameter");
   if (f.parameters.size() > 6) r.fail(r.mark_of("parameters"), "parameters", "at most 6 parameters (the design grows as points^d)");
   std::set<std::string> keys;

@@ -198,7 +198,7 @@ StudySpec parse(const std::string& path) {
   s.name = f.name.empty() ? fs::path(path).stem().string() : f.name;
   s.scenario_as_written = f.scenario;
   s.scenario = resolve_path(s.dir, f.scenario);
-  if (!fs::is_regular_file(s.scenario)) r.fail(r.mark_of("scenario"), "scenario", "no such file: " + s.scenario);
+  if (auto why = file_problem(s.scenario); !why.empty()) r.fail(r.mark_of("scenario"), "scenario", why);
   s.participants = f.participants;
   s.base_seed = f.base_seed;
   s.assignment = fields::enum_name(f.population.assignment);
@@ -257,7 +257,7 @@ StudySpec parse(const std::string& path) {
   if (!f.test.schedule.empty()) {
     s.schedule_as_written = f.test.schedule;
     s.schedule = resolve_path(s.dir, f.test.schedule);
-    if (!fs::is_regular_file(s.schedule)) r.fail(r.mark_of("test.schedule"), "test.schedule", "no such file: " + s.schedule);
+    if (auto why = file_problem(s.schedule); !why.empty()) r.fail(r.mark_of("test.schedule"), "test.schedule", why);
   }
   s.test_seed = fields::enum_name(f.test.seed);
   s.teach_limit_s = f.limits.teach_s;
@@ -265,7 +265,7 @@ StudySpec parse(const std::string& path) {
   if (!f.rubric.empty()) {
     s.rubric_as_written = f.rubric;
     s.rubric = resolve_path(s.dir, f.rubric);
-    if (!fs::is_regular_file(s.rubric)) r.fail(r.mark_of("rubric"), "rubric", "no such file: " + s.rubric);
+    if (auto why = file_problem(s.rubric); !why.empty()) r.fail(r.mark_of("rubric"), "rubric", why);
   }
   // A between-groups design over several profiles: the quota's order can fall in step with the
   // conditions' (p - 1) % k, so that each condition gets other profiles. Say so when it does.
@@ -379,7 +379,16 @@ std::string study_fingerprint(const StudySpec& s) {
 std::string resolve_path(const std::string& dir, const std::string& p) {
   fs::path path(p);
   if (path.is_relative()) path = fs::path(dir) / path;
-  return fs::weakly_canonical(path).string();
+  std::error_code ec;  // e.g. a component longer than NAME_MAX: file_problem() then names it
+  fs::path resolved = fs::weakly_canonical(path, ec);
+  return ec ? path.lexically_normal().string() : resolved.string();
+}
+
+std::string file_problem(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return "";
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory) return ec.message() + ": " + path;
+  return "no such file: " + path;
 }
 
 std::string check_profile_setting(const std::string& key, double value) {

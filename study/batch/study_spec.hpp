@@ -86,6 +86,9 @@ void print_warnings(const StudySpec& s, std::ostream& err, const std::string& co
 
 // A path of a file relative to the directory `dir` of the file that names it, made absolute.
 std::string resolve_path(const std::string& dir, const std::string& p);
+// "" when `path` names a regular file, else why not ("no such file: PATH", or the system's reason,
+// e.g. a name too long). Never throws: a study file's paths are outside input.
+std::string file_problem(const std::string& path);
 
 // "" when KEY is a numeric field of the profile declarations that accepts `value`, else why not
 // (used by the study's `vary` and the calibration's parameters).

@@ -77,6 +77,9 @@ copy("schedule", "scenarios/schedules/*.yaml")
 copy("rubric", "scenarios/rubric.yaml")
 copy("study", "scenarios/studies/*.yaml")
 copy("study", "tests/batch/data/*.yaml")
+# found by the long run (session 14): a path component longer than NAME_MAX threw out of the reader
+put("study", "crash_name_too_long.yaml", "version: 1\nscenario: " + "a" * 300 + ".yaml\nparticipants: 1\nbase_seed: 1\n"
+    "population: {profiles: [expert]}\n")
 # ---- the training server's messages (one per line, one connection)
 msgs = ['{"type":"grab","seq":1,"point":[0.4,0.0,0.5]}', '{"type":"drag","seq":2,"offset":[0,0,-0.03],"twist":0.2}',
         '{"type":"release","seq":3}', '{"type":"button","seq":4,"button":"VARIABLE"}', '{"type":"hint","seq":5}',

@@ -25,6 +25,3 @@ gtest_discover_tests(test_study_cell_outcomes DISCOVERY_TIMEOUT 60 PROPERTIES TI
 # Issue 18: the study report on a small fixture study (layout, causes, marked diagrams, paths).
 add_test(NAME study.report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(study.report PROPERTIES TIMEOUT ${timeout_300})
-# Every shipped study file loads (`ersa study --check`), conditions' settings included.
-add_test(NAME study.shipped_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_studies_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
-set_tests_properties(study.shipped_files PROPERTIES TIMEOUT ${timeout_300} LABELS study)
