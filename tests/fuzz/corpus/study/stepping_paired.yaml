@@ -1,7 +1,7 @@
 # Does the physics stepping change what a study finds? The same 20 simulated people (bench20's
 # proportions) each teach and are tested twice, once with the reference stepping (every dt a full
 # Bullet step) and once with the speed settings (docs/performance.md, issue 15); the summary pairs
-# them per person. Run (about 10 min on 2 cores):
+# them per person. Run (about 11 min on 2 cores; docs/performance.md, session 14):
 #   ersa study scenarios/studies/stepping_paired.yaml --out out/stepping --jobs 2
 version: 1
 name: stepping_paired
