@@ -75,11 +75,18 @@ attendant:
 physics:
   dt: 0.001
   solver_iterations: 50
-  # Speed settings (issue 15) are off: every step is a full Bullet step. docs/performance.md
-  # ("The speed settings: measured at the issue's size, not the default") says what they change;
-  # try them with --set physics.object_sleeping=true --set physics.skip_quiet=true
-  # --set physics.solver_residual=1e-10 --set physics.free_solver_iterations=10
-  # --set physics.free_step_factor=2.
+  # Speed settings (issue 15), on since session 15: bodies at rest sleep, quiet steps are skipped,
+  # and a step where the gripper touches nothing is one Bullet step of 2 dt with 10 iterations.
+  # docs/performance.md ("the speed settings as the default") has the proof that they change no
+  # outcome; the reference stepping (every dt a full step of 50 iterations) is
+  # --set physics.object_sleeping=false --set physics.skip_quiet=false
+  # --set physics.solver_residual=0 --set physics.free_solver_iterations=0
+  # --set physics.free_step_factor=1.
+  object_sleeping: true
+  skip_quiet: true
+  solver_residual: 1.0e-10
+  free_solver_iterations: 10
+  free_step_factor: 2
   erp2: 0.2
   friction_erp: 0.2
   collision_margin: 0.001

@@ -743,9 +743,13 @@ class Session {
       hands_off(0.5);  // what it held drops
     }
     if (last_held_ >= 0 && world_->object(last_held_) && world_->held_object() != last_held_) world_->remove_object(last_held_);
+    // What the gripper held instead of the case's object goes too: let go, it may rest on another
+    // object (the fingers no longer hold it) and drop onto the case's place once that one is gone.
+    if (held >= 0 && world_->object(held) && world_->held_object() != held) world_->remove_object(held);
+    // The case's place is cleared as a column, whatever lies above it falls into it.
     const Eigen::Vector3d p_case = it->second.first.translation();
     for (const auto& o : world_->objects())
-      if ((o.X_world_object.translation() - p_case).norm() < kRegraspClearRadius_m) world_->remove_object(o.id);
+      if ((o.X_world_object.translation() - p_case).head<2>().norm() < kRegraspClearRadius_m) world_->remove_object(o.id);
     current_label_ = before;
     if (const auto y = yaws_.find(current_label_); y != yaws_.end()) yaw_ = y->second;
     if (const auto p = places_.find(current_label_); p != places_.end()) guide_back_to(p->second, yaw_);

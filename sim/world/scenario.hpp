@@ -241,10 +241,10 @@ struct PhysicsConfig {
   bool warm_starting = true;
   bool friction_anchors = true;
   Vec3 gravity{0.0, 0.0, -9.81};
-  // Speed settings (issue 15, docs/performance.md): off by default, so every step is a full Bullet
-  // step of dt with solver_iterations (the reference stepping). Session 6 measured all five at the
-  // issue's size and found the release sweep failing with the solver-effort three (a cube moves
-  // 2-3 mm when let go): see docs/performance.md before turning them on.
+  // Speed settings (issue 15, docs/performance.md): off unless a scenario sets them, so a file
+  // that names none of them gets the reference stepping (every step a full Bullet step of dt with
+  // solver_iterations). The shipped scenarios/dip_or_place.yaml turns all five on (session 15,
+  // after the proof and the population's refit in docs/performance.md).
   // Bullet's deactivation for objects at rest: below both speeds for Bullet's 2 s they sleep
   // (drop out of the solver) until something touches them.
   bool object_sleeping = false;
@@ -289,10 +289,10 @@ struct PhysicsConfig {
     v("warm_starting", warm_starting, {.doc = "Bullet solver warm starting"});
     v("friction_anchors", friction_anchors, {.doc = "Bullet friction anchors"});
     v("gravity", gravity, {.unit = "m/s^2", .min = -100, .max = 100, .doc = "gravity in the world frame"});
-    v("object_sleeping", object_sleeping, {.doc = "Bullet deactivation: objects at rest below both speeds for 2 s sleep until touched (speed; off by default)"});
+    v("object_sleeping", object_sleeping, {.doc = "Bullet deactivation: objects at rest below both speeds for 2 s sleep until touched (speed; off unless set, on in the shipped scenario)"});
     v("sleep_linear_speed", sleep_linear_speed, {.unit = "m/s", .min = 0, .doc = "sleeping: linear speed threshold"});
     v("sleep_angular_speed", sleep_angular_speed, {.unit = "rad/s", .min = 0, .doc = "sleeping: angular speed threshold"});
-    v("skip_quiet", skip_quiet, {.doc = "skip the Bullet step while the scene rests and its inputs do not change (speed; off by default)"});
+    v("skip_quiet", skip_quiet, {.doc = "skip the Bullet step while the scene rests and its inputs do not change (speed; off unless set, on in the shipped scenario)"});
     v("quiet_joint_speed", quiet_joint_speed, {.min = 0, .doc = "quiet: every joint slower than this (rad/s or m/s)"});
     v("quiet_object_speed", quiet_object_speed, {.unit = "m/s", .min = 0, .doc = "quiet: every object slower than this (without sleeping)"});
     v("quiet_time", quiet_time, {.unit = "s", .min = 0, .doc = "quiet for this long before steps are skipped"});

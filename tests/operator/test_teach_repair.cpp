@@ -47,13 +47,24 @@ using test::notes_of;
 
 // A participant whose profile a study drew (tests/operator/data/NAME.yaml), teaching the shipped
 // scenario with the shipped plan and its session seed.
-TeachResult teach_drawn_participant(const std::string& profile_name, std::uint64_t seed) {
+// The situations these participants were found in were recorded with the reference stepping (every
+// dt a full Bullet step); `reference_stepping` reproduces them under it (the shipped scenario's
+// speed settings change the trajectories slightly, docs/performance.md).
+TeachResult teach_drawn_participant(const std::string& profile_name, std::uint64_t seed, bool reference_stepping = false) {
   auto f = load_profile_file(kRoot + "/tests/operator/data/" + profile_name + ".yaml");
   if (!f) throw std::runtime_error(f.error().message);
   TeachOptions opt;
   opt.seed = seed;
   opt.keyframes = false;
-  auto r = teach(test::study_scenario(), test::shipped_plan(), *f, opt);
+  world::Scenario scenario = test::study_scenario();
+  if (reference_stepping) {
+    scenario.physics.object_sleeping = false;
+    scenario.physics.skip_quiet = false;
+    scenario.physics.solver_residual = 0.0;
+    scenario.physics.free_solver_iterations = 0;
+    scenario.physics.free_step_factor = 1;
+  }
+  auto r = teach(scenario, test::shipped_plan(), *f, opt);
   if (!r) throw std::runtime_error(r.error().message);
   return std::move(*r);
 }
@@ -129,13 +140,30 @@ TEST(Repair, ACubeKnockedToTheRectanglesEdgeIsTakenAwayByTheResearcher) {
 // rectangle's border, where the program's camera does not report it (the dip branch never fires for
 // it) and the attendant brings nothing beside it. Every run for the place case stops at observe with it: the researcher
 // takes the object the case is not about away, the next arrives (before: gave up, "never stuck at
-// observe with a place object").
+// observe with a place object"). Under the reference stepping, where it was found.
 TEST(Repair, AnObjectOfAnotherClassWhereTheCaseBeginsIsTakenAwayByTheResearcher) {
-  const TeachResult r = teach_drawn_participant("leftover_cylinder_participant", 280272720);
+  const TeachResult r = teach_drawn_participant("leftover_cylinder_participant", 280272720, true);
   const std::string notes = notes_of(r.stats);
   EXPECT_NE(notes.find("out of the rectangle (the case needs a place object)"), std::string::npos) << notes;
   EXPECT_EQ(r.stats.outcome, "completed") << notes;
   EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
+  const Diagnosis d = diagnose(r.program, r.program.initial_state(), false, test::shipped_plan());
+  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
+}
+
+// The same participant with the shipped stepping (session 15): the undo of the wrong grasp lifts the
+// cube onto the cylinder it had pushed over; the researcher opens the gripper and the cube stays lying
+// on the cylinder. Before, only the cylinder was taken away (the cube, 5 cm above the case's place,
+// was outside the cleared sphere), the cube then dropped onto the place, the dip object put back
+// landed inside it, both flew off the table, and the participant gave up on the restore after 8
+// refused attempts (collision). The researcher now takes away what the gripper held and clears the
+// place as a column.
+TEST(Repair, WhatTheGripperHeldInsteadIsTakenAwayBeforeTheCasesObjectIsPutBack) {
+  const TeachResult r = teach_drawn_participant("leftover_cylinder_participant", 280272720);
+  const std::string notes = notes_of(r.stats);
+  EXPECT_NE(notes.find("the gripper held a place object instead of a dip object"), std::string::npos) << notes;
+  EXPECT_EQ(r.stats.outcome, "completed") << notes;
+  EXPECT_EQ(notes.find("gave up"), std::string::npos) << notes;
   const Diagnosis d = diagnose(r.program, r.program.initial_state(), false, test::shipped_plan());
   EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
 }

@@ -308,3 +308,28 @@ TEST(World, SameSeedSameHash) {
   w1->step_for(1.0);
   EXPECT_NE(w1->state_hash(), w2->state_hash());
 }
+
+// A participant who stops to think holds the arm still with the gripper closed: with the shipped
+// stepping (physics.object_sleeping) whatever the gripper holds or touches may fall asleep, and
+// opening the fingers must still let it go (session 15: a cube held still for seconds stayed in the
+// air after the gripper opened, until a removal elsewhere woke it; the researcher's replacement
+// then landed inside it and both flew off the table).
+TEST(World, AnObjectHeldStillFallsWhenTheGripperOpens) {
+  auto w = make_world(no_arrivals());
+  ASSERT_TRUE(w->scenario().physics.object_sleeping) << "the shipped stepping lets objects sleep";
+  const auto* cls = w->scenario().find_class("place");
+  ASSERT_NE(cls, nullptr);
+  Eigen::Isometry3d X0 = Eigen::Isometry3d::Identity();
+  X0.translation() = Eigen::Vector3d(0.50, 0.05, 0.5 * cls->height() + 0.0005);
+  const int id = w->spawn_object("place", X0);
+  w->step_for(0.3);
+  ASSERT_TRUE(pick(*w, id, 0.12)) << "not held after the pick";
+  w->arm_hold();
+  w->step_for(4.0);  // still for longer than Bullet's 2 s before sleeping
+  ASSERT_EQ(w->held_object(), id);
+  const double z_held = w->object(id)->X_world_object.translation().z();
+  w->set_gripper(ersa::ToolState::Open);
+  w->step_for(0.6);  // the fingers open in about 0.5 s; a 10 cm fall takes 0.14 s
+  const double z = w->object(id)->X_world_object.translation().z();
+  EXPECT_LT(z, 0.5 * cls->height() + 0.005) << "the object stayed at " << z << " m (held at " << z_held << " m)";
+}
