@@ -241,20 +241,20 @@ struct PhysicsConfig {
   bool warm_starting = true;
   bool friction_anchors = true;
   Vec3 gravity{0.0, 0.0, -9.81};
-  // Speed settings (issue 15, docs/performance.md): off unless a scenario sets them, so a file
-  // that names none of them gets the reference stepping (every step a full Bullet step of dt with
-  // solver_iterations). The shipped scenarios/dip_or_place.yaml turns all five on (session 15,
-  // after the proof and the population's refit in docs/performance.md).
+  // Speed settings (issue 15, docs/performance.md), on by default since session 15 after their
+  // proof there (the same outcomes as the reference stepping). The reference stepping (every step a full Bullet step of dt
+  // with solver_iterations) is object_sleeping false, skip_quiet false, solver_residual 0,
+  // free_solver_iterations 0, free_step_factor 1.
   // Bullet's deactivation for objects at rest: below both speeds for Bullet's 2 s they sleep
   // (drop out of the solver) until something touches them.
-  bool object_sleeping = false;
+  bool object_sleeping = true;
   double sleep_linear_speed = 0.005;   // m/s
   double sleep_angular_speed = 0.05;   // rad/s
   // Skip the Bullet step while the scene is at rest and its inputs do not change: every joint
   // slower than quiet_joint_speed (rad/s or m/s) and every object asleep (or, without
   // object_sleeping, slower than quiet_object_speed) for quiet_time, the arm holding or guiding,
   // and the torques and forces of this step bit-identical to those of the first skipped step.
-  bool skip_quiet = false;
+  bool skip_quiet = true;
   double quiet_joint_speed = 1e-3;
   double quiet_object_speed = 1e-3;    // m/s (and rad/s for the spin)
   double quiet_time = 0.1;             // s
@@ -272,9 +272,9 @@ struct PhysicsConfig {
   // one step of N dt every N steps; the controllers and every input still run each dt (their
   // torques and forces are averaged over the N), and the joint state in between is predicted
   // from the velocities. 1 = every Bullet step is dt.
-  double solver_residual = 0.0;        // (N s)^2
-  int free_solver_iterations = 0;
-  int free_step_factor = 1;
+  double solver_residual = 1e-10;      // (N s)^2
+  int free_solver_iterations = 10;
+  int free_step_factor = 2;
   bool operator==(const PhysicsConfig&) const = default;
   template <class V>
   void describe(V& v) {
@@ -289,10 +289,10 @@ struct PhysicsConfig {
     v("warm_starting", warm_starting, {.doc = "Bullet solver warm starting"});
     v("friction_anchors", friction_anchors, {.doc = "Bullet friction anchors"});
     v("gravity", gravity, {.unit = "m/s^2", .min = -100, .max = 100, .doc = "gravity in the world frame"});
-    v("object_sleeping", object_sleeping, {.doc = "Bullet deactivation: objects at rest below both speeds for 2 s sleep until touched (speed; off unless set, on in the shipped scenario)"});
+    v("object_sleeping", object_sleeping, {.doc = "Bullet deactivation: objects at rest below both speeds for 2 s sleep until touched (speed; false = the reference stepping)"});
     v("sleep_linear_speed", sleep_linear_speed, {.unit = "m/s", .min = 0, .doc = "sleeping: linear speed threshold"});
     v("sleep_angular_speed", sleep_angular_speed, {.unit = "rad/s", .min = 0, .doc = "sleeping: angular speed threshold"});
-    v("skip_quiet", skip_quiet, {.doc = "skip the Bullet step while the scene rests and its inputs do not change (speed; off unless set, on in the shipped scenario)"});
+    v("skip_quiet", skip_quiet, {.doc = "skip the Bullet step while the scene rests and its inputs do not change (speed; false = the reference stepping)"});
     v("quiet_joint_speed", quiet_joint_speed, {.min = 0, .doc = "quiet: every joint slower than this (rad/s or m/s)"});
     v("quiet_object_speed", quiet_object_speed, {.unit = "m/s", .min = 0, .doc = "quiet: every object slower than this (without sleeping)"});
     v("quiet_time", quiet_time, {.unit = "s", .min = 0, .doc = "quiet for this long before steps are skipped"});

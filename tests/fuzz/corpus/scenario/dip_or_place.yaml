@@ -75,7 +75,7 @@ attendant:
 physics:
   dt: 0.001
   solver_iterations: 50
-  # Speed settings (issue 15), on since session 15: bodies at rest sleep, quiet steps are skipped,
+  # Speed settings (issue 15), the defaults since session 15: bodies at rest sleep, quiet steps are skipped,
   # and a step where the gripper touches nothing is one Bullet step of 2 dt with 10 iterations.
   # docs/performance.md ("the speed settings as the default") has the proof that they change no
   # outcome; the reference stepping (every dt a full step of 50 iterations) is
