@@ -8,6 +8,7 @@
 
 #include "config/fields_yaml.hpp"
 #include "world/scenario.hpp"
+#include "world/stepping.hpp"
 
 inline bool set_physics(world::PhysicsConfig& p, const std::string& kv) {
   const auto eq = kv.find('=');
@@ -36,15 +37,8 @@ inline void speed_settings(world::PhysicsConfig& p) {
   p.free_step_factor = 2;
 }
 
-// The reference stepping (every dt a full Bullet step with solver_iterations, nothing asleep or
-// skipped): what the speed settings are compared with, whatever the shipped scenario says.
-inline void reference_settings(world::PhysicsConfig& p) {
-  p.object_sleeping = false;
-  p.skip_quiet = false;
-  p.solver_residual = 0.0;
-  p.free_solver_iterations = 0;
-  p.free_step_factor = 1;
-}
+// The reference stepping: what the speed settings are compared with, whatever the shipped scenario says.
+inline void reference_settings(world::PhysicsConfig& p) { world::use_reference_stepping(p); }
 
 inline std::string describe_speed(const world::PhysicsConfig& p) {
   char buf[256];

@@ -16,6 +16,7 @@
 #include "operator/profile.hpp"
 #include "operator/virtual_operator.hpp"
 #include "world/scenario_yaml.hpp"
+#include "world/stepping.hpp"
 
 namespace ersa::op {
 namespace {
@@ -57,13 +58,7 @@ TeachResult teach_drawn_participant(const std::string& profile_name, std::uint64
   opt.seed = seed;
   opt.keyframes = false;
   world::Scenario scenario = test::study_scenario();
-  if (reference_stepping) {
-    scenario.physics.object_sleeping = false;
-    scenario.physics.skip_quiet = false;
-    scenario.physics.solver_residual = 0.0;
-    scenario.physics.free_solver_iterations = 0;
-    scenario.physics.free_step_factor = 1;
-  }
+  if (reference_stepping) world::use_reference_stepping(scenario.physics);
   auto r = teach(scenario, test::shipped_plan(), *f, opt);
   if (!r) throw std::runtime_error(r.error().message);
   return std::move(*r);
@@ -77,6 +72,13 @@ void expect_reference_program(const Program& program, const Inputs& in, const st
   const CompareReport c = compare_programs(program, in.reference, reference_comparison_tolerance());
   EXPECT_TRUE(c.same_structure) << notes;
   EXPECT_TRUE(c.poses_within_tolerance) << notes;
+}
+
+// The session completed and the researcher's diagnosis finds the program correct.
+void expect_completed_correct(const TeachResult& r, const std::string& notes) {
+  EXPECT_EQ(r.stats.outcome, "completed") << notes;
+  const Diagnosis d = diagnose(r.program, r.program.initial_state(), false, test::shipped_plan());
+  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
 }
 
 }  // namespace
@@ -145,10 +147,8 @@ TEST(Repair, AnObjectOfAnotherClassWhereTheCaseBeginsIsTakenAwayByTheResearcher)
   const TeachResult r = teach_drawn_participant("leftover_cylinder_participant", 280272720, true);
   const std::string notes = notes_of(r.stats);
   EXPECT_NE(notes.find("out of the rectangle (the case needs a place object)"), std::string::npos) << notes;
-  EXPECT_EQ(r.stats.outcome, "completed") << notes;
   EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
-  const Diagnosis d = diagnose(r.program, r.program.initial_state(), false, test::shipped_plan());
-  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
+  expect_completed_correct(r, notes);
 }
 
 // The same participant with the shipped stepping (session 15): the undo of the wrong grasp lifts the
@@ -162,10 +162,8 @@ TEST(Repair, WhatTheGripperHeldInsteadIsTakenAwayBeforeTheCasesObjectIsPutBack) 
   const TeachResult r = teach_drawn_participant("leftover_cylinder_participant", 280272720);
   const std::string notes = notes_of(r.stats);
   EXPECT_NE(notes.find("the gripper held a place object instead of a dip object"), std::string::npos) << notes;
-  EXPECT_EQ(r.stats.outcome, "completed") << notes;
   EXPECT_EQ(notes.find("gave up"), std::string::npos) << notes;
-  const Diagnosis d = diagnose(r.program, r.program.initial_state(), false, test::shipped_plan());
-  EXPECT_EQ(d.kind, DiagnosisKind::Correct) << d.message << "; " << notes;
+  expect_completed_correct(r, notes);
 }
 
 TEST(Repair, WithoutRepairsTheParticipantGivesUp) {

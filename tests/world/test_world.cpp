@@ -309,11 +309,10 @@ TEST(World, SameSeedSameHash) {
   EXPECT_NE(w1->state_hash(), w2->state_hash());
 }
 
-// A participant who stops to think holds the arm still with the gripper closed: with the shipped
-// stepping (physics.object_sleeping) whatever the gripper holds or touches may fall asleep, and
-// opening the fingers must still let it go (session 15: a cube held still for seconds stayed in the
-// air after the gripper opened, until a removal elsewhere woke it; the researcher's replacement
-// then landed inside it and both flew off the table).
+// A participant who stops to think holds the arm still with the gripper closed, longer than
+// Bullet's 2 s before an object at rest sleeps (physics.object_sleeping, the default): opening the
+// fingers must still let the object go. (Suspected first in session 15 when a let-go cube stayed up;
+// that cube lay on another object, docs/operator.md.)
 TEST(World, AnObjectHeldStillFallsWhenTheGripperOpens) {
   auto w = make_world(no_arrivals());
   ASSERT_TRUE(w->scenario().physics.object_sleeping) << "the shipped stepping lets objects sleep";
