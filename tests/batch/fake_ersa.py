@@ -19,14 +19,23 @@ import time
 _writes = 0
 
 
+def claim_once(path):
+    """True for exactly one of the participants running at once: creating the marker is atomic
+    (O_EXCL), where an exists-then-create check let two parallel stages both inject the fault."""
+    try:
+        os.close(os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+        return True
+    except FileExistsError:
+        return False
+
+
 def write_out(path, text):
     """Writes one output file; the place where FAKE_ERSA_KILL_AT kills the process."""
     global _writes
     _writes += 1
     kill_at = os.environ.get("FAKE_ERSA_KILL_AT", "")
     once = os.environ.get("FAKE_ERSA_KILL_ONCE")
-    if kill_at and once and kill_at == f"{sys.argv[1]}:{_writes}" and not os.path.exists(once):
-        open(once, "w").close()
+    if kill_at and once and kill_at == f"{sys.argv[1]}:{_writes}" and claim_once(once):
         with open(path, "w") as f:
             f.write(text[: len(text) // 2])
             f.flush()
