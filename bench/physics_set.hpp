@@ -41,9 +41,9 @@ inline void speed_settings(world::PhysicsConfig& p) {
 inline void reference_settings(world::PhysicsConfig& p) { world::use_reference_stepping(p); }
 
 inline std::string describe_speed(const world::PhysicsConfig& p) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "solver_iterations %d, object_sleeping %d, skip_quiet %d, solver_residual %.3g, free_solver_iterations %d, free_step_factor %d",
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "solver_iterations %d, object_sleeping %d, skip_quiet %d, solver_residual %.3g, free_solver_iterations %d, free_step_factor %d, grasp_lock %d",
                 p.solver_iterations, int(p.object_sleeping), int(p.skip_quiet), p.solver_residual, p.free_solver_iterations,
-                p.free_step_factor);
+                p.free_step_factor, int(p.grasp_lock));
   return buf;
 }

@@ -82,11 +82,16 @@ physics:
   # --set physics.object_sleeping=false --set physics.skip_quiet=false
   # --set physics.solver_residual=0 --set physics.free_solver_iterations=0
   # --set physics.free_step_factor=1.
+  # The grasp lock (session 16, docs/physics.md#grasp-lock) makes carrying 2-3x cheaper but is off:
+  # in its paired study it changed one person of 20 (docs/performance.md, "the grasp lock").
   object_sleeping: true
   skip_quiet: true
   solver_residual: 1.0e-10
   free_solver_iterations: 10
   free_step_factor: 2
+  grasp_lock: false
+  grasp_lock_delay: 0.1
+  grasp_lock_load: 0.5
   erp2: 0.2
   friction_erp: 0.2
   collision_margin: 0.001

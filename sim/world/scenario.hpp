@@ -244,7 +244,7 @@ struct PhysicsConfig {
   // Speed settings (issue 15, docs/performance.md), on by default since session 15 after their
   // proof there (the same outcomes as the reference stepping). The reference stepping (every step a full Bullet step of dt
   // with solver_iterations) is object_sleeping false, skip_quiet false, solver_residual 0,
-  // free_solver_iterations 0, free_step_factor 1.
+  // free_solver_iterations 0, free_step_factor 1 (world::use_reference_stepping; it also sets grasp_lock false).
   // Bullet's deactivation for objects at rest: below both speeds for Bullet's 2 s they sleep
   // (drop out of the solver) until something touches them.
   bool object_sleeping = true;
@@ -275,6 +275,15 @@ struct PhysicsConfig {
   double solver_residual = 1e-10;      // (N s)^2
   int free_solver_iterations = 10;
   int free_step_factor = 2;
+  // Grasp lock (docs/physics.md#grasp-lock): a grasp settled for grasp_lock_delay (both pads on
+  // one object, the fingers stopped) in which neither the robot nor the object touches anything
+  // else is held by one fixed constraint instead of the pads' contacts, until anything else
+  // touches the object, the gripper opens, or the load passes grasp_lock_load of what the pads'
+  // friction could carry. Off by default: measured in session 16 (docs/performance.md), it
+  // changed one person of 20 in the paired study (a carried object keeps its tilt in the hand).
+  bool grasp_lock = false;
+  double grasp_lock_delay = 0.1;       // s
+  double grasp_lock_load = 0.5;        // fraction of the pads' friction capacity
   bool operator==(const PhysicsConfig&) const = default;
   template <class V>
   void describe(V& v) {
@@ -303,6 +312,9 @@ struct PhysicsConfig {
     v("solver_residual", solver_residual, {.unit = "(N s)^2", .min = 0, .doc = "solver stops iterating once an iteration's sum of squared impulse changes is below this (Bullet leastSquaresResidualThreshold; 0 = always solver_iterations, the reference stepping; speed)"});
     v("free_solver_iterations", free_solver_iterations, {.min = 0, .max = 1000, .doc = "solver iterations of a step in which no moving robot link is near anything (no contact manifold in the previous step); 0 = solver_iterations, the reference stepping (speed)"});
     v("free_step_factor", free_step_factor, {.min = 1, .max = 4, .doc = "in free steps Bullet takes one step of this many dt every this many steps (controllers and inputs still every dt, averaged); 1 = always dt, the reference stepping (speed)"});
+    v("grasp_lock", grasp_lock, {.doc = "a settled grasp that touches nothing else is held by one fixed constraint instead of the pads' contacts until anything else touches the object (speed; false = the reference stepping)"});
+    v("grasp_lock_delay", grasp_lock_delay, {.unit = "s", .min = 0, .max = 10, .doc = "grasp lock: the grasp must have settled (both pads on one object, fingers stopped, nothing else touching) this long"});
+    v("grasp_lock_load", grasp_lock_load, {.min = 0, .min_open = true, .max = 1, .doc = "grasp lock: ends when its force or its torque about the squeeze axis passes this fraction of what the pads' friction could carry"});
   }
 };
 

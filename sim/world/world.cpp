@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
@@ -22,6 +23,11 @@ namespace world {
 
 namespace {
 constexpr double kMinHeldOpening = 0.005;  // m between the pads; the study's objects are 40 mm wide
+constexpr double kLockMaxForce = 1000.0;    // N (and N m): the lock's cap, far above any load it carries
+constexpr double kFingerSettledSpeed = 1e-3;  // m/s: a finger slower than this has closed on the object
+constexpr double kLockStillDistance = 5e-5;  // m: the object still in the hand over grasp_lock_delay
+constexpr double kLockStillAngle = 1e-3;     // rad (0.06 deg)
+constexpr double kPadTorsionRadius = 0.005;  // m: a pad's contact patch, for the torque it resists (conservative)
 
 // Opening: servo the fingers to just inside their upper limit, so they do not keep pushing into it
 // (that bounces against the limit constraint and shakes the wrist). Every step, free-step groups too.
@@ -92,9 +98,21 @@ struct World::Object {
   std::unique_ptr<btRigidBody> body;
 };
 
+// The dispatcher leaves out the robot's pairs with a locked object (the grasp lock replaces them).
+struct LockDispatcher : btCollisionDispatcher {
+  using btCollisionDispatcher::btCollisionDispatcher;
+  const btCollisionObject* locked = nullptr;
+  bool needsCollision(const btCollisionObject* a, const btCollisionObject* b) override {
+    if (locked && ((a == locked && b->getUserIndex() == int(BodyKind::Robot)) ||
+                   (b == locked && a->getUserIndex() == int(BodyKind::Robot))))
+      return false;
+    return btCollisionDispatcher::needsCollision(a, b);
+  }
+};
+
 struct World::Bullet {
   btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
+  LockDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
@@ -111,8 +129,26 @@ struct World::Bullet {
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   std::vector<const btCollisionShape*> pad_shapes;  // leaf shapes of the pads
+  // Grasp lock: the constraint, the locked object's id and body, the step the lock condition began.
+  std::unique_ptr<btMultiBodyFixedConstraint> lock;
+  int lock_id = -1;
+  btRigidBody* lock_body = nullptr;
+  std::int64_t lock_candidate_steps = 0;
+  btTransform lock_candidate_rel = btTransform::getIdentity();  // X_hand_object when the condition began
+  double last_h = 1e-3;  // s: the last Bullet step's length
+  // The locked object's velocities and the forces given to it, before the last Bullet step.
+  Eigen::Vector3d lock_v0 = Eigen::Vector3d::Zero(), lock_w0 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lock_f_ext = Eigen::Vector3d::Zero(), lock_t_ext = Eigen::Vector3d::Zero();
+  void note_lock_before_step() {
+    if (!lock) return;
+    lock_v0 = eig(lock_body->getLinearVelocity());
+    lock_w0 = eig(lock_body->getAngularVelocity());
+    lock_f_ext = eig(lock_body->getTotalForce());  // before the step: the forces given, no gravity yet
+    lock_t_ext = eig(lock_body->getTotalTorque());
+  }
 
   ~Bullet() {
+    if (lock) world.removeMultiBodyConstraint(lock.get());
     for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     if (mb) world.removeMultiBody(mb.get());
@@ -191,6 +227,7 @@ World::World(const Scenario& scenario, ersa::robot::RobotModel model)
 }
 
 World::~World() {
+  release_grasp_lock();
   for (auto& o : objects_) bt_->world.removeRigidBody(o->body.get());
 }
 
@@ -451,6 +488,7 @@ void World::arm_hold() {
 
 void World::reset_arm(const Vector7d& q) {
   cancel_group();
+  release_grasp_lock();  // the object stays where it is, as the pads' contacts would leave it
   btMultiBody* mb = bt_->mb.get();
   for (int k = 0; k < 7; ++k) {
     mb->setJointPos(arm_body_[k], q[k]);
@@ -478,6 +516,7 @@ static void forget_grasp_contacts(btCollisionDispatcher& d) {
 }
 
 void World::set_gripper(ersa::ToolState state) {
+  if (state == ersa::ToolState::Open) release_grasp_lock();
   const bool opening = gripper_closed_ && state == ersa::ToolState::Open;
   gripper_closed_ = state == ersa::ToolState::Closed;
   quiet_steps_ = 0;
@@ -573,11 +612,14 @@ void World::step_physics() {
     bt_->world.getSolverInfo().m_numIterations = solver_free() ? scenario_.physics.free_solver_iterations
                                                                 : scenario_.physics.solver_iterations;
   // maxSubSteps = 0: exactly one step of dt, no interpolation.
+  bt_->last_h = dt();
+  bt_->note_lock_before_step();
   bt_->world.stepSimulation(dt(), 0, dt());
   ++steps_;
   time_ = double(steps_) * dt();
   read_state();
   collect_contacts();
+  update_grasp_lock();
   check_faults();
   note_quiet_after_step();
   arrivals_->update(*this);
@@ -597,6 +639,7 @@ void World::set_step_caps(double h) {
     bt_->friction_motors[k]->setMaxAppliedImpulse(friction_on_ ? bt_->friction_torque[k] * h : 0.0);
   for (auto* m : bt_->finger_motors) m->setMaxAppliedImpulse(gripper_cfg_.force * h);
   if (bt_->gear) bt_->gear->setMaxAppliedImpulse(200.0 * h);
+  if (bt_->lock) bt_->lock->setMaxAppliedImpulse(kLockMaxForce * h);
 }
 
 void World::cancel_group() {
@@ -658,12 +701,15 @@ bool World::group_step() {
   const double h = double(n) * dt();
   set_step_caps(h);
   if (ph.free_solver_iterations > 0) bt_->world.getSolverInfo().m_numIterations = ph.free_solver_iterations;
+  bt_->last_h = h;
+  bt_->note_lock_before_step();
   bt_->world.stepSimulation(h, 0, h);
   set_step_caps(dt());
   group_n_ = 0;
   time_ = double(steps_) * dt();
   read_state();
   collect_contacts();
+  update_grasp_lock();
   note_quiet_after_step();
   if (quiet_steps_ > 0) quiet_steps_ += n - 1;
   arrivals_->update(*this);
@@ -682,7 +728,7 @@ bool World::solver_free() const {
   if (robot_near_) return false;
   const auto& ph = scenario_.physics;
   for (const auto& o : objects_) {
-    if (o->body->getActivationState() == ISLAND_SLEEPING) continue;
+    if (o->body->getActivationState() == ISLAND_SLEEPING || o->body.get() == bt_->lock_body) continue;
     if (o->body->getLinearVelocity().length() >= ph.sleep_linear_speed ||
         o->body->getAngularVelocity().length() >= ph.sleep_angular_speed)
       return false;
@@ -714,7 +760,7 @@ void World::collect_contacts() {
     bool a_robot = a->getUserIndex() == int(BodyKind::Robot);
     if (!a_robot && b->getUserIndex() != int(BodyKind::Robot)) continue;
     if (!a_robot) std::swap(a, b);
-    if (b->getUserIndex() == int(BodyKind::Robot)) continue;
+    if (b->getUserIndex() == int(BodyKind::Robot) || b == bt_->lock_body) continue;
     if (a->getUserIndex2() >= 0) robot_near_ = true;  // a moving link (not the base) is near something
     if (pm->getNumContacts() == 0) continue;
     ContactEvent e;
@@ -737,6 +783,20 @@ void World::collect_contacts() {
     e.normal_force = fn;
     if (contacts_.size() < kContactBuffer) contacts_.push_back(e);
     else ++overflow;
+  }
+  if (bt_->lock && finger_body_.size() == 2) {
+    // The locked grasp stands for the pads' contacts it replaced: both pads at the grip force.
+    for (int f : finger_body_) {
+      ContactEvent e;
+      e.robot_body = f;
+      e.other = BodyKind::Object;
+      e.object_id = bt_->lock_id;
+      e.p_world = eig(bt_->lock_body->getCenterOfMassPosition());
+      e.normal_force = gripper_cfg_.force;
+      e.pad = true;
+      if (contacts_.size() < kContactBuffer) contacts_.push_back(e);
+      else ++overflow;
+    }
   }
   if (overflow > 0)
     note_fault(PhysicsFaultKind::ContactOverflow, double(kContactBuffer + overflow), BodyKind::Robot, -1);
@@ -858,6 +918,138 @@ std::vector<PhysicsFaultEntry> World::fault_report() const {
   return out;
 }
 
+// ---- grasp lock (PhysicsConfig::grasp_lock, docs/physics.md#grasp-lock)
+//
+// A grasp that has settled (both pads on one object, the fingers stopped, for grasp_lock_delay)
+// and in which neither the robot nor the object touches anything else carries nothing but the
+// object's own inertia: its pads' contact rows (about 24 friction-cone rows, all iterations of the
+// solver each step) are replaced by one fixed constraint between the hand and the object, and the
+// robot's pairs with that object leave the collision pipeline. The fingers are held where they
+// closed. The moment anything else touches the object, the lock ends and the pads' contacts,
+// found again from the same geometry, take over.
+
+bool World::grasp_lock_candidate(int id) const {
+  auto is_it = [&](const btCollisionObject* o) { return o->getUserIndex() == int(BodyKind::Object) && o->getUserIndex2() == id; };
+  const auto& d = bt_->dispatcher;
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    const btCollisionObject* a = pm->getBody0();
+    const btCollisionObject* b = pm->getBody1();
+    const bool ra = a->getUserIndex() == int(BodyKind::Robot), rb = b->getUserIndex() == int(BodyKind::Robot);
+    if (ra && rb) continue;
+    if (pm->getNumContacts() == 0) continue;
+    if (!ra && !rb) {
+      if (is_it(a) || is_it(b)) return false;  // the object touches something else
+      continue;
+    }
+    if (!is_it(ra ? b : a)) return false;  // the robot touches something else
+  }
+  for (const auto& c : contacts_)
+    if (c.other != BodyKind::Object || c.object_id != id || !c.pad) return false;  // a link, not a pad, on it
+  for (int f : finger_body_)
+    if (std::abs(bt_->mb->getJointVel(f)) > kFingerSettledSpeed) return false;
+  return true;
+}
+
+void World::update_grasp_lock() {
+  const auto& ph = scenario_.physics;
+  if (!ph.grasp_lock) return;
+  Bullet& B = *bt_;
+  if (B.lock) {
+    // Anything else touching the object (a point in a Bullet manifold with it: within the
+    // collision margins, just before the bodies meet) hands it back to the pads' contacts.
+    const auto& d = B.dispatcher;
+    for (int m = 0; m < d.getNumManifolds(); ++m) {
+      const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+      if (pm->getNumContacts() > 0 && (pm->getBody0() == B.lock_body || pm->getBody1() == B.lock_body)) {
+        release_grasp_lock();
+        return;
+      }
+    }
+    if (grasp_lock_overloaded()) release_grasp_lock();  // the pads might slip: let them
+    return;
+  }
+  const int id = gripper_closed_ ? held_object() : -1;
+  if (id < 0 || !grasp_lock_candidate(id)) {
+    B.lock_candidate_steps = 0;
+    return;
+  }
+  btRigidBody* body = nullptr;
+  for (auto& o : objects_)
+    if (o->id == id) body = o->body.get();
+  if (!body) return;
+  btMultiBody* mb = B.mb.get();
+  const int link = tree_.bodies[std::size_t(finger_body_[0])].parent;
+  const btTransform& T = body->getCenterOfMassTransform();
+  // The object must also be still in the hand for the whole delay (not creeping or turning in
+  // the pads): the lock only holds what the pads' contacts hold still.
+  const btTransform X_link_object = B.mb->getLink(link).m_cachedWorldTransform.inverse() * T;
+  const bool moved = (X_link_object.getOrigin() - B.lock_candidate_rel.getOrigin()).length() > kLockStillDistance ||
+                     (X_link_object.getRotation() * B.lock_candidate_rel.getRotation().inverse()).getAngle() > kLockStillAngle;
+  if (B.lock_candidate_steps == 0 || moved) {
+    B.lock_candidate_steps = steps_;
+    B.lock_candidate_rel = X_link_object;
+    return;
+  }
+  if (double(steps_ - B.lock_candidate_steps) * dt() < ph.grasp_lock_delay) return;
+  btMatrix3x3 frame_in_link;
+  for (int c = 0; c < 3; ++c) {
+    const btVector3 col = mb->worldDirToLocal(link, T.getBasis().getColumn(c));
+    for (int r = 0; r < 3; ++r) frame_in_link[r][c] = col[r];
+  }
+  B.lock = std::make_unique<btMultiBodyFixedConstraint>(mb, link, body, mb->worldPosToLocal(link, T.getOrigin()), btVector3(0, 0, 0),
+                                                        frame_in_link, btMatrix3x3::getIdentity());
+  B.lock->setMaxAppliedImpulse(kLockMaxForce * dt());
+  B.world.addMultiBodyConstraint(B.lock.get());
+  B.dispatcher.locked = body;
+  forget_grasp_contacts(B.dispatcher);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  for (auto* m : B.finger_motors) m->setVelocityTarget(0.0);  // hold the fingers where they closed
+  B.lock_id = id;
+  B.lock_body = body;
+}
+
+// The lock's load against what the pads' friction could carry: what the pads would have to
+// supply to give the object the motion it had in the last step (m dv/dt - m g - the other forces
+// on it; I dw/dt - their torque), against 2 mu F for the force and 2 mu F kPadTorsionRadius for the
+// torque about the squeeze axis. Beyond grasp_lock_load of either the pads might slip, so their
+// contacts must decide. (From the object's motion, not the constraint's impulses: those carry the
+// solver's iteration noise.)
+bool World::grasp_lock_overloaded() const {
+  const Bullet& B = *bt_;
+  const auto& ph = scenario_.physics;
+  const btRigidBody& body = *B.lock_body;
+  const double m = 1.0 / body.getInvMass(), h = B.last_h;
+  const Eigen::Vector3d g(ph.gravity[0], ph.gravity[1], ph.gravity[2]);
+  const Eigen::Vector3d f = m * (eig(body.getLinearVelocity()) - B.lock_v0) / h - m * g - B.lock_f_ext;
+  const btVector3 dw = bt(Eigen::Vector3d((eig(body.getAngularVelocity()) - B.lock_w0) / h));
+  const btMatrix3x3& R = body.getCenterOfMassTransform().getBasis();
+  const btVector3 I = body.getLocalInertia();
+  const btVector3 dw_body = R.transpose() * dw;
+  const Eigen::Vector3d t = eig(R * btVector3(I.x() * dw_body.x(), I.y() * dw_body.y(), I.z() * dw_body.z())) - B.lock_t_ext;
+  const Eigen::Vector3d axis = (eig(B.mb->getLink(finger_body_[1]).m_cachedWorldTransform.getOrigin()) -
+                                eig(B.mb->getLink(finger_body_[0]).m_cachedWorldTransform.getOrigin())).normalized();
+  const double capacity = 2.0 * body.getFriction() * scenario_.robot.pad_friction * gripper_cfg_.force;  // Bullet's product
+  return f.norm() > ph.grasp_lock_load * capacity || std::abs(t.dot(axis)) > ph.grasp_lock_load * capacity * kPadTorsionRadius;
+}
+
+int World::grasp_locked_object() const { return bt_->lock ? bt_->lock_id : -1; }
+
+void World::release_grasp_lock() {
+  Bullet& B = *bt_;
+  B.lock_candidate_steps = 0;
+  if (!B.lock) return;
+  B.world.removeMultiBodyConstraint(B.lock.get());
+  B.lock.reset();
+  B.dispatcher.locked = nullptr;
+  B.lock_body->forceActivationState(ACTIVE_TAG);
+  B.lock_body->activate(true);
+  B.lock_id = -1;
+  B.lock_body = nullptr;
+  if (gripper_closed_)
+    for (auto* m : B.finger_motors) m->setVelocityTarget(-gripper_cfg_.speed);  // squeeze again
+}
+
 int World::held_object() const {
   if (!gripper_closed_ || finger_body_.size() != 2) return -1;
   // Something must stop the fingers apart: closed pads resting on an object's top touch it too.
@@ -938,6 +1130,7 @@ int World::spawn_object(const std::string& class_name, const Eigen::Isometry3d& 
 bool World::remove_object(int id) {
   for (auto it = objects_.begin(); it != objects_.end(); ++it) {
     if ((*it)->id != id) continue;
+    if (id == bt_->lock_id) release_grasp_lock();
     bt_->world.removeRigidBody((*it)->body.get());
     objects_.erase(it);
     quiet_steps_ = 0;

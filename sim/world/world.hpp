@@ -96,6 +96,9 @@ class World {
   // An object both pads touch while the gripper is commanded closed and that keeps the pads at
   // least 5 mm apart (closed pads resting on a top face do not hold it): its id, or -1.
   int held_object() const;
+  // The object the grasp lock holds (PhysicsConfig::grasp_lock), or -1: while it holds, the
+  // pads' contacts are reported as two pad contacts at the grip force.
+  int grasp_locked_object() const;
 
   // ---- control
   ArmController& arm() { return arm_; }
@@ -184,6 +187,12 @@ class World {
   bool group_step();
   void set_step_caps(double h);
   void cancel_group();
+  // Grasp lock (PhysicsConfig::grasp_lock): a settled grasp that touches nothing else is held by
+  // one fixed constraint instead of the pads' contacts, until anything else touches the object.
+  void update_grasp_lock();
+  void release_grasp_lock();
+  bool grasp_lock_candidate(int id) const;
+  bool grasp_lock_overloaded() const;
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
   void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
   // Quiet-time skipping (world.cpp, "quiet time"): whether this step may skip Bullet, and the

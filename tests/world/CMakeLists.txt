@@ -22,3 +22,7 @@ gtest_discover_tests(test_world_alloc DISCOVERY_TIMEOUT 60)
 add_executable(test_world_faults test_physics_faults.cpp)
 target_link_libraries(test_world_faults PRIVATE ersa_world GTest::gtest_main)
 gtest_discover_tests(test_world_faults DISCOVERY_TIMEOUT 60)
+
+add_executable(test_world_grasp_lock test_grasp_lock.cpp)
+target_link_libraries(test_world_grasp_lock PRIVATE ersa_world GTest::gtest_main)
+gtest_discover_tests(test_world_grasp_lock DISCOVERY_TIMEOUT 60)

@@ -73,6 +73,7 @@ TEST(WorldAllocation, NoneInThousandSteadyStepsWithTheReferenceStepping) {
   s.physics.solver_residual = 0.0;
   s.physics.free_solver_iterations = 0;
   s.physics.free_step_factor = 1;
+  s.physics.grasp_lock = false;
   EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
 }
 
@@ -92,4 +93,33 @@ TEST(WorldAllocation, NoneInThousandSteadyStepsWithSolverEffortSettings) {
   EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
   s.physics.free_step_factor = 2;
   EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
+}
+
+// Carrying a locked grasp (physics.grasp_lock): the lock is made once, when the grasp has settled;
+// the steps that carry it (the hand's constraint, the two pad contacts it reports) allocate nothing.
+TEST(WorldAllocation, NoneInThousandStepsCarryingALockedGrasp) {
+  Scenario s = world::test::study_scenario();
+  s.physics.grasp_lock = true;
+  s.arrivals.sequence.clear();
+  s.crosses.occupied.clear();
+  auto wr = World::create(s);
+  ASSERT_TRUE(wr) << wr.error().message;
+  World& w = **wr;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.50, 0.05, 0.0305);
+  const int id = w.spawn_object("dip", X);
+  w.step_for(0.3);
+  ASSERT_TRUE(world::test::pick(w, id));
+  ASSERT_EQ(w.grasp_locked_object(), id);
+  const Vector7d qa = w.q();
+  Vector7d qb = qa;
+  qb[0] += 0.3;
+  const Vector7d v = 0.5 * w.robot_model().velocity_limits();
+  const JointTrajectory ab = JointTrajectory::plan(qa, qb, v, w.arm().config().a_max, 0.5);
+  w.arm().follow(ab);
+  w.step_for(0.2);
+  const long before = allocations();
+  for (int i = 0; i < 1000; ++i) w.step();
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(w.grasp_locked_object(), id) << "carried locked throughout";
 }
