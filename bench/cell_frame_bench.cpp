@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <string>
 
@@ -53,7 +54,15 @@ void time_it(const char* what, int n, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 30;
+  // usage: cell_frame_bench [FRAMES] [cull]
+  char* end = nullptr;
+  const long n_arg = argc > 1 ? std::strtol(argv[1], &end, 10) : 30;
+  if (argc > 3 || (argc > 1 && (*end != '\0' || n_arg < 1 || n_arg > 100000)) ||
+      (argc > 2 && std::string(argv[2]) != "cull")) {
+    std::fprintf(stderr, "usage: cell_frame_bench [FRAMES (1-100000, default 30)] [cull]\n");
+    return 2;
+  }
+  const int n = int(n_arg);
   auto sc = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!sc) {
     std::fprintf(stderr, "%s\n", sc.error().message.c_str());

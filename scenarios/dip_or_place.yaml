@@ -83,7 +83,7 @@ physics:
   # --set physics.solver_residual=0 --set physics.free_solver_iterations=0
   # --set physics.free_step_factor=1.
   # The grasp lock (session 16, docs/physics.md#grasp-lock) makes carrying 2-3x cheaper but is off:
-  # in its paired study it changed one person of 20 (docs/performance.md, "the grasp lock").
+  # in its paired study 9 of 40 persons did worse with it (docs/performance.md, session 16).
   object_sleeping: true
   skip_quiet: true
   solver_residual: 1.0e-10

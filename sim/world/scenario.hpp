@@ -279,8 +279,8 @@ struct PhysicsConfig {
   // one object, the fingers stopped) in which neither the robot nor the object touches anything
   // else is held by one fixed constraint instead of the pads' contacts, until anything else
   // touches the object, the gripper opens, or the load passes grasp_lock_load of what the pads'
-  // friction could carry. Off by default: measured in session 16 (docs/performance.md), it
-  // changed one person of 20 in the paired study (a carried object keeps its tilt in the hand).
+  // friction could carry. Off by default: measured in session 16 (docs/performance.md), it made
+  // 9 of 40 persons of its paired study worse (set-downs of objects that keep their tilt in the hand).
   bool grasp_lock = false;
   double grasp_lock_delay = 0.1;       // s
   double grasp_lock_load = 0.5;        // fraction of the pads' friction capacity
