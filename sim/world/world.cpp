@@ -517,6 +517,7 @@ static void forget_grasp_contacts(btCollisionDispatcher& d) {
 
 void World::set_gripper(ersa::ToolState state) {
   if (state == ersa::ToolState::Open) release_grasp_lock();
+  else if (bt_->lock) return;  // closed already and locked: the fingers stay where they closed
   const bool opening = gripper_closed_ && state == ersa::ToolState::Open;
   gripper_closed_ = state == ersa::ToolState::Closed;
   quiet_steps_ = 0;

@@ -146,6 +146,21 @@ TEST(GraspLockLoad, OpeningTheGripperLetsTheObjectFall) {
   EXPECT_EQ(w->held_object(), -1);
 }
 
+// A program may command "closed" again while the gripper holds: a locked grasp must stay as it is
+// (the fingers driven closed would meet nothing, the pads' pairs being out of the pipeline).
+TEST(GraspLockLoad, ClosingAgainKeepsTheLockedGrasp) {
+  auto w = make_world(lock_scenario(true));
+  const int id = spawn_resting(*w, "place", 0.50, 0.05);
+  ASSERT_TRUE(pick(*w, id));
+  ASSERT_EQ(w->grasp_locked_object(), id);
+  const double opening = w->finger_opening();
+  w->set_gripper(ersa::ToolState::Closed);
+  w->step_for(1.0);
+  EXPECT_EQ(w->grasp_locked_object(), id);
+  EXPECT_EQ(w->held_object(), id);
+  EXPECT_NEAR(w->finger_opening(), opening, 1e-4);
+}
+
 TEST(GraspLockLoad, SameInputsSameState) {
   auto run = [] {
     auto w = make_world(lock_scenario(true));
