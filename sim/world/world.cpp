@@ -929,27 +929,23 @@ std::vector<PhysicsFaultEntry> World::fault_report() const {
 // closed. The moment anything else touches the object, the lock ends and the pads' contacts,
 // found again from the same geometry, take over.
 
-bool World::grasp_lock_candidate(int id) const {
-  auto is_it = [&](const btCollisionObject* o) { return o->getUserIndex() == int(BodyKind::Object) && o->getUserIndex2() == id; };
-  const auto& d = bt_->dispatcher;
+// Whether `body` has a contact point (within the collision margins, just before the bodies meet)
+// with anything but the robot.
+static bool touches_other_than_robot(const btCollisionDispatcher& d, const btCollisionObject* body) {
   for (int m = 0; m < d.getNumManifolds(); ++m) {
     const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-    const btCollisionObject* a = pm->getBody0();
-    const btCollisionObject* b = pm->getBody1();
-    const bool ra = a->getUserIndex() == int(BodyKind::Robot), rb = b->getUserIndex() == int(BodyKind::Robot);
-    if (ra && rb) continue;
-    if (pm->getNumContacts() == 0) continue;
-    if (!ra && !rb) {
-      if (is_it(a) || is_it(b)) return false;  // the object touches something else
-      continue;
-    }
-    if (!is_it(ra ? b : a)) return false;  // the robot touches something else
+    if (pm->getNumContacts() == 0 || (pm->getBody0() != body && pm->getBody1() != body)) continue;
+    if ((pm->getBody0() == body ? pm->getBody1() : pm->getBody0())->getUserIndex() != int(BodyKind::Robot)) return true;
   }
-  for (const auto& c : contacts_)
-    if (c.other != BodyKind::Object || c.object_id != id || !c.pad) return false;  // a link, not a pad, on it
+  return false;
+}
+
+bool World::grasp_lock_candidate(int id, const btCollisionObject* body) const {
+  for (const auto& c : contacts_)  // the robot touches this object only, and only with its pads
+    if (c.other != BodyKind::Object || c.object_id != id || !c.pad) return false;
   for (int f : finger_body_)
     if (std::abs(bt_->mb->getJointVel(f)) > kFingerSettledSpeed) return false;
-  return true;
+  return !touches_other_than_robot(bt_->dispatcher, body);
 }
 
 void World::update_grasp_lock() {
@@ -957,28 +953,19 @@ void World::update_grasp_lock() {
   if (!ph.grasp_lock) return;
   Bullet& B = *bt_;
   if (B.lock) {
-    // Anything else touching the object (a point in a Bullet manifold with it: within the
-    // collision margins, just before the bodies meet) hands it back to the pads' contacts.
-    const auto& d = B.dispatcher;
-    for (int m = 0; m < d.getNumManifolds(); ++m) {
-      const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-      if (pm->getNumContacts() > 0 && (pm->getBody0() == B.lock_body || pm->getBody1() == B.lock_body)) {
-        release_grasp_lock();
-        return;
-      }
-    }
-    if (grasp_lock_overloaded()) release_grasp_lock();  // the pads might slip: let them
+    // Anything else touching the object hands it back to the pads' contacts; so does a load the
+    // pads might slip under.
+    if (touches_other_than_robot(B.dispatcher, B.lock_body) || grasp_lock_overloaded()) release_grasp_lock();
     return;
   }
   const int id = gripper_closed_ ? held_object() : -1;
-  if (id < 0 || !grasp_lock_candidate(id)) {
-    B.lock_candidate_steps = 0;
-    return;
-  }
   btRigidBody* body = nullptr;
   for (auto& o : objects_)
     if (o->id == id) body = o->body.get();
-  if (!body) return;
+  if (!body || !grasp_lock_candidate(id, body)) {
+    B.lock_candidate_steps = 0;
+    return;
+  }
   btMultiBody* mb = B.mb.get();
   const int link = tree_.bodies[std::size_t(finger_body_[0])].parent;
   const btTransform& T = body->getCenterOfMassTransform();

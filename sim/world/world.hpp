@@ -191,7 +191,7 @@ class World {
   // one fixed constraint instead of the pads' contacts, until anything else touches the object.
   void update_grasp_lock();
   void release_grasp_lock();
-  bool grasp_lock_candidate(int id) const;
+  bool grasp_lock_candidate(int id, const btCollisionObject* body) const;
   bool grasp_lock_overloaded() const;
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
   void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;

@@ -41,9 +41,9 @@ Eigen::Isometry3d tcp_object(const World& w, int id) { return w.X_world_tcp().in
 
 class GraspLock : public ::testing::TestWithParam<std::string> {};
 
-// Picked and carried: locked within grasp_lock_delay of the lift, the object keeps its place in the
-// hand to a tenth of a millimetre through a carry and a dip-like stroke, and the world reports the
-// grasp as before (held_object, two pad contacts at the grip force).
+// Picked and carried: locked by the end of the lift, the object keeps its place in the hand to a
+// tenth of a millimetre through a carry and a dip-like stroke, and the world reports the grasp as
+// before (held_object, two pad contacts at the grip force).
 TEST_P(GraspLock, ASettledGraspIsLockedAndTheObjectRidesWithTheHand) {
   auto w = make_world(lock_scenario(true));
   const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
@@ -68,7 +68,7 @@ TEST_P(GraspLock, ASettledGraspIsLockedAndTheObjectRidesWithTheHand) {
 }
 
 // The oracle: the same pick, carry and set-down with the pads' contacts throughout. The object
-// comes to rest at the same place (1 mm) and upright, and the session of steps took the same time.
+// comes to rest at the same place (1 mm, 0.01 rad) and upright.
 TEST_P(GraspLock, SetsDownWhereThePadsContactsSetItDown) {
   Eigen::Isometry3d rest[2];
   for (int lock = 0; lock < 2; ++lock) {

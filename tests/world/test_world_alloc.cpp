@@ -9,6 +9,7 @@
 
 #include "../support/counting_new.hpp"
 #include "cell_helpers.hpp"
+#include "world/stepping.hpp"
 
 using namespace world;
 
@@ -25,6 +26,21 @@ const bool g_hook = (btAlignedAllocSetCustom(bullet_alloc, bullet_free), true);
 
 long allocations() { return ersa::test::allocation_count() + g_bullet_allocations.load(std::memory_order_relaxed); }
 
+// Steps while joint 1 turns by 0.3 rad, counted from 0.2 s into the motion. The trajectory is
+// planned outside the counted loop (planning is not a step).
+long allocations_while_the_arm_moves(World& w, int steps) {
+  const Vector7d qa = w.q();
+  Vector7d qb = qa;
+  qb[0] += 0.3;
+  const Vector7d v = 0.5 * w.robot_model().velocity_limits();
+  const JointTrajectory ab = JointTrajectory::plan(qa, qb, v, w.arm().config().a_max, 0.5);
+  w.arm().follow(ab);
+  w.step_for(0.2);
+  const long before = allocations();
+  for (int i = 0; i < steps; ++i) w.step();
+  return allocations() - before;
+}
+
 long allocations_in_steady_steps(Scenario s, int steps) {
   s.arrivals.sequence.clear();
   s.crosses.occupied = {0, 1, 2};
@@ -34,18 +50,8 @@ long allocations_in_steady_steps(Scenario s, int steps) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.50, 0.05, 0.0305);
   w.spawn_object("dip", X);
-  const Vector7d qa = w.q();
-  Vector7d qb = qa;
-  qb[0] += 0.3;
-  const Vector7d v = 0.5 * w.robot_model().velocity_limits();
-  // Trajectories are planned outside the counted loop (planning is not a step).
-  const JointTrajectory ab = JointTrajectory::plan(qa, qb, v, w.arm().config().a_max, 0.5);
   w.step_for(0.5);  // settle; Bullet builds its pairs and manifolds here
-  w.arm().follow(ab);
-  w.step_for(0.2);
-  const long before = allocations();
-  for (int i = 0; i < steps; ++i) w.step();
-  return allocations() - before;
+  return allocations_while_the_arm_moves(w, steps);
 }
 
 }  // namespace
@@ -68,12 +74,7 @@ TEST(WorldAllocation, NoneInThousandSteadySteps) {  // the shipped settings
 
 TEST(WorldAllocation, NoneInThousandSteadyStepsWithTheReferenceStepping) {
   Scenario s = world::test::study_scenario();
-  s.physics.object_sleeping = false;
-  s.physics.skip_quiet = false;
-  s.physics.solver_residual = 0.0;
-  s.physics.free_solver_iterations = 0;
-  s.physics.free_step_factor = 1;
-  s.physics.grasp_lock = false;
+  world::use_reference_stepping(s.physics);
   EXPECT_EQ(allocations_in_steady_steps(s, 1000), 0);
 }
 
@@ -111,15 +112,6 @@ TEST(WorldAllocation, NoneInThousandStepsCarryingALockedGrasp) {
   w.step_for(0.3);
   ASSERT_TRUE(world::test::pick(w, id));
   ASSERT_EQ(w.grasp_locked_object(), id);
-  const Vector7d qa = w.q();
-  Vector7d qb = qa;
-  qb[0] += 0.3;
-  const Vector7d v = 0.5 * w.robot_model().velocity_limits();
-  const JointTrajectory ab = JointTrajectory::plan(qa, qb, v, w.arm().config().a_max, 0.5);
-  w.arm().follow(ab);
-  w.step_for(0.2);
-  const long before = allocations();
-  for (int i = 0; i < 1000; ++i) w.step();
-  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(allocations_while_the_arm_moves(w, 1000), 0);
   EXPECT_EQ(w.grasp_locked_object(), id) << "carried locked throughout";
 }
