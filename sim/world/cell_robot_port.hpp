@@ -34,9 +34,12 @@ struct CellRobotPortConfig {
   // Guarded set-down: a downward straight-line approach with the gripper closed that the held
   // object stops against the surface (timeout) no more than this far above the target, and within
   // contact_xy_tolerance sideways, counts as reached, as for an impedance-controlled LWR. Hand-taught
-  // set-down poses are often a few mm low (the hand presses while the pose is taken).
+  // set-down poses are often a few mm low (the hand presses while the pose is taken). Sideways 6 mm,
+  // not 2: pressing a held object down deflects the TCP sideways, through the joint-space
+  // controller's coupling (1.9-3.2 mm, docs/physics.md) and, for an object tilted in the hand that
+  // meets the surface on an edge, by its pivot (3.9-5.4 mm with 2-3.4 degrees, session 17).
   double contact_stop_distance = 0.006;     // m
-  double contact_xy_tolerance = 0.002;      // m
+  double contact_xy_tolerance = 0.006;      // m
   double release_clear_timeout = 0.5;       // s to wait after opening until nothing touches the released object
   MoveOptions move;                         // tolerances, settle timeout, collision force
 
