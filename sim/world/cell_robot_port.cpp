@@ -79,10 +79,10 @@ ersa::MoveOutcome CellRobotPort::move_to(const ersa::Pose& target) {
   // guarded set-down the arm rests a few mm from the commanded pose against the surface, and
   // insisting on that pose would only push the object into the table: an opening accepts what a
   // guarded set-down accepts (up to contact_stop_distance vertically and contact_xy_tolerance
-  // sideways), a closing stays within contact_stop_distance.
+  // sideways), a closing within close_in_place_distance.
   const bool near = target.tool == ersa::ToolState::Open
                         ? std::abs(d.z()) <= cfg_.contact_stop_distance && dxy <= cfg_.contact_xy_tolerance
-                        : d.norm() <= cfg_.contact_stop_distance;
+                        : d.norm() <= cfg_.close_in_place_distance;
   const bool tool_only = target.tool != world_.tool_state() && near && angle <= cfg_.vertical_rotation_tolerance;
   if (!tool_only && (d.norm() > cfg_.skip_distance || angle > cfg_.skip_angle)) {
     if (dxy <= cfg_.vertical_xy_tolerance && angle <= cfg_.vertical_rotation_tolerance) {

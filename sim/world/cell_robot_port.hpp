@@ -34,12 +34,15 @@ struct CellRobotPortConfig {
   // Guarded set-down: a downward straight-line approach with the gripper closed that the held
   // object stops against the surface (timeout) no more than this far above the target, and within
   // contact_xy_tolerance sideways, counts as reached, as for an impedance-controlled LWR. Hand-taught
-  // set-down poses are often a few mm low (the hand presses while the pose is taken). Sideways 6 mm,
-  // not 2: pressing a held object down deflects the TCP sideways, through the joint-space
-  // controller's coupling (1.9-3.2 mm, docs/physics.md) and, for an object tilted in the hand that
-  // meets the surface on an edge, by its pivot (3.9-5.4 mm with 2-3.4 degrees, session 17).
-  double contact_stop_distance = 0.006;     // m
+  // set-down poses are often a few mm low (the hand presses while the pose is taken). 10 mm up and
+  // 6 mm sideways (6 and 2 before session 17): pressing a held object down deflects the TCP
+  // sideways through the joint-space controller's coupling (1.9-3.2 mm, docs/physics.md), and an
+  // object tilted in the hand meets the surface on an edge and pivots about it (session 17: the
+  // TCP stopped 1.5-6.7 mm above and 1.8-5.4 mm beside the target, 2-5.5 degrees off).
+  double contact_stop_distance = 0.010;     // m
   double contact_xy_tolerance = 0.006;      // m
+  // A closing commanded within this of where the arm already is closes right there.
+  double close_in_place_distance = 0.006;   // m
   double release_clear_timeout = 0.5;       // s to wait after opening until nothing touches the released object
   MoveOptions move;                         // tolerances, settle timeout, collision force
 
@@ -55,6 +58,7 @@ struct CellRobotPortConfig {
     v("gripper_timeout", gripper_timeout, {.unit = "s", .min = 0, .min_open = true, .max = 60, .doc = "time to wait for the fingers to stop"});
     v("contact_stop_distance", contact_stop_distance, {.unit = "m", .min = 0, .max = 0.05, .doc = "guarded set-down: stopping against the surface this far above the target counts as reached"});
     v("contact_xy_tolerance", contact_xy_tolerance, {.unit = "m", .min = 0, .max = 0.05, .doc = "guarded set-down: ... and within this sideways"});
+    v("close_in_place_distance", close_in_place_distance, {.unit = "m", .min = 0, .max = 0.05, .doc = "a closing commanded within this of the current pose closes there without moving (an opening: within the guarded set-down's limits)"});
     v("move", move, {.doc = "tolerances, settle timeout, collision force of every move"});
   }
 };
