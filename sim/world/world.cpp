@@ -40,6 +40,15 @@ void servo_fingers_open(const btMultiBody& mb, const Tree& tree, const std::vect
     motors[k]->setVelocityTarget(std::clamp(20.0 * e, -speed, speed));
   }
 }
+
+// A locked grasp: servo the fingers to where they closed. A velocity target of 0 alone let one
+// finger creep away faster and faster (0.020 to 0.039 m in 18 s of carrying, session 17): with the
+// pads' pairs out of the dispatcher nothing pushes back on it, and nothing corrects a position.
+void servo_fingers_to(const btMultiBody& mb, const std::vector<int>& finger_body, const std::vector<double>& q_target,
+                      const std::vector<btMultiBodyJointMotor*>& motors, double speed) {
+  for (std::size_t k = 0; k < finger_body.size() && k < q_target.size(); ++k)
+    motors[k]->setVelocityTarget(std::clamp(20.0 * (q_target[k] - mb.getJointPos(finger_body[k])), -speed, speed));
+}
 }  // namespace
 
 namespace {
@@ -135,6 +144,7 @@ struct World::Bullet {
   btRigidBody* lock_body = nullptr;
   std::int64_t lock_candidate_steps = 0;
   btTransform lock_candidate_rel = btTransform::getIdentity();  // X_hand_object when the condition began
+  std::vector<double> lock_finger_q;  // the finger joints where the lock began, held while it lasts
   double last_h = 1e-3;  // s: the last Bullet step's length
   // The locked object's velocities and the forces given to it, before the last Bullet step.
   Eigen::Vector3d lock_v0 = Eigen::Vector3d::Zero(), lock_w0 = Eigen::Vector3d::Zero();
@@ -451,6 +461,7 @@ void World::build_robot() {
     bt_->world.addMultiBodyConstraint(m.get());
     bt_->constraints.push_back(std::move(m));
   }
+  bt_->lock_finger_q.reserve(finger_body_.size());
   if (finger_body_.size() == 2) {
     // Keeps the two fingers symmetric (the URDF's mimic joint): qd_left = qd_right.
     auto g = std::make_unique<btMultiBodyGearConstraint>(mb, finger_body_[0], mb, finger_body_[1], btVector3(0, 0, 0),
@@ -598,6 +609,8 @@ void World::step_physics() {
   }
   if (!gripper_closed_) {
     servo_fingers_open(*mb, tree_, finger_body_, bt_->finger_motors, gripper_cfg_.speed);
+  } else if (bt_->lock) {
+    servo_fingers_to(*mb, finger_body_, bt_->lock_finger_q, bt_->finger_motors, gripper_cfg_.speed);
   }
   if (skip_if_quiet()) {
     // Nothing would move: the same state, contacts and (cleared) one-step forces as a real step.
@@ -672,6 +685,8 @@ bool World::group_step() {
   ext_torque_.setZero();
   if (!gripper_closed_) {
     servo_fingers_open(*mb, tree_, finger_body_, bt_->finger_motors, gripper_cfg_.speed);
+  } else if (bt_->lock) {
+    servo_fingers_to(*mb, finger_body_, bt_->lock_finger_q, bt_->finger_motors, gripper_cfg_.speed);
   }
   inputs_ = 1469598103934665603ull;
   ++group_n_;
@@ -992,7 +1007,9 @@ void World::update_grasp_lock() {
   B.dispatcher.locked = body;
   forget_grasp_contacts(B.dispatcher);
   body->setActivationState(DISABLE_DEACTIVATION);
-  for (auto* m : B.finger_motors) m->setVelocityTarget(0.0);  // hold the fingers where they closed
+  B.lock_finger_q.clear();  // hold the fingers where they closed (servo_fingers_to, every step)
+  for (int f : finger_body_) B.lock_finger_q.push_back(mb->getJointPos(f));
+  servo_fingers_to(*mb, finger_body_, B.lock_finger_q, B.finger_motors, gripper_cfg_.speed);
   B.lock_id = id;
   B.lock_body = body;
 }

@@ -67,6 +67,35 @@ TEST_P(GraspLock, ASettledGraspIsLockedAndTheObjectRidesWithTheHand) {
   EXPECT_EQ(w->grasp_locked_object(), id) << "nothing else touched it";
 }
 
+// The fingers stay where they closed for as long as the lock lasts. Held by a velocity target of
+// 0 alone, one finger crept away (faster and faster: 19 mm in 18 s of a session's carry, 25 mm
+// here), the pads' contacts that took over at the lock's end found the object loose, and a
+// gesture made then was disturbed (session 17).
+TEST_P(GraspLock, TheFingersStayWhereTheyClosedThroughALongCarry) {
+  auto w = make_world(lock_scenario(true));
+  const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
+  ASSERT_TRUE(pick(*w, id)) << "not held after the pick";
+  ASSERT_EQ(w->grasp_locked_object(), id);
+  const double opening0 = w->finger_opening();
+  // Carried as an operator guides: guiding mode, a hand pushing the TCP to and fro for 20 s.
+  w->arm_guiding();
+  const double z0 = w->X_world_tcp().translation().z();
+  const double t0 = w->time();
+  double worst = 0;
+  while (w->time() - t0 < 20.0) {
+    // ... and holding it up (the arm's gravity compensation does not know the object).
+    const Eigen::Vector3d p = w->X_world_tcp().translation();
+    w->apply_flange_force(Eigen::Vector3d(4.0 * std::sin(0.5 * w->time()), 3.0 * std::cos(0.7 * w->time()), 40.0 * (z0 - p.z())), p);
+    w->step();
+    if (w->grasp_locked_object() != id) break;
+    worst = std::max(worst, std::abs(w->finger_opening() - opening0));
+  }
+  EXPECT_GE(w->time() - t0, 20.0) << "the lock ended at TCP " << w->X_world_tcp().translation().transpose();
+  RecordProperty("finger_opening_change_mm", std::to_string(worst * 1e3));
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_EQ(w->held_object(), id);
+}
+
 // The oracle: the same pick, carry and set-down with the pads' contacts throughout. The object
 // comes to rest at the same place (1 mm, 0.01 rad) and upright.
 TEST_P(GraspLock, SetsDownWhereThePadsContactsSetItDown) {
