@@ -279,9 +279,11 @@ struct PhysicsConfig {
   // one object, the fingers stopped) in which neither the robot nor the object touches anything
   // else is held by one fixed constraint instead of the pads' contacts, until anything else
   // touches the object, the gripper opens, or the load passes grasp_lock_load of what the pads'
-  // friction could carry. Off by default: measured in session 16 (docs/performance.md), it made
-  // 9 of 40 persons of its paired study worse (set-downs of objects that keep their tilt in the hand).
-  bool grasp_lock = false;
+  // friction could carry. On by default since session 17: its paired study (40 persons, shipped
+  // stepping with and without it) gave the same outcome for every person and halved the CPU time
+  // (docs/performance.md); in session 16, before the tilted set-down and the finger servo were
+  // mended, it had made 9 of 40 worse.
+  bool grasp_lock = true;
   double grasp_lock_delay = 0.1;       // s
   double grasp_lock_load = 0.5;        // fraction of the pads' friction capacity
   bool operator==(const PhysicsConfig&) const = default;
