@@ -57,7 +57,17 @@ int run_command(const RunArgs& a) {
     return std::cerr << me << msg << "\n", kExitUsage;
   }
   world::Scenario* scenario = &conf->scenario;
-  auto program = load_program_file(a.program);
+  // Kept as given and written to DIR/program.json byte for byte: written again from the parsed
+  // poses, a quaternion's last digit can change, and a rerun from DIR would not be the same run.
+  std::string program_text;
+  {
+    std::ifstream in(a.program, std::ios::binary);
+    if (!in) return std::cerr << me << a.program << ": cannot open file\n", kExitUsage;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    program_text = ss.str();
+  }
+  auto program = parse_program_json(program_text, a.program);
   if (!program) return std::cerr << me << program.error().message << "\n", kExitUsage;
   if (!a.schedule.empty() && !a.arrivals.empty())
     return std::cerr << me << "give either --schedule or --arrivals, not both\n", kExitUsage;
@@ -90,7 +100,7 @@ int run_command(const RunArgs& a) {
   // Inputs first, so they are there whatever happens later.
   if (!write_file_atomic((dir / "scenario.yaml").string(), world::scenario_to_yaml(*scenario))) return kExitUsage;
   if (auto saved = study::save_configuration(*conf, dir.string()); !saved) return std::cerr << me << saved.error().message << "\n", kExitUsage;
-  if (!write_file_atomic((dir / "program.json").string(), program_to_json(*program))) return kExitUsage;
+  if (!write_file_atomic((dir / "program.json").string(), program_text)) return kExitUsage;
   if (!write_file_atomic((dir / "seed.txt").string(), std::to_string(scenario->random_seed) + "\n")) return kExitUsage;
 
   study::CellRunConfig cfg = conf->cell_run_config();

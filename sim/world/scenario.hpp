@@ -279,11 +279,12 @@ struct PhysicsConfig {
   // one object, the fingers stopped) in which neither the robot nor the object touches anything
   // else is held by one fixed constraint instead of the pads' contacts, until anything else
   // touches the object, the gripper opens, or the load passes grasp_lock_load of what the pads'
-  // friction could carry. On by default since session 17: its paired study (40 persons, shipped
-  // stepping with and without it) gave the same outcome for every person and halved the CPU time
-  // (docs/performance.md); in session 16, before the tilted set-down and the finger servo were
-  // mended, it had made 9 of 40 worse.
-  bool grasp_lock = true;
+  // friction could carry. Off by default (docs/performance.md): in session 16 it made 9 of 40
+  // persons of its paired study worse; after session 17's mends (tilted set-downs, the finger
+  // servo) all 40 came out the same, but with it two physics acceptance tests fail (a guided arm
+  // carrying a locked object sags 45-56 mm in 5 s; a tilted grasp pushed along the closing axis
+  // slips 0.7-1.0 mm), so it stays off until those are understood.
+  bool grasp_lock = false;
   double grasp_lock_delay = 0.1;       // s
   double grasp_lock_load = 0.5;        // fraction of the pads' friction capacity
   bool operator==(const PhysicsConfig&) const = default;

@@ -43,6 +43,15 @@ assert abs(int(got["decoded"]) / float(got["fps"]) - r["sim_time"]) <= 0.2, (got
 assert int(got["width"]) == v["width"] and int(got["height"]) == v["height"] and v["width"] > v["height"], (got, v)
 print(f"ok: run.mp4 read back: {got['decoded']} frames at {got['fps']} fps, {got['width']}x{got['height']}")
 PY
+# The run directory reruns the run: its program.json is the program as given, byte for byte
+# (written again from the parsed poses, a quaternion's last digit changed), and its scenario.yaml,
+# program.json and seed.txt give the same trace.
+cmp -s "$prog" "$tmp/one/program.json" && echo "ok: program.json is the program as given" ||
+  { echo "FAIL: program.json is not the program as given"; fail=1; }
+"$ersa" run "$tmp/one/scenario.yaml" --program "$tmp/one/program.json" --seed "$(cat "$tmp/one/seed.txt")" \
+  --out "$tmp/again" > /dev/null 2> "$tmp/err2" || { echo "FAIL: rerun from the run directory"; cat "$tmp/err2"; fail=1; }
+cmp -s "$tmp/one/trace.jsonl" "$tmp/again/trace.jsonl" && echo "ok: the rerun from the run directory has the same trace" ||
+  { echo "FAIL: the rerun from the run directory differs"; fail=1; }
 expect2() {
   "$@" > "$tmp/o" 2> "$tmp/e"; local c=$?
   if [ $c != 2 ]; then echo "FAIL: exit $c, want 2: $*"; cat "$tmp/e"; fail=1; else echo "ok: exit 2: $(head -c 160 "$tmp/e")"; fi
