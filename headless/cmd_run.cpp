@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "config/fields_yaml.hpp"
 #include "ersa/program_json.hpp"
 #include "ersa/validator.hpp"
 #include "study/cell_run.hpp"
@@ -60,12 +61,10 @@ int run_command(const RunArgs& a) {
   // Kept as given and written to DIR/program.json byte for byte: written again from the parsed
   // poses, a quaternion's last digit can change, and a rerun from DIR would not be the same run.
   std::string program_text;
-  {
-    std::ifstream in(a.program, std::ios::binary);
-    if (!in) return std::cerr << me << a.program << ": cannot open file\n", kExitUsage;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    program_text = ss.str();
+  try {
+    program_text = ersa::config::read_text_file(a.program, "program");
+  } catch (const ersa::config::ConfigError& e) {
+    return std::cerr << me << e.what() << "\n", kExitUsage;
   }
   auto program = parse_program_json(program_text, a.program);
   if (!program) return std::cerr << me << program.error().message << "\n", kExitUsage;

@@ -28,27 +28,6 @@ constexpr double kFingerSettledSpeed = 1e-3;  // m/s: a finger slower than this 
 constexpr double kLockStillDistance = 5e-5;  // m: the object still in the hand over grasp_lock_delay
 constexpr double kLockStillAngle = 1e-3;     // rad (0.06 deg)
 constexpr double kPadTorsionRadius = 0.005;  // m: a pad's contact patch, for the torque it resists (conservative)
-
-// Opening: servo the fingers to just inside their upper limit, so they do not keep pushing into it
-// (that bounces against the limit constraint and shakes the wrist). Every step, free-step groups too.
-template <class Tree>
-void servo_fingers_open(const btMultiBody& mb, const Tree& tree, const std::vector<int>& finger_body,
-                        const std::vector<btMultiBodyJointMotor*>& motors, double speed) {
-  for (std::size_t k = 0; k < finger_body.size(); ++k) {
-    const auto& b = tree.bodies[static_cast<std::size_t>(finger_body[k])];
-    const double e = (b.upper - 0.0002) - mb.getJointPos(finger_body[k]);
-    motors[k]->setVelocityTarget(std::clamp(20.0 * e, -speed, speed));
-  }
-}
-
-// A locked grasp: servo the fingers to where they closed. A velocity target of 0 alone let one
-// finger creep away faster and faster (0.020 to 0.039 m in 18 s of carrying, session 17): with the
-// pads' pairs out of the dispatcher nothing pushes back on it, and nothing corrects a position.
-void servo_fingers_to(const btMultiBody& mb, const std::vector<int>& finger_body, const std::vector<double>& q_target,
-                      const std::vector<btMultiBodyJointMotor*>& motors, double speed) {
-  for (std::size_t k = 0; k < finger_body.size() && k < q_target.size(); ++k)
-    motors[k]->setVelocityTarget(std::clamp(20.0 * (q_target[k] - mb.getJointPos(finger_body[k])), -speed, speed));
-}
 }  // namespace
 
 namespace {
@@ -607,11 +586,7 @@ void World::step_physics() {
     ext_force_.setZero();
     ext_torque_.setZero();
   }
-  if (!gripper_closed_) {
-    servo_fingers_open(*mb, tree_, finger_body_, bt_->finger_motors, gripper_cfg_.speed);
-  } else if (bt_->lock) {
-    servo_fingers_to(*mb, finger_body_, bt_->lock_finger_q, bt_->finger_motors, gripper_cfg_.speed);
-  }
+  servo_fingers();
   if (skip_if_quiet()) {
     // Nothing would move: the same state, contacts and (cleared) one-step forces as a real step.
     bt_->mb->clearForcesAndTorques();
@@ -648,6 +623,22 @@ void World::step_physics() {
 // averages (the motors' impulse caps scaled to N dt). Returns true when this step is done (a
 // step inside the group); false when the caller is to take the usual Bullet step of dt.
 
+// The finger motors' targets, every step (free-step groups too). Opening: just inside the upper
+// limit, so the fingers do not keep pushing into it (that bounces against the limit constraint
+// and shakes the wrist). Locked: where they closed; a velocity target of 0 alone let one finger
+// creep away faster and faster (0.020 to 0.039 m in 18 s of carrying, session 17), since with the
+// pads' pairs out of the dispatcher nothing pushes back on it. Closing otherwise: set_gripper's
+// closing speed at the grip force, left alone.
+void World::servo_fingers() {
+  if (gripper_closed_ && !bt_->lock) return;
+  const btMultiBody& mb = *bt_->mb;
+  const double speed = gripper_cfg_.speed;
+  for (std::size_t k = 0; k < finger_body_.size(); ++k) {
+    const double q_target = gripper_closed_ ? bt_->lock_finger_q[k] : tree_.bodies[std::size_t(finger_body_[k])].upper - 0.0002;
+    bt_->finger_motors[k]->setVelocityTarget(std::clamp(20.0 * (q_target - mb.getJointPos(finger_body_[k])), -speed, speed));
+  }
+}
+
 void World::set_step_caps(double h) {
   for (std::size_t k = 0; k < bt_->friction_motors.size(); ++k)
     bt_->friction_motors[k]->setMaxAppliedImpulse(friction_on_ ? bt_->friction_torque[k] * h : 0.0);
@@ -683,11 +674,7 @@ bool World::group_step() {
   torque_sum_ += ext_torque_;
   ext_force_.setZero();
   ext_torque_.setZero();
-  if (!gripper_closed_) {
-    servo_fingers_open(*mb, tree_, finger_body_, bt_->finger_motors, gripper_cfg_.speed);
-  } else if (bt_->lock) {
-    servo_fingers_to(*mb, finger_body_, bt_->lock_finger_q, bt_->finger_motors, gripper_cfg_.speed);
-  }
+  servo_fingers();
   inputs_ = 1469598103934665603ull;
   ++group_n_;
   ++steps_;
@@ -1007,11 +994,11 @@ void World::update_grasp_lock() {
   B.dispatcher.locked = body;
   forget_grasp_contacts(B.dispatcher);
   body->setActivationState(DISABLE_DEACTIVATION);
-  B.lock_finger_q.clear();  // hold the fingers where they closed (servo_fingers_to, every step)
+  B.lock_finger_q.clear();  // hold the fingers where they closed (servo_fingers, every step)
   for (int f : finger_body_) B.lock_finger_q.push_back(mb->getJointPos(f));
-  servo_fingers_to(*mb, finger_body_, B.lock_finger_q, B.finger_motors, gripper_cfg_.speed);
   B.lock_id = id;
   B.lock_body = body;
+  servo_fingers();
 }
 
 // The lock's load against what the pads' friction could carry: what the pads would have to

@@ -186,6 +186,7 @@ class World {
   // group (true: done, the Bullet step is still to come), the motor caps for a Bullet step of h.
   bool group_step();
   void set_step_caps(double h);
+  void servo_fingers();  // the finger motors' targets while opening or locked (world.cpp)
   void cancel_group();
   // Grasp lock (PhysicsConfig::grasp_lock): a settled grasp that touches nothing else is held by
   // one fixed constraint instead of the pads' contacts, until anything else touches the object.
