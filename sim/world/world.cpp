@@ -128,12 +128,29 @@ struct World::Bullet {
   // The locked object's velocities and the forces given to it, before the last Bullet step.
   Eigen::Vector3d lock_v0 = Eigen::Vector3d::Zero(), lock_w0 = Eigen::Vector3d::Zero();
   Eigen::Vector3d lock_f_ext = Eigen::Vector3d::Zero(), lock_t_ext = Eigen::Vector3d::Zero();
-  void note_lock_before_step() {
+  // Before each Bullet step of length h while locked: note the object's velocities and the forces
+  // given to it (grasp_lock_overloaded), then fold those forces and gravity into its velocities.
+  // Bullet 3.24's multibody constraint rows see a rigid body's velocity without the step's forces
+  // (they come after the solve), so the lock cancelled them only through its error reduction: a
+  // spring of m erp / h^2 (16 kN/m for 80 g at 1 ms; 0.05 mm of sag under its own weight, 0.19 mm
+  // under a 3 N push, and four times that over a free-step group of 2 ms). Given as velocity, the
+  // rows cancel them in the same step: the same semi-implicit Euler step, no spring (session 18).
+  void note_lock_before_step(double h) {
     if (!lock) return;
+    // No warm start for the lock: Bullet 3.24 warm-starts a multibody constraint row with
+    // m_articulatedWarmstartingFactor (0.85) times its last impulse on the multibody side only,
+    // not on a rigid body B, so the arm carried 1 / (1 - 0.85) = 6.7 times the object's weight
+    // (5.23 N for an 80 g object, measured; 0.785 N without the warm start) and a guided arm sagged
+    // under it (session 18, docs/physics.md#grasp-lock). The lock's rows converge within the
+    // iterations without it.
+    for (int r = 0; r < lock->getNumRows(); ++r) lock->internalSetAppliedImpulse(r, 0);
     lock_v0 = eig(lock_body->getLinearVelocity());
     lock_w0 = eig(lock_body->getAngularVelocity());
-    lock_f_ext = eig(lock_body->getTotalForce());  // before the step: the forces given, no gravity yet
+    lock_f_ext = eig(lock_body->getTotalForce());  // before the step: the forces given (its own gravity is 0 while locked)
     lock_t_ext = eig(lock_body->getTotalTorque());
+    lock_body->setLinearVelocity(lock_body->getLinearVelocity() + (world.getGravity() + lock_body->getTotalForce() * lock_body->getInvMass()) * h);
+    lock_body->setAngularVelocity(lock_body->getAngularVelocity() + lock_body->getInvInertiaTensorWorld() * lock_body->getTotalTorque() * h);
+    lock_body->clearForces();
   }
 
   ~Bullet() {
@@ -602,7 +619,7 @@ void World::step_physics() {
                                                                 : scenario_.physics.solver_iterations;
   // maxSubSteps = 0: exactly one step of dt, no interpolation.
   bt_->last_h = dt();
-  bt_->note_lock_before_step();
+  bt_->note_lock_before_step(bt_->last_h);
   bt_->world.stepSimulation(dt(), 0, dt());
   ++steps_;
   time_ = double(steps_) * dt();
@@ -665,6 +682,7 @@ bool World::group_step() {
     if (ph.skip_quiet && quiet_steps_ > 0 && double(quiet_steps_) * dt() >= ph.quiet_time) return false;  // skipping may begin
     group_q0_ = q_;
     group_qd0_ = qd_;
+    if (bt_->lock) group_X_tcp_locked_ = X_world_tcp().inverse() * eig(bt_->lock_body->getWorldTransform());
     tau_sum_.setZero();
     force_sum_.setZero();
     torque_sum_.setZero();
@@ -705,7 +723,7 @@ bool World::group_step() {
   set_step_caps(h);
   if (ph.free_solver_iterations > 0) bt_->world.getSolverInfo().m_numIterations = ph.free_solver_iterations;
   bt_->last_h = h;
-  bt_->note_lock_before_step();
+  bt_->note_lock_before_step(bt_->last_h);
   bt_->world.stepSimulation(h, 0, h);
   set_step_caps(dt());
   group_n_ = 0;
@@ -998,6 +1016,7 @@ void World::update_grasp_lock() {
   for (int f : finger_body_) B.lock_finger_q.push_back(mb->getJointPos(f));
   B.lock_id = id;
   B.lock_body = body;
+  body->setGravity(btVector3(0, 0, 0));  // given as velocity before each step (note_lock_before_step)
   servo_fingers();
 }
 
@@ -1034,6 +1053,7 @@ void World::release_grasp_lock() {
   B.world.removeMultiBodyConstraint(B.lock.get());
   B.lock.reset();
   B.dispatcher.locked = nullptr;
+  B.lock_body->setGravity(B.world.getGravity());
   B.lock_body->forceActivationState(ACTIVE_TAG);
   B.lock_body->activate(true);
   B.lock_id = -1;
@@ -1133,12 +1153,20 @@ bool World::remove_object(int id) {
   return false;
 }
 
-static ObjectState state_of(const World::Object& o) {
+// Inside a free-step group the arm's reported state is predicted and Bullet's bodies stay where
+// the group began; a locked object is reported where the predicted hand carries it, so that what
+// the cameras and the program see of a grasp does not lag the hand by a step.
+Eigen::Isometry3d World::X_world_object_of(const Object& o) const {
+  if (group_n_ > 0 && bt_->lock && o.body.get() == bt_->lock_body) return X_world_tcp() * group_X_tcp_locked_;
+  return eig(o.body->getWorldTransform());
+}
+
+ObjectState World::state_of(const Object& o) const {
   ObjectState s;
   s.id = o.id;
   s.class_name = o.cls->name;
   s.role = o.cls->role;
-  s.X_world_object = eig(o.body->getWorldTransform());
+  s.X_world_object = X_world_object_of(o);
   s.v_world = eig(o.body->getLinearVelocity());
   s.w_world = eig(o.body->getAngularVelocity());
   return s;
@@ -1159,14 +1187,14 @@ std::optional<ObjectState> World::object(int id) const {
 void World::object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const {
   *id = o.id;
   *role = o.cls->role;
-  *p = eig(o.body->getWorldTransform().getOrigin());
+  *p = X_world_object_of(o).translation();
   *speed = o.body->getLinearVelocity().length();
 }
 
 void World::object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X) const {
   *id = o.id;
   *class_index = int(o.cls - scenario_.object_classes.data());
-  *X = eig(o.body->getWorldTransform());
+  *X = X_world_object_of(o);
 }
 
 // ---- quiet time (PhysicsConfig::skip_quiet)

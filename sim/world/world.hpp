@@ -196,6 +196,8 @@ class World {
   bool grasp_lock_overloaded() const;
   void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
   void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
+  Eigen::Isometry3d X_world_object_of(const Object& o) const;
+  ObjectState state_of(const Object& o) const;
   // Quiet-time skipping (world.cpp, "quiet time"): whether this step may skip Bullet, and the
   // bookkeeping after a real step.
   bool skip_if_quiet();
@@ -233,6 +235,7 @@ class World {
   // The free-step group in progress: steps taken, the state at its start, the inputs' sums.
   int group_n_ = 0;
   Vector7d group_q0_ = Vector7d::Zero(), group_qd0_ = Vector7d::Zero(), tau_sum_ = Vector7d::Zero();
+  Eigen::Isometry3d group_X_tcp_locked_ = Eigen::Isometry3d::Identity();  // the locked object in the TCP frame at the group's start
   Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero(), torque_sum_ = Eigen::Vector3d::Zero();
   std::int64_t grouped_steps_ = 0;
   // Quiet time: consecutive quiet real steps, whether the last step was skipped, the hash of the

@@ -96,6 +96,52 @@ TEST_P(GraspLock, TheFingersStayWhereTheyClosedThroughALongCarry) {
   EXPECT_EQ(w->held_object(), id);
 }
 
+// The arm carries the locked object's weight and no more: guided (gravity compensation for the
+// arm alone, joint friction holding the rest), it rests where it was left, as with the pads'
+// contacts. Bullet's warm start of the lock's rows loaded the arm with 6.7 times the weight (one
+// side only) and the arm sagged 45-56 mm in 5 s here (session 18).
+TEST_P(GraspLock, AGuidedArmCarryingALockedObjectRestsWhereLeft) {
+  auto w = make_world(lock_scenario(true));
+  const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
+  ASSERT_TRUE(pick(*w, id, 0.30));
+  const Eigen::Vector3d stops[] = {{0.50, 0.05, 0.30}, {0.35, 0.40, 0.25}, {0.30, -0.30, 0.24}};
+  for (const auto& p : stops) {
+    ASSERT_EQ(go(*w, down(p)).status, MoveStatus::Reached);
+    ASSERT_EQ(w->grasp_locked_object(), id);
+    w->arm_guiding();
+    const Eigen::Vector3d p_left = w->X_world_tcp().translation();
+    w->step_for(5.0);
+    const double drift = (w->X_world_tcp().translation() - p_left).norm();
+    RecordProperty("locked_payload_drift_mm", std::to_string(drift * 1e3));
+    EXPECT_LT(drift, 2e-3) << "the arm sagged under the locked object at " << p.transpose();
+    EXPECT_EQ(w->grasp_locked_object(), id);
+    w->arm_hold();
+  }
+}
+
+// A steady force on the locked object (here 3 N along the closing axis, within what the pads
+// carry) does not move it in the hand. Bullet's rows for a rigid body do not see the step's forces,
+// so without giving them as velocity first the lock was a spring of m erp / h^2 (0.19 mm under
+// this push at 1 ms steps, 0.75 mm with the free-step groups; session 18).
+TEST_P(GraspLock, ASteadyPushDoesNotMoveTheLockedObjectInTheHand) {
+  auto w = make_world(lock_scenario(true));
+  const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
+  ASSERT_TRUE(pick(*w, id, 0.24));
+  ASSERT_EQ(w->grasp_locked_object(), id);
+  w->step_for(0.5);
+  const Eigen::Vector3d held0 = tcp_object(*w, id).translation();
+  const Eigen::Vector3d y_closing = w->X_world_tcp().linear().col(1);
+  double worst = 0;
+  for (int i = 0; i < 3000; ++i) {
+    w->apply_object_force(id, 3.0 * y_closing);
+    w->step();
+    worst = std::max(worst, (tcp_object(*w, id).translation() - held0).norm());
+  }
+  ASSERT_EQ(w->grasp_locked_object(), id) << "3 N is within what the pads carry";
+  RecordProperty("locked_push_shift_mm", std::to_string(worst * 1e3));
+  EXPECT_LT(worst, 1e-5);
+}
+
 // The oracle: the same pick, carry and set-down with the pads' contacts throughout. The object
 // comes to rest at the same place (1 mm, 0.01 rad) and upright.
 TEST_P(GraspLock, SetsDownWhereThePadsContactsSetItDown) {
