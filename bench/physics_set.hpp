@@ -28,8 +28,10 @@ inline bool set_physics(world::PhysicsConfig& p, const std::string& kv) {
 // The speed settings measured in docs/performance.md (issue 15): quiet time (sleeping, skipping)
 // and solver effort (early stop on the residual, fewer iterations and larger steps while the arm
 // touches nothing).
-// Free steps of 2 dt included (session 6); the shipped scenario's stepping since session 15.
+// Free steps of 2 dt included (session 6); the shipped scenario's stepping since session 15, with
+// the grasp lock since session 18.
 inline void speed_settings(world::PhysicsConfig& p) {
+  p.grasp_lock = true;
   p.object_sleeping = true;
   p.skip_quiet = true;
   p.solver_residual = 1e-10;

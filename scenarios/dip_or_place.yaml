@@ -81,16 +81,17 @@ physics:
   # outcome; the reference stepping (every dt a full step of 50 iterations) is
   # --set physics.object_sleeping=false --set physics.skip_quiet=false
   # --set physics.solver_residual=0 --set physics.free_solver_iterations=0
-  # --set physics.free_step_factor=1.
-  # The grasp lock (docs/physics.md#grasp-lock) halves a session's CPU and, since session 17,
-  # changes no person's outcome in its paired study, but is off: with it a guided arm carrying a
-  # locked object sags and a pushed tilted grasp slips (docs/performance.md, session 17).
+  # --set physics.free_step_factor=1 --set physics.grasp_lock=false.
+  # The grasp lock (docs/physics.md#grasp-lock): a settled grasp touching nothing else is one fixed
+  # constraint instead of the pads' contacts; on since session 18: its paired study
+  # (scenarios/studies/grasp_lock_paired.yaml) gives the same outcome for all 40 persons at about
+  # half the CPU, and every physics acceptance test passes with it (docs/performance.md).
   object_sleeping: true
   skip_quiet: true
   solver_residual: 1.0e-10
   free_solver_iterations: 10
   free_step_factor: 2
-  grasp_lock: false
+  grasp_lock: true
   grasp_lock_delay: 0.1
   grasp_lock_load: 0.5
   erp2: 0.2

@@ -2,8 +2,8 @@
 # The same 40 simulated people (bench20's proportions) each teach and are tested twice, with the
 # shipped stepping: once with the pads' contacts always, once with the grasp lock. The summary
 # pairs them per person (session 16: 9 of 40 worse with the lock; session 17, after the tilted
-# set-down and the finger servo were mended: all 40 the same; still off by default, see
-# docs/performance.md, session 17).
+# set-down and the finger servo were mended: all 40 the same; session 18, after the lock carried
+# its object's weight only and no spring: see docs/performance.md, and the lock is the default).
 # Run (docs/performance.md, sessions 16 and 17):
 #   ersa study scenarios/studies/grasp_lock_paired.yaml --out out/grasp_lock --jobs 2
 version: 1

@@ -1,8 +1,9 @@
 # Does the physics stepping change what a study finds? The same 20 simulated people (bench20's
 # proportions) each teach and are tested twice, once with the reference stepping (every dt a full
-# Bullet step) and once with the speed settings (docs/performance.md, issue 15); the summary pairs
-# them per person (session 14's experiment; the grasp lock of session 16 is off in both, its own
-# experiment is grasp_lock_paired.yaml). Run (about 11 min on 2 cores; docs/performance.md, session 14):
+# Bullet step) and once with the shipped stepping (the speed settings and, since session 18, the
+# grasp lock; docs/performance.md, issue 15); the summary pairs them per person (session 14's
+# experiment; the lock alone is grasp_lock_paired.yaml).
+# Run (about 11 min on 2 cores in session 14; docs/performance.md):
 #   ersa study scenarios/studies/stepping_paired.yaml --out out/stepping --jobs 2
 version: 1
 name: stepping_paired
@@ -20,7 +21,7 @@ conditions:
           physics.free_solver_iterations: 0, physics.free_step_factor: 1, physics.grasp_lock: false}
   - name: speed
     set: {physics.object_sleeping: true, physics.skip_quiet: true, physics.solver_residual: 1.0e-10,
-          physics.free_solver_iterations: 10, physics.free_step_factor: 2, physics.grasp_lock: false}
+          physics.free_solver_iterations: 10, physics.free_step_factor: 2, physics.grasp_lock: true}
 design: paired
 test:
   seed: shared

@@ -279,12 +279,12 @@ struct PhysicsConfig {
   // one object, the fingers stopped) in which neither the robot nor the object touches anything
   // else is held by one fixed constraint instead of the pads' contacts, until anything else
   // touches the object, the gripper opens, or the load passes grasp_lock_load of what the pads'
-  // friction could carry. Off by default (docs/performance.md): in session 16 it made 9 of 40
-  // persons of its paired study worse; after session 17's mends (tilted set-downs, the finger
-  // servo) all 40 came out the same, but with it two physics acceptance tests fail (a guided arm
-  // carrying a locked object sags 45-56 mm in 5 s; a tilted grasp pushed along the closing axis
-  // slips 0.7-1.0 mm), so it stays off until those are understood.
-  bool grasp_lock = false;
+  // friction could carry. On by default since session 18 (docs/performance.md): its paired study
+  // (40 persons, shipped stepping with and without it) gives every person the same outcome at
+  // about half the CPU time, and every physics acceptance test passes with it. (Session 16: 9 of 40
+  // worse, before the tilted set-down and the finger servo were mended; session 17: two acceptance
+  // tests failed, before the lock carried its object's weight only and no spring.)
+  bool grasp_lock = true;
   double grasp_lock_delay = 0.1;       // s
   double grasp_lock_load = 0.5;        // fraction of the pads' friction capacity
   bool operator==(const PhysicsConfig&) const = default;

@@ -99,19 +99,20 @@ TEST_P(TiltedSetDown, ACubeGraspedTiltedIsSetDownAndLiesFlatWhenLetGo) {
 
 // Locked in the hand the cube keeps the grasp's tilt (with the pads' contacts it turns toward
 // hanging plumb on the way, which is why the lock met this case more often), meets the table on
-// an edge and the set-down ends against it beside the target: more than 2 mm (the tolerance
-// before session 17, with which the move times out) and within the tolerance now.
-TEST(TiltedSetDownLocked, TheCubeKeepsItsTiltAndTheSetDownEndsBesideItsTarget) {
+// an edge, and the set-down ends against it above its target; let go, the cube lies flat. (In
+// session 17 the TCP also ended more than 2 mm beside its target here, and with the 2 mm
+// tolerance of before the move timed out; since the lock carries its object's weight only, not
+// 6.7 times it, the arm does not give way sideways: 0.2 mm beside, session 18.)
+TEST(TiltedSetDownLocked, TheCubeKeepsItsTiltMeetsTheTableOnAnEdgeAndLiesFlatWhenLetGo) {
   Scenario s = study_scenario();
   s.physics.grasp_lock = true;
-  const SetDown now = tilted_set_down(s, 5.0 * M_PI / 180, CellRobotPortConfig{}.contact_xy_tolerance);
-  EXPECT_GT(now.tilt_in_hand_deg, 2.0);
-  EXPECT_EQ(now.outcome, ersa::MoveOutcome::Reached) << now.message;
-  EXPECT_EQ(now.contact_stops, 1) << "the set-down should end against the table: " << now.message;
-  EXPECT_GT(now.tcp_error_mm.head<2>().norm(), 2.0) << now.tcp_error_mm.transpose();
-  EXPECT_LT(now.tcp_error_mm.head<2>().norm(), 1e3 * CellRobotPortConfig{}.contact_xy_tolerance) << now.tcp_error_mm.transpose();
-  const SetDown before = tilted_set_down(s, 5.0 * M_PI / 180, 0.002);
-  EXPECT_EQ(before.outcome, ersa::MoveOutcome::Timeout) << before.message;
+  const SetDown r = tilted_set_down(s, 5.0 * M_PI / 180, CellRobotPortConfig{}.contact_xy_tolerance);
+  EXPECT_GT(r.tilt_in_hand_deg, 2.0);
+  ASSERT_EQ(r.outcome, ersa::MoveOutcome::Reached) << r.message;
+  EXPECT_EQ(r.contact_stops, 1) << "the set-down should end against the table: " << r.message;
+  EXPECT_LT(r.tcp_error_mm.z(), -1.0) << "the edge meets the table first, so the TCP stops above its target: " << r.tcp_error_mm.transpose();
+  EXPECT_LT(r.tcp_error_mm.head<2>().norm(), 1e3 * CellRobotPortConfig{}.contact_xy_tolerance) << r.tcp_error_mm.transpose();
+  EXPECT_TRUE(r.after_release.empty()) << r.after_release;
 }
 
 // A cube held straight is set down at its target without needing the tolerance at all.
