@@ -32,15 +32,16 @@ void ArmDynamics::update_dynamics(const Vector7d& q) {
 }
 
 Eigen::Isometry3d ArmDynamics::X_base_tcp(const Vector7d& q) const {
+  if ((q.array() == q_fk_.array()).all()) return X_base_tcp_;
   for (int i = 0; i < 7; ++i) impl_->q(i) = q[i];  // scratch: no allocation
   KDL::Frame f;
   impl_->fk.JntToCart(impl_->q, f);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (int r = 0; r < 3; ++r) {
-    X.translation()[r] = f.p[r];
-    for (int c = 0; c < 3; ++c) X.linear()(r, c) = f.M(r, c);
+    X_base_tcp_.translation()[r] = f.p[r];
+    for (int c = 0; c < 3; ++c) X_base_tcp_.linear()(r, c) = f.M(r, c);
   }
-  return X;
+  q_fk_ = q;
+  return X_base_tcp_;
 }
 
 Matrix67d ArmDynamics::jacobian(const Vector7d& q) const {

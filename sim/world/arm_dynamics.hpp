@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
 
 #include "robot/robot_model.hpp"
@@ -25,6 +26,8 @@ class ArmDynamics {
   const Matrix7d& M() const { return M_; }
   const Vector7d& g() const { return g_; }
 
+  // The last q's pose is kept: the TCP pose is asked for several times per step (arrivals, the
+  // operator, the recognizer) at the same q, and the same q gives the same pose bit for bit.
   Eigen::Isometry3d X_base_tcp(const Vector7d& q) const;
   Matrix67d jacobian(const Vector7d& q) const;  // base frame, reference point at the TCP, rows [v; w]
 
@@ -33,6 +36,8 @@ class ArmDynamics {
   std::unique_ptr<Impl> impl_;
   Matrix7d M_ = Matrix7d::Identity();
   Vector7d g_ = Vector7d::Zero();
+  mutable Vector7d q_fk_ = Vector7d::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN: never equal
+  mutable Eigen::Isometry3d X_base_tcp_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace world
