@@ -84,8 +84,8 @@ physics:
   # --set physics.free_step_factor=1 --set physics.grasp_lock=false.
   # The grasp lock (docs/physics.md#grasp-lock): a settled grasp touching nothing else is one fixed
   # constraint instead of the pads' contacts; on since session 18: its paired study
-  # (scenarios/studies/grasp_lock_paired.yaml) gives the same outcome for all 40 persons at about
-  # half the CPU, and every physics acceptance test passes with it (docs/performance.md).
+  # (scenarios/studies/grasp_lock_paired.yaml) gives the same outcome for all 40 persons in half
+  # the teaching time, and every physics acceptance test passes with it (docs/performance.md).
   object_sleeping: true
   skip_quiet: true
   solver_residual: 1.0e-10

@@ -280,8 +280,8 @@ struct PhysicsConfig {
   // else is held by one fixed constraint instead of the pads' contacts, until anything else
   // touches the object, the gripper opens, or the load passes grasp_lock_load of what the pads'
   // friction could carry. On by default since session 18 (docs/performance.md): its paired study
-  // (40 persons, shipped stepping with and without it) gives every person the same outcome at
-  // about half the CPU time, and every physics acceptance test passes with it. (Session 16: 9 of 40
+  // (40 persons, shipped stepping with and without it) gives every person the same outcome in
+  // half the teaching time, and every physics acceptance test passes with it. (Session 16: 9 of 40
   // worse, before the tilted set-down and the finger servo were mended; session 17: two acceptance
   // tests failed, before the lock carried its object's weight only and no spring.)
   bool grasp_lock = true;

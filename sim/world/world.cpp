@@ -128,15 +128,16 @@ struct World::Bullet {
   // The locked object's velocities and the forces given to it, before the last Bullet step.
   Eigen::Vector3d lock_v0 = Eigen::Vector3d::Zero(), lock_w0 = Eigen::Vector3d::Zero();
   Eigen::Vector3d lock_f_ext = Eigen::Vector3d::Zero(), lock_t_ext = Eigen::Vector3d::Zero();
-  // Before each Bullet step of length h while locked: note the object's velocities and the forces
+  // Before each Bullet step (of last_h) while locked: note the object's velocities and the forces
   // given to it (grasp_lock_overloaded), then fold those forces and gravity into its velocities.
   // Bullet 3.24's multibody constraint rows see a rigid body's velocity without the step's forces
   // (they come after the solve), so the lock cancelled them only through its error reduction: a
   // spring of m erp / h^2 (16 kN/m for 80 g at 1 ms; 0.05 mm of sag under its own weight, 0.19 mm
   // under a 3 N push, and four times that over a free-step group of 2 ms). Given as velocity, the
   // rows cancel them in the same step: the same semi-implicit Euler step, no spring (session 18).
-  void note_lock_before_step(double h) {
+  void prepare_lock_step() {
     if (!lock) return;
+    const double h = last_h;
     // No warm start for the lock: Bullet 3.24 warm-starts a multibody constraint row with
     // m_articulatedWarmstartingFactor (0.85) times its last impulse on the multibody side only,
     // not on a rigid body B, so the arm carried 1 / (1 - 0.85) = 6.7 times the object's weight
@@ -619,7 +620,7 @@ void World::step_physics() {
                                                                 : scenario_.physics.solver_iterations;
   // maxSubSteps = 0: exactly one step of dt, no interpolation.
   bt_->last_h = dt();
-  bt_->note_lock_before_step(bt_->last_h);
+  bt_->prepare_lock_step();
   bt_->world.stepSimulation(dt(), 0, dt());
   ++steps_;
   time_ = double(steps_) * dt();
@@ -723,7 +724,7 @@ bool World::group_step() {
   set_step_caps(h);
   if (ph.free_solver_iterations > 0) bt_->world.getSolverInfo().m_numIterations = ph.free_solver_iterations;
   bt_->last_h = h;
-  bt_->note_lock_before_step(bt_->last_h);
+  bt_->prepare_lock_step();
   bt_->world.stepSimulation(h, 0, h);
   set_step_caps(dt());
   group_n_ = 0;
@@ -1016,7 +1017,7 @@ void World::update_grasp_lock() {
   for (int f : finger_body_) B.lock_finger_q.push_back(mb->getJointPos(f));
   B.lock_id = id;
   B.lock_body = body;
-  body->setGravity(btVector3(0, 0, 0));  // given as velocity before each step (note_lock_before_step)
+  body->setGravity(btVector3(0, 0, 0));  // given as velocity before each step (prepare_lock_step)
   servo_fingers();
 }
 

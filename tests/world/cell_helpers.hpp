@@ -35,6 +35,15 @@ inline MoveResult go(World& w, const Eigen::Isometry3d& X, double tcp_speed = 0.
 }
 
 // Pick object `id` (resting on the table) and lift it to `lift_z`. Returns true when held.
+// The arm let go in guiding mode: how far the TCP moves in `seconds` (joint friction must hold
+// what the gravity compensation does not know, e.g. a held object).
+inline double guided_rest_drift(World& w, double seconds) {
+  w.arm_guiding();
+  const Eigen::Vector3d p_left = w.X_world_tcp().translation();
+  w.step_for(seconds);
+  return (w.X_world_tcp().translation() - p_left).norm();
+}
+
 inline bool pick(World& w, int id, double lift_z = 0.20) {
   auto o = w.object(id);
   if (!o) return false;

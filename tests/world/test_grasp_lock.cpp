@@ -98,24 +98,25 @@ TEST_P(GraspLock, TheFingersStayWhereTheyClosedThroughALongCarry) {
 
 // The arm carries the locked object's weight and no more: guided (gravity compensation for the
 // arm alone, joint friction holding the rest), it rests where it was left, as with the pads'
-// contacts. Bullet's warm start of the lock's rows loaded the arm with 6.7 times the weight (one
-// side only) and the arm sagged 45-56 mm in 5 s here (session 18).
+// contacts (the oracle, run the same way). Bullet's warm start of the lock's rows loaded the arm
+// with 6.7 times the weight (one side only) and the arm sagged 17-58 mm in 5 s here (session 18).
 TEST_P(GraspLock, AGuidedArmCarryingALockedObjectRestsWhereLeft) {
-  auto w = make_world(lock_scenario(true));
-  const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
-  ASSERT_TRUE(pick(*w, id, 0.30));
-  const Eigen::Vector3d stops[] = {{0.50, 0.05, 0.30}, {0.35, 0.40, 0.25}, {0.30, -0.30, 0.24}};
-  for (const auto& p : stops) {
-    ASSERT_EQ(go(*w, down(p)).status, MoveStatus::Reached);
-    ASSERT_EQ(w->grasp_locked_object(), id);
-    w->arm_guiding();
-    const Eigen::Vector3d p_left = w->X_world_tcp().translation();
-    w->step_for(5.0);
-    const double drift = (w->X_world_tcp().translation() - p_left).norm();
-    RecordProperty("locked_payload_drift_mm", std::to_string(drift * 1e3));
-    EXPECT_LT(drift, 2e-3) << "the arm sagged under the locked object at " << p.transpose();
-    EXPECT_EQ(w->grasp_locked_object(), id);
-    w->arm_hold();
+  for (const bool lock : {true, false}) {
+    SCOPED_TRACE(lock ? "grasp lock" : "pads' contacts");
+    auto w = make_world(lock_scenario(lock));
+    const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
+    ASSERT_TRUE(pick(*w, id, 0.30));
+    const Eigen::Vector3d stops[] = {{0.50, 0.05, 0.30}, {0.35, 0.40, 0.25}, {0.30, -0.30, 0.24}};
+    for (const auto& p : stops) {
+      ASSERT_EQ(go(*w, down(p)).status, MoveStatus::Reached);
+      ASSERT_EQ(w->grasp_locked_object(), lock ? id : -1);
+      const double drift = guided_rest_drift(*w, 5.0);
+      RecordProperty(lock ? "locked_payload_drift_mm" : "contacts_payload_drift_mm", std::to_string(drift * 1e3));
+      EXPECT_LT(drift, 2e-3) << "the arm sagged under the held object at " << p.transpose();
+      EXPECT_EQ(w->grasp_locked_object(), lock ? id : -1);
+      EXPECT_EQ(w->held_object(), id);
+      w->arm_hold();
+    }
   }
 }
 

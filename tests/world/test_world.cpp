@@ -138,10 +138,7 @@ TEST(World, GuidingWithAnUnmodelledPayloadRestsWhereLeft) {
   ASSERT_TRUE(pick(*w, id, 0.30));
   for (const Eigen::Vector3d p : {Eigen::Vector3d(0.50, 0.05, 0.30), Eigen::Vector3d(0.35, 0.40, 0.25), Eigen::Vector3d(0.30, -0.30, 0.24)}) {
     ASSERT_EQ(go(*w, down(p)).status, MoveStatus::Reached);
-    w->arm_guiding();
-    const Eigen::Vector3d p_left = w->X_world_tcp().translation();
-    w->step_for(5.0);
-    const double drift = (w->X_world_tcp().translation() - p_left).norm();
+    const double drift = guided_rest_drift(*w, 5.0);
     RecordProperty("payload_drift_mm", std::to_string(drift * 1e3));
     EXPECT_LT(drift, 2e-3) << "the arm sagged under the held object at " << p.transpose();
     EXPECT_EQ(w->held_object(), id);
