@@ -3,7 +3,6 @@
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 
 namespace world {
@@ -12,11 +11,10 @@ struct ArmDynamics::Impl {
   KDL::Chain chain;
   KDL::ChainDynParam dyn;
   KDL::ChainFkSolverPos_recursive fk;
-  KDL::ChainJntToJacSolver jac;
   KDL::JntArray q{7}, g{7};
   KDL::JntSpaceInertiaMatrix M{7};
   Impl(const KDL::Chain& c, const Eigen::Vector3d& grav)
-      : chain(c), dyn(chain, KDL::Vector(grav.x(), grav.y(), grav.z())), fk(chain), jac(chain) {}
+      : chain(c), dyn(chain, KDL::Vector(grav.x(), grav.y(), grav.z())), fk(chain) {}
 };
 
 ArmDynamics::ArmDynamics(const ersa::robot::RobotModel& model, const Eigen::Vector3d& gravity_base)
@@ -31,6 +29,12 @@ void ArmDynamics::update_dynamics(const Vector7d& q) {
   g_ = impl_->g.data;
 }
 
+void ArmDynamics::update_gravity(const Vector7d& q) {
+  for (int i = 0; i < 7; ++i) impl_->q(i) = q[i];
+  impl_->dyn.JntToGravity(impl_->q, impl_->g);
+  g_ = impl_->g.data;
+}
+
 Eigen::Isometry3d ArmDynamics::X_base_tcp(const Vector7d& q) const {
   if ((q.array() == q_fk_.array()).all()) return X_base_tcp_;
   for (int i = 0; i < 7; ++i) impl_->q(i) = q[i];  // scratch: no allocation
@@ -42,14 +46,6 @@ Eigen::Isometry3d ArmDynamics::X_base_tcp(const Vector7d& q) const {
   }
   q_fk_ = q;
   return X_base_tcp_;
-}
-
-Matrix67d ArmDynamics::jacobian(const Vector7d& q) const {
-  KDL::JntArray jq(7);
-  for (int i = 0; i < 7; ++i) jq(i) = q[i];
-  KDL::Jacobian J(7);
-  impl_->jac.JntToJac(jq, J);
-  return J.data;
 }
 
 }  // namespace world

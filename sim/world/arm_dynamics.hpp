@@ -10,7 +10,6 @@
 
 namespace world {
 
-using ersa::robot::Matrix67d;
 using ersa::robot::Matrix7d;
 using ersa::robot::Vector7d;
 
@@ -21,15 +20,15 @@ class ArmDynamics {
   ArmDynamics(const ArmDynamics&) = delete;
   ArmDynamics& operator=(const ArmDynamics&) = delete;
 
-  // Mass matrix and gravity torques at q.
+  // Mass matrix and gravity torques at q; update_gravity: the gravity torques alone (M kept).
   void update_dynamics(const Vector7d& q);
+  void update_gravity(const Vector7d& q);
   const Matrix7d& M() const { return M_; }
   const Vector7d& g() const { return g_; }
 
   // The last q's pose is kept: the TCP pose is asked for several times per step (arrivals, the
   // operator, the recognizer) at the same q, and the same q gives the same pose bit for bit.
   Eigen::Isometry3d X_base_tcp(const Vector7d& q) const;
-  Matrix67d jacobian(const Vector7d& q) const;  // base frame, reference point at the TCP, rows [v; w]
 
  private:
   struct Impl;

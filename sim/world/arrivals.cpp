@@ -56,7 +56,6 @@ void Arrivals::update(World& w) {
   const auto& r = s_->arrival_rectangle;
   const auto& at = s_->attendant;
   const double t = w.time();
-  const Eigen::Vector3d p_tcp = w.X_world_tcp().translation();
   const int held = w.held_object();
 
   // Is anything resting in (or on the edge of) the rectangle?
@@ -85,7 +84,8 @@ void Arrivals::update(World& w) {
       const Eigen::Vector2d l = local(p);
       const bool in_rect = std::abs(l.x()) <= 0.5 * r.size[0] && std::abs(l.y()) <= 0.5 * r.size[1];
       const bool resting = p.z() < tr.rest_z + 0.005 && o->v_world.norm() < at.rest_speed;
-      const bool clear = held != tr.id && (p_tcp - p).norm() > at.gripper_clear_distance;
+      // The TCP only here: forward kinematics every step cost 3 % of a session (session 18).
+      const bool clear = held != tr.id && (w.X_world_tcp().translation() - p).norm() > at.gripper_clear_distance;
       if (in_rect && resting && clear) {
         if (tr.settled_since < 0) tr.settled_since = t;
         remove = t - tr.settled_since >= at.settle_time;
@@ -113,9 +113,10 @@ void Arrivals::update(World& w) {
     clear_since_ = t;
   }
   const PlannedArrival* np = next_ < schedule_.size() ? &schedule_[next_] : nullptr;
+  if (!clear_ || !np || t - clear_since_ < s_->arrivals.delay - 1e-12) return;
   // The attendant does not put an object under the gripper.
-  const bool gripper_away = np && (std::hypot(p_tcp.x() - np->x, p_tcp.y() - np->y) > at.gripper_clear_distance || p_tcp.z() > 0.3);
-  if (clear_ && np && gripper_away && t - clear_since_ >= s_->arrivals.delay - 1e-12) {
+  const Eigen::Vector3d p_tcp = w.X_world_tcp().translation();
+  if (std::hypot(p_tcp.x() - np->x, p_tcp.y() - np->y) > at.gripper_clear_distance || p_tcp.z() > 0.3) {
     const PlannedArrival& p = *np;
     const auto* cls = s_->find_class(p.class_name);
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -24,7 +24,6 @@ namespace world {
 namespace {
 constexpr double kMinHeldOpening = 0.005;  // m between the pads; the study's objects are 40 mm wide
 constexpr double kLockMaxForce = 1000.0;    // N (and N m): the lock's cap, far above any load it carries
-constexpr double kFingerSettledSpeed = 1e-3;  // m/s: a finger slower than this has closed on the object
 constexpr double kLockStillDistance = 5e-5;  // m: the object still in the hand over grasp_lock_delay
 constexpr double kLockStillAngle = 1e-3;     // rad (0.06 deg)
 constexpr double kPadTorsionRadius = 0.005;  // m: a pad's contact patch, for the torque it resists (conservative)
@@ -123,6 +122,7 @@ struct World::Bullet {
   btRigidBody* lock_body = nullptr;
   std::int64_t lock_candidate_steps = 0;
   btTransform lock_candidate_rel = btTransform::getIdentity();  // X_hand_object when the condition began
+  std::vector<double> lock_candidate_finger_q;  // the finger joints when the condition began
   std::vector<double> lock_finger_q;  // the finger joints where the lock began, held while it lasts
   double last_h = 1e-3;  // s: the last Bullet step's length
   // The locked object's velocities and the forces given to it, before the last Bullet step.
@@ -459,6 +459,7 @@ void World::build_robot() {
     bt_->constraints.push_back(std::move(m));
   }
   bt_->lock_finger_q.reserve(finger_body_.size());
+  bt_->lock_candidate_finger_q.reserve(finger_body_.size());
   if (finger_body_.size() == 2) {
     // Keeps the two fingers symmetric (the URDF's mimic joint): qd_left = qd_right.
     auto g = std::make_unique<btMultiBodyGearConstraint>(mb, finger_body_[0], mb, finger_body_[1], btVector3(0, 0, 0),
@@ -588,7 +589,11 @@ void World::step_physics() {
   btMultiBody* mb = bt_->mb.get();
   {
     ersa::stage::Scope controllers(ersa::stage::Stage::Controllers);
-    dyn_.update_dynamics(q_);
+    // Inside a free-step group the joint state is predicted, not stepped: M(q) of the group's
+    // first step stands for the whole group (group_dynamics); g(q) is the torque that holds the
+    // arm up, so it follows q every step.
+    if (group_n_ == 0 || !scenario_.physics.group_dynamics) dyn_.update_dynamics(q_);
+    else dyn_.update_gravity(q_);
     arm_.compute(time_, q_, qd_, dyn_, dt(), tau_);
   }
   if (group_step()) return;
@@ -675,11 +680,11 @@ void World::cancel_group() {
 
 bool World::group_step() {
   const auto& ph = scenario_.physics;
-  const int n = ph.free_step_factor;
-  if (n <= 1) return false;
   btMultiBody* mb = bt_->mb.get();
   if (group_n_ == 0) {
-    if (skipping_ || !solver_free()) return false;
+    // The group's length is fixed when it begins (the arm's mode may change inside it).
+    group_size_ = arm_.mode() == ArmMode::Track && ph.tracking_step_factor > 0 ? ph.tracking_step_factor : ph.free_step_factor;
+    if (group_size_ <= 1 || skipping_ || !solver_free()) return false;
     if (ph.skip_quiet && quiet_steps_ > 0 && double(quiet_steps_) * dt() >= ph.quiet_time) return false;  // skipping may begin
     group_q0_ = q_;
     group_qd0_ = qd_;
@@ -698,6 +703,7 @@ bool World::group_step() {
   ++group_n_;
   ++steps_;
   ++grouped_steps_;
+  const int n = group_size_;
   if (group_n_ < n) {
     time_ = double(steps_) * dt();
     q_ = group_q0_ + group_qd0_ * (double(group_n_) * dt());
@@ -964,8 +970,6 @@ static bool touches_other_than_robot(const btCollisionDispatcher& d, const btCol
 bool World::grasp_lock_candidate(int id, const btCollisionObject* body) const {
   for (const auto& c : contacts_)  // the robot touches this object only, and only with its pads
     if (c.other != BodyKind::Object || c.object_id != id || !c.pad) return false;
-  for (int f : finger_body_)
-    if (std::abs(bt_->mb->getJointVel(f)) > kFingerSettledSpeed) return false;
   return !touches_other_than_robot(bt_->dispatcher, body);
 }
 
@@ -993,11 +997,17 @@ void World::update_grasp_lock() {
   // The object must also be still in the hand for the whole delay (not creeping or turning in
   // the pads): the lock only holds what the pads' contacts hold still.
   const btTransform X_link_object = B.mb->getLink(link).m_cachedWorldTransform.inverse() * T;
-  const bool moved = (X_link_object.getOrigin() - B.lock_candidate_rel.getOrigin()).length() > kLockStillDistance ||
-                     (X_link_object.getRotation() * B.lock_candidate_rel.getRotation().inverse()).getAngle() > kLockStillAngle;
+  bool moved = (X_link_object.getOrigin() - B.lock_candidate_rel.getOrigin()).length() > kLockStillDistance ||
+               (X_link_object.getRotation() * B.lock_candidate_rel.getRotation().inverse()).getAngle() > kLockStillAngle;
+  // The fingers must have stopped too: judged by where they are, not by their speed, since a
+  // finger pressing on an object chatters (a 3-step cycle of about +-0.01 m/s that goes nowhere).
+  for (std::size_t k = 0; k < finger_body_.size() && k < B.lock_candidate_finger_q.size(); ++k)
+    moved = moved || std::abs(mb->getJointPos(finger_body_[k]) - B.lock_candidate_finger_q[k]) > kLockStillDistance;
   if (B.lock_candidate_steps == 0 || moved) {
     B.lock_candidate_steps = steps_;
     B.lock_candidate_rel = X_link_object;
+    B.lock_candidate_finger_q.clear();
+    for (int f : finger_body_) B.lock_candidate_finger_q.push_back(mb->getJointPos(f));
     return;
   }
   if (double(steps_ - B.lock_candidate_steps) * dt() < ph.grasp_lock_delay) return;

@@ -83,7 +83,9 @@ TEST(TeachReplay, ReplayedSessionRebuildsTheSameProgram) {
   for (std::size_t i = 0; i < tv.size(); ++i) {
     EXPECT_NEAR(rv[i].t, tv[i].t, 0.011) << "version " << i;
     EXPECT_EQ(rv[i].program.transitions().size(), tv[i].program.transitions().size()) << "version " << i;
-    if (i > 0) EXPECT_GE(tv[i].t, tv[i - 1].t);
+    if (i > 0) {
+      EXPECT_GE(tv[i].t, tv[i - 1].t);
+    }
   }
 }
 

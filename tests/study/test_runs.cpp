@@ -1,20 +1,11 @@
 // The reference program and its mutants, run in the Bullet cell with ground-truth perception and
 // judged by the task checker.
-#include <map>
 
 #include "study/result_json.hpp"
 #include "study_support.hpp"
 
 using namespace study;
 using namespace study::test;
-
-namespace {
-std::map<Outcome, int> outcomes(const TaskReport& r) {
-  std::map<Outcome, int> m;
-  for (const auto& o : r.objects) ++m[o.outcome];
-  return m;
-}
-}  // namespace
 
 // 8 arrivals of both classes, cross 1 occupied at the start (so the loop must skip it): every
 // object correct. Three cubes fill the three free crosses; a fourth would have nowhere to go.

@@ -34,7 +34,6 @@ inline MoveResult go(World& w, const Eigen::Isometry3d& X, double tcp_speed = 0.
   return move_to(w, X, o);
 }
 
-// Pick object `id` (resting on the table) and lift it to `lift_z`. Returns true when held.
 // The arm let go in guiding mode: how far the TCP moves in `seconds` (joint friction must hold
 // what the gravity compensation does not know, e.g. a held object).
 inline double guided_rest_drift(World& w, double seconds) {
@@ -44,6 +43,7 @@ inline double guided_rest_drift(World& w, double seconds) {
   return (w.X_world_tcp().translation() - p_left).norm();
 }
 
+// Pick object `id` (resting on the table) and lift it to `lift_z`. Returns true when held.
 inline bool pick(World& w, int id, double lift_z = 0.20) {
   auto o = w.object(id);
   if (!o) return false;

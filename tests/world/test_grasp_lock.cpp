@@ -184,6 +184,34 @@ TEST_P(GraspLock, AnythingElseTouchingTheObjectEndsTheLock) {
   EXPECT_EQ(w->held_object(), id) << "the pads still hold it";
 }
 
+// A grasp lifted off the table by a slow straight move (as a program's relative move carries it)
+// is locked within a second of the lift's start. (In sessions the fingers closed on an object
+// chatter, about +-0.01 m/s in a 3-step cycle that goes nowhere, and the lock, which judged them
+// stopped by their speed, waited up to 6 s of carrying; it now judges them by where they are,
+// session 19. This scripted grasp does not chatter, so it passes with either test.)
+TEST_P(GraspLock, ASlowlyLiftedGraspIsLockedWithinASecond) {
+  auto w = make_world(lock_scenario(true));
+  const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
+  const auto* cls = w->scenario().find_class(GetParam());
+  actuate_gripper(*w, false, 1.5);
+  ASSERT_EQ(go(*w, down({0.50, 0.05, 0.20})).status, MoveStatus::Reached);
+  ASSERT_EQ(go(*w, down({0.50, 0.05, grasp_height(*cls)}), 0.2).status, MoveStatus::Reached);
+  ASSERT_TRUE(actuate_gripper(*w, true, 2.0));
+  EXPECT_EQ(w->held_object(), id);
+  // A slow straight lift of 17 cm (about 3 s), as a program's relative move carries it.
+  const double t_lift = w->time();
+  double t_locked = -1;
+  MoveOptions o;
+  o.max_tcp_speed = 0.1;
+  o.on_step = [&](const World& ww) {
+    if (t_locked < 0 && ww.grasp_locked_object() == id) t_locked = ww.time() - t_lift;
+  };
+  ASSERT_EQ(move_linear(*w, down({0.50, 0.05, 0.20}), o).status, MoveStatus::Reached);
+  RecordProperty("locked_after_s", std::to_string(t_locked));
+  EXPECT_GE(t_locked, 0.0) << "never locked in the lift";
+  EXPECT_LT(t_locked, 1.0) << "locked within a second of the lift's start";
+}
+
 INSTANTIATE_TEST_SUITE_P(Classes, GraspLock, ::testing::Values("dip", "place"));
 
 // A load the lock could carry but the pads might not (beyond grasp_lock_load of 2 mu F) ends it; a

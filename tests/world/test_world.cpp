@@ -136,7 +136,7 @@ TEST(World, GuidingWithAnUnmodelledPayloadRestsWhereLeft) {
   const int id = w->spawn_object("dip", X0);
   w->step_for(0.3);
   ASSERT_TRUE(pick(*w, id, 0.30));
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(0.50, 0.05, 0.30), Eigen::Vector3d(0.35, 0.40, 0.25), Eigen::Vector3d(0.30, -0.30, 0.24)}) {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.50, 0.05, 0.30), Eigen::Vector3d(0.35, 0.40, 0.25), Eigen::Vector3d(0.30, -0.30, 0.24)}) {
     ASSERT_EQ(go(*w, down(p)).status, MoveStatus::Reached);
     const double drift = guided_rest_drift(*w, 5.0);
     RecordProperty("payload_drift_mm", std::to_string(drift * 1e3));
