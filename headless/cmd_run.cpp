@@ -1,5 +1,5 @@
 // ersa run SCENARIO.yaml --program PROGRAM.json --out DIR [--schedule FILE | --arrivals dip,place,...]
-//          [--seed N] [--frames] [--time-limit S] [--perception wrist_camera|ground_truth] [--rubric FILE]
+//          [--seed N] [--no-keyframes] [--frames] [--time-limit S] [--perception wrist_camera|ground_truth] [--rubric FILE]
 #include <unistd.h>
 
 #include <cstdlib>
@@ -33,7 +33,7 @@ namespace {
 struct RunArgs {
   std::string scenario, program, out, schedule, arrivals, perception = "wrist_camera", rubric;
   std::uint64_t seed = 0;
-  bool seed_given = false, frames = false, video = false, video_wrist = false, progress = false;
+  bool seed_given = false, frames = false, video = false, video_wrist = false, progress = false, no_keyframes = false;
   std::optional<double> time_limit, idle_timeout, motion_rate;
   std::vector<std::string> overrides;
 };
@@ -110,7 +110,7 @@ int run_command(const RunArgs& a) {
   std::ofstream live((dir / "trace.jsonl.partial").string(), std::ios::trunc);
   // Keyframes from the study camera after every transition; with --frames, 10 frames per
   // simulated second. Rendering only reads the world, so results do not depend on it.
-  fs::create_directories(dir / "keyframes", ec);
+  if (!a.no_keyframes) fs::create_directories(dir / "keyframes", ec);
   if (a.frames) fs::create_directories(dir / "frames", ec);
   std::unique_ptr<study::CameraRecorder> keys, film, wrist;
   std::unique_ptr<study::RunVideo> video;
@@ -149,10 +149,12 @@ int run_command(const RunArgs& a) {
     }
   };
   cfg.on_transition = [&](const StepRecord& r, const world::World& w) {
-    if (!keys) keys = std::make_unique<study::CameraRecorder>(w, "study");
-    char name[160];
-    std::snprintf(name, sizeof name, "%04d_%s.png", r.step, program->states()[r.to].name.c_str());
-    keys->write_png(w, (dir / "keyframes" / name).string());
+    if (!a.no_keyframes) {
+      if (!keys) keys = std::make_unique<study::CameraRecorder>(w, "study");
+      char name[160];
+      std::snprintf(name, sizeof name, "%04d_%s.png", r.step, program->states()[r.to].name.c_str());
+      keys->write_png(w, (dir / "keyframes" / name).string());
+    }
     // Written as it happens, so a crash mid-run leaves the steps so far.
     live << nlohmann::json{{"step", r.step}, {"t", r.t}, {"from", program->states()[r.from].name},
                            {"to", program->states()[r.to].name}, {"outcome", std::string(to_string(r.outcome))}}
@@ -184,10 +186,12 @@ int run_command(const RunArgs& a) {
   image_check.checker = conf->system.checker;  // the checker's own definitions of resting and upright
   meta.image_check = study::top_camera_check(*final_world, (dir / "top_final.png").string(), image_check);
   study::RunReport result = study::run_report(*out, meta, rubric);
-  result.keyframes.emplace();
-  result.keyframes->available = true;
-  result.keyframes->directory = "keyframes";
-  result.keyframes->count = static_cast<int>(out->run.trace.size());
+  if (!a.no_keyframes) {
+    result.keyframes.emplace();
+    result.keyframes->available = true;
+    result.keyframes->directory = "keyframes";
+    result.keyframes->count = static_cast<int>(out->run.trace.size());
+  }
   if (a.frames) result.frames = study::MediaReport{.available = true, .directory = "frames", .count = frame_no, .rate_hz = 1.0 / kFramePeriod};
   if (!video_error.empty()) return std::cerr << me << video_error << "\n", kExitUsage;
   if (motion && !motion->close()) motion_error = motion->error();
@@ -226,6 +230,7 @@ void add_run(CLI::App& root, Command& cmd) {
   app->add_option("--schedule", a->schedule, "schedule YAML (sequence, occupied crosses, ranges, seed)");
   app->add_option("--arrivals", a->arrivals, "arrival classes in order, comma-separated (dip,place,...)");
   app->add_option("-s,--seed", a->seed, "random seed (the scenario's random_seed)")->each([a](const std::string&) { a->seed_given = true; });
+  app->add_flag("--no-keyframes", a->no_keyframes, "do not write the study-camera keyframe after each transition (DIR/keyframes/)");
   app->add_flag("--frames", a->frames, "also write the study camera as PNG frames, 10 per simulated second (DIR/frames/)");
   app->add_flag("--video", a->video, "write DIR/run.mp4: the study camera, 10 frames per simulated second");
   app->add_flag("--video-wrist", a->video_wrist, "with --video: the wrist camera beside the study camera")->needs("--video");

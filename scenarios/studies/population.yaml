@@ -21,4 +21,7 @@ population:
 test:
   seed: shared
 limits: {teach_s: 1800, run_s: 900}
+# No study-camera keyframes (27 per session, one per transition of the test run): the rows and the
+# report's tables do not use them, and they were about a sixth of the study's CPU (session 19).
+keyframes: false
 rubric: ../rubric.yaml

@@ -494,6 +494,7 @@ int run_study(const StudyOptions& opt) {
       if (t.plan.condition)
         for (const auto& [k, v] : t.plan.condition->set) spec.argv.insert(spec.argv.end(), {"--set", k + "=" + v});
       if (opt.motion_rate_hz && !replay) spec.argv.insert(spec.argv.end(), {"--motion", format_double(*opt.motion_rate_hz)});
+      if (!s.keyframes && !replay) spec.argv.push_back("--no-keyframes");
     } else {
       spec.argv = {opt.exe, "run", s.scenario, "--program", (t.tmp / "teach" / "program.json").string(), "--out",
                    (t.tmp / "run").string(), "--seed", std::to_string(t.plan.test_seed)};
@@ -512,6 +513,7 @@ int run_study(const StudyOptions& opt) {
       if (t.plan.condition)
         for (const auto& [k, v] : t.plan.condition->set) spec.argv.insert(spec.argv.end(), {"--set", k + "=" + v});
       if (opt.motion_rate_hz) spec.argv.insert(spec.argv.end(), {"--motion", format_double(*opt.motion_rate_hz)});
+      if (!s.keyframes) spec.argv.push_back("--no-keyframes");
     }
     // The stage's limit is CPU time (the same on a busy machine as on an idle one, so the same
     // seeds give the same rows); the wall-clock guard at kWallGuardFactor times it catches a

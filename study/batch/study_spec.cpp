@@ -136,6 +136,7 @@ struct StudyFile {
   TestFile test;
   LimitsFile limits;
   std::string rubric;
+  std::optional<bool> keyframes;  // unset: true (kept out of study.yaml, so older studies keep their fingerprint)
   std::optional<DebugFile> debug;
   template <class V>
   void describe(V& v) {
@@ -150,6 +151,7 @@ struct StudyFile {
     v("test", test, {.doc = "the test run of each participant's program"});
     v("limits", limits, {.doc = "CPU-time limits of the stages"});
     v("rubric", rubric, {.doc = "PAC-U-style rubric YAML (default: the built-in one)"});
+    v("keyframes", keyframes, {.doc = "true (default): the teach and run stages write their study-camera keyframes; false: none (ersa teach/run --no-keyframes), for studies read only by their rows, which do not depend on them"});
     v("debug", debug, {.doc = "fault injection for tests"});
   }
 };
@@ -261,6 +263,7 @@ StudySpec parse(const std::string& path) {
   }
   s.test_seed = fields::enum_name(f.test.seed);
   s.teach_limit_s = f.limits.teach_s;
+  s.keyframes = f.keyframes.value_or(true);
   s.run_limit_s = f.limits.run_s;
   if (!f.rubric.empty()) {
     s.rubric_as_written = f.rubric;

@@ -67,6 +67,7 @@ struct StudySpec {
   std::optional<double> run_time_limit_s;  // ersa run --time-limit (simulated seconds)
   std::string rubric;            // absolute path or empty (built-in default rubric)
   std::string rubric_as_written;
+  bool keyframes = true;          // false: ersa teach/run --no-keyframes
   double teach_limit_s = 1800.0;
   double run_limit_s = 900.0;
   // Fault injection for tests (docs/formats/study.md "debug").

@@ -198,6 +198,29 @@ TEST(Runner, SmallStudyWithStandInParticipantsAndItsSummary) {
   EXPECT_DOUBLE_EQ(summary["pacu_mean"].get<double>(), sum / 6);
 }
 
+// keyframes: false (session 19) asks every teach and run stage for no keyframes; by default none is asked.
+TEST(Runner, KeyframesFalseAsksEveryStageForNoKeyframes) {
+  for (const bool off : {false, true}) {
+    const fs::path d = scratch_dir(off ? "no_keyframes" : "keyframes");
+    const fs::path argv_dir = d / "argv";
+    auto f = write_study(d, std::string("participants: 2\nbase_seed: 7\npopulation: {profiles: [typical]}\n") +
+                                (off ? "keyframes: false\n" : ""));
+    setenv("FAKE_ERSA_COUNT_DIR", argv_dir.c_str(), 1);
+    const int rc = run_study(options(f, d / "out"));
+    unsetenv("FAKE_ERSA_COUNT_DIR");
+    ASSERT_EQ(rc, 0);
+    int stages = 0, asked = 0;
+    for (const auto& e : fs::directory_iterator(argv_dir)) {
+      const std::string argv = read_file(e.path());
+      if (argv.rfind("teach ", 0) != 0 && argv.rfind("run ", 0) != 0) continue;
+      ++stages;
+      if (argv.find(" --no-keyframes") != std::string::npos) ++asked;
+    }
+    EXPECT_EQ(stages, 4) << "two participants, a teach and a run stage each";
+    EXPECT_EQ(asked, off ? 4 : 0);
+  }
+}
+
 TEST(Runner, CrashAndHangAreFailuresAndTheOthersComplete) {
   const fs::path d = scratch_dir("faults");
   auto f = write_study(d,
@@ -443,7 +466,9 @@ TEST(DesignStats, APairedStudyTeachesEachPersonInEveryConditionAndAgreesWithScip
     EXPECT_EQ(rows[i].profile, rows[i + 1].profile);
     EXPECT_EQ(rows[i].condition, "warning_on");
     EXPECT_EQ(rows[i + 1].condition, "warning_off");
-    if (i >= 2) EXPECT_NE(rows[i].seed, rows[i - 2].seed) << "another person";
+    if (i >= 2) {
+      EXPECT_NE(rows[i].seed, rows[i - 2].seed) << "another person";
+    }
   }
   const auto s = nlohmann::json::parse(read_file(d / "out" / "summary.json"));
   ASSERT_TRUE(s["comparisons"][0].contains("paired")) << s["comparisons"][0].dump();

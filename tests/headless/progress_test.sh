@@ -14,6 +14,18 @@ scen="$root/scenarios/dip_or_place.yaml"; prog="$root/scenarios/programs/dip_or_
 grep -Eq '^ersa run: t=[0-9]+ s, [0-9]+ transitions, 1/1 arrived$' "$tmp/run1.err" || { echo "FAIL: no run progress line:"; cat "$tmp/run1.err"; fail=1; }
 grep -q $'\r' "$tmp/run1.err" && { echo "FAIL: carriage returns in a log"; fail=1; }
 cmp -s "$tmp/run0/result.json" "$tmp/run1/result.json" || { echo "FAIL: --progress changed result.json"; fail=1; }
+# --no-keyframes (session 19): no keyframes/ and no "keyframes" in result.json, everything else the same.
+"$ersa" run "$scen" --program "$prog" --arrivals dip --out "$tmp/run2" --no-keyframes > /dev/null 2>&1 || { echo "FAIL: run --no-keyframes"; fail=1; }
+[ -e "$tmp/run2/keyframes" ] && { echo "FAIL: --no-keyframes wrote keyframes/"; fail=1; }
+/usr/bin/python3 - "$tmp/run0" "$tmp/run2" <<'PY' || fail=1
+import json, os, sys
+a, b = (json.load(open(os.path.join(d, "result.json"))) for d in sys.argv[1:3])
+pngs = [f for f in os.listdir(os.path.join(sys.argv[1], "keyframes")) if f.endswith(".png")]
+ka = a.pop("keyframes", None)
+ok = ka is not None and ka["count"] == len(pngs) > 0 and "keyframes" not in b and a == b
+print("--no-keyframes: the same result without its %d keyframes" % len(pngs) if ok else "FAIL: --no-keyframes result differs")
+sys.exit(0 if ok else 1)
+PY
 
 "$ersa" teach "$scen" --profile expert --seed 1 --no-keyframes --out "$tmp/teach" --progress > /dev/null 2> "$tmp/teach.err" || { echo "FAIL: teach --progress"; fail=1; }
 for want in 'case dip, ' 'case place, ' ', 1 test runs$'; do
