@@ -1,6 +1,6 @@
 # A population study: 100 simulated participants, mostly typical, whose error rates vary from
 # participant to participant (drawn from each one's seed), beside a few experts and novices.
-# Run (about an hour on 2 cores, see docs/study.md; or shard it: docs/running-on-a-cluster.md):
+# Run (7 min 41 s on 2 cores in session 19, docs/performance.md; or shard it: docs/running-on-a-cluster.md):
 #   ersa study scenarios/studies/population.yaml --out out/population --jobs 2
 version: 1
 name: population
