@@ -22,11 +22,9 @@ ArmDynamics::ArmDynamics(const ersa::robot::RobotModel& model, const Eigen::Vect
 ArmDynamics::~ArmDynamics() = default;
 
 void ArmDynamics::update_dynamics(const Vector7d& q) {
-  for (int i = 0; i < 7; ++i) impl_->q(i) = q[i];
+  update_gravity(q);  // sets impl_->q
   impl_->dyn.JntToMass(impl_->q, impl_->M);
-  impl_->dyn.JntToGravity(impl_->q, impl_->g);
   M_ = impl_->M.data;
-  g_ = impl_->g.data;
 }
 
 void ArmDynamics::update_gravity(const Vector7d& q) {

@@ -680,11 +680,11 @@ void World::cancel_group() {
 
 bool World::group_step() {
   const auto& ph = scenario_.physics;
+  const int n = ph.free_step_factor;
+  if (n <= 1) return false;
   btMultiBody* mb = bt_->mb.get();
   if (group_n_ == 0) {
-    // The group's length is fixed when it begins (the arm's mode may change inside it).
-    group_size_ = arm_.mode() == ArmMode::Track && ph.tracking_step_factor > 0 ? ph.tracking_step_factor : ph.free_step_factor;
-    if (group_size_ <= 1 || skipping_ || !solver_free()) return false;
+    if (skipping_ || !solver_free()) return false;
     if (ph.skip_quiet && quiet_steps_ > 0 && double(quiet_steps_) * dt() >= ph.quiet_time) return false;  // skipping may begin
     group_q0_ = q_;
     group_qd0_ = qd_;
@@ -703,7 +703,6 @@ bool World::group_step() {
   ++group_n_;
   ++steps_;
   ++grouped_steps_;
-  const int n = group_size_;
   if (group_n_ < n) {
     time_ = double(steps_) * dt();
     q_ = group_q0_ + group_qd0_ * (double(group_n_) * dt());

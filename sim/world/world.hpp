@@ -233,7 +233,7 @@ class World {
   std::int64_t fault_step_mark_[kPhysicsFaultKinds] = {-1, -1, -1, -1, -1};  // count once per step
   bool robot_near_ = true;  // a moving robot link had a contact manifold in the last step
   // The free-step group in progress: steps taken, the state at its start, the inputs' sums.
-  int group_n_ = 0, group_size_ = 1;
+  int group_n_ = 0;
   Vector7d group_q0_ = Vector7d::Zero(), group_qd0_ = Vector7d::Zero(), tau_sum_ = Vector7d::Zero();
   Eigen::Isometry3d group_X_tcp_locked_ = Eigen::Isometry3d::Identity();  // the locked object in the TCP frame at the group's start
   Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero(), torque_sum_ = Eigen::Vector3d::Zero();
