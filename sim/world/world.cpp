@@ -64,16 +64,46 @@ Eigen::Isometry3d pose_of(const PoseConfig& p) {
 }
 
 namespace {
-// A joint motor that adds no solver rows while its impulse cap is zero (the friction motors
-// outside guiding mode): a row bounded to [0, 0] only ever carries zero impulse, so leaving it out
-// gives the same solution and spares the solver its iterations.
-class CappedJointMotor : public btMultiBodyJointMotor {
+// A one-joint velocity motor (the joint-friction motors, the finger motors) whose solver row
+// holds the arm's multibody on side A only. Bullet's btMultiBodyJointMotor puts the same
+// multibody on both sides, with an all-zero Jacobian on side B: that side adds exactly zero to
+// the row's effective mass, its velocity and its impulses, but the solver still computes the
+// multibody's response to it (one articulated-body pass per row per step) and carries it
+// through every iteration. Side B here is the solver's fixed body, so the row's numbers are
+// the same and that work is gone (world_bench and session_bench, docs/performance.md).
+// Also: a motor whose impulse cap is zero (the friction motors outside guiding mode) adds no
+// row at all: a row bounded to [0, 0] only ever carries zero impulse.
+class JointMotor : public btMultiBodyJointMotor {
  public:
-  using btMultiBodyJointMotor::btMultiBodyJointMotor;
+  JointMotor(btMultiBody* body, int link) : btMultiBodyJointMotor(body, link, 0.0, 0.0) {
+    m_bodyB = nullptr;
+    m_linkB = -1;
+  }
+  int getIslandIdB() const override { return getIslandIdA(); }
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
     if (getMaxAppliedImpulse() == 0.0) return;
-    btMultiBodyJointMotor::createConstraintRows(rows, data, info);
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    // As btMultiBodyJointMotor computes its target (3.24): the position term is off (kp 0).
+    const btScalar q = m_bodyA->getJointPosMultiDof(m_linkA)[0];
+    const btScalar qd = m_bodyA->getJointVelMultiDof(m_linkA)[0];
+    const btScalar position_term = m_erp * (m_desiredPosition - q) / info.m_timeStep;
+    btScalar rhs = m_kp * position_term + qd + m_kd * (m_desiredVelocity - qd);
+    rhs = std::clamp(rhs, -m_rhsClamp, m_rhsClamp);
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    row.m_relpos1CrossNormal.setZero();
+    row.m_contactNormal1.setZero();
+    row.m_relpos2CrossNormal.setZero();
+    row.m_contactNormal2.setZero();
+    row.m_angularComponentA.setZero();
+    row.m_angularComponentB.setZero();
+    row.m_solverBodyIdA = data.m_fixedBodyId;
+    row.m_solverBodyIdB = data.m_fixedBodyId;
+    const btVector3 zero(0, 0, 0);
+    fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, zero, zero, zero, zero, 0.0, info, -m_maxAppliedImpulse,
+                            m_maxAppliedImpulse, false, 1, false, rhs);
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
   }
 };
 }  // namespace
@@ -108,8 +138,8 @@ struct World::Bullet {
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<btMultiBodyJointMotor*> friction_motors;  // one per arm joint
-  std::vector<btMultiBodyJointMotor*> finger_motors;
+  std::vector<JointMotor*> friction_motors;  // one per arm joint
+  std::vector<JointMotor*> finger_motors;
   btMultiBodyGearConstraint* gear = nullptr;
   std::vector<double> friction_torque;
   btCollisionObject* table = nullptr;
@@ -446,14 +476,14 @@ void World::build_robot() {
     }
   }
   for (int k = 0; k < 7; ++k) {
-    auto m = std::make_unique<CappedJointMotor>(mb, arm_body_[k], 0.0, 0.0);
+    auto m = std::make_unique<JointMotor>(mb, arm_body_[k]);
     bt_->friction_motors.push_back(m.get());
     bt_->friction_torque.push_back(tree_.bodies[arm_body_[k]].friction);
     bt_->world.addMultiBodyConstraint(m.get());
     bt_->constraints.push_back(std::move(m));
   }
   for (int b : finger_body_) {
-    auto m = std::make_unique<btMultiBodyJointMotor>(mb, b, 0.0, 0.0);
+    auto m = std::make_unique<JointMotor>(mb, b);
     bt_->finger_motors.push_back(m.get());
     bt_->world.addMultiBodyConstraint(m.get());
     bt_->constraints.push_back(std::move(m));
