@@ -37,7 +37,6 @@ inline void speed_settings(world::PhysicsConfig& p) {
   p.solver_residual = 1e-10;
   p.free_solver_iterations = 10;
   p.free_step_factor = 2;
-  p.group_dynamics = true;
 }
 
 // The reference stepping: what the speed settings are compared with, whatever the shipped scenario says.
@@ -45,8 +44,8 @@ inline void reference_settings(world::PhysicsConfig& p) { world::use_reference_s
 
 inline std::string describe_speed(const world::PhysicsConfig& p) {
   char buf[320];
-  std::snprintf(buf, sizeof buf, "solver_iterations %d, object_sleeping %d, skip_quiet %d, solver_residual %.3g, free_solver_iterations %d, free_step_factor %d, group_dynamics %d, grasp_lock %d",
+  std::snprintf(buf, sizeof buf, "solver_iterations %d, object_sleeping %d, skip_quiet %d, solver_residual %.3g, free_solver_iterations %d, free_step_factor %d, grasp_lock %d",
                 p.solver_iterations, int(p.object_sleeping), int(p.skip_quiet), p.solver_residual, p.free_solver_iterations,
-                p.free_step_factor, int(p.group_dynamics), int(p.grasp_lock));
+                p.free_step_factor, int(p.grasp_lock));
   return buf;
 }

@@ -78,7 +78,8 @@ void bench(Scenario s, const char* label, bool moving) {
       w.step();
     }
     const double m = cpu_now();
-    const Vector7d g = w.dynamics().g();
+    Vector7d g;
+    w.dynamics().inverse_dynamics(w.q(), Vector7d::Zero(), g);
     for (int i = 0; i < per; ++i) {
       for (int k = 0; k < 7; ++k) w.multibody().addJointTorque(k, g[k]);  // bodies 0-6 are the arm joints here
       w.bullet().stepSimulation(w.dt(), 0, w.dt());

@@ -16,6 +16,7 @@
 #include "cell/world_scene.hpp"
 #include "ersa/session_log.hpp"
 #include "ersa/stage_clock.hpp"
+#include "operator/arrival_rectangle.hpp"
 #include "operator/diagnosis.hpp"
 #include "operator/guiding_driver.hpp"
 #include "operator/plan_places.hpp"
@@ -324,17 +325,10 @@ class Session {
   };
   // A point in the arrival rectangle's own frame (turned by its yaw), as |x|, |y| from its centre.
   Eigen::Vector2d rectangle_local_abs(const Eigen::Vector3d& p) const {
-    const auto& r = world_->scenario().arrival_rectangle;
-    const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
-    const double dx = p.x() - r.center[0], dy = p.y() - r.center[1];
-    return {std::abs(c * dx + sn * dy), std::abs(-sn * dx + c * dy)};
+    return op::rectangle_local_abs(world_->scenario().arrival_rectangle, p);
   }
   // Where the participant takes an object to be "in the rectangle" (its centre inside the outline).
-  bool inside_rectangle(const Eigen::Vector3d& p) const {
-    const auto& r = world_->scenario().arrival_rectangle;
-    const Eigen::Vector2d l = rectangle_local_abs(p);
-    return l.x() < 0.5 * r.size[0] && l.y() < 0.5 * r.size[1];
-  }
+  bool inside_rectangle(const Eigen::Vector3d& p) const { return op::inside_rectangle(world_->scenario().arrival_rectangle, p); }
   std::optional<SeenObject> object_in_rectangle() const {
     for (const auto& o : world_->objects()) {
       const Eigen::Vector3d p = o.X_world_object.translation();
@@ -904,13 +898,12 @@ class Session {
 
   // Every object resting in the rectangle that is not of class `keep` and not held.
   void take_away_from_rectangle(const std::string& keep) {
-    for (const auto& o : world_->objects()) {
-      const Eigen::Vector3d p = o.X_world_object.translation();
-      if (o.class_name != keep && inside_rectangle(p) && p.z() < 0.06 && world_->held_object() != o.id) {
-        world_->remove_object(o.id);
-        stats_.notes.push_back("researcher took the " + o.class_name + " object " + std::to_string(o.id) +
-                               " out of the rectangle (the case needs a " + keep + " object)");
-      }
+    const auto objects = world_->objects();
+    for (const int id : objects_to_take_away(world_->scenario().arrival_rectangle, objects, keep, world_->held_object())) {
+      const auto o = std::find_if(objects.begin(), objects.end(), [&](const auto& x) { return x.id == id; });
+      world_->remove_object(id);
+      stats_.notes.push_back("researcher took the " + o->class_name + " object " + std::to_string(id) +
+                             " out of the rectangle (the case needs a " + keep + " object)");
     }
   }
 

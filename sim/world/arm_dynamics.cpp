@@ -1,36 +1,36 @@
 #include "world/arm_dynamics.hpp"
 
+#include <stdexcept>
+
 #include <kdl/chain.hpp>
-#include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/jntspaceinertiamatrix.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
 namespace world {
 
 struct ArmDynamics::Impl {
   KDL::Chain chain;
-  KDL::ChainDynParam dyn;
+  KDL::ChainIdSolver_RNE id;
   KDL::ChainFkSolverPos_recursive fk;
-  KDL::JntArray q{7}, g{7};
-  KDL::JntSpaceInertiaMatrix M{7};
+  KDL::JntArray q{7}, qd{7}, qdd{7}, tau{7};  // qd stays zero
+  KDL::Wrenches f_ext;                         // stays zero
   Impl(const KDL::Chain& c, const Eigen::Vector3d& grav)
-      : chain(c), dyn(chain, KDL::Vector(grav.x(), grav.y(), grav.z())), fk(chain) {}
+      : chain(c), id(chain, KDL::Vector(grav.x(), grav.y(), grav.z())), fk(chain),
+        f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero()) {}
 };
 
 ArmDynamics::ArmDynamics(const ersa::robot::RobotModel& model, const Eigen::Vector3d& gravity_base)
     : impl_(std::make_unique<Impl>(model.chain(), gravity_base)) {}
 ArmDynamics::~ArmDynamics() = default;
 
-void ArmDynamics::update_dynamics(const Vector7d& q) {
-  update_gravity(q);  // sets impl_->q
-  impl_->dyn.JntToMass(impl_->q, impl_->M);
-  M_ = impl_->M.data;
-}
-
-void ArmDynamics::update_gravity(const Vector7d& q) {
-  for (int i = 0; i < 7; ++i) impl_->q(i) = q[i];
-  impl_->dyn.JntToGravity(impl_->q, impl_->g);
-  g_ = impl_->g.data;
+void ArmDynamics::inverse_dynamics(const Vector7d& q, const Vector7d& qdd, Vector7d& tau) const {
+  for (int i = 0; i < 7; ++i) {
+    impl_->q(i) = q[i];
+    impl_->qdd(i) = qdd[i];
+  }
+  if (impl_->id.CartToJnt(impl_->q, impl_->qd, impl_->qdd, impl_->f_ext, impl_->tau) < 0)
+    throw std::runtime_error("KDL inverse dynamics failed");
+  tau = impl_->tau.data;
 }
 
 Eigen::Isometry3d ArmDynamics::X_base_tcp(const Vector7d& q) const {

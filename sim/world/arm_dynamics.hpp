@@ -1,5 +1,6 @@
-// Preallocated KDL evaluation of the arm's model terms for the controllers: M(q), g(q), TCP pose
-// and Jacobian, on the robot model's chain (base -> TCP, tool inertia lumped). No allocation in update().
+// Preallocated KDL evaluation of the arm's model terms for the controllers: inverse dynamics at
+// rest, tau = M(q) qdd + g(q), and the TCP pose, on the robot model's chain (base -> TCP, tool
+// inertia lumped). No allocation per call.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -20,11 +21,9 @@ class ArmDynamics {
   ArmDynamics(const ArmDynamics&) = delete;
   ArmDynamics& operator=(const ArmDynamics&) = delete;
 
-  // Mass matrix and gravity torques at q; update_gravity: the gravity torques alone (M kept).
-  void update_dynamics(const Vector7d& q);
-  void update_gravity(const Vector7d& q);
-  const Matrix7d& M() const { return M_; }
-  const Vector7d& g() const { return g_; }
+  // tau = M(q) qdd + g(q): one recursive Newton-Euler pass with qd = 0 (so no Coriolis terms).
+  // The controllers need M(q) only times an acceleration, so the mass matrix is never formed.
+  void inverse_dynamics(const Vector7d& q, const Vector7d& qdd, Vector7d& tau) const;
 
   // The last q's pose is kept: the TCP pose is asked for several times per step (arrivals, the
   // operator, the recognizer) at the same q, and the same q gives the same pose bit for bit.
@@ -33,8 +32,6 @@ class ArmDynamics {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  Matrix7d M_ = Matrix7d::Identity();
-  Vector7d g_ = Vector7d::Zero();
   mutable Vector7d q_fk_ = Vector7d::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN: never equal
   mutable Eigen::Isometry3d X_base_tcp_ = Eigen::Isometry3d::Identity();
 };

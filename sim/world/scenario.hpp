@@ -275,7 +275,6 @@ struct PhysicsConfig {
   double solver_residual = 1e-10;      // (N s)^2
   int free_solver_iterations = 10;
   int free_step_factor = 2;
-  bool group_dynamics = true;          // inside a free-step group M(q) of its first step stands for all
   // Grasp lock (docs/physics.md#grasp-lock): a grasp settled for grasp_lock_delay (both pads on
   // one object, the fingers stopped) in which neither the robot nor the object touches anything
   // else is held by one fixed constraint instead of the pads' contacts, until anything else
@@ -315,7 +314,6 @@ struct PhysicsConfig {
     v("fault_escape_distance", fault_escape_distance, {.unit = "m", .min = 1, .max = 1000, .doc = "physics fault: an object farther than this from the robot base, or below the floor (counted)"});
     v("solver_residual", solver_residual, {.unit = "(N s)^2", .min = 0, .doc = "solver stops iterating once an iteration's sum of squared impulse changes is below this (Bullet leastSquaresResidualThreshold; 0 = always solver_iterations, the reference stepping; speed)"});
     v("free_solver_iterations", free_solver_iterations, {.min = 0, .max = 1000, .doc = "solver iterations of a step in which no moving robot link is near anything (no contact manifold in the previous step); 0 = solver_iterations, the reference stepping (speed)"});
-    v("group_dynamics", group_dynamics, {.doc = "inside a free-step group the controllers use the arm's mass matrix of the group's first step (the gravity torques still every step; speed)"});
     v("free_step_factor", free_step_factor, {.min = 1, .max = 4, .doc = "in free steps Bullet takes one step of this many dt every this many steps (controllers and inputs still every dt, averaged); 1 = always dt, the reference stepping (speed)"});
     v("grasp_lock", grasp_lock, {.doc = "a settled grasp that touches nothing else is held by one fixed constraint instead of the pads' contacts until anything else touches the object (speed; false = the reference stepping)"});
     v("grasp_lock_delay", grasp_lock_delay, {.unit = "s", .min = 0, .max = 10, .doc = "grasp lock: the grasp must have settled (both pads on one object, fingers stopped, nothing else touching) this long"});

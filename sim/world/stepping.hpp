@@ -13,7 +13,6 @@ inline void use_reference_stepping(PhysicsConfig& p) {
   p.solver_residual = 0.0;
   p.free_solver_iterations = 0;
   p.free_step_factor = 1;
-  p.group_dynamics = false;
   p.grasp_lock = false;
 }
 

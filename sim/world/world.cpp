@@ -619,11 +619,6 @@ void World::step_physics() {
   btMultiBody* mb = bt_->mb.get();
   {
     ersa::stage::Scope controllers(ersa::stage::Stage::Controllers);
-    // Inside a free-step group the joint state is predicted, not stepped: M(q) of the group's
-    // first step stands for the whole group (group_dynamics); g(q) is the torque that holds the
-    // arm up, so it follows q every step.
-    if (group_n_ == 0 || !scenario_.physics.group_dynamics) dyn_.update_dynamics(q_);
-    else dyn_.update_gravity(q_);
     arm_.compute(time_, q_, qd_, dyn_, dt(), tau_);
   }
   if (group_step()) return;

@@ -1,6 +1,7 @@
 ersa_test_seconds(timeout_600 600)
 ersa_test_seconds(timeout_900 900)
-add_executable(operator_tests test_hand_gestures.cpp test_teach_replay.cpp test_plan_places.cpp test_diagnosis.cpp)
+add_executable(operator_tests test_hand_gestures.cpp test_teach_replay.cpp test_plan_places.cpp test_diagnosis.cpp
+               test_arrival_rectangle.cpp)
 target_link_libraries(operator_tests PRIVATE ersa_operator GTest::gtest_main)
 gtest_discover_tests(operator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout_600})
 

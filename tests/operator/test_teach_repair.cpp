@@ -140,13 +140,20 @@ TEST(Repair, ACubeKnockedToTheRectanglesEdgeIsTakenAwayByTheResearcher) {
 // paper_population's participant 2 (session 11's held-out run): the researcher's regrasp swaps a
 // wrongly grasped cube for a dip cylinder, but the cylinder that had arrived meanwhile stays on the
 // rectangle's border, where the program's camera does not report it (the dip branch never fires for
-// it) and the attendant brings nothing beside it. Every run for the place case stops at observe with it: the researcher
-// takes the object the case is not about away, the next arrives (before: gave up, "never stuck at
-// observe with a place object"). Under the reference stepping, where it was found.
-TEST(Repair, AnObjectOfAnotherClassWhereTheCaseBeginsIsTakenAwayByTheResearcher) {
+// it) and the attendant brings nothing beside it. Every run for the place case stopped at observe
+// with it and the participant gave up ("never stuck at observe with a place object"); the
+// researcher now takes the object the case is not about away and the next arrives. Under the
+// reference stepping, where it was found.
+// Since session 20 (one inverse-dynamics pass instead of M(q) and g(q), the gripper's done test)
+// this participant's timeline differs at the rounding level from step one, and the leftover no
+// longer stays on the border: the session completes without that repair. Which objects the
+// researcher takes away is checked on the constructed situation in test_arrival_rectangle.cpp
+// (ArrivalRectangle.TheResearcherTakesAwayWhatRestsInItOfAnotherClass); a participant who reaches
+// the repair again was searched for and not found (docs/dev/issue15-note.md, session 20).
+TEST(Repair, TheLeftoverCylinderParticipantCompletesUnderTheReferenceStepping) {
   const TeachResult r = teach_drawn_participant("leftover_cylinder_participant", 280272720, true);
   const std::string notes = notes_of(r.stats);
-  EXPECT_NE(notes.find("out of the rectangle (the case needs a place object)"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("the gripper held a place object instead of a dip object"), std::string::npos) << notes;
   EXPECT_EQ(notes.find("never stuck"), std::string::npos) << notes;
   expect_completed_correct(r, notes);
 }

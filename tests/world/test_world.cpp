@@ -36,10 +36,16 @@ TEST(World, BulletBuilderMatchesKdl) {
     const Eigen::Isometry3d b = w->X_world_tcp();
     EXPECT_LT((a.translation() - b.translation()).norm(), 1e-9);
     EXPECT_LT((a.linear() - b.linear()).norm(), 1e-9);
-    // Our preallocated dynamics equal the robot library's.
-    w->dynamics().update_dynamics(q);
-    EXPECT_LT((w->dynamics().g() - ersa::robot::gravity_torques(w->robot_model(), data, q)).norm(), 1e-9);
-    EXPECT_LT((w->dynamics().M() - ersa::robot::mass_matrix(w->robot_model(), data, q)).norm(), 1e-9);
+    // The controllers' inverse dynamics (one Newton-Euler pass) equal M(q) qdd + g(q) of the
+    // robot library (its mass matrix and gravity torques).
+    Vector7d qdd, tau, tau0;
+    for (int i = 0; i < 7; ++i) qdd[i] = (double(rng() >> 11) * 0x1.0p-53 - 0.5) * 10.0;
+    w->dynamics().inverse_dynamics(q, qdd, tau);
+    w->dynamics().inverse_dynamics(q, Vector7d::Zero(), tau0);
+    const Vector7d g = ersa::robot::gravity_torques(w->robot_model(), data, q);
+    EXPECT_LT((tau0 - g).norm(), 1e-9);
+    EXPECT_LT((tau - (ersa::robot::mass_matrix(w->robot_model(), data, q) * qdd + g)).norm(), 1e-9);
+    EXPECT_GT((tau - g).norm(), 1e-3);  // qdd matters
   }
 }
 

@@ -1,5 +1,6 @@
 // Arm torque control, evaluated once per physics step (no allocation):
-// - Track: computed torque with the full mass matrix, tau = M(q) (qdd_d + Kp e + Kd de) + g(q).
+// - Track: computed torque with the full mass matrix, tau = M(q) (qdd_d + Kp e + Kd de) + g(q)
+//   (one inverse-dynamics pass, ArmDynamics::inverse_dynamics).
 //   (A per-joint PD scaled by diag(M) is unstable: the inertia a joint sees is 1/(M^-1)_ii.)
 // - Guiding: gravity compensation plus joint damping, no position hold; joint friction is added
 //   by the world as capped zero-velocity motors (Bullet ignores URDF damping and friction).
@@ -32,7 +33,7 @@ class ArmController {
   bool trajectory_done(double t) const { return mode_ == ArmMode::Track && t >= traj_.t_end(); }
   const ArmControllerConfig& config() const { return cfg_; }
 
-  // Joint torques for the state (q, qd) at time t; dyn must have been updated at q.
+  // Joint torques for the state (q, qd) at time t.
   // Guiding damping M(q) qd / T is stable for dt < 2 T (checked here).
   void compute(double t, const Vector7d& q, const Vector7d& qd, const ArmDynamics& dyn, double dt, Vector7d& tau);
 
@@ -41,7 +42,7 @@ class ArmController {
   Vector7d tau_max_;
   ArmMode mode_ = ArmMode::Track;
   JointTrajectory traj_;
-  Vector7d qd_des_, qdd_des_, q_des_;
+  Vector7d qd_des_, qdd_des_, q_des_, a_;
 };
 
 }  // namespace world

@@ -176,16 +176,29 @@ bool actuate_gripper(World& w, bool close, double timeout) { return actuate_grip
 
 bool actuate_gripper(World& w, bool close, double timeout, const std::function<void(const World&)>& on_step) {
   w.set_gripper(close ? ersa::ToolState::Closed : ersa::ToolState::Open);
+  // Done when the opening has stayed within kStillRange for kStillSteps steps (as the real
+  // gripper reports an object or its end stop once the fingers stop). Fingers pressing on an
+  // object chatter by about 10 um per step without going anywhere, so a per-step speed test
+  // (< 1 mm/s, before session 20) never saw a grasp done and every close on an object waited out
+  // the whole timeout.
+  constexpr double kStillRange = 5e-5;  // m
+  constexpr int kStillSteps = 50;
   const double t0 = w.time();
-  double last = w.finger_opening();
+  double lo = w.finger_opening(), hi = lo;
   int still = 0;
   while (w.time() - t0 < timeout) {
     w.step();
     if (on_step) on_step(w);
     const double now = w.finger_opening();
-    still = std::abs(now - last) < 1e-6 ? still + 1 : 0;  // < 1 mm/s for 50 ms
-    last = now;
-    if (still >= 50) break;
+    lo = std::min(lo, now);
+    hi = std::max(hi, now);
+    if (hi - lo < kStillRange) {
+      ++still;
+    } else {
+      still = 0;
+      lo = hi = now;
+    }
+    if (still >= kStillSteps) break;
   }
   if (close) return w.held_object() >= 0;
   return w.finger_opening() > 0.08;

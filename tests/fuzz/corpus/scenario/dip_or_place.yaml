@@ -81,8 +81,7 @@ physics:
   # outcome; the reference stepping (every dt a full step of 50 iterations) is
   # --set physics.object_sleeping=false --set physics.skip_quiet=false
   # --set physics.solver_residual=0 --set physics.free_solver_iterations=0
-  # --set physics.free_step_factor=1 --set physics.group_dynamics=false
-  # --set physics.grasp_lock=false.
+  # --set physics.free_step_factor=1 --set physics.grasp_lock=false.
   # The grasp lock (docs/physics.md#grasp-lock): a settled grasp touching nothing else is one fixed
   # constraint instead of the pads' contacts; on since session 18: its paired study
   # (scenarios/studies/grasp_lock_paired.yaml) gives the same outcome for all 40 persons in half
@@ -92,9 +91,6 @@ physics:
   solver_residual: 1.0e-10
   free_solver_iterations: 10
   free_step_factor: 2
-  # Since session 19: inside a free-step group the controllers use the mass matrix of the
-  # group's first step (the gravity torques still every step; docs/performance.md, "session 19").
-  group_dynamics: true
   grasp_lock: true
   grasp_lock_delay: 0.1
   grasp_lock_load: 0.5

@@ -19,11 +19,11 @@ conditions:
   - name: reference
     set: {physics.object_sleeping: false, physics.skip_quiet: false, physics.solver_residual: 0,
           physics.free_solver_iterations: 0, physics.free_step_factor: 1,
-          physics.group_dynamics: false, physics.grasp_lock: false}
+          physics.grasp_lock: false}
   - name: speed
     set: {physics.object_sleeping: true, physics.skip_quiet: true, physics.solver_residual: 1.0e-10,
           physics.free_solver_iterations: 10, physics.free_step_factor: 2,
-          physics.group_dynamics: true, physics.grasp_lock: true}
+          physics.grasp_lock: true}
 design: paired
 test:
   seed: shared
