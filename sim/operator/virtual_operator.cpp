@@ -182,7 +182,7 @@ class Session {
     session::Sample s;
     s.t = w.time();
     for (int i = 0; i < 7; ++i) s.q[i] = w.q()[i];
-    s.gripper = w.finger_opening();
+    s.gripper = w.gripper_reading();
     if (writer_) {
       stage::Scope logging(stage::Stage::Logging);
       writer_->write(s);

@@ -284,7 +284,7 @@ void TrainSession::on_sample() {
   session::Sample s;
   s.t = world_->time();
   for (int i = 0; i < 7; ++i) s.q[i] = world_->q()[i];
-  s.gripper = world_->finger_opening();
+  s.gripper = world_->gripper_reading();
   if (writer_) writer_->write(s);
   for (auto& e : session_->on_sample(s)) heard(e);
 }

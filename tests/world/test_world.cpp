@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 
 #include "cell_helpers.hpp"
 #include "robot/dynamics.hpp"
 #include "robot/kinematics.hpp"
+#include "ersa/session_log.hpp"
 
 using namespace world;
 using namespace world::test;
@@ -334,4 +336,34 @@ TEST(World, AnObjectHeldStillFallsWhenTheGripperOpens) {
   w->step_for(0.6);  // the fingers open in about 0.5 s; a 10 cm fall takes 0.14 s
   const double z = w->object(id)->X_world_object.translation().z();
   EXPECT_LT(z, 0.5 * cls->height() + 0.005) << "the object stayed at " << z << " m (held at " << z_held << " m)";
+}
+
+// Closed on nothing, the fingers sit some µm past their closed limit (Bullet's limit rows are
+// soft), so finger_opening() goes slightly negative. The session log records the gripper's
+// reading, clamped at 0 as the real gripper's encoder reports it; before session 20 the log
+// carried the negative opening and its own reader refused the file (a novice of session_bench and
+// 1 of 100 population participants: "field \"gripper\" (opening in m) is negative").
+TEST(World, AGripperClosedOnNothingIsLoggedReadably) {
+  auto w = make_world(no_arrivals());
+  std::ostringstream log;
+  ersa::session::SessionWriter writer(log, ersa::session::Header{});
+  w->set_gripper(ersa::ToolState::Closed);
+  double lowest = 1.0;
+  for (int i = 0; i < 3000; ++i) {
+    w->step();
+    lowest = std::min(lowest, w->finger_opening());
+    EXPECT_GE(w->gripper_reading(), 0.0);
+    ersa::session::Sample s;
+    s.t = w->time();
+    for (int k = 0; k < 7; ++k) s.q[k] = w->q()[k];
+    s.gripper = w->gripper_reading();
+    writer.write(s);
+  }
+  RecordProperty("lowest_opening_um", std::to_string(lowest * 1e6));
+  EXPECT_LT(lowest, 0.0) << "the fingers no longer pass their limit: this test has lost its situation";
+  EXPECT_LT(w->gripper_reading(), 1e-3) << "closed";
+  std::istringstream in(log.str());
+  const auto read = ersa::session::read_session(in, "closed_on_nothing.jsonl");
+  ASSERT_TRUE(read) << read.error().message;
+  EXPECT_EQ(read->samples.size(), 3000u);
 }
