@@ -30,3 +30,7 @@ gtest_discover_tests(test_world_grasp_lock DISCOVERY_TIMEOUT 60)
 add_executable(test_world_set_down test_set_down.cpp)
 target_link_libraries(test_world_set_down PRIVATE ersa_world GTest::gtest_main)
 gtest_discover_tests(test_world_set_down DISCOVERY_TIMEOUT 60)
+
+add_executable(test_world_joint_motor test_joint_motor.cpp)
+target_link_libraries(test_world_joint_motor PRIVATE ersa_world GTest::gtest_main)
+gtest_discover_tests(test_world_joint_motor DISCOVERY_TIMEOUT 60)
