@@ -90,7 +90,7 @@ class World {
   double finger_position(int i) const;  // each finger's joint (m, 0 = closed)
   double finger_opening() const;        // distance between the pads (m)
   // The opening as the gripper reports it (what a session log records): closed on nothing, the
-  // finger joints sit some µm past their limit (Bullet's limit rows are soft), which the real
+  // finger joints sit up to about 0.1 mm past their limit (Bullet's limit rows are soft), which the real
   // gripper's encoder reports as 0. A negative opening is refused by the session-log reader.
   double gripper_reading() const { return std::max(0.0, finger_opening()); }
   Eigen::Isometry3d X_world_tcp() const;     // forward kinematics of the robot model

@@ -5,6 +5,7 @@
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -238,6 +239,31 @@ TEST(TrainSession, GesturesThroughDragMessagesAreRecognizedAndTheSessionReplaysT
   EXPECT_EQ(teach["hints"], 1);
   EXPECT_EQ(teach["source"], "trainee");
   EXPECT_GE(teach["gestures_recognized"].get<int>(), 2);
+}
+
+// A trainee closes the gripper on nothing: the fingers pass their closed limit (the opening goes
+// negative in Bullet), and the written session log must still read back (before session 20 the
+// samples carried the negative opening and the reader refused the file).
+TEST(TrainSession, AGripperClosedOnNothingIsWrittenReadably) {
+  const std::string out = (std::filesystem::path(ERSA_TEST_OUTPUT_DIR) / "train_gripper_out").string();
+  std::filesystem::remove_all(out);
+  double lowest = 1.0;
+  {
+    TrainSession s(study(), test_config(out));
+    Page page(s);
+    page.run(0.5);
+    page.send({{"type", "button"}, {"button", "GRIPPER"}});
+    for (int k = 0; k < 100; ++k) {
+      page.run(0.02);
+      lowest = std::min(lowest, s.world().finger_opening());
+    }
+    EXPECT_LT(s.world().finger_opening(), 1e-3) << "closed";
+    s.finish();
+  }
+  EXPECT_LT(lowest, 0.0) << "the fingers no longer pass their limit: this test has lost its situation";
+  auto log = session::read_session_file(out + "/session.jsonl");
+  ASSERT_TRUE(log) << log.error().message;
+  EXPECT_GT(log->samples.size(), 100u);
 }
 
 TEST(TrainSession, TheResearchersHintIsTheDiagnosisOfTheProgramSoFar) {

@@ -338,7 +338,7 @@ TEST(World, AnObjectHeldStillFallsWhenTheGripperOpens) {
   EXPECT_LT(z, 0.5 * cls->height() + 0.005) << "the object stayed at " << z << " m (held at " << z_held << " m)";
 }
 
-// Closed on nothing, the fingers sit some µm past their closed limit (Bullet's limit rows are
+// Closed on nothing, the fingers sit up to about 0.1 mm past their closed limit (Bullet's limit rows are
 // soft), so finger_opening() goes slightly negative. The session log records the gripper's
 // reading, clamped at 0 as the real gripper's encoder reports it; before session 20 the log
 // carried the negative opening and its own reader refused the file (a novice of session_bench and
