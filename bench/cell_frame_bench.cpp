@@ -17,7 +17,7 @@
 #include "cell/world_scene.hpp"
 #include "render/renderer.hpp"
 #include "world/controllers/motion.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 using namespace ersa;
@@ -63,14 +63,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int n = int(n_arg);
-  auto sc = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  auto sc = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!sc) {
     std::fprintf(stderr, "%s\n", sc.error().message.c_str());
     return 2;
   }
-  world::Scenario s = *sc;
+  task::Scenario s = *sc;
   s.arrivals.sequence.clear();
-  s.crosses.occupied = {0};
+  s.fixture("crosses").occupied = {0};
   auto wr = world::World::create(s);
   if (!wr) {
     std::fprintf(stderr, "%s\n", wr.error().message.c_str());
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   rc.cull_closed_back_faces = argc > 2 && std::string(argv[2]) == "cull";
   auto renderer = std::make_shared<render::Renderer>(rc);
   cell::WorldScene scene(w);
-  const auto cams = cell::cell_cameras(w.scenario(), w.robot_model());
+  const auto cams = cell::cell_cameras(w.cell(), w.robot_model());
   const cell::CellCamera& wrist = *cell::find_camera(cams, "wrist");
   const cell::CellCamera& study = *cell::find_camera(cams, "study");
   cell::CameraFrame frame, key;
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
     time_it("  part: wrist depth pass 640x480", n, [&] { renderer->render_depth(scene.scene(), wrist.K_depth, X, d); });
     time_it("  part: D435 noise 640x480", n, [&] { render::apply_d435_depth_model(d, wrist.K_depth.fx, seed++, wrist.depth_model, noisy); });
     const auto f = cell::rgbd_frame(frame);
-    const auto db = cell::object_database(w.scenario());
+    const auto db = cell::object_database(w.cell());
     perception::DetectorConfig dc;
     dc.depth_min_range = wrist.depth_model.min_range_m;
     std::size_t nd = 0;

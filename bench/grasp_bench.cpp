@@ -16,10 +16,12 @@
 #include <string>
 
 #include "world/controllers/motion.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 using namespace world;
+using task::Scenario;
+using task::load_scenario_file;
 
 namespace {
 
@@ -67,7 +69,7 @@ int main(int argc, char** argv) {
     }
   }
   s.arrivals.sequence.clear();
-  s.crosses.occupied.clear();
+  s.fixture("crosses").occupied.clear();
   auto wr = World::create(s);
   if (!wr) {
     std::fprintf(stderr, "%s\n", wr.error().message.c_str());
@@ -77,8 +79,9 @@ int main(int argc, char** argv) {
   const Vector7d q_home = w.q();
   std::mt19937_64 rng(seed);
   auto uni = [&](double a, double b) { return a + (b - a) * (double(rng() >> 11) * 0x1.0p-53); };
-  const auto& rect = s.arrival_rectangle;
-  const auto& c = s.container;
+  const auto& rect = s.fixture("rectangle");
+  const auto& c = s.fixture("container");
+  const double dip_depth = s.find_role("dip")->depth;
   const char* classes[2] = {"dip", "place"};
   int held[2] = {0, 0}, tried[2] = {0, 0}, failed_moves[2] = {0, 0};
   double worst_slip[2] = {0, 0};
@@ -113,7 +116,7 @@ int main(int argc, char** argv) {
         const Eigen::Vector3d rel = w.X_world_tcp().inverse() * w.object(id)->X_world_object.translation();
         slip = std::max(slip, (rel - rel0).norm());
       };
-      const double top = c.rim_height - c.dip_depth - 0.01 + (0.20 - (p.z() - 0.5 * cls->height())) + 0.10;
+      const double top = c.rim_height - dip_depth - 0.01 + (0.20 - (p.z() - 0.5 * cls->height())) + 0.10;
       ok = go(w, down({c.center[0], c.center[1], top}, gy));
       track();
       ok = ok && go(w, down({c.center[0], c.center[1], top - 0.10}, gy), 0.5);

@@ -18,7 +18,7 @@
 #include "operator/virtual_operator.hpp"
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 // CPU time of this process (s): the figure that does not depend on the machine's load.
 static double cpu_s() {
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  auto scenario = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  auto scenario = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   auto plan = ersa::op::load_plan_file(ersa::op::shipped_plan_path());
   auto profile = ersa::op::load_profile_file(ersa::op::profile_path("expert"));
   if (!scenario || !plan || !profile) {
@@ -73,9 +73,9 @@ int main(int argc, char** argv) {
       continue;
     }
     wall += r->wall_time_s;
-    world::Scenario s = v.scenario;
+    task::Scenario s = v.scenario;
     s.arrivals.sequence = {"dip", "place", "place", "dip"};
-    s.crosses.occupied = {1};
+    s.fixture("crosses").occupied = {1};
     auto out = study::run_in_cell(s, r->program, study::wrist_camera_perception_factory(11));
     if (!out) {
       std::printf("%2d %-30s: run failed: %s\n", k, v.name.c_str(), out.error().message.c_str());

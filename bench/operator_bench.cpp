@@ -22,7 +22,7 @@
 #include "operator/session_audit.hpp"
 #include "operator/virtual_operator.hpp"
 #include "robot/robot_model.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 int main(int argc, char** argv) {
   int seeds = 1, first = 1;
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     }
   }
   const std::string root = ERSA_SOURCE_DIR;
-  auto scenario = world::load_scenario_file(root + "/scenarios/dip_or_place.yaml");
+  auto scenario = task::load_scenario_file(root + "/scenarios/dip_or_place.yaml");
   auto plan = ersa::op::load_plan_file(root + "/scenarios/dip_or_place.plan.yaml");
   auto profile = ersa::op::load_profile_file(ersa::op::profile_path(profile_name));
   auto ref = ersa::load_program_file(root + "/scenarios/programs/dip_or_place.json");

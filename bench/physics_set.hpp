@@ -7,7 +7,7 @@
 #include <string>
 
 #include "config/fields_yaml.hpp"
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 #include "world/stepping.hpp"
 
 inline bool set_physics(world::PhysicsConfig& p, const std::string& kv) {

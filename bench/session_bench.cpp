@@ -26,7 +26,7 @@
 #include "operator/session_audit.hpp"
 #include "operator/virtual_operator.hpp"
 #include "robot/robot_model.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace {
 
@@ -52,17 +52,17 @@ int main(int argc, char** argv) {
   bool compare = false;
   std::vector<std::string> profiles{"expert", "typical", "novice"};
   const std::string root = ERSA_SOURCE_DIR;
-  auto loaded = world::load_scenario_file(root + "/scenarios/dip_or_place.yaml");
+  auto loaded = task::load_scenario_file(root + "/scenarios/dip_or_place.yaml");
   if (!loaded) {
     std::fprintf(stderr, "session_bench: %s\n", loaded.error().message.c_str());
     return 2;
   }
   // "fast" is the shipped scenario (plus the options below); the comparison is always with the
   // reference stepping, set explicitly.
-  world::Scenario reference_scenario = *loaded;
+  task::Scenario reference_scenario = *loaded;
   reference_settings(reference_scenario.physics);
-  const world::Scenario reference = reference_scenario;
-  world::Scenario fast = *loaded;
+  const task::Scenario reference = reference_scenario;
+  task::Scenario fast = *loaded;
   for (int i = 1; i < argc; ++i) {
     const bool has = i + 1 < argc;
     if (!std::strcmp(argv[i], "--seeds") && has) seeds = std::atoi(argv[++i]);
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
 
   auto& sclock = ersa::stage::clock();
   constexpr std::size_t kStages = std::size_t(ersa::stage::Stage::Count);
-  auto run = [&](const world::Scenario& sc, const ersa::op::Profile& prof, int seed, const std::string& tag) {
+  auto run = [&](const task::Scenario& sc, const ersa::op::Profile& prof, int seed, const std::string& tag) {
     Run out;
     ersa::op::TeachOptions opt;
     opt.seed = std::uint64_t(seed);

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "train/train_session.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 int main(int argc, char** argv) {
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::atof(argv[++i]);
     else return std::fprintf(stderr, "usage: train_bench [--seconds S]\n"), 2;
   }
-  auto scenario = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  auto scenario = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!scenario) return std::fprintf(stderr, "train_bench: %s\n", scenario.error().message.c_str()), 2;
   using clock = std::chrono::steady_clock;
   // CPU time of the process (llvmpipe renders on its own threads) too: on a shared machine the wall time says how loaded it was, the

@@ -16,10 +16,12 @@
 #include <ctime>
 #include <string>
 
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 using namespace world;
+using task::Scenario;
+using task::load_scenario_file;
 
 namespace {
 
@@ -32,7 +34,7 @@ double cpu_now() {
 // (1) and (2) for one set of physics settings; `moving` false: the arm holds still (quiet time).
 void bench(Scenario s, const char* label, bool moving) {
   s.arrivals.sequence.clear();
-  s.crosses.occupied = {0, 1, 2};
+  s.fixture("crosses").occupied = {0, 1, 2};
   auto wr = World::create(s);
   if (!wr) { std::fprintf(stderr, "%s\n", wr.error().message.c_str()); std::exit(2); }
   World& w = **wr;

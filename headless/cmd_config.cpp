@@ -11,6 +11,7 @@
 #include "study/configuration.hpp"
 #include "study/run_report.hpp"
 #include "study/teach_report.hpp"
+#include "task/describe.hpp"
 #include "train/page_messages.hpp"
 
 namespace ersa::cli {
@@ -26,7 +27,7 @@ void add_config(CLI::App& root, Command& cmd) {
   struct Options {
     std::string scenario;
     std::vector<std::string> overrides;
-    bool doc = false, list = false;
+    bool doc = false, list = false, task = false;
     std::string schema;
   };
   auto o = std::make_shared<Options>();
@@ -34,6 +35,8 @@ void add_config(CLI::App& root, Command& cmd) {
   add_set_option(app, o->overrides);
   app->add_flag("--doc", o->doc, "print the Markdown reference of every setting (defaults, units, ranges)");
   app->add_flag("--list", o->list, "print one line per setting: KEY = VALUE (the keys --set takes)");
+  app->add_flag("--task", o->task, "print the scenario's task in words: its fixtures, its roles (the rule each follows, its "
+                                   "classes) and the arrivals; without a scenario, the registered role kinds (docs/tasks.md)");
   app->add_option("--schema", o->schema, "print the JSON Schema generated from the declarations of a file: "
                                          "config (scenario + system), teach (teach.json), result (result.json), participant (participant.json), summary (summary.json), calibration (ersa calibrate's file), "
                                          "page-messages (what ersa train and ersa replay send to the page)")
@@ -61,14 +64,22 @@ void add_config(CLI::App& root, Command& cmd) {
       std::cout << s.dump(2) << "\n";
       return kExitOk;
     }
+    if (o->task && o->scenario.empty()) {
+      std::cout << task::describe_role_kinds();
+      return kExitOk;
+    }
     if (o->scenario.empty()) {
-      std::cerr << "ersa config: a SCENARIO.yaml is needed (or --doc)\n";
+      std::cerr << "ersa config: a SCENARIO.yaml is needed (or --doc, or --task for the role kinds)\n";
       return kExitUsage;
     }
     auto conf = study::load_run_configuration(o->scenario, o->overrides);
     if (!conf) {
       std::cerr << "ersa config: " << conf.error().message << "\n";
       return kExitUsage;
+    }
+    if (o->task) {
+      std::cout << task::describe_task(conf->scenario) << "\n" << task::describe_role_kinds();
+      return kExitOk;
     }
     if (o->list) {
       for (const auto& row : config::list_settings(*conf)) std::cout << row.path << " = " << row.default_value << "\n";

@@ -14,7 +14,7 @@
 #include "system_settings.hpp"
 #include "ersa/session_log.hpp"
 #include "operator/replay.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::cli {
 
@@ -54,13 +54,13 @@ void add_program(CLI::App& root, Command& cmd) {
       std::cerr << "ersa program: " << conf.error().message << "\n";
       return kExitUsage;
     }
-    const world::Scenario* scenario = &conf->scenario;
+    const task::Scenario* scenario = &conf->scenario;
     if (auto saved = study::save_configuration(*conf, o->out); !saved) {
       std::cerr << "ersa program: " << saved.error().message << "\n";
       return kExitUsage;
     }
     // The scenario as used (what `ersa replay DIR` builds the cell from, as for teach and run).
-    if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(*scenario))) {
+    if (!write_file_atomic(o->out + "/scenario.yaml", task::scenario_to_yaml(*scenario))) {
       std::cerr << "ersa program: cannot write " << o->out << "/scenario.yaml\n";
       return kExitUsage;
     }

@@ -22,7 +22,7 @@
 #include "study/run_video.hpp"
 #include "render/frame_io.hpp"
 #include "study/schedule.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "cell/motion_recorder.hpp"
 #include "world/world.hpp"
 
@@ -57,7 +57,7 @@ int run_command(const RunArgs& a) {
     name_option(a.idle_timeout.has_value(), "system.run.idle_timeout", "--idle-timeout");
     return std::cerr << me << msg << "\n", kExitUsage;
   }
-  world::Scenario* scenario = &conf->scenario;
+  task::Scenario* scenario = &conf->scenario;
   // Kept as given and written to DIR/program.json byte for byte: written again from the parsed
   // poses, a quaternion's last digit can change, and a rerun from DIR would not be the same run.
   std::string program_text;
@@ -75,7 +75,7 @@ int run_command(const RunArgs& a) {
   if (!a.arrivals.empty())
     if (auto r = study::apply_arrival_list(*scenario, a.arrivals); !r) return std::cerr << me << r.error().message << "\n", kExitUsage;
   if (a.seed_given) scenario->random_seed = a.seed;
-  if (const std::string p = world::check_scenario(*scenario); !p.empty()) return std::cerr << me << p << "\n", kExitUsage;
+  if (const std::string p = task::check_scenario(*scenario); !p.empty()) return std::cerr << me << p << "\n", kExitUsage;
   study::Rubric rubric = study::Rubric::default_rubric();
   if (!a.rubric.empty()) {
     auto r = study::load_rubric_file(a.rubric);
@@ -97,7 +97,7 @@ int run_command(const RunArgs& a) {
   if (ec || !fs::is_directory(a.out)) return std::cerr << me << "cannot create " << a.out << "\n", kExitUsage;
   const fs::path dir(a.out);
   // Inputs first, so they are there whatever happens later.
-  if (!write_file_atomic((dir / "scenario.yaml").string(), world::scenario_to_yaml(*scenario))) return kExitUsage;
+  if (!write_file_atomic((dir / "scenario.yaml").string(), task::scenario_to_yaml(*scenario))) return kExitUsage;
   if (auto saved = study::save_configuration(*conf, dir.string()); !saved) return std::cerr << me << saved.error().message << "\n", kExitUsage;
   if (!write_file_atomic((dir / "program.json").string(), program_text)) return kExitUsage;
   if (!write_file_atomic((dir / "seed.txt").string(), std::to_string(scenario->random_seed) + "\n")) return kExitUsage;

@@ -10,7 +10,7 @@
 #include "study/configuration.hpp"
 #include "render/frame_io.hpp"
 #include "render/renderer.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace ersa::cli {
@@ -72,11 +72,11 @@ void add_snapshot(CLI::App& root, Command& cmd) {
     };
     auto conf = study::load_run_configuration(a->scenario, a->overrides);
     if (!conf) return fail(conf.error().message);
-    const world::Scenario* scenario = &conf->scenario;
+    const task::Scenario* scenario = &conf->scenario;
     auto w = world::World::create(*scenario);
     if (!w) return fail(w.error().message);
     world::World& world = **w;
-    const auto cameras = cell::cell_cameras(world.scenario(), world.robot_model());
+    const auto cameras = cell::cell_cameras(world.cell(), world.robot_model());
     const cell::CellCamera* cam = cell::find_camera(cameras, a->camera);
     if (!cam) return fail("--camera: unknown camera '" + a->camera + "' (known: " + cell::camera_names(cameras) + ")");
     if (!a->joints.empty()) {
@@ -96,7 +96,7 @@ void add_snapshot(CLI::App& root, Command& cmd) {
       }
       world.reset_arm(qv);
     }
-    const std::uint64_t seed = a->seed_given ? a->seed : world.scenario().random_seed;
+    const std::uint64_t seed = a->seed_given ? a->seed : world.cell().random_seed;
     cell::WorldScene scene(world);
     render::Renderer renderer;
     cell::CameraFrame frame;

@@ -20,7 +20,7 @@
 #include "robot/robot_model.hpp"
 #include "operator/replay.hpp"
 #include "operator/virtual_operator.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::cli {
 
@@ -59,7 +59,7 @@ void add_teach(CLI::App& root, Command& cmd) {
       std::cerr << "ersa teach: " << conf.error().message << "\n";
       return kExitUsage;
     }
-    const world::Scenario* scenario = &conf->scenario;
+    const task::Scenario* scenario = &conf->scenario;
     // No plan beside the scenario: the shipped plan, whose places follow the layout.
     const std::string plan_file = o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan;
     auto plan = op::load_plan_file(plan_file);
@@ -84,8 +84,8 @@ void add_teach(CLI::App& root, Command& cmd) {
       return kExitUsage;
     }
     std::filesystem::create_directories(o->out);
-    const world::Scenario used = op::teaching_scenario(*scenario, *plan);
-    if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(used))) return kExitUsage;
+    const task::Scenario used = op::teaching_scenario(*scenario, *plan);
+    if (!write_file_atomic(o->out + "/scenario.yaml", task::scenario_to_yaml(used))) return kExitUsage;
     {
       study::RunConfiguration resolved = *conf;
       resolved.scenario = used;

@@ -23,7 +23,7 @@
 #include "train/server.hpp"
 #include "train/train_session.hpp"
 #include "train/tutorial.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::cli {
 namespace {
@@ -108,7 +108,7 @@ void add_train(CLI::App& root, Command& cmd) {
     if (!(o->quit_after >= 0.0)) return std::cerr << me << "--quit-after: expected seconds >= 0, got " << o->quit_after << "\n", kExitUsage;
     auto conf = study::load_run_configuration(o->scenario, o->overrides);
     if (!conf) return std::cerr << me << conf.error().message << "\n", kExitUsage;
-    const world::Scenario* scenario = &conf->scenario;
+    const task::Scenario* scenario = &conf->scenario;
     std::optional<op::Plan> plan;
     const std::string plan_path = o->plan.empty() ? op::plan_path_for_scenario(o->scenario) : o->plan;
     if (std::filesystem::exists(plan_path) || !o->plan.empty()) {
@@ -119,7 +119,7 @@ void add_train(CLI::App& root, Command& cmd) {
     const std::string tut_path = o->tutorial_file.empty() ? ersa::data::path("scenarios/tutorial.yaml") : o->tutorial_file;
     auto tutorial = train::load_tutorial_file(tut_path);
     if (!tutorial) return std::cerr << me << tutorial.error().message << "\n", kExitUsage;
-    world::Scenario test = *scenario;
+    task::Scenario test = *scenario;
     const std::string schedule =
         o->schedule.empty() ? ersa::data::path("scenarios/schedules/mixed8_cross1_occupied.yaml") : o->schedule;
     if (auto r = study::apply_schedule_file(test, schedule); !r) return std::cerr << me << r.error().message << "\n", kExitUsage;
@@ -130,8 +130,8 @@ void add_train(CLI::App& root, Command& cmd) {
     std::error_code ec;
     std::filesystem::create_directories(o->out, ec);
     if (ec) return std::cerr << me << "cannot create " << o->out << ": " << ec.message() << "\n", kExitUsage;
-    const world::Scenario used = plan ? op::teaching_scenario(*scenario, *plan) : *scenario;
-    if (!write_file_atomic(o->out + "/scenario.yaml", world::scenario_to_yaml(used))) return kExitUsage;
+    const task::Scenario used = plan ? op::teaching_scenario(*scenario, *plan) : *scenario;
+    if (!write_file_atomic(o->out + "/scenario.yaml", task::scenario_to_yaml(used))) return kExitUsage;
     {
       study::RunConfiguration resolved = *conf;
       resolved.scenario = used;

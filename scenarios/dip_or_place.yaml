@@ -21,24 +21,29 @@ robot:
   grip_force: 30.0                # N; 20-40 N holds, 100 N makes grasps slip
   finger_speed: 0.05              # m/s per finger
 
-arrival_rectangle:
-  center: [0.50, 0.05]
-  size: [0.16, 0.12]
-
-container:
-  center: [0.35, 0.40]
-  inner_size: [0.14, 0.14]
-  rim_height: 0.10
-  wall_thickness: 0.01
-  bottom_thickness: 0.01
-  dip_depth: 0.03
-
-crosses:
-  # right to left: index 0 (y = -0.30) is the rightmost cross
-  positions: [[0.30, -0.30], [0.30, -0.40], [0.30, -0.50], [0.30, -0.60]]
-  size: 0.05
-  occupied: []
-  occupied_class: place
+# The fixed parts of the cell, by name: the task's roles, its arrivals and the plan's places refer
+# to them (docs/tasks.md). Kinds: area (tape on the table), marks (a row of crosses), container.
+fixtures:
+  - name: rectangle               # the black arrival rectangle
+    kind: area
+    center: [0.50, 0.05]
+    size: [0.16, 0.12]            # outer extent of the tape
+    line_width: 0.008
+  - name: crosses                 # right to left: mark 0 (y = -0.30) is the rightmost cross
+    kind: marks
+    positions: [[0.30, -0.30], [0.30, -0.40], [0.30, -0.50], [0.30, -0.60]]
+    mark_size: 0.05
+    line_width: 0.005
+    occupied: []
+    occupied_class: place
+  - name: container               # the green container
+    kind: container
+    center: [0.35, 0.40]
+    size: [0.14, 0.14]            # inner extent
+    rim_height: 0.10
+    wall_thickness: 0.01
+    bottom_thickness: 0.01
+    colour: [0.10, 0.65, 0.20]
 
 object_classes:
   - name: dip
@@ -58,10 +63,21 @@ object_classes:
     friction: 0.8
     symmetry: {continuous: false, period: 1.5707963267948966}   # a cube repeats every 90 deg
 
+# What the task does with each class's objects: a registered rule kind over a fixture.
+roles:
+  - name: dip                     # dipped into the container and put back where it was picked up
+    kind: dip_and_return
+    fixture: container
+    depth: 0.03                   # the bottom at least this far below the rim
+  - name: place                   # on the first free cross from the right
+    kind: place_on_first_free
+    fixture: crosses
+
 arrivals:
+  area: rectangle
   mode: list
   sequence: [dip, place, dip, place, place, dip]
-  position_range: [0.02, 0.02]    # half-widths of the offset from the rectangle centre
+  position_range: [0.02, 0.02]    # half-widths of the offset from the rectangle's centre
   yaw_range: [-0.3, 0.3]
   first_delay: 0.5
   delay: 1.0

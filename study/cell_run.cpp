@@ -10,14 +10,14 @@ PerceptionFactory ground_truth_perception_factory() {
   return [](world::World& w) -> std::unique_ptr<ersa::PerceptionPort> { return std::make_unique<GroundTruthPerception>(w); };
 }
 
-ersa::Expected<CellRunOutput> run_in_cell(const world::Scenario& scenario, const ersa::Program& program,
+ersa::Expected<CellRunOutput> run_in_cell(const task::Scenario& scenario, const ersa::Program& program,
                                           const PerceptionFactory& perception, const CellRunConfig& cfg,
                                           std::unique_ptr<world::World>* keep_world) {
   auto created = world::World::create(scenario);
   if (!created) return ersa::make_error(created.error().message);
   std::unique_ptr<world::World> w = std::move(*created);
-  task::TaskRun task_run(*w);
-  TaskChecker checker(w->scenario(), task_run.arrivals(), cfg.checker);
+  task::TaskRun task_run(*w, scenario);
+  TaskChecker checker(task_run.scenario(), task_run.arrivals(), cfg.checker);
   world::CellRobotPort robot(*w, cfg.robot);
   robot.set_step_observer([&](const world::World& ww) {
     checker.observe(ww);

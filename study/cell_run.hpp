@@ -61,7 +61,7 @@ struct CellRunOutput {
 
 // Builds the World from the scenario with its task (task::TaskRun) and runs. Errors: the world
 // could not be built.
-ersa::Expected<CellRunOutput> run_in_cell(const world::Scenario& scenario, const ersa::Program& program,
+ersa::Expected<CellRunOutput> run_in_cell(const task::Scenario& scenario, const ersa::Program& program,
                                           const PerceptionFactory& perception, const CellRunConfig& config = {},
                                           std::unique_ptr<world::World>* keep_world = nullptr);
 

@@ -26,7 +26,7 @@ struct CameraRecorder::Impl {
   ersa::cell::CellCamera camera;
   ersa::cell::CameraFrame frame;
   Impl(const world::World& w, const std::string& name) : scene(w) {
-    const auto cams = ersa::cell::cell_cameras(w.scenario(), w.robot_model());
+    const auto cams = ersa::cell::cell_cameras(w.cell(), w.robot_model());
     const auto* c = ersa::cell::find_camera(cams, name);
     if (!c) throw std::runtime_error("camera '" + name + "' is not one of: " + ersa::cell::camera_names(cams));
     camera = *c;
@@ -54,14 +54,14 @@ nlohmann::json top_camera_check(const world::World& w, const std::string& png_pa
   ersa::cell::WorldSceneOptions so;
   so.draw_robot = !cfg.hide_robot;
   ersa::cell::WorldScene scene(w, so);
-  const auto cams = ersa::cell::cell_cameras(w.scenario(), w.robot_model());
+  const auto cams = ersa::cell::cell_cameras(w.cell(), w.robot_model());
   const auto* cam = ersa::cell::find_camera(cams, "top");
   if (!cam) return {{"available", false}, {"reason", "no top camera"}};
   ersa::cell::CameraFrame frame;
   ersa::cell::render_camera(renderer, scene, *cam, true, 0, frame);
   if (!png_path.empty()) ersa::render::write_png(png_path, frame.colour);
   const auto f = ersa::cell::rgbd_frame(frame);
-  const auto db = ersa::cell::object_database(w.scenario());
+  const auto db = ersa::cell::object_database(w.cell());
   const auto seen = ersa::perception::detect_objects(f, db, {});
 
   // Ground truth: objects resting upright on the table by the task checker's own definition
@@ -73,7 +73,7 @@ nlohmann::json top_camera_check(const world::World& w, const std::string& png_pa
   };
   std::vector<Truth> truth;
   for (const auto& o : w.objects()) {
-    if (!w.scenario().find_class(o.class_name) || !resting_upright_on_table(w, o.id, cfg.checker)) continue;
+    if (!w.cell().find_class(o.class_name) || !resting_upright_on_table(w, o.id, cfg.checker)) continue;
     truth.push_back({o.id, o.class_name, o.X_world_object.translation()});
   }
   std::vector<bool> used(seen.detections.size(), false);

@@ -6,7 +6,7 @@
 
 #include "config/fields_doc.hpp"
 #include "config/fields_yaml.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace study {
 namespace {
@@ -55,7 +55,9 @@ void apply_override(RunConfiguration& c, const std::string& o) {
     throw ConfigError("--set " + key + ": cannot read the value '" + value + "': " + e.msg);
   }
   if (!v || v.IsNull()) throw ConfigError("--set " + key + ": missing value");
-  r.read_path(c, key, v);
+  // Fixtures and roles by name (and the study cell's older sections) as their indexed paths.
+  const std::string path = key.rfind("system.", 0) == 0 ? key : task::indexed_path(c.scenario, key);
+  r.read_path(c, path, v);
 }
 
 RunConfiguration load(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
@@ -63,10 +65,10 @@ RunConfiguration load(const std::string& text, const std::string& file, const st
   r.ignore_top_level_key("system");
   RunConfiguration c;
   const YAML::Node root = ersa::config::parse_yaml(text, file);
-  world::read_scenario(r, root, c.scenario);
+  const bool legacy_sections = task::read_scenario(r, root, c.scenario);
   if (const YAML::Node sys = root.IsMap() ? root["system"] : YAML::Node(); sys) r.read_value(sys, "system", c.system, {});
   for (const auto& o : overrides) apply_override(c, o);
-  world::check_scenario_or_throw(r, c.scenario);
+  task::check_scenario_or_throw(r, c.scenario, legacy_sections);
   check_system(c.system, r);
   check_steps(c, r);
   return c;
@@ -102,7 +104,7 @@ ersa::Expected<bool> apply_overrides(RunConfiguration& c, const std::vector<std:
   try {
     for (const auto& o : overrides) apply_override(c, o);
     YamlReader r("--set");
-    if (const std::string p = world::check_scenario(c.scenario); !p.empty()) throw ConfigError("--set: " + p);
+    if (const std::string p = task::check_scenario(c.scenario); !p.empty()) throw ConfigError("--set: " + p);
     check_system(c.system, r);
     check_steps(c, r);
     return true;

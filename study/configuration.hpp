@@ -16,7 +16,7 @@
 #include "study/cell_views.hpp"
 #include "study/task_checker.hpp"
 #include "world/cell_robot_port.hpp"
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 
 namespace study {
 
@@ -42,7 +42,7 @@ struct SystemConfig {
 };
 
 struct RunConfiguration {
-  world::Scenario scenario;
+  task::Scenario scenario;
   SystemConfig system;
 
   // The file's layout: the scenario's fields at the top level and `system:` beside them.

@@ -16,7 +16,7 @@ ersa::PerceptionResult GroundTruthPerception::perceive() {
   const int held = world_.held_object();
   for (const auto& o : world_.objects()) {
     if (o.id == held) continue;
-    const auto* cls = world_.scenario().find_class(o.class_name);
+    const auto* cls = world_.cell().find_class(o.class_name);
     if (!cls) continue;
     const Eigen::Vector3d p = o.X_world_object.translation();
     if (p.z() > 0.5 * cls->height() + cfg_.max_height_above_rest) continue;

@@ -74,10 +74,11 @@ RunReport run_report(const CellRunOutput& out, const ResultMeta& meta, const Rub
     o.counted = v.counted;
     o.touching_robot = v.touching_robot;
     o.rests_on = v.rests_on;
-    if (v.role == world::Role::Dip) {
+    // The fields of the role's kind (task/roles.hpp).
+    if (v.kind == task::RoleKind::DipAndReturn) {
       o.dipped = v.dipped;
       o.dip_depth_mm = round_to(v.dip_depth_mm, 1e-3);
-    } else {
+    } else if (v.kind == task::RoleKind::PlaceOnFirstFree) {
       o.expected_cross = v.expected_cross;
     }
     if (v.X_pickup) o.pickup_pose = pose_report(*v.X_pickup);

@@ -53,7 +53,7 @@ struct ObjectErrorsReport {
 struct ObjectReport {
   int arrival = -1, id = -1;
   std::string class_name;
-  world::Role role = world::Role::Place;
+  std::string role;
   Outcome outcome = Outcome::NotArrived;
   std::string detail;
   ObjectErrorsReport errors;
@@ -69,7 +69,7 @@ struct ObjectReport {
     v("arrival", arrival, {.min = -1, .required = true, .doc = "index in the schedule"});
     v("id", id, {.min = -1, .doc = "world object id (-1: never arrived)"});
     v("class", class_name, {.required = true, .doc = "object class of the scenario"});
-    v("role", role, {.doc = "what the task asks for this class"});
+    v("role", role, {.doc = "the role of its class (scenario `roles`): what the task asks for it"});
     v("outcome", outcome, {.required = true, .doc = "the task checker's verdict (docs/scoring.md)"});
     v("detail", detail, {.doc = "why, in words"});
     v("errors", errors, {.doc = "pose errors at the end"});
@@ -80,9 +80,9 @@ struct ObjectReport {
     v("counted", counted, {.doc = "false for no_free_cross: neither for nor against the program"});
     v("touching_robot", touching_robot, {.doc = "in contact with the robot at the end"});
     v("rests_on", rests_on, {.doc = "at the end: table, container, object, floor, none"});
-    v("dipped", dipped, {.doc = "dip objects: went deep enough into the container"});
-    v("dip_depth_mm", dip_depth_mm, {.unit = "mm", .doc = "dip objects: deepest bottom below the rim while inside the footprint and held"});
-    v("expected_cross", expected_cross, {.min = -1, .doc = "place objects: first free cross from the right at release (0 = rightmost)"});
+    v("dipped", dipped, {.doc = "dip_and_return roles: went deep enough into the container"});
+    v("dip_depth_mm", dip_depth_mm, {.unit = "mm", .doc = "dip_and_return roles: deepest bottom below the rim while inside the footprint and held"});
+    v("expected_cross", expected_cross, {.min = -1, .doc = "place_on_first_free roles: first free mark at release, in the fixture's order (0 = the study's rightmost cross)"});
     v("pickup_pose", pickup_pose, {.doc = "where it was grasped"});
     v("final_pose", final_pose, {.doc = "where it ended"});
   }

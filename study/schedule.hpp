@@ -11,13 +11,13 @@
 #include <string>
 
 #include "ersa/expected.hpp"
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 
 namespace study {
 
-ersa::Expected<bool> apply_schedule_string(world::Scenario& s, const std::string& yaml, const std::string& file_name);
-ersa::Expected<bool> apply_schedule_file(world::Scenario& s, const std::string& path);
+ersa::Expected<bool> apply_schedule_string(task::Scenario& s, const std::string& yaml, const std::string& file_name);
+ersa::Expected<bool> apply_schedule_file(task::Scenario& s, const std::string& path);
 // "dip,place,dip": the arrival sequence in list mode.
-ersa::Expected<bool> apply_arrival_list(world::Scenario& s, const std::string& comma_separated);
+ersa::Expected<bool> apply_arrival_list(task::Scenario& s, const std::string& comma_separated);
 
 }  // namespace study

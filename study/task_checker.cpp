@@ -65,7 +65,7 @@ bool TaskReport::class_handled(const std::string& class_name) const {
   return n > 0;
 }
 
-TaskChecker::TaskChecker(const world::Scenario& scenario, const task::Arrivals& arrivals, CheckerConfig config)
+TaskChecker::TaskChecker(const task::Scenario& scenario, const task::Arrivals& arrivals, CheckerConfig config)
     : s_(&scenario), arrivals_(&arrivals), cfg_(config) {
   tracks_.reserve(64);
 }
@@ -76,12 +76,13 @@ TaskChecker::Track* TaskChecker::find(int id) {
   return nullptr;
 }
 
-int TaskChecker::first_free_cross(const world::World& w, int except_id) const {
-  const auto& crosses = s_->crosses.positions;
-  for (std::size_t i = 0; i < crosses.size(); ++i) {
+int TaskChecker::first_free_mark(const world::World& w, const world::FixtureConfig* marks, int except_id) const {
+  if (!marks) return -1;
+  for (std::size_t i = 0; i < marks->positions.size(); ++i) {
     bool occupied = false;
-    w.for_each_object([&](int id, world::Role, const Eigen::Vector3d& p, double) {
-      if (id != except_id && p.z() < cfg_.cross_object_max_z && std::hypot(p.x() - crosses[i][0], p.y() - crosses[i][1]) < cfg_.cross_free_radius)
+    const Eigen::Vector2d c = world::mark_xy(*marks, i);
+    w.for_each_object([&](int id, int, const Eigen::Vector3d& p, double) {
+      if (id != except_id && p.z() < cfg_.cross_object_max_z && std::hypot(p.x() - c.x(), p.y() - c.y()) < cfg_.cross_free_radius)
         occupied = true;
     });
     if (!occupied) return int(i);
@@ -98,8 +99,12 @@ void TaskChecker::observe(const world::World& w) {
       t.id = e.object_id;
       t.arrival = int(tracks_.size());
       t.class_name = e.class_name;
+      if (const auto* role = s_->role_of_class(e.class_name)) {
+        t.kind = role->kind;
+        t.fixture = s_->find_fixture(role->fixture);
+        t.depth = role->depth;
+      }
       if (const auto* cls = s_->find_class(e.class_name)) {
-        t.role = cls->role;
         t.half_height = 0.5 * cls->height();
         t.symmetry = cls->symmetry_angle();
       }
@@ -110,7 +115,6 @@ void TaskChecker::observe(const world::World& w) {
     }
   }
   const int held = w.held_object();
-  const auto& c = s_->container;
   for (auto& t : tracks_) {
     if (t.removed) continue;
     auto o = w.object(t.id);
@@ -128,18 +132,17 @@ void TaskChecker::observe(const world::World& w) {
       t.grasped = true;
       t.held = true;
       t.unheld_steps = 0;
-      if (t.role == world::Role::Dip && std::abs(p.x() - c.center[0]) <= 0.5 * c.inner_size[0] &&
-          std::abs(p.y() - c.center[1]) <= 0.5 * c.inner_size[1]) {
-        const double depth = c.rim_height - bottom;
+      if (t.kind == task::RoleKind::DipAndReturn && t.fixture && world::over_footprint(*t.fixture, p)) {
+        const double depth = t.fixture->rim_height - bottom;
         t.dip_depth = std::max(t.dip_depth, depth);
-        if (depth >= c.dip_depth) t.dipped = true;
+        if (depth >= t.depth) t.dipped = true;
       }
     } else if (t.held) {
       if (t.unheld_steps == 0) {  // candidate release: remember where it was let go
         // Height above whatever is below (table, container, floor), not above z = 0.
         const double gap = w.gap_below(t.id);
         t.release_bottom = std::isfinite(gap) ? gap : bottom;
-        t.release_cross = t.role == world::Role::Place ? first_free_cross(w, t.id) : -1;
+        t.release_cross = t.kind == task::RoleKind::PlaceOnFirstFree ? first_free_mark(w, t.fixture, t.id) : -1;
       }
       if (++t.unheld_steps >= cfg_.release_steps) {
         t.held = false;
@@ -148,7 +151,7 @@ void TaskChecker::observe(const world::World& w) {
           t.dropped = true;
           t.drop_detail = "let go with its bottom " + std::to_string(int(std::lround(t.release_bottom * 1000))) + " mm above the surface below";
         }
-        if (t.role == world::Role::Place) t.expected_cross = t.release_cross;
+        if (t.kind == task::RoleKind::PlaceOnFirstFree) t.expected_cross = t.release_cross;
       }
     }
     t.X_last = X;
@@ -175,7 +178,10 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
     ObjectVerdict v;
     v.arrival = int(k);
     v.class_name = schedule[k].class_name;
-    if (const auto* cls = s_->find_class(v.class_name)) v.role = cls->role;
+    const task::RoleConfig* role = s_->role_of_class(v.class_name);
+    if (role) v.role = role->name, v.kind = role->kind;
+    const world::FixtureConfig* fixture = role ? s_->find_fixture(role->fixture) : nullptr;
+    const bool dip = v.kind == task::RoleKind::DipAndReturn, place = v.kind == task::RoleKind::PlaceOnFirstFree;
     const Track* t = nullptr;
     for (const auto& tr : tracks_)
       if (tr.arrival == int(k)) t = &tr;
@@ -200,7 +206,7 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
     world::BodyKind below = world::BodyKind::None;
     if (t->removed) {
       v.at_rest = speed < cfg_.rest_speed;
-      below = world::BodyKind::Table;  // the attendant takes objects only from the table
+      below = t->kind == task::RoleKind::DeliverInto ? world::BodyKind::Container : world::BodyKind::Table;  // where the attendant takes objects from
     } else {
       const RestState r = rest_state(w, t->id, cfg_);
       v.touching_robot = r.touching_robot;
@@ -216,26 +222,32 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
     v.X_final = X;
     v.expected_cross = t->expected_cross;
     bool ok = false;
-    if (v.role == world::Role::Dip) {
+    bool inside = false;  // deliver_into: over the fixture's footprint, below its rim
+    if (dip) {
       v.position_error_mm = 1000 * (X.translation() - t->X_pickup.translation()).norm();
       v.rotation_error_deg = 180 / M_PI * symmetric_rotation_distance(t->X_pickup.linear(), X.linear(), t->symmetry);
       ok = v.grasped && v.dipped && v.released && v.at_rest && v.upright && !t->dropped &&
            v.position_error_mm <= 1000 * cfg_.dip_position_tolerance && v.rotation_error_deg <= 180 / M_PI * cfg_.dip_rotation_tolerance;
-    } else {
+    } else if (place) {
       v.rotation_error_deg = 180 / M_PI * tilt;
-      if (t->expected_cross >= 0) {
-        const auto& cr = s_->crosses.positions[std::size_t(t->expected_cross)];
-        v.position_error_mm = 1000 * std::hypot(X.translation().x() - cr[0], X.translation().y() - cr[1]);
+      if (t->expected_cross >= 0 && fixture) {
+        const Eigen::Vector2d cr = world::mark_xy(*fixture, std::size_t(t->expected_cross));
+        v.position_error_mm = 1000 * std::hypot(X.translation().x() - cr.x(), X.translation().y() - cr.y());
       }
       ok = v.grasped && v.released && v.at_rest && v.upright && !t->dropped && t->expected_cross >= 0 &&
            v.position_error_mm <= 1000 * cfg_.place_position_tolerance;
+    } else {
+      v.rotation_error_deg = 180 / M_PI * tilt;
+      // Taken away by the attendant (take_away) only once it rested inside: X is where it rested.
+      inside = fixture && world::over_footprint(*fixture, X.translation()) && X.translation().z() < fixture->rim_height;
+      ok = v.grasped && v.released && v.at_rest && inside;
     }
     const bool unfinished = !t->grasped || still_held;
     // Place object with no free cross (at its release; never released: at the end): the study's
     // rule has no answer, so it is not counted (docs/scoring.md, "When every cross is occupied").
     int free_cross = t->expected_cross;
-    if (v.role == world::Role::Place && !t->released_once) free_cross = first_free_cross(w, t->id);
-    const bool no_free_cross = v.role == world::Role::Place && free_cross < 0 && (t->released_once || !run_failure);
+    if (place && !t->released_once) free_cross = first_free_mark(w, fixture, t->id);
+    const bool no_free_cross = place && free_cross < 0 && (t->released_once || !run_failure);
     if (no_free_cross) {
       v.outcome = Outcome::NoFreeCross;
       v.counted = false;
@@ -246,10 +258,10 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
     } else if (on_floor) {
       v.outcome = Outcome::OnFloor;
       v.detail = "on the floor at (" + std::to_string(X.translation().x()) + ", " + std::to_string(X.translation().y()) + ")";
-    } else if (t->dropped) {
+    } else if (t->dropped && !(v.kind == task::RoleKind::DeliverInto && inside)) {
       v.outcome = Outcome::Dropped;
       v.detail = t->drop_detail;
-    } else if (!v.upright) {
+    } else if (!v.upright && v.kind != task::RoleKind::DeliverInto) {
       v.outcome = Outcome::Dropped;
       v.detail = "fell over (tilt " + std::to_string(int(std::lround(v.rotation_error_deg))) + " deg)";
     } else if (unfinished && run_failure) {
@@ -259,22 +271,25 @@ TaskReport TaskChecker::finish(const world::World& w, ersa::RunEnd end, ersa::Mo
       v.outcome = Outcome::NotHandled;
       v.detail = "never grasped";
     } else if (still_held || v.touching_robot) {
-      v.outcome = v.role == world::Role::Dip ? Outcome::NotReturned : Outcome::NotPlaced;
+      v.outcome = dip ? Outcome::NotReturned : Outcome::NotPlaced;
       v.detail = still_held ? "still held when the run ended" : "let go but still touching the gripper when the run ended";
     } else if (!v.at_rest) {
-      v.outcome = v.role == world::Role::Dip ? Outcome::NotReturned : Outcome::NotPlaced;
+      v.outcome = dip ? Outcome::NotReturned : Outcome::NotPlaced;
       const double gap = w.gap_below(t->id);
       v.detail = speed >= cfg_.rest_speed ? "still moving when the run ended"
                  : std::isfinite(gap)     ? "released but not resting on anything (bottom " + std::to_string(int(std::lround(1000 * gap))) +
                                                 " mm above the " + v.rests_on + ")"
                                           : "released with nothing below it";
-    } else if (v.role == world::Role::Dip) {
+    } else if (dip) {
       v.outcome = t->dipped ? Outcome::NotReturned : Outcome::NotDipped;
       v.detail = t->dipped ? "put down away from its pickup pose"
                            : "deepest " + std::to_string(int(std::lround(v.dip_depth_mm))) + " mm below the rim";
-    } else {
+    } else if (place) {
       v.outcome = Outcome::WrongTarget;
       v.detail = t->expected_cross >= 0 ? "expected cross " + std::to_string(t->expected_cross) : "no cross was free";
+    } else {
+      v.outcome = Outcome::WrongTarget;
+      v.detail = "ended outside '" + (fixture ? fixture->name : std::string("?")) + "' on the " + v.rests_on;
     }
     if (v.outcome == Outcome::Correct) ++rep.objects_correct;
     if (!v.counted) ++rep.objects_not_counted;

@@ -1,10 +1,13 @@
 // The task checker: follows every arrived object from physics ground truth, step by step, and
-// judges it at the end of the run (criteria: docs/scoring.md, "Task checker").
-//   dip:   grasped; while held its bottom went at least dip_depth below the rim with its centre
-//          inside the container's inner footprint; at the end at rest, upright, released, within
-//          10 mm / 10 deg (symmetry-aware) of the pose it was picked up from.
-//   place: at rest, upright, released, centre within 15 mm (xy) of the first cross from the
-//          right that was free at the moment it was released.
+// judges it at the end of the run by the rule kind of its class's role (task/roles.hpp; criteria:
+// docs/scoring.md, "Task checker", and docs/tasks.md):
+//   dip_and_return:      grasped; while held its bottom went at least the role's depth below the
+//                        fixture's rim with its centre over the inner footprint; at the end at rest,
+//                        upright, released, within 10 mm / 10 deg (symmetry-aware) of its pickup pose.
+//   place_on_first_free: at rest, upright, released, centre within 15 mm (xy) of the fixture's first
+//                        mark that was free at the moment it was released.
+//   deliver_into:        grasped, released, at rest with its centre over the fixture's inner
+//                        footprint below its rim.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -15,7 +18,7 @@
 
 #include "ersa/interpreter.hpp"
 #include "task/arrivals.hpp"
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 #include "world/world.hpp"
 
 namespace world {
@@ -101,7 +104,8 @@ struct ObjectVerdict {
   int id = -1;                 // world object id (-1 when it never arrived)
   int arrival = -1;            // index in the schedule
   std::string class_name;
-  world::Role role = world::Role::Place;
+  std::string role;             // the role's name (scenario `roles`)
+  task::RoleKind kind = task::RoleKind::PlaceOnFirstFree;
   Outcome outcome = Outcome::NotArrived;
   std::string detail;
   double position_error_mm = -1;  // dip: to the pickup pose; place: xy to the expected cross (-1: n/a)
@@ -128,7 +132,7 @@ struct TaskReport {
 class TaskChecker {
  public:
   // Follows the objects of `arrivals` (its schedule and events), which must outlive the checker.
-  TaskChecker(const world::Scenario& scenario, const task::Arrivals& arrivals, CheckerConfig config = {});
+  TaskChecker(const task::Scenario& scenario, const task::Arrivals& arrivals, CheckerConfig config = {});
   // After every physics step. Cheap; allocates only when an object appears.
   void observe(const world::World& w);
   // Judges every scheduled object; `end` and `move` say how the run ended.
@@ -138,7 +142,9 @@ class TaskChecker {
   struct Track {
     int id = -1, arrival = -1;
     std::string class_name;
-    world::Role role = world::Role::Place;
+    task::RoleKind kind = task::RoleKind::PlaceOnFirstFree;
+    const world::FixtureConfig* fixture = nullptr;  // the role's
+    double depth = 0;                               // dip_and_return
     double half_height = 0.02;
     double symmetry = 0;  // 0 continuous, else the period
     bool grasped = false, held = false, dipped = false, dropped = false, removed = false, released_once = false;
@@ -152,9 +158,9 @@ class TaskChecker {
     double speed = 0;
   };
   Track* find(int id);
-  int first_free_cross(const world::World& w, int except_id) const;
+  int first_free_mark(const world::World& w, const world::FixtureConfig* marks, int except_id) const;
 
-  const world::Scenario* s_;
+  const task::Scenario* s_;
   const task::Arrivals* arrivals_;
   CheckerConfig cfg_;
   std::vector<Track> tracks_;

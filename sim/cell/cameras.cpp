@@ -34,7 +34,7 @@ CellCamera default_wrist_camera(const robot::RobotModel& model) {
   return c;
 }
 
-CellCamera default_study_camera(const world::Scenario& s) {
+CellCamera default_study_camera(const world::CellConfig& s) {
   // From the operator's side (+x) and a little to their left, elevated, looking down at the cell:
   // robot, rectangle, container and crosses all in view (as in the paper's Fig. 1 photo).
   CellCamera c;
@@ -48,7 +48,7 @@ CellCamera default_study_camera(const world::Scenario& s) {
   return c;
 }
 
-CellCamera default_top_camera(const world::Scenario& s) {
+CellCamera default_top_camera(const world::CellConfig& s) {
   // Straight down over the table's centre; image up = towards the robot (-x), so the image is
   // seen as the operator sees the table: their right (+y) is the image's right.
   CellCamera c;
@@ -60,7 +60,7 @@ CellCamera default_top_camera(const world::Scenario& s) {
   return c;
 }
 
-std::vector<CellCamera> cell_cameras(const world::Scenario& s, const robot::RobotModel& model) {
+std::vector<CellCamera> cell_cameras(const world::CellConfig& s, const robot::RobotModel& model) {
   std::vector<CellCamera> cams{default_wrist_camera(model), default_study_camera(s), default_top_camera(s)};
   for (const auto& cfg : s.cameras) {
     CellCamera c;

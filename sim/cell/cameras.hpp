@@ -33,12 +33,12 @@ struct CellCamera {
 
 // The three built-in cameras for this scenario and robot, in the order wrist, study, top.
 CellCamera default_wrist_camera(const robot::RobotModel& model);
-CellCamera default_study_camera(const world::Scenario& scenario);
-CellCamera default_top_camera(const world::Scenario& scenario);
+CellCamera default_study_camera(const world::CellConfig& scenario);
+CellCamera default_top_camera(const world::CellConfig& scenario);
 
 // Built-ins, then the scenario's entries (same name: replaces; new name: appended). Throws
 // std::runtime_error naming the camera when its mount link is not a link of the robot.
-std::vector<CellCamera> cell_cameras(const world::Scenario& scenario, const robot::RobotModel& model);
+std::vector<CellCamera> cell_cameras(const world::CellConfig& scenario, const robot::RobotModel& model);
 const CellCamera* find_camera(const std::vector<CellCamera>& cameras, const std::string& name);
 std::string camera_names(const std::vector<CellCamera>& cameras);  // "wrist, study, top"
 

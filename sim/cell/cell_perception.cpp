@@ -6,7 +6,7 @@
 
 namespace ersa::cell {
 
-perception::ObjectDatabase object_database(const world::Scenario& s) {
+perception::ObjectDatabase object_database(const world::CellConfig& s) {
   perception::ObjectDatabase db;
   for (const auto& oc : s.object_classes) db.classes.push_back(oc);  // the description, without the role
   return db;
@@ -14,7 +14,7 @@ perception::ObjectDatabase object_database(const world::Scenario& s) {
 
 namespace {
 CellCamera pick_camera(const world::World& w, const std::string& name) {
-  const auto cams = cell_cameras(w.scenario(), w.robot_model());
+  const auto cams = cell_cameras(w.cell(), w.robot_model());
   const CellCamera* c = find_camera(cams, name);
   if (!c) throw std::runtime_error("perception camera '" + name + "' is not one of: " + camera_names(cams));
   return *c;
@@ -28,7 +28,7 @@ CellPerception::CellPerception(const world::World& world, CellPerceptionConfig c
       renderer_(renderer ? std::move(renderer) : std::make_shared<render::Renderer>()),
       scene_(world),
       camera_(pick_camera(world, config_.camera)),
-      db_(object_database(world.scenario())) {
+      db_(object_database(world.cell())) {
   config_.detector.table_z = 0.0;  // the world's table top
   config_.detector.depth_min_range = camera_.depth_model.min_range_m;
 }

@@ -17,7 +17,7 @@
 namespace ersa::cell {
 
 // The detector's classes from the scenario's object classes (shape, size, colour, symmetry).
-perception::ObjectDatabase object_database(const world::Scenario& scenario);
+perception::ObjectDatabase object_database(const world::CellConfig& scenario);
 
 // The detector's view of a rendered cell frame: colour and depth both from the camera's optical
 // frame (the cell renders the two passes from one pose). Shares the images, copies nothing.

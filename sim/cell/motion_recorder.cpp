@@ -26,7 +26,7 @@ MotionRecorder::MotionRecorder(const std::string& path, const world::World& worl
   if (!(rate_hz > 0.0 && rate_hz <= 1000.0)) throw std::runtime_error("motion rate must be in (0, 1000] Hz, got " + std::to_string(rate_hz));
   if (!out_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   json classes = json::array();
-  for (const auto& c : world.scenario().object_classes) classes.push_back(c.name);
+  for (const auto& c : world.cell().object_classes) classes.push_back(c.name);
   out_ << json{{"type", "header"}, {"format", "ersa-motion"}, {"version", kMotionFormatVersion}, {"rate_hz", rate_hz},
                {"joints", arm_joint_names(world)}, {"classes", classes}}
               .dump()

@@ -38,7 +38,7 @@ std::shared_ptr<const render::MeshData> cached_mesh(const std::string& path) {
 }
 
 WorldScene::WorldScene(const world::World& world, WorldSceneOptions options) : options_(options) {
-  const world::Scenario& s = world.scenario();
+  const world::CellConfig& s = world.cell();
   const double mt = options_.marker_thickness;
 
   // Table: its top at z = 0.
@@ -53,24 +53,24 @@ WorldScene::WorldScene(const world::World& world, WorldSceneOptions options) : o
                  at(t.center[0] + sx * (0.5 * t.size[0] - 0.5 * lw), t.center[1] + sy * (0.5 * t.size[1] - 0.5 * lw), -t.thickness - 0.5 * leg_h),
                  {lw, lw, leg_h});
   scene_.add(render::Primitive::Box, rgba(t.floor_colour), at(t.center[0], t.center[1], -t.height - 0.05), {8.0, 8.0, 0.1});
-  // Arrival rectangle: black tape whose outer edges bound its size.
-  const auto& r = s.arrival_rectangle;
-  render::add_rectangle_outline(scene_, at(r.center[0], r.center[1], 0.0, r.yaw), r.size[0], r.size[1],
-                                options_.rectangle_line_width, mt, rgba(r.colour));
-  // Crosses: two bars of the scenario's arm length and line width.
-  const auto& cr = s.crosses;
-  for (const auto& p : cr.positions)
-    render::add_cross(scene_, at(p[0], p[1], 0.0), cr.size, cr.line_width, mt, rgba(cr.colour));
-  // Container: the same bottom plate and four walls as the world's collision boxes.
-  const auto& c = s.container;
-  const double hx = 0.5 * c.inner_size[0], hy = 0.5 * c.inner_size[1], wt = c.wall_thickness, h = c.rim_height;
-  const double cx = c.center[0], cy = c.center[1];
-  const Eigen::Vector4f green = rgba(c.colour);
-  scene_.add(render::Primitive::Box, green, at(cx, cy, 0.5 * c.bottom_thickness), {2 * hx, 2 * hy, c.bottom_thickness});
-  scene_.add(render::Primitive::Box, green, at(cx, cy + hy + 0.5 * wt, 0.5 * h), {2 * (hx + wt), wt, h});
-  scene_.add(render::Primitive::Box, green, at(cx, cy - hy - 0.5 * wt, 0.5 * h), {2 * (hx + wt), wt, h});
-  scene_.add(render::Primitive::Box, green, at(cx + hx + 0.5 * wt, cy, 0.5 * h), {wt, 2 * hy, h});
-  scene_.add(render::Primitive::Box, green, at(cx - hx - 0.5 * wt, cy, 0.5 * h), {wt, 2 * hy, h});
+  // The fixtures in the scenario's order: tape outlines, crosses, and the same solid boxes the
+  // world collides with (world::fixture_solids).
+  for (const auto& f : s.fixtures) {
+    switch (f.kind) {
+      case world::FixtureKind::Area:
+        render::add_rectangle_outline(scene_, at(f.center[0], f.center[1], 0.0, f.yaw), f.size[0], f.size[1], f.line_width, mt, rgba(f.colour));
+        break;
+      case world::FixtureKind::Marks:
+        for (std::size_t i = 0; i < f.positions.size(); ++i) {
+          const Eigen::Vector2d p = world::mark_xy(f, i);
+          render::add_cross(scene_, at(p.x(), p.y(), 0.0, f.yaw), f.mark_size, f.line_width, mt, rgba(f.colour));
+        }
+        break;
+      case world::FixtureKind::Container:
+        for (const auto& b : world::fixture_solids(f)) scene_.add(render::Primitive::Box, rgba(f.colour), b.X_world_box, b.size);
+        break;
+    }
+  }
   static_count_ = scene_.drawables.size();
 
   // Robot: every visual of every link, meshes registered once.

@@ -19,7 +19,6 @@ struct MotionFrame;
 struct WorldSceneOptions {
   bool draw_robot = true;
   int max_objects = 64;               // drawables reserved for objects (more are still drawn, with one reallocation)
-  double rectangle_line_width = 0.008;  // m; the scenario gives only the outer size
   double marker_thickness = 0.0005;     // m; tape on the table top
 };
 

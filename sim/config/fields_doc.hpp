@@ -15,6 +15,7 @@ struct SettingRow {
 
 class SettingLister {
  public:
+  static constexpr bool kEveryField = true;
   explicit SettingLister(std::string prefix = "") : prefix_(std::move(prefix)) {}
 
   template <class T>

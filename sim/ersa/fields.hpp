@@ -56,6 +56,12 @@ struct NullVisitor {
 template <class T>
 concept Described = requires(T& t, NullVisitor& v) { t.describe(v); };
 
+// A struct whose fields depend on one of its values (a fixture's kind) declares only the fields of
+// that value to readers and writers, and every field to the visitors that document the format
+// (they declare `static constexpr bool kEveryField = true`).
+template <class V>
+constexpr bool visits_every_field = requires { V::kEveryField; };
+
 template <class E>
 concept NamedEnum = std::is_enum_v<E> && requires(E e) { enum_table(e); };
 

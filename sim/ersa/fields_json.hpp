@@ -173,6 +173,7 @@ class JsonReader {
 // JSON Schema (draft 2020-12) of a declared struct: types, ranges, required fields, docs and units.
 class JsonSchemaWriter {
  public:
+  static constexpr bool kEveryField = true;
   template <Described T>
   static nlohmann::ordered_json schema(const std::string& title) {
     auto s = schema_of<T>(Meta{});

@@ -31,17 +31,21 @@ using Vec3 = std::array<double, 3>;
 // a Plan and checks what relates fields (labels taught before they are linked to, ...).
 struct PlaceFile {
   static constexpr const char* sequence_shorthand_field = "world";  // `home: [x, y, z]`
-  std::optional<Vec3> world, object, container, rectangle, table;
-  std::optional<int> cross;
+  std::optional<Vec3> world, object, container, rectangle, table, offset;
+  std::optional<std::string> fixture;
+  std::optional<int> cross, mark;
   std::optional<double> z;
   template <class V>
   void describe(V& v) {
     v("world", world, {.unit = "m", .doc = "a fixed point in the world"});
     v("object", object, {.unit = "m", .doc = "offset from the seen object's centre"});
-    v("cross", cross, {.min = 0, .doc = "cross index (0 = rightmost), with z"});
-    v("z", z, {.unit = "m", .doc = "height of the TCP above the cross"});
-    v("container", container, {.unit = "m", .doc = "offset from the centre of the container's rim opening (z = 0 at the rim)"});
-    v("rectangle", rectangle, {.unit = "m", .doc = "offset in the arrival rectangle's own frame from its centre on the table top"});
+    v("fixture", fixture, {.doc = "a fixture of the scenario by name, with `offset` (area, container) or `mark` and `z` (marks)"});
+    v("offset", offset, {.unit = "m", .doc = "with fixture: offset in an area's own frame from its centre on the table top, or from a container's rim opening (z = 0 at the rim)"});
+    v("mark", mark, {.min = 0, .doc = "with fixture (marks): the mark's index (0 first), with z"});
+    v("cross", cross, {.min = 0, .doc = "the fixture `crosses`' mark (0 = rightmost), with z"});
+    v("z", z, {.unit = "m", .doc = "height of the TCP above the mark"});
+    v("container", container, {.unit = "m", .doc = "the fixture `container`: offset from the centre of its rim opening (z = 0 at the rim)"});
+    v("rectangle", rectangle, {.unit = "m", .doc = "the fixture `rectangle`: offset in its own frame from its centre on the table top"});
     v("table", table, {.unit = "m", .doc = "offset from the table top's centre"});
   }
 };
@@ -100,9 +104,11 @@ struct CaseFile {
 };
 
 struct SetupFile {
+  std::string marks = "crosses";
   std::vector<int> occupied_crosses, demonstration_crosses;
   template <class V>
   void describe(V& v) {
+    v("marks", marks, {.doc = "the marks fixture the two lists below refer to"});
     v("occupied_crosses", occupied_crosses, {.min = 0, .doc = "crosses the researcher occupies before the session"});
     v("demonstration_crosses", demonstration_crosses, {.min = 0, .doc = "crosses the researcher occupies just before a loop is demonstrated twice, and clears once that case is taught"});
   }
@@ -141,19 +147,38 @@ PlaceRef place_of(const config::YamlReader& r, const PlaceFile& f, const std::st
   };
   take(f.world, PlaceRef::Frame::World);
   take(f.object, PlaceRef::Frame::Object);
-  take(f.container, PlaceRef::Frame::Container);
-  take(f.rectangle, PlaceRef::Frame::Rectangle);
   take(f.table, PlaceRef::Frame::Table);
-  if (f.cross) {
+  // The study cell's words name its fixtures: container, rectangle, cross (of `crosses`).
+  take(f.container, PlaceRef::Frame::Fixture);
+  if (f.container) p.fixture = "container";
+  take(f.rectangle, PlaceRef::Frame::Fixture);
+  if (f.rectangle) p.fixture = "rectangle";
+  auto mark_form = [&](const char* key, int index, const std::string& fixture) {
     ++forms;
-    p.frame = PlaceRef::Frame::Cross;
-    p.cross = *f.cross;
-    if (!f.z) r.fail(r.mark_of(field), field + ".z", "missing (height of the TCP above the cross)");
+    p.frame = PlaceRef::Frame::Fixture;
+    p.fixture = fixture;
+    p.mark = index;
+    if (!f.z) r.fail(r.mark_of(field), field + ".z", std::string("missing (height of the TCP above the ") + key + ")");
     p.xyz = Eigen::Vector3d(0, 0, *f.z);
-  } else if (f.z) {
-    r.fail(r.mark_of(field + ".z"), field + ".z", "only with cross");
+  };
+  if (f.fixture) {
+    if (f.cross) r.fail(r.mark_of(field + ".cross"), field + ".cross", "with fixture, give its mark as `mark`");
+    if (f.mark && f.offset) r.fail(r.mark_of(field + ".offset"), field + ".offset", "give either mark (and z) or offset");
+    if (f.mark) {
+      mark_form("mark", *f.mark, *f.fixture);
+    } else {
+      if (!f.offset) r.fail(r.mark_of(field + ".fixture"), field + ".offset", "missing (the offset from the fixture, or mark and z for marks)");
+      if (f.z) r.fail(r.mark_of(field + ".z"), field + ".z", "only with mark");
+      take(f.offset, PlaceRef::Frame::Fixture);
+      p.fixture = *f.fixture;
+    }
+  } else {
+    if (f.mark) r.fail(r.mark_of(field + ".mark"), field + ".mark", "only with fixture");
+    if (f.offset) r.fail(r.mark_of(field + ".offset"), field + ".offset", "only with fixture");
+    if (f.cross) mark_form("cross", *f.cross, "crosses");
+    else if (f.z) r.fail(r.mark_of(field + ".z"), field + ".z", "only with cross or mark");
   }
-  if (forms != 1) r.fail(r.mark_of(field), field, "give exactly one of world, object, cross, container, rectangle, table");
+  if (forms != 1) r.fail(r.mark_of(field), field, "give exactly one of world, object, fixture, cross, container, rectangle, table");
   return p;
 }
 
@@ -168,10 +193,11 @@ Expected<Plan> load_plan_string(const std::string& text, const std::string& f) {
     plan.scenario = file.scenario;
     if (file.home) {
       plan.home_place = place_of(r, *file.home, "home");
-      if (plan.home_place.frame == PlaceRef::Frame::Object || plan.home_place.frame == PlaceRef::Frame::Cross)
-        r.fail(r.mark_of("home"), "home", "cannot be relative to an object or a cross");
+      if (plan.home_place.frame == PlaceRef::Frame::Object || plan.home_place.mark >= 0)
+        r.fail(r.mark_of("home"), "home", "cannot be relative to an object or a mark");
       if (plan.home_place.frame == PlaceRef::Frame::World) plan.home = plan.home_place.xyz;
     }
+    plan.setup_marks = file.setup.marks;
     plan.occupied_crosses = file.setup.occupied_crosses;
     plan.demonstration_crosses = file.setup.demonstration_crosses;
     // The demonstration's cubes are taken away once the loop is taught: on a cross of the setup

@@ -17,13 +17,15 @@ namespace ersa::op {
 // Where the hand puts the TCP (gripper pointing down). Every frame but World follows the
 // scenario's layout; resolved against a scenario in operator/plan_places.hpp.
 struct PlaceRef {
-  enum class Frame { World, Object, Cross, Container, Rectangle, Table };
+  enum class Frame { World, Object, Table, Fixture };
   Frame frame = Frame::World;
-  // World: position. Object: offset from the object's centre. Container: offset from the centre
-  // of its rim opening (z = 0 at the rim). Rectangle: offset in the arrival rectangle's own frame
-  // (turns with its yaw) from its centre on the table top. Table: offset from the table top's centre.
+  // World: position. Object: offset from the object's centre. Table: offset from the table top's
+  // centre. Fixture: by the kind of the scenario's fixture `fixture` (plan_places.hpp): an area's
+  // own frame (turns with its yaw) from its centre on the table top; a container's rim opening
+  // (z = 0 at the rim); a marks fixture's mark `mark` (xyz.z() is the height above it).
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
-  int cross = -1;                                 // Cross: index (0 = rightmost); xyz.z() is the height
+  std::string fixture;                            // Fixture: its scenario name
+  int mark = -1;                                  // Fixture of kind marks: the mark's index (0 first); else -1
   int line = 0;                                   // in the plan file, for messages
 };
 
@@ -84,7 +86,8 @@ struct Plan {
   std::string scenario;
   Eigen::Vector3d home{0.40, 0.0, 0.60};
   PlaceRef home_place{PlaceRef::Frame::World, {0.40, 0.0, 0.60}};  // `home` as a place (either form)
-  std::vector<int> occupied_crosses;  // researcher's setup before the session
+  std::string setup_marks = "crosses"; // the marks fixture the setup's lists refer to
+  std::vector<int> occupied_crosses;  // researcher's setup before the session (marks of setup_marks)
   // Crosses the researcher occupies just before a loop is demonstrated twice (the second
   // iteration must see what the first saw) and clears once that case is taught.
   std::vector<int> demonstration_crosses;

@@ -8,27 +8,28 @@
 
 namespace ersa::op {
 
-Eigen::Isometry3d X_world_rectangle(const world::Scenario& s) {
-  const auto& r = s.arrival_rectangle;
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(r.center[0], r.center[1], 0.0);
-  X.linear() = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X;
+Eigen::Isometry3d X_world_rectangle(const task::Scenario& s) { return world::X_world_fixture(s.arrival_area()); }
+
+static Eigen::Vector3d fixture_place(const world::FixtureConfig& f, const PlaceRef& p) {
+  switch (f.kind) {
+    case world::FixtureKind::Marks: {
+      const Eigen::Vector2d c = world::mark_xy(f, std::size_t(p.mark));
+      return {c.x(), c.y(), p.xyz.z()};
+    }
+    case world::FixtureKind::Container:
+      // An unturned container adds the offset to the rim centre: the numbers of a world layout exactly.
+      if (f.yaw == 0.0) return world::rim_centre(f) + p.xyz;
+      return world::rim_centre(f) + Eigen::AngleAxisd(f.yaw, Eigen::Vector3d::UnitZ()) * p.xyz;
+    case world::FixtureKind::Area: return world::X_world_fixture(f) * p.xyz;
+  }
+  return p.xyz;
 }
 
-Eigen::Vector3d resolve_place(const PlaceRef& p, const world::Scenario& s, const Eigen::Isometry3d& X_world_object) {
+Eigen::Vector3d resolve_place(const PlaceRef& p, const task::Scenario& s, const Eigen::Isometry3d& X_world_object) {
   switch (p.frame) {
     case PlaceRef::Frame::World: return p.xyz;
     case PlaceRef::Frame::Object: return X_world_object.translation() + p.xyz;
-    case PlaceRef::Frame::Cross: {
-      const auto& c = s.crosses.positions.at(std::size_t(p.cross));
-      return {c[0], c[1], p.xyz.z()};
-    }
-    case PlaceRef::Frame::Container: {
-      const auto& c = s.container;
-      return Eigen::Vector3d(c.center[0], c.center[1], c.rim_height) + p.xyz;
-    }
-    case PlaceRef::Frame::Rectangle: return X_world_rectangle(s) * p.xyz;
+    case PlaceRef::Frame::Fixture: return fixture_place(s.fixture(p.fixture), p);
     case PlaceRef::Frame::Table: return Eigen::Vector3d(s.table.center[0], s.table.center[1], 0.0) + p.xyz;
   }
   return p.xyz;
@@ -46,18 +47,49 @@ std::string xyz_str(const Eigen::Vector3d& p) {
 }
 }  // namespace
 
-ReachCheck check_plan_reachable(const Plan& plan, const world::Scenario& s, const robot::RobotModel& model,
+ReachCheck check_plan_reachable(const Plan& plan, const task::Scenario& s, const robot::RobotModel& model,
                                 const std::string& plan_file) {
   const Eigen::Isometry3d X_world_base = world::pose_of(s.robot.base);
   constexpr double kHeading = M_PI;  // the participant's gripper heading (virtual_operator.cpp)
-  for (int c : plan.occupied_crosses)
-    if (c < 0 || c >= int(s.crosses.positions.size()))
-      return {false, plan_file + ": setup.occupied_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name + "' (" +
-                         std::to_string(s.crosses.positions.size()) + " crosses)"};
-  for (int c : plan.demonstration_crosses)
-    if (c < 0 || c >= int(s.crosses.positions.size()))
-      return {false, plan_file + ": setup.demonstration_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name +
-                         "' (" + std::to_string(s.crosses.positions.size()) + " crosses)"};
+  std::string fixture_list;
+  for (const auto& f : s.fixtures) fixture_list += (fixture_list.empty() ? "" : ", ") + f.name;
+  if (!plan.occupied_crosses.empty() || !plan.demonstration_crosses.empty()) {
+    const auto* marks = s.find_fixture(plan.setup_marks);
+    if (!marks || marks->kind != world::FixtureKind::Marks)
+      return {false, plan_file + ": setup.marks: scenario '" + s.name + "' has no marks fixture '" + plan.setup_marks + "' (its fixtures: " + fixture_list + ")"};
+    const int n = int(marks->positions.size());
+    for (int c : plan.occupied_crosses)
+      if (c < 0 || c >= n)
+        return {false, plan_file + ": setup.occupied_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name + "' (" +
+                           std::to_string(n) + " crosses)"};
+    for (int c : plan.demonstration_crosses)
+      if (c < 0 || c >= n)
+        return {false, plan_file + ": setup.demonstration_crosses: cross " + std::to_string(c) + " does not exist in scenario '" + s.name +
+                           "' (" + std::to_string(n) + " crosses)"};
+  }
+  // Every place's fixture exists in the scenario (and a mark only on marks).
+  auto fixture_problem = [&](const PlaceRef& p, const std::string& what) -> std::string {
+    if (p.frame != PlaceRef::Frame::Fixture) return "";
+    const auto* f = s.find_fixture(p.fixture);
+    const std::string at = plan_file + ":" + std::to_string(p.line) + ": " + what + ": ";
+    if (!f) return at + "scenario '" + s.name + "' has no fixture '" + p.fixture + "' (its fixtures: " + fixture_list + ")";
+    if ((f->kind == world::FixtureKind::Marks) != (p.mark >= 0))
+      return at + "fixture '" + p.fixture + "' is " + (f->kind == world::FixtureKind::Marks ? "a row of marks: give mark and z" : "not a row of marks: give an offset");
+    if (p.mark >= int(f->positions.size()) && f->kind == world::FixtureKind::Marks)
+      return at + (p.fixture == "crosses" ? "cross " : "mark ") + std::to_string(p.mark) + " does not exist in scenario '" + s.name + "'";
+    return "";
+  };
+  if (auto e = fixture_problem(plan.home_place, "home"); !e.empty()) return {false, e};
+  for (const auto& pc : plan.cases)
+    for (const auto& st : pc.steps) {
+      if (st.at)
+        if (auto e = fixture_problem(*st.at, "case '" + pc.name + "' step '" + (st.label.empty() ? to_string(st.action) : st.label) + "'"); !e.empty())
+          return {false, e};
+      for (const auto& d : st.demonstrate)
+        if (d.at)
+          if (auto e = fixture_problem(*d.at, "case '" + pc.name + "' step '" + to_string(d.action) + "' (demonstrated second iteration)"); !e.empty())
+            return {false, e};
+    }
   // Reachable with room to move: a posture on a joint limit (e.g. the elbow fully bent for a
   // set-down near the base) can be guided to, but no straight line can start or end there.
   std::string limit_note;
@@ -97,22 +129,19 @@ ReachCheck check_plan_reachable(const Plan& plan, const world::Scenario& s, cons
   auto check_step = [&](const PlanCase& pc, const PlanStep& st, const std::string& suffix) -> ReachCheck {
     if (!st.at) return {};
     const std::string what = "case '" + pc.name + "' step '" + (st.label.empty() ? to_string(st.action) : st.label) + "'" + suffix;
-    if (st.at->frame == PlaceRef::Frame::Cross && st.at->cross >= int(s.crosses.positions.size()))
-      return {false, plan_file + ":" + std::to_string(st.line) + ": " + what + ": cross " + std::to_string(st.at->cross) +
-                         " does not exist in scenario '" + s.name + "'"};
     if (st.at->frame == PlaceRef::Frame::Object) {
       for (const auto& X : objects) {
         const Eigen::Vector3d p = resolve_place(*st.at, s, X);
         if (!reachable(p, kHeading)) return fail(st.line, what + " (object near the rectangle's edge)", p);
       }
-    } else if (st.at->frame == PlaceRef::Frame::Cross) {
-      // A taught loop over the crosses does this step at every cross, not only at the plan's.
-      for (int k = 0; k < int(s.crosses.positions.size()); ++k) {
+    } else if (st.at->mark >= 0) {
+      // A taught loop over the marks does this step at every mark, not only at the plan's.
+      for (int k = 0; k < int(s.fixture(st.at->fixture).positions.size()); ++k) {
         PlaceRef at = *st.at;
-        at.cross = k;
+        at.mark = k;
         const Eigen::Vector3d p = resolve_place(at, s);
         if (!reachable(p, kHeading))
-          return fail(st.line, what + (k == st.at->cross ? std::string() : " (done at cross " + std::to_string(k) + " by the loop)"), p);
+          return fail(st.line, what + (k == st.at->mark ? std::string() : std::string(" (done at ") + (st.at->fixture == "crosses" ? "cross " : "mark ") + std::to_string(k) + " by the loop)"), p);
       }
     } else {
       const Eigen::Vector3d p = resolve_place(*st.at, s);

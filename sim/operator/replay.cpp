@@ -38,13 +38,13 @@ class ReplayPort : public RobotPort {
 };
 }  // namespace
 
-Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario,
+Expected<ReplayResult> replay_session(const session::SessionLog& log, const task::Scenario& scenario,
                                       const SessionSettings& settings, const ReplayOptions& options) {
   if (log.samples.empty()) return Error{"session has no samples"};
   auto created = world::World::create(scenario);
   if (!created) return created.error();
   world::World& world = **created;
-  ::task::TaskRun task_run(world);  // the arrivals and the attendant, as in the live session
+  ::task::TaskRun task_run(world, scenario);  // the set-up, the arrivals and the attendant, as in the live session
   {  // The log's q entries must be this robot's arm joints, in its order.
     const auto& m = world.robot_model();
     std::vector<std::string> names;

@@ -14,7 +14,7 @@
 #include "ersa/session_log.hpp"
 #include "operator/session_settings.hpp"
 #include "world/physics_faults.hpp"
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 
 namespace ersa::op {
 
@@ -36,7 +36,7 @@ struct ReplayOptions {
   std::function<void(double t, double t_end)> progress;
 };
 
-Expected<ReplayResult> replay_session(const session::SessionLog& log, const world::Scenario& scenario,
+Expected<ReplayResult> replay_session(const session::SessionLog& log, const task::Scenario& scenario,
                                       const SessionSettings& settings = {}, const ReplayOptions& options = {});
 
 // Writes program.json, program.dot, feedback.jsonl and (when given) programs.jsonl into dir

@@ -31,12 +31,17 @@
 
 namespace ersa::op {
 
-world::Scenario teaching_scenario(const world::Scenario& scenario, const Plan& plan) {
-  world::Scenario s = scenario;
+task::Scenario teaching_scenario(const task::Scenario& scenario, const Plan& plan) {
+  task::Scenario s = scenario;
+  if (plan.occupied_crosses.empty()) return s;
+  world::FixtureConfig* marks = nullptr;
+  for (auto& f : s.fixtures)
+    if (f.name == plan.setup_marks && f.kind == world::FixtureKind::Marks) marks = &f;
+  if (!marks) throw std::runtime_error("plan setup: scenario '" + s.name + "' has no marks fixture '" + plan.setup_marks + "'");
   for (int c : plan.occupied_crosses) {
     bool have = false;
-    for (int o : s.crosses.occupied) have = have || o == c;
-    if (!have) s.crosses.occupied.push_back(c);
+    for (int o : marks->occupied) have = have || o == c;
+    if (!have) marks->occupied.push_back(c);
   }
   return s;
 }
@@ -102,12 +107,12 @@ class LivePort : public RobotPort {
 
 class Session {
  public:
-  Session(const world::Scenario& scenario, const Plan& plan, const Profile& profile, const TeachOptions& opt)
+  Session(const task::Scenario& scenario, const Plan& plan, const Profile& profile, const TeachOptions& opt)
       : plan_(plan), prof_(profile), opt_(opt), rng_(opt.seed), err_rng_(opt.seed ^ 0x5bd1e995ULL), ask_rng_(opt.seed ^ 0x9e3779b97f4a7c15ULL) {
     auto w = world::World::create(teaching_scenario(scenario, plan));
     if (!w) throw std::runtime_error(w.error().message);
     world_ = std::move(*w);
-    task_ = std::make_unique<::task::TaskRun>(*world_);
+    task_ = std::make_unique<::task::TaskRun>(*world_, teaching_scenario(scenario, plan));
     port_ = std::make_unique<world::CellRobotPort>(*world_, opt.settings.motion);
     cell::CellPerceptionConfig pc = opt.settings.perception;
     pc.seed = opt.seed;
@@ -136,7 +141,7 @@ class Session {
       }
     }
     labels_["start"] = "start";
-    places_["start"] = resolve_place(plan.home_place, world_->scenario());
+    places_["start"] = resolve_place(plan.home_place, task_->scenario());
   }
 
   TeachResult run() {
@@ -205,7 +210,7 @@ class Session {
       if (!study_) {
         renderer_ = std::make_shared<render::Renderer>();
         scene_ = std::make_unique<cell::WorldScene>(*world_);
-        auto cams = cell::cell_cameras(world_->scenario(), world_->robot_model());
+        auto cams = cell::cell_cameras(world_->cell(), world_->robot_model());
         const auto* c = cell::find_camera(cams, "study");
         if (!c) return;
         study_ = std::make_unique<cell::CellCamera>(*c);
@@ -269,7 +274,7 @@ class Session {
   // container (and clear of the table's objects) before moving it sideways, and lowers it at the
   // place, rather than dragging it through the rim.
   void guide_back_to(const Eigen::Vector3d& p_goal, double yaw) {
-    const double z_safe = world_->scenario().container.rim_height + 0.15;
+    const double z_safe = highest_rim() + 0.15;
     const Eigen::Vector3d p0 = world_->X_world_tcp().translation();
     if (p0.z() < z_safe && std::hypot(p_goal.x() - p0.x(), p_goal.y() - p0.y()) > 0.05) {
       guide_to(Eigen::Vector3d(p0.x(), p0.y(), z_safe), yaw_);
@@ -312,12 +317,19 @@ class Session {
     std::string cls;
     Eigen::Isometry3d X;
   };
-  // A point in the arrival rectangle's own frame (turned by its yaw), as |x|, |y| from its centre.
-  Eigen::Vector2d rectangle_local_abs(const Eigen::Vector3d& p) const {
-    return op::rectangle_local_abs(world_->scenario().arrival_rectangle, p);
+  const ::task::Scenario& scenario() const { return task_->scenario(); }
+  const world::FixtureConfig& area() const { return scenario().arrival_area(); }
+  // The top of the highest container: what a held object is lifted over before it moves sideways.
+  double highest_rim() const {
+    double h = 0.0;
+    for (const auto& f : scenario().fixtures)
+      if (f.kind == world::FixtureKind::Container) h = std::max(h, f.rim_height);
+    return h;
   }
+  // A point in the arrival rectangle's own frame (turned by its yaw), as |x|, |y| from its centre.
+  Eigen::Vector2d rectangle_local_abs(const Eigen::Vector3d& p) const { return op::rectangle_local_abs(area(), p); }
   // Where the participant takes an object to be "in the rectangle" (its centre inside the outline).
-  bool inside_rectangle(const Eigen::Vector3d& p) const { return op::inside_rectangle(world_->scenario().arrival_rectangle, p); }
+  bool inside_rectangle(const Eigen::Vector3d& p) const { return op::inside_rectangle(area(), p); }
   std::optional<SeenObject> object_in_rectangle() const {
     for (const auto& o : world_->objects()) {
       const Eigen::Vector3d p = o.X_world_object.translation();
@@ -335,27 +347,34 @@ class Session {
     return false;
   }
   double folded_yaw(const SeenObject& o) const {
-    const auto* c = world_->scenario().find_class(o.cls);
+    const auto* c = world_->cell().find_class(o.cls);
     if (!c || c->symmetry.continuous) return 0.0;
     const double yaw = std::atan2(o.X.linear()(1, 0), o.X.linear()(0, 0));
     return std::remainder(yaw, c->symmetry.period);
   }
-  // The held object's bottom not inside the container's inner footprint at least dip_depth below
-  // the rim (the task checker's criterion), or nothing held.
-  static bool is_dip(const PlaceRef& p) { return p.frame == PlaceRef::Frame::Container && p.xyz.z() < 0; }
-  bool dip_missed() const {
+  // A place below a container's rim: the participant puts the held object into it (a dip).
+  const world::FixtureConfig* dip_into(const PlaceRef& p) const {
+    if (p.frame != PlaceRef::Frame::Fixture || p.xyz.z() >= 0) return nullptr;
+    const auto* f = scenario().find_fixture(p.fixture);
+    return f && f->kind == world::FixtureKind::Container ? f : nullptr;
+  }
+  bool is_dip(const PlaceRef& p) const { return dip_into(p) != nullptr; }
+  // After a dip into `c`: the held object's centre not over the container's inner footprint or, when
+  // its role dips into `c` (dip_and_return), its bottom not the role's depth below the rim (the
+  // task checker's criterion); or nothing held.
+  bool dip_missed(const world::FixtureConfig& c) const {
     const int id = world_->held_object();
     if (id < 0) return true;
     const auto o = world_->object(id);
-    const auto* cls = o ? world_->scenario().find_class(o->class_name) : nullptr;
+    const auto* cls = o ? world_->cell().find_class(o->class_name) : nullptr;
     if (!cls) return true;
-    const auto& c = world_->scenario().container;
+    const auto* role = scenario().role_of_class(o->class_name);
+    const double depth = role && role->kind == ::task::RoleKind::DipAndReturn && role->fixture == c.name ? role->depth : 0.0;
     const Eigen::Vector3d p = o->X_world_object.translation();
     const double bottom = p.z() - 0.5 * cls->height();
-    return std::abs(p.x() - c.center[0]) > 0.5 * c.inner_size[0] || std::abs(p.y() - c.center[1]) > 0.5 * c.inner_size[1] ||
-           c.rim_height - bottom < c.dip_depth;
+    return !world::over_footprint(c, p) || c.rim_height - bottom < depth;
   }
-  Eigen::Vector3d resolve(const PlaceRef& p) const { return resolve_place(p, world_->scenario(), object_); }
+  Eigen::Vector3d resolve(const PlaceRef& p) const { return resolve_place(p, scenario(), object_); }
 
   void start_at_home() {
     auto q = guiding_posture(world_->robot_model(), world_->X_world_base(), places_["start"], kHeading);
@@ -472,8 +491,8 @@ class Session {
         else if (st.action == Action::RelativeMove || st.action == Action::Guide || st.action == Action::Gripper) yaw = yaw_;
         PlaceRef place = *st.at;
         // After a rolled loop the case goes on where the second iteration ended: one loop step on.
-        if (place.frame == PlaceRef::Frame::Cross && !in_demonstration_ && case_index_ == shift_case_ && j > shift_after_step_)
-          place.cross = std::clamp(place.cross + cross_shift_, 0, int(world_->scenario().crosses.positions.size()) - 1);
+        if (place.mark >= 0 && !in_demonstration_ && case_index_ == shift_case_ && j > shift_after_step_)
+          place.mark = std::clamp(place.mark + cross_shift_, 0, int(scenario().fixture(place.fixture).positions.size()) - 1);
         // After a hint on a dip that kept missing, the researcher points at the container's middle.
         if (hinted && is_dip(place)) place.xyz.x() = place.xyz.y() = 0.0;
         guide_to(resolve(place), yaw);
@@ -481,7 +500,7 @@ class Session {
       if (st.action == Action::Guide) return StepOutcome::Done;
       if (st.action == Action::Branch) {
         // Over the arrival rectangle: wait until an object has arrived (the participant sees it).
-        const auto& rc = world_->scenario().arrival_rectangle;
+        const auto& rc = area();
         const Eigen::Vector3d p = world_->X_world_tcp().translation();
         const bool over_rectangle = std::hypot(p.x() - rc.center[0], p.y() - rc.center[1]) < 0.15;
         if (st.expect == "new_input" && over_rectangle && !wait_for_object(30.0))
@@ -559,14 +578,14 @@ class Session {
       }
       // A dip into the container: the participant sees (wrist image, the object against the rim)
       // whether the held object went in deep enough, and notices a miss with its probability.
-      if (!wrong && st.at && is_dip(*st.at) && dip_missed()) {
+      if (!wrong && st.at && is_dip(*st.at) && dip_missed(*dip_into(*st.at))) {
         ++failures;
         ++stats_.errors["missed_dip"];
         if (notices()) {
           undo("saw the object miss the container");
           // Out again, clear of the rim, before trying once more.
           Eigen::Vector3d up = world_->X_world_tcp().translation();
-          up.z() = std::max(up.z(), world_->scenario().container.rim_height + 0.15);
+          up.z() = std::max(up.z(), dip_into(*st.at)->rim_height + 0.15);
           guide_to(up, yaw_);
           continue;
         }
@@ -658,23 +677,28 @@ class Session {
   static int demonstration_cross_shift(const PlanCase& pc, int j) {
     int first = -1, second = -1;
     for (int k = 0; k < j; ++k)
-      if (pc.steps[k].at && pc.steps[k].at->frame == PlaceRef::Frame::Cross) first = pc.steps[k].at->cross;
+      if (pc.steps[k].at && pc.steps[k].at->mark >= 0) first = pc.steps[k].at->mark;
     for (const auto& d : pc.steps[j].demonstrate)
-      if (d.at && d.at->frame == PlaceRef::Frame::Cross) second = d.at->cross;
+      if (d.at && d.at->mark >= 0) second = d.at->mark;
     return first >= 0 && second >= 0 ? second - first : 0;
   }
-  bool near_cross(const world::ObjectState& o, int k, double radius_m) const {
-    const auto& c = world_->scenario().crosses.positions[std::size_t(k)];
+  // The marks fixture the plan's setup lists refer to (the crosses of the study).
+  const world::FixtureConfig& setup_marks() const { return scenario().fixture(plan_.setup_marks); }
+  bool near_cross(const world::FixtureConfig& marks, const world::ObjectState& o, int k, double radius_m) const {
+    const Eigen::Vector2d c = world::mark_xy(marks, std::size_t(k));
     const Eigen::Vector3d p = o.X_world_object.translation();
-    return world_->held_object() != o.id && std::hypot(p.x() - c[0], p.y() - c[1]) < radius_m && p.z() < 0.1;
+    return world_->held_object() != o.id && std::hypot(p.x() - c.x(), p.y() - c.y()) < radius_m && p.z() < 0.1;
   }
-  bool on_cross(const world::ObjectState& o, int k) const { return near_cross(o, k, kOnCrossRadius_m); }
+  bool on_cross(const world::FixtureConfig& marks, const world::ObjectState& o, int k) const {
+    return near_cross(marks, o, k, kOnCrossRadius_m);
+  }
+  bool on_cross(const world::ObjectState& o, int k) const { return on_cross(setup_marks(), o, k); }
   void occupy_demonstration_crosses() {
     for (int k : plan_.demonstration_crosses) {
       bool occupied = false;
       for (const auto& o : world_->objects()) occupied = occupied || on_cross(o, k);
       if (!occupied) {
-        world_->place_on_cross(k);
+        ::task::place_on_mark(*world_, setup_marks(), k);
         stats_.notes.push_back("researcher put a cube on cross " + std::to_string(k) + " for the demonstration");
       }
     }
@@ -849,9 +873,12 @@ class Session {
   // The researcher resets the crosses before a case is taught again: cubes the participant put on
   // crosses or knocked beside them are taken away, and a setup cross that lost its cube gets one.
   void reset_crosses() {
-    const auto& sc = world_->scenario();
+    for (const auto& marks : scenario().fixtures)
+      if (marks.kind == world::FixtureKind::Marks) reset_marks(marks);
+  }
+  void reset_marks(const world::FixtureConfig& marks) {
     const auto is_setup = [&](int k) {
-      for (int c : sc.crosses.occupied)
+      for (int c : marks.occupied)
         if (c == k) return true;
       return false;
     };
@@ -859,19 +886,19 @@ class Session {
       const Eigen::Vector3d p = o.X_world_object.translation();
       if (inside_rectangle(p)) continue;  // an arrival, not the participant's
       bool keep = true;
-      for (std::size_t k = 0; k < sc.crosses.positions.size() && keep; ++k)
-        if (near_cross(o, int(k), kCrossClearRadius_m) && !(is_setup(int(k)) && on_cross(o, int(k)))) keep = false;
+      for (std::size_t k = 0; k < marks.positions.size() && keep; ++k)
+        if (near_cross(marks, o, int(k), kCrossClearRadius_m) && !(is_setup(int(k)) && on_cross(marks, o, int(k)))) keep = false;
       if (!keep) {
         world_->remove_object(o.id);
-        stats_.notes.push_back("researcher cleared object " + std::to_string(o.id) + " from the crosses");
+        stats_.notes.push_back("researcher cleared object " + std::to_string(o.id) + " from the " + marks.name);
       }
     }
-    for (std::size_t k = 0; k < sc.crosses.positions.size(); ++k) {
+    for (std::size_t k = 0; k < marks.positions.size(); ++k) {
       if (!is_setup(int(k))) continue;
       bool occupied = false;
-      for (const auto& o : world_->objects()) occupied = occupied || on_cross(o, int(k));
+      for (const auto& o : world_->objects()) occupied = occupied || on_cross(marks, o, int(k));
       if (!occupied) {
-        world_->place_on_cross(int(k));
+        ::task::place_on_mark(*world_, marks, int(k));
         stats_.notes.push_back("researcher put the setup cube back on cross " + std::to_string(k));
       }
     }
@@ -882,7 +909,7 @@ class Session {
   // rectangle" but near enough that the attendant puts nothing beside it; the researcher takes it
   // away so the next one can come. True when something was taken away.
   bool clear_rectangle_edge() {
-    const auto& r = world_->scenario().arrival_rectangle;
+    const auto& r = area();
     bool cleared = false;
     for (const auto& o : world_->objects()) {
       const Eigen::Vector3d p = o.X_world_object.translation();
@@ -900,7 +927,7 @@ class Session {
   // Every object resting in the rectangle that is not of class `keep` and not held.
   void take_away_from_rectangle(const std::string& keep) {
     const auto objects = world_->objects();
-    for (const int id : objects_to_take_away(world_->scenario().arrival_rectangle, objects, keep, world_->held_object())) {
+    for (const int id : objects_to_take_away(area(), objects, keep, world_->held_object())) {
       const auto o = std::find_if(objects.begin(), objects.end(), [&](const auto& x) { return x.id == id; });
       world_->remove_object(id);
       stats_.notes.push_back("researcher took the " + o->class_name + " object " + std::to_string(id) +
@@ -911,9 +938,9 @@ class Session {
   // No object arrives (the attendant's list is used up): the researcher puts one of class `cls` in
   // the middle of the rectangle, turned with it.
   bool put_into_rectangle(const std::string& cls) {
-    const auto* c = world_->scenario().find_class(cls);
+    const auto* c = world_->cell().find_class(cls);
     if (!c || object_in_rectangle()) return false;
-    const auto& r = world_->scenario().arrival_rectangle;
+    const auto& r = area();
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() = Eigen::Vector3d(r.center[0], r.center[1], 0.5 * c->height() + 0.0005);
     X.linear() = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -1180,7 +1207,7 @@ class Session {
 
 }  // namespace
 
-Eigen::Isometry3d X_world_base(const world::Scenario& s) { return world::pose_of(s.robot.base); }
+Eigen::Isometry3d X_world_base(const task::Scenario& s) { return world::pose_of(s.robot.base); }
 
 CompareTolerance reference_comparison_tolerance() {
   CompareTolerance tol;
@@ -1191,7 +1218,7 @@ CompareTolerance reference_comparison_tolerance() {
   return tol;
 }
 
-Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,
+Expected<TeachResult> teach(const task::Scenario& scenario, const Plan& plan, const Profile& profile,
                             const TeachOptions& options) {
   try {
     // A layout the plan cannot reach is said before the session starts, naming the place.

@@ -19,7 +19,7 @@
 #include "operator/profile.hpp"
 #include "operator/session_settings.hpp"
 #include "world/physics_faults.hpp"
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 
 namespace ersa::op {
 
@@ -68,7 +68,7 @@ struct TeachResult {
   std::vector<world::PhysicsFaultEntry> physics_faults;  // of the session's world
 };
 
-Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, const Profile& profile,
+Expected<TeachResult> teach(const task::Scenario& scenario, const Plan& plan, const Profile& profile,
                             const TeachOptions& options);
 
 // How a taught program is compared with the plan's reference program (teach.json, the tests and
@@ -77,9 +77,9 @@ Expected<TeachResult> teach(const world::Scenario& scenario, const Plan& plan, c
 CompareTolerance reference_comparison_tolerance();
 
 // The robot base in the world (scenario robot.base; the session log's joint angles are about it).
-Eigen::Isometry3d X_world_base(const world::Scenario& scenario);
+Eigen::Isometry3d X_world_base(const task::Scenario& scenario);
 
 // The scenario as the teaching session uses it (the plan's setup applied).
-world::Scenario teaching_scenario(const world::Scenario& scenario, const Plan& plan);
+task::Scenario teaching_scenario(const task::Scenario& scenario, const Plan& plan);
 
 }  // namespace ersa::op

@@ -7,9 +7,6 @@
 
 namespace task {
 
-using world::ArrivalsConfig;
-using world::Role;
-using world::Scenario;
 using world::World;
 
 namespace {
@@ -18,6 +15,16 @@ namespace {
 double unit(std::mt19937_64& r) { return double(r() >> 11) * 0x1.0p-53; }
 double uniform(std::mt19937_64& r, double lo, double hi) { return lo + (hi - lo) * unit(r); }
 }  // namespace
+
+bool Arrivals::returns_to_pickup(const std::string& class_name) const {
+  const RoleConfig* role = s_->role_of_class(class_name);
+  return role && role_kind(role->kind).returns_to_pickup;
+}
+
+const world::FixtureConfig* Arrivals::emptied_fixture(const std::string& class_name) const {
+  const RoleConfig* role = s_->role_of_class(class_name);
+  return role && role->kind == RoleKind::DeliverInto && role->take_away ? s_->find_fixture(role->fixture) : nullptr;
+}
 
 Arrivals::Arrivals(const Scenario& s) : s_(&s) {
   const auto& a = s.arrivals;
@@ -31,7 +38,7 @@ Arrivals::Arrivals(const Scenario& s) : s_(&s) {
       classes.push_back(s.object_classes[std::min(k, s.object_classes.size() - 1)].name);
     }
   }
-  const auto& r = s.arrival_rectangle;
+  const auto& r = s.arrival_area();
   for (const auto& c : classes) {
     PlannedArrival p;
     p.class_name = c;
@@ -53,13 +60,13 @@ bool Arrivals::attend(const World& w, int id) {
   if (!o) return false;
   for (const auto& tr : tracked_)
     if (tr.id == id) return true;
-  tracked_.push_back({id, o->role, o->X_world_object.translation().z()});
+  tracked_.push_back({id, returns_to_pickup(o->class_name), emptied_fixture(o->class_name), o->X_world_object.translation().z()});
   clear_ = false;
   return true;
 }
 
 void Arrivals::update(World& w) {
-  const auto& r = s_->arrival_rectangle;
+  const auto& r = s_->arrival_area();
   const auto& at = s_->attendant;
   const double t = w.time();
   const int held = w.held_object();
@@ -72,7 +79,7 @@ void Arrivals::update(World& w) {
     const double dx = p.x() - r.center[0], dy = p.y() - r.center[1];
     return Eigen::Vector2d(c * dx + sn * dy, -sn * dx + c * dy);
   };
-  w.for_each_object([&](int id, Role, const Eigen::Vector3d& p, double) {
+  w.for_each_object([&](int, int, const Eigen::Vector3d& p, double) {
     const Eigen::Vector2d l = local(p);
     if (std::abs(l.x()) < 0.5 * r.size[0] + 0.02 && std::abs(l.y()) < 0.5 * r.size[1] + 0.02 && p.z() < 0.1 && p.z() > -0.02)
       occupied = true;
@@ -86,13 +93,25 @@ void Arrivals::update(World& w) {
     const Eigen::Vector3d p = o->X_world_object.translation();
     if (p.z() > tr.rest_z + at.lift_height) tr.lifted = true;
     bool remove = false;
-    if (at.remove_returned_dip && o->role == Role::Dip && tr.lifted) {
+    if (at.remove_returned_dip && tr.returns && tr.lifted) {
       const Eigen::Vector2d l = local(p);
       const bool in_rect = std::abs(l.x()) <= 0.5 * r.size[0] && std::abs(l.y()) <= 0.5 * r.size[1];
       const bool resting = p.z() < tr.rest_z + 0.005 && o->v_world.norm() < at.rest_speed;
       // The TCP only here: forward kinematics every step costs 3 % of a session.
       const bool clear = held != tr.id && (w.X_world_tcp().translation() - p).norm() > at.gripper_clear_distance;
       if (in_rect && resting && clear) {
+        if (tr.settled_since < 0) tr.settled_since = t;
+        remove = t - tr.settled_since >= at.settle_time;
+      } else {
+        tr.settled_since = -1;
+      }
+    }
+    // Delivered into a fixture the attendant empties: at rest in it, the gripper clear.
+    if (tr.empties && tr.lifted) {
+      const bool inside = world::over_footprint(*tr.empties, p) && p.z() < tr.empties->rim_height;
+      const bool resting = o->v_world.norm() < at.rest_speed;
+      const bool clear = held != tr.id && (w.X_world_tcp().translation() - p).norm() > at.gripper_clear_distance;
+      if (inside && resting && clear) {
         if (tr.settled_since < 0) tr.settled_since = t;
         remove = t - tr.settled_since >= at.settle_time;
       } else {
@@ -111,7 +130,7 @@ void Arrivals::update(World& w) {
 
   // A dip object that was picked will come back to the rectangle: it keeps the place reserved.
   for (const auto& tr : tracked_)
-    if (tr.lifted && tr.role == Role::Dip && at.remove_returned_dip) occupied = true;
+    if (tr.lifted && tr.returns && at.remove_returned_dip) occupied = true;
   if (occupied) {
     clear_ = false;
   } else if (!clear_) {
@@ -129,7 +148,7 @@ void Arrivals::update(World& w) {
     X.translation() = Eigen::Vector3d(p.x, p.y, 0.5 * cls->height() + 0.0005);
     X.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const int id = w.spawn_object(p.class_name, X);
-    tracked_.push_back({id, cls->role, X.translation().z()});
+    tracked_.push_back({id, returns_to_pickup(p.class_name), emptied_fixture(p.class_name), X.translation().z()});
     events_.push_back({t, ArrivalEvent::Kind::Arrived, id, p.class_name});
     ++next_;
     clear_ = false;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 
 namespace world {
 class World;
@@ -36,7 +36,7 @@ struct ArrivalEvent {
 
 class Arrivals {
  public:
-  explicit Arrivals(const world::Scenario& s);
+  explicit Arrivals(const Scenario& s);  // s must outlive it
   const std::vector<PlannedArrival>& schedule() const { return schedule_; }
   const std::vector<ArrivalEvent>& events() const { return events_; }
   std::size_t arrived() const { return next_; }
@@ -48,14 +48,17 @@ class Arrivals {
   bool attend(const world::World& w, int id);
 
  private:
+  bool returns_to_pickup(const std::string& class_name) const;
+  const world::FixtureConfig* emptied_fixture(const std::string& class_name) const;
   struct Tracked {
     int id;
-    world::Role role;
+    bool returns = false;  // its role brings it back to where it was picked (RoleKindInfo::returns_to_pickup)
+    const world::FixtureConfig* empties = nullptr;  // deliver_into with take_away: the fixture the attendant empties
     double rest_z;
     bool lifted = false;
     double settled_since = -1;
   };
-  const world::Scenario* s_;
+  const Scenario* s_;
   std::vector<PlannedArrival> schedule_;
   std::vector<ArrivalEvent> events_;
   std::vector<Tracked> tracked_;  // objects that arrived and are still in the world

@@ -15,7 +15,7 @@
 #include "robot/robot_data.hpp"
 #include "train/page_messages.hpp"
 #include "train/wrist_image.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace ersa::train {
@@ -120,7 +120,7 @@ ReplaySession::ReplaySession(const std::string& run_dir, ReplayConfig config) : 
   const fs::path d(run_dir);
   if (!fs::exists(d / "motion.jsonl"))
     throw std::runtime_error((d / "motion.jsonl").string() + ": missing; record the run with `ersa run --motion 25 ...` (a session: `ersa teach|train --motion 25 ...`)");
-  auto scenario = world::load_scenario_file((d / "scenario.yaml").string());
+  auto scenario = task::load_scenario_file((d / "scenario.yaml").string());
   if (!scenario) throw std::runtime_error(scenario.error().message);
   auto program = load_program_file((d / "program.json").string());
   if (!program) throw std::runtime_error(program.error().message);
@@ -226,7 +226,7 @@ int ReplaySession::connect() {
   page::Hello hello;
   hello.client = id;
   hello.role = page::PageRole::Viewer;
-  hello.scenario = world_->scenario().name;
+  hello.scenario = world_->cell().name;
   hello.dt = cfg_.dt;
   hello.replay = std::move(info);
   send(id, hello);

@@ -79,14 +79,14 @@ void TrainSession::send(int client, const M& message) {
   outbox_.push_back({client, page::to_text(message), false});
 }
 
-TrainSession::TrainSession(const world::Scenario& scenario, TrainConfig config, const op::Plan* plan,
+TrainSession::TrainSession(const task::Scenario& scenario, TrainConfig config, const op::Plan* plan,
                            const Tutorial* tutorial)
     : scenario_(scenario), cfg_(std::move(config)), plan_(plan), tutorial_(tutorial), hand_(cfg_.hand),
       tutorial_progress_(tutorial) {
   auto w = world::World::create(scenario_);
   if (!w) throw std::runtime_error(w.error().message);
   world_ = std::move(*w);
-  task_ = std::make_unique<::task::TaskRun>(*world_);
+  task_ = std::make_unique<::task::TaskRun>(*world_, scenario_);
   port_ = std::make_unique<world::CellRobotPort>(*world_, cfg_.settings.motion);
   port_->set_step_observer([this](const world::World&) {
     if (blocking_hook_) blocking_hook_();
@@ -385,8 +385,10 @@ TrainSession::Hint TrainSession::hint() const {
     if (s.at) {
       if (s.at->frame == op::PlaceRef::Frame::Object) {
         o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above the object's centre";
-      } else if (s.at->frame == op::PlaceRef::Frame::Cross) {
-        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->cross + 1 << " from the right";
+      } else if (s.at->mark >= 0 && s.at->fixture == "crosses") {
+        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->mark + 1 << " from the right";
+      } else if (s.at->mark >= 0) {
+        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above mark " << s.at->mark + 1 << " of " << s.at->fixture;
       } else {
         const Eigen::Vector3d p = op::resolve_place(*s.at, scenario_);
         o << "; with the gripper at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";

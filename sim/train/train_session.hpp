@@ -28,7 +28,7 @@
 #include "train/stream_session.hpp"
 #include "train/tutorial.hpp"
 #include "train/wrist_image.hpp"
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 
 namespace world {
 class World;
@@ -86,7 +86,7 @@ using ScoreFn = std::function<nlohmann::json(const ersa::Program& program, int h
 class TrainSession : public StreamSession {
  public:
   // Throws std::runtime_error when the world cannot be built or the outputs not opened.
-  TrainSession(const world::Scenario& scenario, TrainConfig config, const op::Plan* plan = nullptr,
+  TrainSession(const task::Scenario& scenario, TrainConfig config, const op::Plan* plan = nullptr,
                const Tutorial* tutorial = nullptr);
   ~TrainSession();
 
@@ -150,7 +150,7 @@ class TrainSession : public StreamSession {
   std::optional<page::TutorialState> tutorial_state() const;
   void publish_wrist();
 
-  world::Scenario scenario_;
+  task::Scenario scenario_;
   TrainConfig cfg_;
   const op::Plan* plan_;
   const Tutorial* tutorial_;

@@ -18,7 +18,7 @@ WristImage::~WristImage() = default;
 
 std::string WristImage::jpeg(const world::World& world, const cell::WorldScene& scene, std::uint64_t seed) {
   if (!renderer_) {
-    const auto cams = cell::cell_cameras(world.scenario(), world.robot_model());
+    const auto cams = cell::cell_cameras(world.cell(), world.robot_model());
     const auto* c = cell::find_camera(cams, "wrist");
     if (!c) throw std::runtime_error("no wrist camera");
     camera_ = std::make_unique<cell::CellCamera>(*c);

@@ -1,5 +1,5 @@
-// The immutable description of a study cell (Drake-style config structs; defaults are the study
-// cell of the paper, docs/formats/scenario.md). Every field is declared once in describe() (name,
+// The immutable description of the cell the world simulates (Drake-style config structs; defaults
+// are the study cell of the paper, docs/formats/scenario.md). Every field is declared once in describe() (name,
 // unit, range, doc; ersa/fields.hpp); scenario_yaml.hpp reads and writes them from that.
 #pragma once
 
@@ -11,12 +11,10 @@
 
 #include "ersa/fields.hpp"
 #include "ersa/object_class.hpp"
+#include "world/fixture.hpp"
 
 namespace world {
 
-using Vec2 = std::array<double, 2>;
-using Vec3 = std::array<double, 3>;
-using Rgb = std::array<double, 3>;
 
 // A rigid transform given as translation and roll-pitch-yaw (radians, R = Rz(yaw) Ry(pitch) Rx(roll)).
 struct PoseConfig {
@@ -79,117 +77,17 @@ struct RobotConfig {
   }
 };
 
-struct RectangleConfig {
-  Vec2 center{0.50, 0.05};
-  Vec2 size{0.16, 0.12};         // along the rectangle's own x and y
-  double yaw = 0.0;              // rad about world z (layouts with a turned rectangle)
-  Rgb colour{0.05, 0.05, 0.05};
-  bool operator==(const RectangleConfig&) const = default;
-  template <class V>
-  void describe(V& v) {
-    v("center", center, {.unit = "m", .doc = "xy of the rectangle's centre"});
-    v("size", size, {.unit = "m", .min = 0, .min_open = true, .doc = "extent along the rectangle's own x and y"});
-    v("yaw", yaw, {.unit = "rad", .min = -3.2, .max = 3.2, .doc = "turn about world z"});
-    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB of the outline"});
-  }
-};
-
-struct ContainerConfig {
-  Vec2 center{0.35, 0.40};
-  Vec2 inner_size{0.14, 0.14};
-  double rim_height = 0.10;      // top of the walls above the table
-  double wall_thickness = 0.01;
-  double bottom_thickness = 0.01;
-  double dip_depth = 0.03;       // how far below the rim an object's bottom must go to count as dipped
-  Rgb colour{0.10, 0.65, 0.20};
-  bool operator==(const ContainerConfig&) const = default;
-  template <class V>
-  void describe(V& v) {
-    v("center", center, {.unit = "m", .doc = "xy of the container's centre"});
-    v("inner_size", inner_size, {.unit = "m", .min = 0, .min_open = true, .doc = "inner extent along x and y"});
-    v("rim_height", rim_height, {.unit = "m", .min = 0, .min_open = true, .doc = "top of the walls above the table"});
-    v("wall_thickness", wall_thickness, {.unit = "m", .min = 0, .min_open = true, .doc = "wall thickness"});
-    v("bottom_thickness", bottom_thickness, {.unit = "m", .min = 0, .min_open = true, .doc = "bottom thickness"});
-    v("dip_depth", dip_depth, {.unit = "m", .min = 0, .min_open = true, .doc = "how far below the rim an object's bottom must go to count as dipped"});
-    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
-  }
-};
-
-struct CrossesConfig {
-  // Listed from right to left (the operator's right is +y): index 0 is the rightmost cross.
-  std::vector<Vec2> positions{{0.30, -0.30}, {0.30, -0.40}, {0.30, -0.50}, {0.30, -0.60}};
-  double size = 0.05;            // arm length of the cross
-  double line_width = 0.005;
-  std::vector<int> occupied;     // indices of crosses that carry a place-class object at the start
-  std::string occupied_class = "place";
-  Rgb colour{0.05, 0.05, 0.05};
-  bool operator==(const CrossesConfig&) const = default;
-  template <class V>
-  void describe(V& v) {
-    v("positions", positions, {.unit = "m", .doc = "xy of each cross, right to left (index 0 is the rightmost)"});
-    v("size", size, {.unit = "m", .min = 0, .min_open = true, .doc = "arm length of a cross"});
-    v("line_width", line_width, {.unit = "m", .min = 0, .min_open = true, .doc = "line width of a cross"});
-    v("occupied", occupied, {.doc = "indices of crosses that carry an object at the start"});
-    v("occupied_class", occupied_class, {.doc = "class of the objects on the occupied crosses"});
-    v("colour", colour, {.min = 0, .max = 1, .doc = "RGB"});
-  }
-};
-
 // The object classes' description is the one every layer shares (ersa/object_class.hpp).
 using Shape = ersa::ObjectShape;
 using SymmetryConfig = ersa::ObjectSymmetry;
-enum class Role { Dip, Place };
-constexpr auto enum_table(Role) { return std::array{std::pair{Role::Dip, "dip"}, std::pair{Role::Place, "place"}}; }
-
-// A class of the scenario: its description, and what the task does with its objects.
+// A class of the cell: its description, and the name of the task's role for its objects (the
+// task defines the role, sim/task/roles.hpp; the world does not read it).
 struct ObjectClassConfig : ersa::ObjectClass {
-  Role role = Role::Place;
+  std::string role = "place";
   bool operator==(const ObjectClassConfig&) const = default;
   template <class V>
   void describe(V& v) {
-    ersa::ObjectClass::describe(v, [this](V& vv) { vv("role", role, {.doc = "what the task does with it"}); });
-  }
-};
-
-struct ArrivalsConfig {
-  enum class Mode { List, Random };
-  friend constexpr auto enum_table(Mode) { return std::array{std::pair{Mode::List, "list"}, std::pair{Mode::Random, "random"}}; }
-  Mode mode = Mode::List;
-  std::vector<std::string> sequence{"dip", "place", "dip", "place"};  // Mode::List
-  std::uint64_t seed = 1;        // Mode::Random: classes drawn uniformly from the object classes
-  int count = 4;                 // Mode::Random
-  Vec2 position_range{0.02, 0.02};  // half-widths of the uniform offset from the rectangle centre
-  Vec2 yaw_range{-0.3, 0.3};        // radians
-  double first_delay = 0.5;      // s after the start until the first object appears
-  double delay = 1.0;            // s the rectangle must have been clear before the next object
-  bool operator==(const ArrivalsConfig&) const = default;
-  template <class V>
-  void describe(V& v) {
-    v("mode", mode, {.doc = "list: the classes of `sequence` in order; random: `count` classes drawn with `seed`"});
-    v("sequence", sequence, {.doc = "classes in order of arrival (mode list)"});
-    v("seed", seed, {.doc = "random stream of the classes and poses (mode random)"});
-    v("count", count, {.min = 0, .max = 10000, .doc = "number of arrivals (mode random)"});
-    v("position_range", position_range, {.unit = "m", .min = 0, .doc = "half-widths of the uniform offset from the rectangle's centre"});
-    v("yaw_range", yaw_range, {.unit = "rad", .doc = "[min, max] yaw of an arriving object"});
-    v("first_delay", first_delay, {.unit = "s", .min = 0, .doc = "time from the start until the first object appears"});
-    v("delay", delay, {.unit = "s", .min = 0, .doc = "time the rectangle must have been clear before the next object"});
-  }
-};
-
-struct AttendantConfig {
-  bool remove_returned_dip = true;  // take a dip object away once it was put back and released
-  double gripper_clear_distance = 0.08;  // m from the TCP to the object before it is taken away
-  double lift_height = 0.02;     // an object counts as picked once it rose this far above its rest
-  double settle_time = 0.3;      // s the returned object must rest before it is taken away
-  double rest_speed = 0.005;     // m/s below which an object counts as at rest
-  bool operator==(const AttendantConfig&) const = default;
-  template <class V>
-  void describe(V& v) {
-    v("remove_returned_dip", remove_returned_dip, {.doc = "take a dip object away once it was put back and released"});
-    v("gripper_clear_distance", gripper_clear_distance, {.unit = "m", .min = 0, .doc = "distance of the TCP from the object before it is taken away"});
-    v("lift_height", lift_height, {.unit = "m", .min = 0, .min_open = true, .doc = "an object counts as picked once it rose this far above its rest"});
-    v("settle_time", settle_time, {.unit = "s", .min = 0, .doc = "time a returned object must rest before it is taken away"});
-    v("rest_speed", rest_speed, {.unit = "m/s", .min = 0, .min_open = true, .doc = "below this an object counts as at rest"});
+    ersa::ObjectClass::describe(v, [this](V& vv) { vv("role", role, {.doc = "name of the task's role for objects of this class (scenario `roles`)"}); });
   }
 };
 
@@ -321,46 +219,50 @@ struct CameraConfig {
   }
 };
 
-struct Scenario {
+// The cell: everything the world simulates (the task above it, sim/task/scenario.hpp, adds what
+// is done in it). Defaults are the study cell of the paper.
+struct CellConfig {
   int version = 1;
   std::string name = "dip_or_place";
   std::uint64_t random_seed = 0;
   TableConfig table;
   RobotConfig robot;
-  RectangleConfig arrival_rectangle;
-  ContainerConfig container;
-  CrossesConfig crosses;
+  std::vector<FixtureConfig> fixtures = default_fixtures();
   std::vector<ObjectClassConfig> object_classes = default_object_classes();
-  ArrivalsConfig arrivals;
-  AttendantConfig attendant;
   PhysicsConfig physics;
   std::vector<CameraConfig> cameras;
-  bool operator==(const Scenario&) const = default;
-  template <class V>
-  void describe(V& v) {
+  bool operator==(const CellConfig&) const = default;
+  // The fields in the order of the file; the task's sections (task::Scenario) follow `extra`.
+  template <class V, class Extra>
+  void describe(V& v, Extra&& extra) {
     v("version", version, {.min = 1, .max = 1, .doc = "format version"});
     v("name", name, {.doc = "scenario name (the reference program scenarios/programs/NAME.json)"});
     v("random_seed", random_seed, {.doc = "seed of the scenario's random streams"});
     v("table", table, {.doc = "the table"});
     v("robot", robot, {.doc = "the robot and gripper"});
-    v("arrival_rectangle", arrival_rectangle, {.doc = "where objects arrive"});
-    v("container", container, {.doc = "the container dip objects are dipped into"});
-    v("crosses", crosses, {.doc = "the crosses place objects are put on"});
+    v("fixtures", fixtures, {.doc = "the named fixed parts of the cell (areas, containers, rows of marks)"});
     v("object_classes", object_classes, {.doc = "the kinds of object"});
-    v("arrivals", arrivals, {.doc = "which objects arrive when"});
-    v("attendant", attendant, {.doc = "the simulated person who removes returned dip objects"});
+    extra(v);
     v("physics", physics, {.doc = "Bullet settings"});
     v("cameras", cameras, {.doc = "extra or replaced cameras (the built-in study, top and wrist cameras otherwise)"});
   }
+  template <class V>
+  void describe(V& v) {
+    describe(v, [](V&) {});
+  }
 
+  static std::vector<FixtureConfig> default_fixtures();
   static std::vector<ObjectClassConfig> default_object_classes();
   const ObjectClassConfig* find_class(const std::string& name) const;
+  const FixtureConfig* find_fixture(const std::string& name) const;
+  // The fixture or a std::out_of_range naming it (for code that checked the scenario already).
+  const FixtureConfig& fixture(const std::string& name) const;
+  FixtureConfig& fixture(const std::string& name);
 };
 
 std::string to_string(Shape s);
-std::string to_string(Role r);
 
 // Absolute path of the robot URDF (relative paths are taken from <repo>/assets).
-std::string resolve_urdf_path(const Scenario& s);
+std::string resolve_urdf_path(const CellConfig& s);
 
 }  // namespace world

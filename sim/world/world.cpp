@@ -20,7 +20,7 @@ Eigen::Isometry3d pose_of(const PoseConfig& p) {
   return X;
 }
 
-ersa::Expected<std::unique_ptr<World>> World::create(const Scenario& scenario) {
+ersa::Expected<std::unique_ptr<World>> World::create(const CellConfig& scenario) {
   try {
     auto model = ersa::robot::RobotModel::load(resolve_urdf_path(scenario));
     // A start configuration outside the joint limits would be pushed back by the limit
@@ -39,12 +39,12 @@ ersa::Expected<std::unique_ptr<World>> World::create(const Scenario& scenario) {
   }
 }
 
-static Eigen::Vector3d gravity_in_base(const Scenario& s) {
+static Eigen::Vector3d gravity_in_base(const CellConfig& s) {
   const Eigen::Vector3d g(s.physics.gravity[0], s.physics.gravity[1], s.physics.gravity[2]);
   return pose_of(s.robot.base).linear().transpose() * g;
 }
 
-World::World(const Scenario& scenario, ersa::robot::RobotModel model)
+World::World(const CellConfig& scenario, ersa::robot::RobotModel model)
     : scenario_(scenario),
       model_(std::move(model)),
       bt_(std::make_unique<Bullet>()),
@@ -76,8 +76,6 @@ World::World(const Scenario& scenario, ersa::robot::RobotModel model)
   build_static();
   build_robot();
 
-  // Occupied crosses carry a place-class object at the start.
-  for (int k : scenario_.crosses.occupied) place_on_cross(k);
   Vector7d q0;
   for (int i = 0; i < 7; ++i) q0[i] = scenario_.robot.initial_q[i];
   reset_arm(q0);

@@ -33,7 +33,7 @@ namespace world {
 struct ObjectState {
   int id = -1;
   std::string class_name;
-  Role role = Role::Place;
+  int class_index = -1;  // in cell().object_classes
   Eigen::Isometry3d X_world_object = Eigen::Isometry3d::Identity();  // centre of the object
   Eigen::Vector3d v_world = Eigen::Vector3d::Zero(), w_world = Eigen::Vector3d::Zero();
 };
@@ -66,8 +66,8 @@ Eigen::Isometry3d pose_of(const PoseConfig& pose);
 class World {
  public:
   // Loads the robot model from the scenario's URDF.
-  static ersa::Expected<std::unique_ptr<World>> create(const Scenario& scenario);
-  World(const Scenario& scenario, ersa::robot::RobotModel model);  // throws std::runtime_error
+  static ersa::Expected<std::unique_ptr<World>> create(const CellConfig& cell);
+  World(const CellConfig& cell, ersa::robot::RobotModel model);  // throws std::runtime_error
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -86,7 +86,7 @@ class World {
   double time() const { return time_; }
   std::int64_t step_count() const { return steps_; }
   double dt() const { return scenario_.physics.dt; }
-  const Scenario& scenario() const { return scenario_; }
+  const CellConfig& cell() const { return scenario_; }
   const ersa::robot::RobotModel& robot_model() const { return model_; }
   const BodyTree& body_tree() const { return tree_; }
 
@@ -134,15 +134,12 @@ class World {
   // ---- objects
   int spawn_object(const std::string& class_name, const Eigen::Isometry3d& X_world_object);
   bool remove_object(int id);
-  // An object of crosses.occupied_class resting on cross k, as an occupied cross has at the start
-  // (the researcher's setup); returns its id.
-  int place_on_cross(int k);
   std::vector<ObjectState> objects() const;
   std::optional<ObjectState> object(int id) const;
   std::size_t object_count() const { return objects_.size(); }
   // Fast ground-truth access for per-step rules: (id, role, position, speed) without allocation.
   template <class F> void for_each_object(F&& f) const;
-  // The same for drawing: (id, index of the class in scenario().object_classes, X_world_object).
+  // The same for drawing: (id, index of the class in cell().object_classes, X_world_object).
   template <class F> void for_each_object_pose(F&& f) const;
 
   const std::vector<ContactEvent>& contacts() const { return contacts_; }
@@ -185,6 +182,7 @@ class World {
   void build_static();
   void build_room();  // the table's legs and the floor
   btCollisionObject* add_static_box(const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind);
+  btCollisionObject* add_static_box(const Eigen::Vector3d& half, const Eigen::Isometry3d& X_world_box, double friction, BodyKind kind);
   void build_robot();
   void read_state();
   void collect_contacts();
@@ -204,7 +202,7 @@ class World {
   void release_grasp_lock();
   bool grasp_lock_candidate(int id, const btCollisionObject* body) const;
   bool grasp_lock_overloaded() const;
-  void object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const;
+  void object_position_speed(const Object& o, int* id, int* class_index, Eigen::Vector3d* p, double* speed) const;
   void object_pose(const Object& o, int* id, int* class_index, Eigen::Isometry3d* X_world_object) const;
   Eigen::Isometry3d X_world_object_of(const Object& o) const;
   ObjectState state_of(const Object& o) const;
@@ -214,7 +212,7 @@ class World {
   void note_quiet_after_step();
   void mix_input(const Eigen::Vector3d& v);
 
-  Scenario scenario_;
+  CellConfig scenario_;
   ersa::robot::RobotModel model_;
   BodyTree tree_;
   struct Bullet;
@@ -264,11 +262,11 @@ template <class F>
 void World::for_each_object(F&& f) const {
   for (const auto& o : objects_) {
     int id;
-    Role role;
+    int class_index;
     Eigen::Vector3d p;
     double speed;
-    object_position_speed(*o, &id, &role, &p, &speed);
-    f(id, role, p, speed);
+    object_position_speed(*o, &id, &class_index, &p, &speed);
+    f(id, class_index, p, speed);
   }
 }
 

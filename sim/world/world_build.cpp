@@ -1,5 +1,5 @@
-// Building the cell's Bullet bodies from the scenario: the table, the room and the container
-// (static boxes), and the robot (URDF body tree -> btMultiBody, colliders, limits, motors).
+// Building the cell's Bullet bodies from the scenario: the table, the room and the fixtures' solid
+// boxes (static), and the robot (URDF body tree -> btMultiBody, colliders, limits, motors).
 #include "world/world.hpp"
 
 #include <algorithm>
@@ -12,6 +12,12 @@ namespace world {
 using namespace detail;
 
 btCollisionObject* World::add_static_box(const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = centre;
+  return add_static_box(half, X, friction, kind);
+}
+
+btCollisionObject* World::add_static_box(const Eigen::Vector3d& half, const Eigen::Isometry3d& X_world_box, double friction, BodyKind kind) {
   const auto& ph = scenario_.physics;
   auto shape = std::make_unique<btBoxShape>(bt(half));
   shape->setMargin(ph.collision_margin);
@@ -19,7 +25,9 @@ btCollisionObject* World::add_static_box(const Eigen::Vector3d& half, const Eige
   obj->setCollisionShape(shape.get());
   btTransform T;
   T.setIdentity();
-  T.setOrigin(bt(centre));
+  // A turned box's basis; the unturned keep Bullet's identity exactly.
+  if (!X_world_box.linear().isIdentity(0.0)) T = bt(X_world_box);
+  T.setOrigin(bt(Eigen::Vector3d(X_world_box.translation())));
   obj->setWorldTransform(T);
   obj->setFriction(friction);
   obj->setRestitution(ph.restitution);
@@ -33,22 +41,14 @@ btCollisionObject* World::add_static_box(const Eigen::Vector3d& half, const Eige
 }
 
 void World::build_static() {
-  auto add_box = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& centre, double friction, BodyKind kind) {
-    return add_static_box(half, centre, friction, kind);
-  };
   const auto& t = scenario_.table;
-  bt_->table = add_box({0.5 * t.size[0], 0.5 * t.size[1], 0.5 * t.thickness}, {t.center[0], t.center[1], -0.5 * t.thickness},
+  bt_->table = add_static_box({0.5 * t.size[0], 0.5 * t.size[1], 0.5 * t.thickness}, {t.center[0], t.center[1], -0.5 * t.thickness},
                        t.friction, BodyKind::Table);
-  // Container: a bottom plate and four walls (the two along x span the corners).
-  const auto& c = scenario_.container;
-  const double hx = 0.5 * c.inner_size[0], hy = 0.5 * c.inner_size[1], wt = c.wall_thickness, h = c.rim_height;
-  const double cx = c.center[0], cy = c.center[1];
-  const double f = t.friction;
-  add_box({hx, hy, 0.5 * c.bottom_thickness}, {cx, cy, 0.5 * c.bottom_thickness}, f, BodyKind::Container);
-  add_box({hx + wt, 0.5 * wt, 0.5 * h}, {cx, cy + hy + 0.5 * wt, 0.5 * h}, f, BodyKind::Container);
-  add_box({hx + wt, 0.5 * wt, 0.5 * h}, {cx, cy - hy - 0.5 * wt, 0.5 * h}, f, BodyKind::Container);
-  add_box({0.5 * wt, hy, 0.5 * h}, {cx + hx + 0.5 * wt, cy, 0.5 * h}, f, BodyKind::Container);
-  add_box({0.5 * wt, hy, 0.5 * h}, {cx - hx - 0.5 * wt, cy, 0.5 * h}, f, BodyKind::Container);
+  // The fixtures' solid boxes (a container's bottom plate and walls, fixture_solids), as the
+  // cell's drawing shows them.
+  for (const auto& fx : scenario_.fixtures)
+    for (const FixtureBox& b : fixture_solids(fx))
+      add_static_box(0.5 * b.size, b.X_world_box, t.friction, BodyKind::Container);
   build_room();
 }
 

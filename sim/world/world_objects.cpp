@@ -11,16 +11,6 @@ namespace world {
 
 using namespace detail;
 
-int World::place_on_cross(int k) {
-  const auto* cls = scenario_.find_class(scenario_.crosses.occupied_class);
-  if (!cls || k < 0 || k >= int(scenario_.crosses.positions.size()))
-    throw std::runtime_error("place_on_cross: no cross " + std::to_string(k) + " or no class '" + scenario_.crosses.occupied_class + "'");
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const auto& p = scenario_.crosses.positions[std::size_t(k)];
-  X.translation() = Eigen::Vector3d(p[0], p[1], 0.5 * cls->height() + 0.0005);  // just above the table top (z = 0)
-  return spawn_object(cls->name, X);
-}
-
 int World::spawn_object(const std::string& class_name, const Eigen::Isometry3d& X) {
   const ObjectClassConfig* cls = scenario_.find_class(class_name);
   if (!cls) throw std::runtime_error("spawn_object: unknown object class '" + class_name + "'");
@@ -84,7 +74,7 @@ ObjectState World::state_of(const Object& o) const {
   ObjectState s;
   s.id = o.id;
   s.class_name = o.cls->name;
-  s.role = o.cls->role;
+  s.class_index = int(o.cls - scenario_.object_classes.data());
   s.X_world_object = X_world_object_of(o);
   s.v_world = eig(o.body->getLinearVelocity());
   s.w_world = eig(o.body->getAngularVelocity());
@@ -103,9 +93,9 @@ std::optional<ObjectState> World::object(int id) const {
   return std::nullopt;
 }
 
-void World::object_position_speed(const Object& o, int* id, Role* role, Eigen::Vector3d* p, double* speed) const {
+void World::object_position_speed(const Object& o, int* id, int* class_index, Eigen::Vector3d* p, double* speed) const {
   *id = o.id;
-  *role = o.cls->role;
+  *class_index = int(o.cls - scenario_.object_classes.data());
   *p = X_world_object_of(o).translation();
   *speed = o.body->getLinearVelocity().length();
 }

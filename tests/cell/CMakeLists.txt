@@ -2,7 +2,7 @@
 # and the `ersa snapshot` command.
 ersa_test_seconds(timeout_120 120)
 add_executable(cell_tests world_scene_test.cpp golden_test.cpp perception_test.cpp motion_record_test.cpp)
-target_link_libraries(cell_tests PRIVATE ersa_cell GTest::gtest_main opencv_imgcodecs opencv_imgproc)
+target_link_libraries(cell_tests PRIVATE ersa_cell ersa_task GTest::gtest_main opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(cell_tests PRIVATE
   ERSA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/cell"
   ERSA_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
@@ -14,5 +14,5 @@ set_tests_properties(cell.snapshot_cli PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
 
 # No allocation per frame: its own binary, for the counting operator new.
 add_executable(cell_frame_alloc_tests frame_alloc_test.cpp)
-target_link_libraries(cell_frame_alloc_tests PRIVATE ersa_cell GTest::gtest_main)
+target_link_libraries(cell_frame_alloc_tests PRIVATE ersa_cell ersa_task GTest::gtest_main)
 gtest_discover_tests(cell_frame_alloc_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cell." PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")

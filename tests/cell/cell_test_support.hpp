@@ -10,18 +10,18 @@
 
 #include "render/renderer.hpp"
 #include "robot/inverse_kinematics.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace ersa::cell::test {
 
-inline world::Scenario study_scenario() {
-  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+inline task::Scenario study_scenario() {
+  auto s = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!s) throw std::runtime_error(s.error().message);
   return *s;
 }
 
-inline std::unique_ptr<world::World> make_world(const world::Scenario& s = study_scenario()) {
+inline std::unique_ptr<world::World> make_world(const task::Scenario& s = study_scenario()) {
   auto w = world::World::create(s);
   if (!w) throw std::runtime_error(w.error().message);
   return std::move(*w);

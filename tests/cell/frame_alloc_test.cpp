@@ -12,7 +12,7 @@
 #include "cell/cameras.hpp"
 #include "cell/world_scene.hpp"
 #include "render/renderer.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 using namespace ersa;
@@ -27,9 +27,9 @@ struct Cell {
 };
 
 Cell make_cell() {
-  auto sc = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  auto sc = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!sc) throw std::runtime_error(sc.error().message);
-  world::Scenario s = *sc;
+  task::Scenario s = *sc;
   s.arrivals.sequence.clear();
   auto wr = world::World::create(s);
   if (!wr) throw std::runtime_error(wr.error().message);
@@ -43,7 +43,7 @@ Cell make_cell() {
   c.world->step_for(0.2);
   c.renderer = std::make_shared<render::Renderer>(render::RendererConfig{});
   c.scene = std::make_unique<cell::WorldScene>(*c.world);
-  c.cameras = cell::cell_cameras(c.world->scenario(), c.world->robot_model());
+  c.cameras = cell::cell_cameras(c.world->cell(), c.world->robot_model());
   return c;
 }
 

@@ -29,16 +29,16 @@ std::unique_ptr<world::World> observation_world(double dip_shift = 0.0) {
   auto w = make_world();
   if (!put_tcp(*w, tcp_down(kObservation))) return nullptr;
   w->spawn_object("dip", at(0.51, 0.06 + dip_shift, 0.03));
-  const auto& c0 = w->scenario().crosses.positions[0];
+  const auto& c0 = w->cell().fixture("crosses").positions[0];
   w->spawn_object("place", at(c0[0], c0[1], 0.02, 0.3));
   return w;
 }
 
 CameraFrame shoot(const world::World& w, const std::string& camera, bool depth = false) {
   WorldScene scene(w);
-  const auto cams = cell_cameras(w.scenario(), w.robot_model());
+  const auto cams = cell_cameras(w.cell(), w.robot_model());
   CameraFrame f;
-  render_camera(*renderer(), scene, *find_camera(cams, camera), depth, w.scenario().random_seed, f);
+  render_camera(*renderer(), scene, *find_camera(cams, camera), depth, w.cell().random_seed, f);
   return f;
 }
 

@@ -69,8 +69,8 @@ void expect_accuracy(const Errors& e, const std::string& what) {
 }
 
 // A uniform pose of a class inside the rectangle (footprint inside the tape's inner edge).
-Eigen::Isometry3d random_in_rectangle(const world::Scenario& s, const world::ObjectClassConfig& c, std::mt19937_64& rng) {
-  const auto& r = s.arrival_rectangle;
+Eigen::Isometry3d random_in_rectangle(const world::CellConfig& s, const world::ObjectClassConfig& c, std::mt19937_64& rng) {
+  const auto& r = s.fixture("rectangle");
   const double m = c.footprint_radius() + 0.008;
   return at(uniform(rng, r.center[0] - 0.5 * r.size[0] + m, r.center[0] + 0.5 * r.size[0] - m),
             uniform(rng, r.center[1] - 0.5 * r.size[1] + m, r.center[1] + 0.5 * r.size[1] - m), 0.5 * c.height(),
@@ -108,13 +108,13 @@ TEST(CellPerception, DatabaseFromScenario) {
 // builds its bodies from (the shipped scenario's classes and the scenario's defaults), field for field.
 TEST(CellPerception, TheStudyDatabaseIsTheScenariosClasses) {
   const auto shipped = object_database(study_scenario());
-  const auto defaults = object_database(world::Scenario{});
+  const auto defaults = object_database(task::Scenario{});
   const auto study = perception::study_object_database();
   ASSERT_EQ(study.classes.size(), 2u);
   EXPECT_EQ(study.classes, defaults.classes);
   EXPECT_EQ(study.classes, shipped.classes);
-  EXPECT_EQ(world::Scenario{}.find_class("dip")->role, world::Role::Dip);
-  EXPECT_EQ(world::Scenario{}.find_class("place")->role, world::Role::Place);
+  EXPECT_EQ(task::Scenario{}.role_of_class("dip")->kind, task::RoleKind::DipAndReturn);
+  EXPECT_EQ(task::Scenario{}.role_of_class("place")->kind, task::RoleKind::PlaceOnFirstFree);
 }
 
 TEST(CellPerception, RandomPlacementsInTheRectangleFromTheObservationPose) {
@@ -122,9 +122,9 @@ TEST(CellPerception, RandomPlacementsInTheRectangleFromTheObservationPose) {
   ASSERT_TRUE(put_tcp(*w, tcp_down(kObservation)));
   CellPerception p(*w, {}, renderer());
   std::mt19937_64 rng(20261214);
-  for (const auto& c : w->scenario().object_classes) {
+  for (const auto& c : w->cell().object_classes) {
     Errors e;
-    for (int k = 0; k < 20; ++k) measure(*w, p, c.name, random_in_rectangle(w->scenario(), c, rng), e);
+    for (int k = 0; k < 20; ++k) measure(*w, p, c.name, random_in_rectangle(w->cell(), c, rng), e);
     expect_accuracy(e, "rectangle, " + c.name);
   }
   // The frame is the wrist camera's: the result's camera pose is its optical frame.
@@ -165,7 +165,7 @@ TEST(CellPerception, CubesOnTheCrossesSeenFrom15cmAbove) {
   CellPerception p(*w, {}, renderer());
   std::mt19937_64 rng(7);
   Errors e;
-  const auto& crosses = w->scenario().crosses.positions;
+  const auto& crosses = w->cell().fixture("crosses").positions;
   for (std::size_t k = 0; k < crosses.size(); ++k) {
     for (int rep = 0; rep < 5; ++rep) {
       const Eigen::Vector3d cam(crosses[k][0] + uniform(rng, -0.03, 0.03), crosses[k][1] + uniform(rng, -0.03, 0.03), 0.04 + 0.15);
@@ -190,7 +190,7 @@ TEST(CellPerception, ReferenceCrossConeCoversOneCross) {
   const auto program = reference_program();
   const auto& occupied = input(program, "cross_occupied");
   std::mt19937_64 rng(11);
-  const auto& crosses = w->scenario().crosses.positions;
+  const auto& crosses = w->cell().fixture("crosses").positions;
   for (std::size_t k = 0; k < crosses.size(); ++k) {
     ASSERT_TRUE(put_tcp(*w, tcp_down({crosses[k][0], crosses[k][1], 0.24})));
     const int id = w->spawn_object("place", at(crosses[k][0], crosses[k][1], 0.02, uniform(rng, -M_PI, M_PI)));
@@ -214,8 +214,8 @@ TEST(CellPerception, ReferenceProgramInputsMatchObservationDetections) {
   const auto& dip_in = input(program, "dip_object");
   const auto& place_in = input(program, "place_object");
   const auto& cross_in = input(program, "cross_occupied");
-  const auto& s = w->scenario();
-  const auto& r = s.arrival_rectangle;
+  const auto& s = w->cell();
+  const auto& r = s.fixture("rectangle");
   for (const auto& c : s.object_classes) {
     const double m = c.footprint_radius() + 0.008;
     // Centre and the four extreme placements: the cones cover the whole rectangle.

@@ -93,7 +93,7 @@ TEST(WorldScene, LinkPosesAgreeWithBulletAndKdl) {
   }
   robot::RobotData data(model);
   const auto X_kdl = w->X_world_base() * robot::X_base_camera(model, data, w->q());
-  const auto cams = cell_cameras(w->scenario(), model);
+  const auto cams = cell_cameras(w->cell(), model);
   const auto X_cam = camera_pose(*find_camera(cams, "wrist"), scene);
   EXPECT_TRUE(X_cam.isApprox(X_kdl, 1e-9));
   // robot-model.md: optical z along the approach axis, 5 cm behind the TCP and 6 cm beside it.
@@ -106,7 +106,7 @@ TEST(WorldScene, LinkPosesAgreeWithBulletAndKdl) {
 
 TEST(Cameras, DefaultsAndIntrinsics) {
   auto w = make_world();
-  const auto cams = cell_cameras(w->scenario(), w->robot_model());
+  const auto cams = cell_cameras(w->cell(), w->robot_model());
   EXPECT_EQ(camera_names(cams), "wrist, study, top");
   const auto* wrist = find_camera(cams, "wrist");
   ASSERT_NE(wrist, nullptr);
@@ -120,7 +120,7 @@ TEST(Cameras, DefaultsAndIntrinsics) {
 
 TEST(Cameras, ViewsCoverWhatTheyShould) {
   auto w = make_world();
-  const auto& s = w->scenario();
+  const auto& s = w->cell();
   WorldScene scene(*w);
   const auto cams = cell_cameras(s, w->robot_model());
   // Study camera: robot base and shoulder, rectangle, container, every cross.
@@ -128,14 +128,14 @@ TEST(Cameras, ViewsCoverWhatTheyShould) {
     const auto* c = find_camera(cams, "study");
     const auto X = camera_pose(*c, scene);
     std::vector<Eigen::Vector3d> pts{{0, 0, 0}, {0, 0, 0.31}, scene.X_world_links()[w->robot_model().tcp_link()].translation()};
-    const auto& r = s.arrival_rectangle;
+    const auto& r = s.fixture("rectangle");
     for (double sx : {-0.5, 0.5})
-      for (double sy : {-0.5, 0.5}) pts.push_back({r.center[0] + sx * r.size[0], r.center[1] + sy * r.size[1], 0});
-    const auto& k = s.container;
+      for (double sy : {-0.5, 0.5}) pts.push_back(Eigen::Vector3d(r.center[0] + sx * r.size[0], r.center[1] + sy * r.size[1], 0));
+    const auto& k = s.fixture("container");
     for (double sx : {-0.5, 0.5})
       for (double sy : {-0.5, 0.5})
-        pts.push_back({k.center[0] + sx * k.inner_size[0], k.center[1] + sy * k.inner_size[1], k.rim_height});
-    for (const auto& p : s.crosses.positions) pts.push_back({p[0], p[1], 0});
+        pts.push_back(Eigen::Vector3d(k.center[0] + sx * k.size[0], k.center[1] + sy * k.size[1], k.rim_height));
+    for (const auto& p : s.fixture("crosses").positions) pts.push_back(Eigen::Vector3d(p[0], p[1], 0));
     for (const auto& p : pts) EXPECT_TRUE(in_image(c->K, X, p, 20)) << "study camera misses " << p.transpose();
     // From the operator's side (+x), above the table, looking down towards the robot.
     EXPECT_GT(X.translation().x(), 1.0);
@@ -162,7 +162,7 @@ TEST(Cameras, ViewsCoverWhatTheyShould) {
     scene.update(*w);
     const auto* c = find_camera(cams, "wrist");
     const auto X = camera_pose(*c, scene);
-    const auto& r = s.arrival_rectangle;
+    const auto& r = s.fixture("rectangle");
     for (double sx : {-0.5, 0.5})
       for (double sy : {-0.5, 0.5})
         EXPECT_TRUE(in_image(c->K, X, {r.center[0] + sx * r.size[0], r.center[1] + sy * r.size[1], 0}, 10));
@@ -170,7 +170,7 @@ TEST(Cameras, ViewsCoverWhatTheyShould) {
 }
 
 TEST(Cameras, ScenarioSectionReplacesAndAdds) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   world::CameraConfig study;
   study.name = "study";
   study.width = 320;
@@ -221,7 +221,7 @@ TEST(Cameras, WristDepthRangeAndSeededNoise) {
   auto w = make_world();
   ASSERT_TRUE(put_tcp(*w, tcp_down(kObservation)));
   WorldScene scene(*w);
-  const auto cams = cell_cameras(w->scenario(), w->robot_model());
+  const auto cams = cell_cameras(w->cell(), w->robot_model());
   const auto& wrist = *find_camera(cams, "wrist");
   CameraFrame a, b, c;
   render_camera(*renderer(), scene, wrist, true, 7, a);

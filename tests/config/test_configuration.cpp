@@ -137,7 +137,7 @@ TEST(ResultFiles, RunReportReadsBackWhatWasWrittenAndIsStrict) {
   out.physics_steps = 61235;
   out.final_state_hash = 0xabcdef0123456789ull;
   study::ObjectVerdict dip;
-  dip.id = 4, dip.arrival = 0, dip.class_name = "cylinder", dip.role = world::Role::Dip;
+  dip.id = 4, dip.arrival = 0, dip.class_name = "cylinder", dip.role = "dip", dip.kind = task::RoleKind::DipAndReturn;
   dip.outcome = study::Outcome::Correct, dip.grasped = dip.dipped = dip.released = dip.upright = dip.at_rest = true;
   dip.position_error_mm = 1.23456, dip.rotation_error_deg = 0.5, dip.dip_depth_mm = 42.0, dip.rests_on = "table";
   dip.X_pickup = Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.05, 0.8));

@@ -21,7 +21,7 @@
 #include "study/schedule.hpp"
 #include "cell/motion_record.hpp"
 #include "train/protocol.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #endif
 
 #include <unistd.h>
@@ -85,7 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)ersa::op::load_profile_string(text, "fuzz_profile.yaml");
 #elif ERSA_FUZZ_TARGET == 6
   {
-    world::Scenario s;
+    task::Scenario s;
     (void)study::apply_schedule_string(s, text, "fuzz_schedule.yaml");
   }
 #elif ERSA_FUZZ_TARGET == 7

@@ -62,7 +62,7 @@ put("session", "nan.jsonl", json.dumps(header) + "\n" + '{"type":"sample","t":0.
 
 # ---- YAML readers: shipped files and the broken-file cases of the tests
 copy("scenario", "scenarios/dip_or_place.yaml")
-copy("scenario", "tests/world/data/*.yaml")
+copy("scenario", "tests/task/data/*.yaml")
 put("scenario", "dup_key.yaml", "version: 1\nname: a\nname: b\n")
 put("scenario", "huge_number.yaml", "version: 1\nphysics:\n  dt: 1e400\n")
 put("scenario", "arrivals_2e9.yaml", "version: 1\narrivals: {mode: random, count: 2000000000}\n")

@@ -41,9 +41,9 @@ target_link_libraries(simuser PRIVATE ersa::sim)
 CM
 cat > "$tmp/simuser/main.cpp" <<'CPP'
 #include <cstdio>
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 int main(int argc, char** argv) {
-  auto s = world::load_scenario_file(argv[1]);
+  auto s = task::load_scenario_file(argv[1]);
   if (!s) return std::fprintf(stderr, "%s\n", s.error().message.c_str()), 1;
   std::printf("scenario loaded: %zu object classes\n", s->object_classes.size());
   return 0;

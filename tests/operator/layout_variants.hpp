@@ -7,44 +7,44 @@
 #include <string>
 #include <vector>
 
-#include "world/scenario.hpp"
+#include "task/scenario.hpp"
 
 namespace ersa::op::test {
 
 struct LayoutVariant {
   std::string name;
-  world::Scenario scenario;
+  task::Scenario scenario;
 };
 
-inline std::vector<LayoutVariant> layout_variants(const world::Scenario& base, double step = 0.05) {
+inline std::vector<LayoutVariant> layout_variants(const task::Scenario& base, double step = 0.05) {
   std::vector<LayoutVariant> out;
   const double d[4][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}};
   const char* dir[4] = {"+x", "-x", "+y", "-y"};
   for (int k = 0; k < 4; ++k) {
     LayoutVariant v{std::string("container ") + dir[k], base};
-    v.scenario.container.center[0] += d[k][0];
-    v.scenario.container.center[1] += d[k][1];
+    v.scenario.fixture("container").center[0] += d[k][0];
+    v.scenario.fixture("container").center[1] += d[k][1];
     out.push_back(v);
   }
   for (int k = 0; k < 4; ++k) {
     LayoutVariant v{std::string("crosses ") + dir[k], base};
-    for (auto& c : v.scenario.crosses.positions) c[0] += d[k][0], c[1] += d[k][1];
+    for (auto& c : v.scenario.fixture("crosses").positions) c[0] += d[k][0], c[1] += d[k][1];
     out.push_back(v);
   }
   for (int k = 0; k < 4; ++k) {
     LayoutVariant v{std::string("rectangle ") + dir[k], base};
-    v.scenario.arrival_rectangle.center[0] += d[k][0];
-    v.scenario.arrival_rectangle.center[1] += d[k][1];
+    v.scenario.fixture("rectangle").center[0] += d[k][0];
+    v.scenario.fixture("rectangle").center[1] += d[k][1];
     out.push_back(v);
   }
   LayoutVariant r{"rectangle turned 0.4 rad", base};
-  r.scenario.arrival_rectangle.yaw = 0.4;
+  r.scenario.fixture("rectangle").yaw = 0.4;
   out.push_back(r);
   LayoutVariant all{"all moved, rectangle turned", base};
-  all.scenario.container.center[0] -= step, all.scenario.container.center[1] += step;
-  for (auto& c : all.scenario.crosses.positions) c[0] += step;
-  all.scenario.arrival_rectangle.center[0] -= step;
-  all.scenario.arrival_rectangle.yaw = -0.3;
+  all.scenario.fixture("container").center[0] -= step, all.scenario.fixture("container").center[1] += step;
+  for (auto& c : all.scenario.fixture("crosses").positions) c[0] += step;
+  all.scenario.fixture("rectangle").center[0] -= step;
+  all.scenario.fixture("rectangle").yaw = -0.3;
   out.push_back(all);
   return out;
 }

@@ -9,12 +9,12 @@
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
 #include "operator/virtual_operator.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::op::test {
 
-inline world::Scenario study_scenario() {
-  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+inline task::Scenario study_scenario() {
+  auto s = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!s) throw std::runtime_error(s.error().message);
   return *s;
 }

@@ -19,8 +19,8 @@ world::ObjectState object(int id, const std::string& cls, double x, double y, do
   return o;
 }
 
-world::RectangleConfig rectangle(double yaw) {
-  world::RectangleConfig r;
+world::FixtureConfig rectangle(double yaw) {
+  world::FixtureConfig r;
   r.center = {0.50, 0.05};
   r.size = {0.16, 0.12};
   r.yaw = yaw;
@@ -28,7 +28,7 @@ world::RectangleConfig rectangle(double yaw) {
 }
 
 // A point at (u, v) in the rectangle's own frame, in world coordinates.
-Eigen::Vector2d at(const world::RectangleConfig& r, double u, double v) {
+Eigen::Vector2d at(const world::FixtureConfig& r, double u, double v) {
   return {r.center[0] + std::cos(r.yaw) * u - std::sin(r.yaw) * v, r.center[1] + std::sin(r.yaw) * u + std::cos(r.yaw) * v};
 }
 

@@ -11,14 +11,14 @@
 #include "operator/gesture_motion.hpp"
 #include "operator/guiding_driver.hpp"
 #include "task/task_run.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace ersa::op {
 namespace {
 
-world::Scenario study() {
-  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+task::Scenario study() {
+  auto s = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!s) throw std::runtime_error(s.error().message);
   return *s;
 }
@@ -36,7 +36,8 @@ void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally
   auto w = world::World::create(study());
   ASSERT_TRUE(w) << w.error().message;
   world::World& world = **w;
-  ::task::TaskRun task(world);  // objects arrive as in a session
+  const auto scenario = study();
+  ::task::TaskRun task(world, scenario);  // objects arrive as in a session
   auto q0 = guiding_posture(world.robot_model(), world.X_world_base(), {0.45, 0.0, 0.45}, M_PI);
   ASSERT_TRUE(q0);
   world.reset_arm(*q0);

@@ -12,7 +12,7 @@
 #include "operator/plan_places.hpp"
 #include "operator/virtual_operator.hpp"
 #include "robot/robot_model.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::op {
 namespace {
@@ -25,23 +25,25 @@ const robot::RobotModel& model() {
 }
 
 TEST(PlanPlaces, FollowTheLayout) {
-  world::Scenario s = study_scenario();
-  s.container.center = {0.30, 0.45};
-  s.arrival_rectangle.center = {0.55, 0.0};
-  s.arrival_rectangle.yaw = M_PI / 2;
-  s.crosses.positions[2] = {0.35, -0.45};
+  task::Scenario s = study_scenario();
+  s.fixture("container").center = {0.30, 0.45};
+  s.fixture("rectangle").center = {0.55, 0.0};
+  s.fixture("rectangle").yaw = M_PI / 2;
+  s.fixture("crosses").positions[2] = {0.35, -0.45};
   PlaceRef p;
-  p.frame = PlaceRef::Frame::Container;
+  p.frame = PlaceRef::Frame::Fixture;
+  p.fixture = "container";
   p.xyz = {0.01, 0, -0.005};
-  EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(0.31, 0.45, s.container.rim_height - 0.005)));
-  p.frame = PlaceRef::Frame::Rectangle;
+  EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(0.31, 0.45, s.fixture("container").rim_height - 0.005)));
+  p.fixture = "rectangle";
   p.xyz = {0.10, 0, 0.5};  // along the rectangle's x, which the quarter turn points along world y
   EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(0.55, 0.10, 0.5), 1e-12)) << resolve_place(p, s).transpose();
-  p.frame = PlaceRef::Frame::Cross;
-  p.cross = 2;
+  p.fixture = "crosses";
+  p.mark = 2;
   p.xyz = {0, 0, 0.24};
   EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(0.35, -0.45, 0.24)));
   p.frame = PlaceRef::Frame::Table;
+  p.mark = -1;
   p.xyz = {0, 0, 0.1};
   EXPECT_TRUE(resolve_place(p, s).isApprox(Eigen::Vector3d(s.table.center[0], s.table.center[1], 0.1)));
   Eigen::Isometry3d X_obj = Eigen::Isometry3d::Identity();
@@ -67,9 +69,9 @@ TEST(PlanPlaces, ShippedPlanHasNoFixedWorldPlaceAndReachesTheStudyLayout) {
 TEST(PlanPlaces, UnreachableLayoutIsNamedClearly) {
   auto plan = load_plan_file(shipped_plan_path());
   ASSERT_TRUE(plan) << plan.error().message;
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.table.size = {2.4, 2.0};
-  s.container.center = {1.10, 0.40};  // on the (large) table, far beyond the arm
+  s.fixture("container").center = {1.10, 0.40};  // on the (large) table, far beyond the arm
   const auto r = check_plan_reachable(*plan, s, model(), "the_plan.yaml");
   ASSERT_FALSE(r.ok);
   EXPECT_NE(r.message.find("the_plan.yaml:"), std::string::npos) << r.message;
@@ -82,8 +84,8 @@ TEST(PlanPlaces, UnreachableLayoutIsNamedClearly) {
   ASSERT_FALSE(t);
   EXPECT_NE(t.error().message.find("out of the arm's reach"), std::string::npos) << t.error().message;
   // A cross the plan needs that the scenario does not have.
-  world::Scenario two = study_scenario();
-  two.crosses.positions.resize(1);
+  task::Scenario two = study_scenario();
+  two.fixture("crosses").positions.resize(1);
   const auto r2 = check_plan_reachable(*plan, two, model());
   ASSERT_FALSE(r2.ok);
   EXPECT_NE(r2.message.find("does not exist"), std::string::npos) << r2.message;
@@ -95,16 +97,16 @@ TEST(PlanPlaces, UnreachableLayoutIsNamedClearly) {
 TEST(PlanPlaces, EveryCrossTheLoopVisitsIsCheckedWithRoomToMove) {
   auto plan = load_plan_file(shipped_plan_path());
   ASSERT_TRUE(plan) << plan.error().message;
-  world::Scenario s = study_scenario();
-  for (auto& c : s.crosses.positions) c[0] -= 0.05;
+  task::Scenario s = study_scenario();
+  for (auto& c : s.fixture("crosses").positions) c[0] -= 0.05;
   const auto r = check_plan_reachable(*plan, s, model(), "the_plan.yaml");
   ASSERT_FALSE(r.ok);
   EXPECT_NE(r.message.find("cross_at"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("cross 0 by the loop"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("joint 4 within 2 deg of its limit"), std::string::npos) << r.message;
   // 5 cm farther from the base the same crosses are fine.
-  world::Scenario far = study_scenario();
-  for (auto& c : far.crosses.positions) c[0] += 0.05;
+  task::Scenario far = study_scenario();
+  for (auto& c : far.fixture("crosses").positions) c[0] += 0.05;
   const auto r2 = check_plan_reachable(*plan, far, model());
   EXPECT_TRUE(r2.ok) << r2.message;
 }

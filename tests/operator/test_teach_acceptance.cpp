@@ -17,7 +17,7 @@
 #include "operator/session_audit.hpp"
 #include "operator/virtual_operator.hpp"
 #include "robot/robot_model.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "ersa/program_json.hpp"
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
@@ -28,13 +28,13 @@ namespace {
 const std::string kRoot = ERSA_SOURCE_DIR;
 
 struct Inputs {
-  world::Scenario scenario;
+  task::Scenario scenario;
   Plan plan;
   Program reference;
 };
 const Inputs& inputs() {
   static const Inputs in = [] {
-    auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+    auto s = task::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
     auto p = load_plan_file(kRoot + "/scenarios/dip_or_place.plan.yaml");
     auto r = load_program_file(kRoot + "/scenarios/programs/dip_or_place.json");
     if (!s || !p || !r) throw std::runtime_error("cannot load the shipped scenario, plan or reference program");
@@ -99,9 +99,9 @@ TEST(ExpertTeach, TaughtProgramHandlesEveryObjectOfTheTestSchedule) {
   opt.keyframes = false;
   auto r = teach(inputs().scenario, inputs().plan, profile("expert"), opt);
   ASSERT_TRUE(r) << r.error().message;
-  world::Scenario s = inputs().scenario;
+  task::Scenario s = inputs().scenario;
   s.arrivals.sequence = {"dip", "place", "dip", "place", "dip", "dip", "place", "dip"};
-  s.crosses.occupied = {1};
+  s.fixture("crosses").occupied = {1};
   auto out = study::run_in_cell(s, r->program, study::wrist_camera_perception_factory(11));
   ASSERT_TRUE(out) << out.error().message;
   for (const auto& o : out->report.objects)

@@ -18,8 +18,8 @@ namespace {
 using test::notes_of;
 
 TeachResult teach_expert_with_arrivals(const std::vector<std::string>& sequence) {
-  world::Scenario scenario = test::study_scenario();
-  scenario.arrivals.mode = world::ArrivalsConfig::Mode::List;
+  task::Scenario scenario = test::study_scenario();
+  scenario.arrivals.mode = task::ArrivalsConfig::Mode::List;
   scenario.arrivals.sequence = sequence;
   TeachOptions opt;
   opt.seed = 1;

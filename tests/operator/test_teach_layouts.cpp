@@ -11,7 +11,7 @@
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
 #include "operator/virtual_operator.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #ifdef ERSA_HAVE_STUDY
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
@@ -75,9 +75,9 @@ void teach_and_score(const test::LayoutVariant& v) {
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_TRUE(r->stats.finished);
   for (const auto& n : r->stats.notes) std::printf("%s: note: %s\n", v.name.c_str(), n.c_str());
-  world::Scenario s = v.scenario;
+  task::Scenario s = v.scenario;
   s.arrivals.sequence = {"dip", "place", "place", "dip"};
-  s.crosses.occupied = {1};
+  s.fixture("crosses").occupied = {1};
   auto out = study::run_in_cell(s, r->program, study::wrist_camera_perception_factory(11));
   ASSERT_TRUE(out) << out.error().message;
   for (const auto& o : out->report.objects)

@@ -15,7 +15,7 @@
 #include "operator/virtual_operator.hpp"
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::op {
 namespace {
@@ -43,9 +43,9 @@ int rolled_links(const Program& p) {
 }
 
 study::CellRunOutput run_on_test_schedule(const Program& program) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"dip", "place", "dip", "place", "dip", "dip", "place", "dip"};  // schedules/mixed8_cross1_occupied.yaml
-  s.crosses.occupied = {1};
+  s.fixture("crosses").occupied = {1};
   auto out = study::run_in_cell(s, program, study::wrist_camera_perception_factory(11));
   if (!out) throw std::runtime_error(out.error().message);
   return *out;

@@ -15,7 +15,7 @@
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
 #include "operator/virtual_operator.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/stepping.hpp"
 
 namespace ersa::op {
@@ -24,14 +24,14 @@ namespace {
 const std::string kRoot = ERSA_SOURCE_DIR;
 
 struct Inputs {
-  world::Scenario scenario;
+  task::Scenario scenario;
   Plan plan;
   Profile profile;
   Program reference;
 };
 
 Inputs inputs(int max_repairs) {
-  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+  auto s = task::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
   auto p = load_plan_file(shipped_plan_path());
   auto f = load_profile_file(profile_path("expert"));
   auto r = load_program_file(kRoot + "/scenarios/programs/dip_or_place.json");
@@ -57,7 +57,7 @@ TeachResult teach_drawn_participant(const std::string& profile_name, std::uint64
   TeachOptions opt;
   opt.seed = seed;
   opt.keyframes = false;
-  world::Scenario scenario = test::study_scenario();
+  task::Scenario scenario = test::study_scenario();
   if (reference_stepping) world::use_reference_stepping(scenario.physics);
   auto r = teach(scenario, test::shipped_plan(), *f, opt);
   if (!r) throw std::runtime_error(r.error().message);

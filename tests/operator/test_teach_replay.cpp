@@ -10,7 +10,7 @@
 #include "operator/program_compare.hpp"
 #include "operator/replay.hpp"
 #include "operator/virtual_operator.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::op {
 namespace {
@@ -42,7 +42,7 @@ TEST(OperatorFiles, ErrorsNameLineAndField) {
 
 TEST(TeachReplay, ReplayedSessionRebuildsTheSameProgram) {
   const std::string root = ERSA_SOURCE_DIR;
-  auto scenario = world::load_scenario_file(root + "/scenarios/dip_or_place.yaml");
+  auto scenario = task::load_scenario_file(root + "/scenarios/dip_or_place.yaml");
   auto plan = load_plan_file(root + "/scenarios/dip_or_place.plan.yaml");
   auto profile = load_profile_file(profile_path("expert"));
   ASSERT_TRUE(scenario && plan && profile);

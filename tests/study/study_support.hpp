@@ -10,12 +10,12 @@
 
 #include "ersa/program_json.hpp"
 #include "study/cell_run.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace study::test {
 
-inline world::Scenario study_scenario() {
-  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+inline task::Scenario study_scenario() {
+  auto s = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!s) throw std::runtime_error(s.error().message);
   return *s;
 }
@@ -39,7 +39,7 @@ inline nlohmann::json& transition(nlohmann::json& program, const std::string& fr
   throw std::runtime_error("no transition " + from + " -> " + to);
 }
 
-inline CellRunOutput run(const world::Scenario& s, const ersa::Program& p, CellRunConfig cfg = {}) {
+inline CellRunOutput run(const task::Scenario& s, const ersa::Program& p, CellRunConfig cfg = {}) {
   auto out = run_in_cell(s, p, ground_truth_perception_factory(), cfg);
   if (!out) throw std::runtime_error(out.error().message);
   return *out;

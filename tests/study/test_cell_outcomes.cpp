@@ -17,7 +17,7 @@ using namespace study::test;
 namespace {
 
 std::unique_ptr<world::World> empty_cell() {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence.clear();
   auto w = world::World::create(s);
   if (!w) throw std::runtime_error(w.error().message);
@@ -41,7 +41,7 @@ Eigen::Isometry3d gripper_down(double x, double y, double z) {
 TEST(RestState, OnTheTableOnTheFloorHeldAndHovering) {
   auto w = empty_cell();
   const int table_cube = w->spawn_object("place", at(0.45, 0.15, 0.0205));
-  const int floor_cube = w->spawn_object("place", at(1.2, 0.0, -w->scenario().table.height + 0.0205));
+  const int floor_cube = w->spawn_object("place", at(1.2, 0.0, -w->cell().table.height + 0.0205));
   w->step_for(0.5);
   RestState r = rest_state(*w, table_cube);
   EXPECT_TRUE(r.at_rest);
@@ -87,7 +87,7 @@ ersa::Program reference_putting_down_past_the_edge() {
 }  // namespace
 
 TEST(CellOutcome, PutDownPastTheTableEdgeIsReachedAndEndsOnTheFloor) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"place"};
   const auto out = run(s, reference_putting_down_past_the_edge());
   SCOPED_TRACE(describe(out));
@@ -108,9 +108,9 @@ TEST(CellOutcome, PutDownPastTheTableEdgeIsReachedAndEndsOnTheFloor) {
 // docs/scoring.md, "When every cross is occupied": a place object released while no cross was
 // free is `no_free_cross` and not counted; the reference program walks on past the last cross.
 TEST(CellOutcome, FifthCubeWithEveryCrossOccupiedIsNotCounted) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"place", "dip"};
-  s.crosses.occupied = {0, 1, 2, 3};
+  s.fixture("crosses").occupied = {0, 1, 2, 3};
   auto p = reference_json();
   const auto out = run(s, program_from(p));
   SCOPED_TRACE(describe(out));
@@ -144,7 +144,7 @@ TEST(ImageCheck, FallenOrTiltedCubesAreNotRestingUprightOnTheTable) {
   X_tilted.linear() = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const int tilted = w->spawn_object("place", X_tilted);
   // On the floor, which a check without a lower height bound counts as on the table.
-  const int floored = w->spawn_object("place", at(0.85, 0.0, -w->scenario().table.height + 0.0205));
+  const int floored = w->spawn_object("place", at(0.85, 0.0, -w->cell().table.height + 0.0205));
   const RestState rt = rest_state(*w, tilted);
   EXPECT_TRUE(rt.at_rest) << "gap " << rt.gap;
   EXPECT_NEAR(rt.tilt, th, 1e-6);

@@ -11,7 +11,7 @@
 using namespace study::test;
 
 namespace {
-std::unique_ptr<world::World> make_world(const world::Scenario& s) {
+std::unique_ptr<world::World> make_world(const task::Scenario& s) {
   auto w = world::World::create(s);
   if (!w) throw std::runtime_error(w.error().message);
   return std::move(*w);
@@ -25,7 +25,7 @@ ersa::Pose down(double x, double y, double z, ersa::ToolState tool = ersa::ToolS
 }  // namespace
 
 TEST(CellRobotPort, VerticalMoveIsAStraightLineAndTransferEndsVertically) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence.clear();
   auto w = make_world(s);
   world::CellRobotPort port(*w);
@@ -50,7 +50,7 @@ TEST(CellRobotPort, VerticalMoveIsAStraightLineAndTransferEndsVertically) {
 }
 
 TEST(CellRobotPort, UnreachableDoesNotMoveAndWaitAdvancesTime) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence.clear();
   auto w = make_world(s);
   world::CellRobotPort port(*w);
@@ -63,12 +63,12 @@ TEST(CellRobotPort, UnreachableDoesNotMoveAndWaitAdvancesTime) {
 }
 
 TEST(CellRobotPort, ClosesOnAnObjectAndGroundTruthSeesIt) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"place"};
   s.arrivals.position_range = {0.0, 0.0};
   s.arrivals.yaw_range = {0.0, 0.0};
   auto w = make_world(s);
-  task::TaskRun task(*w);  // the cube arrives in the rectangle
+  task::TaskRun task(*w, s);  // the cube arrives in the rectangle
   world::CellRobotPort port(*w);
   study::GroundTruthPerception eyes(*w);
   ASSERT_EQ(port.move_to(down(0.50, 0.05, 0.50)), ersa::MoveOutcome::Reached);

@@ -10,9 +10,9 @@ using namespace study::test;
 // 8 arrivals of both classes, cross 1 occupied at the start (so the loop must skip it): every
 // object correct. Three cubes fill the three free crosses; a fourth would have nowhere to go.
 TEST(StudyRun, ReferenceProgramHandlesEveryObject) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"dip", "place", "dip", "place", "dip", "dip", "place", "dip"};
-  s.crosses.occupied = {1};
+  s.fixture("crosses").occupied = {1};
   const auto out = run(s, program_from(reference_json()));
   SCOPED_TRACE(describe(out));
   EXPECT_EQ(out.run.end, ersa::RunEnd::Idle) << out.run.message;
@@ -21,10 +21,10 @@ TEST(StudyRun, ReferenceProgramHandlesEveryObject) {
   // The crosses fill right to left around the occupied one.
   std::vector<int> crosses;
   for (const auto& o : out.report.objects)
-    if (o.role == world::Role::Place) crosses.push_back(o.expected_cross);
+    if (o.role == "place") crosses.push_back(o.expected_cross);
   EXPECT_EQ(crosses, (std::vector<int>{0, 2, 3}));
   for (const auto& o : out.report.objects) {
-    if (o.role != world::Role::Dip) continue;
+    if (o.role != "dip") continue;
     EXPECT_TRUE(o.dipped);
     EXPECT_GE(o.dip_depth_mm, 30.0);
     EXPECT_LT(o.position_error_mm, 10.0);
@@ -34,14 +34,14 @@ TEST(StudyRun, ReferenceProgramHandlesEveryObject) {
 // ---- Mutants of the reference program: each fails with its own named reason.
 
 namespace {
-world::Scenario one_place_cross0_occupied() {
-  world::Scenario s = study_scenario();
+task::Scenario one_place_cross0_occupied() {
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"place"};
-  s.crosses.occupied = {0};
+  s.fixture("crosses").occupied = {0};
   return s;
 }
-world::Scenario one_dip() {
-  world::Scenario s = study_scenario();
+task::Scenario one_dip() {
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"dip"};
   return s;
 }
@@ -121,7 +121,7 @@ TEST(StudyMutant, AbsoluteInsteadOfObjectRelativePickNeverGraspsAndTimesOut) {
   auto& u = transition(p, "observe", "dip_above")["update"];
   u["kind"] = "absolute";
   u["pose"]["position"] = {0.50, 0.05, 0.03 + 0.005 + 0.10};
-  world::Scenario s = one_dip();
+  task::Scenario s = one_dip();
   s.arrivals.position_range = {0.05, 0.03};
   s.arrivals.yaw_range = {-0.8, 0.8};
   s.random_seed = 3;
@@ -153,7 +153,7 @@ TEST(StudyMutant, GripperNeverOpenedCollides) {
 
 // ---- Determinism: the same seed gives the same result.json, bit for bit.
 TEST(StudyRun, SameSeedTwiceGivesIdenticalResultJson) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"dip"};
   s.random_seed = 11;
   const ersa::Program p = program_from(reference_json());
@@ -173,9 +173,9 @@ TEST(StudyRun, SameSeedTwiceGivesIdenticalResultJson) {
 // The acceptance case of the execution issue with the real eye-in-hand camera and detector (not
 // ground truth): 8 arrivals of both classes, a cross occupied at the start, every object correct.
 TEST(StudyRun, ReferenceProgramWithTheWristCameraHandlesEveryObject) {
-  world::Scenario s = study_scenario();
+  task::Scenario s = study_scenario();
   s.arrivals.sequence = {"dip", "place", "dip", "place", "dip", "dip", "place", "dip"};
-  s.crosses.occupied = {1};
+  s.fixture("crosses").occupied = {1};
   auto out = run_in_cell(s, program_from(reference_json()), wrist_camera_perception_factory(11));
   ASSERT_TRUE(out) << out.error().message;
   SCOPED_TRACE(describe(*out));

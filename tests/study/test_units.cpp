@@ -49,11 +49,11 @@ TEST(TaskChecker, SymmetricRotationDistance) {
 }
 
 TEST(Schedule, FileAndListApplyAndBadInputNamesTheField) {
-  world::Scenario s = study::test::study_scenario();
+  task::Scenario s = study::test::study_scenario();
   auto ok = apply_schedule_string(s, "version: 1\nsequence: [place, dip]\noccupied: [2]\nseed: 9\n", "s.yaml");
   ASSERT_TRUE(ok) << ok.error().message;
   EXPECT_EQ(s.arrivals.sequence, (std::vector<std::string>{"place", "dip"}));
-  EXPECT_EQ(s.crosses.occupied, std::vector<int>{2});
+  EXPECT_EQ(s.fixture("crosses").occupied, std::vector<int>{2});
   EXPECT_EQ(s.random_seed, 9u);
   auto bad = apply_schedule_string(s, "version: 1\nsequence: [place, bowl]\n", "s.yaml");
   ASSERT_FALSE(bad);

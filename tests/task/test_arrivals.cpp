@@ -9,6 +9,7 @@
 using namespace world;
 using namespace world::test;
 using task::ArrivalEvent;
+using task::ArrivalsConfig;
 using task::Arrivals;
 using task::TaskRun;
 
@@ -39,11 +40,11 @@ TEST(Arrivals, ScheduleFromSeedIsInsideTheRectangle) {
 TEST(Arrivals, AttendantRule) {
   Scenario s = study_scenario();
   s.arrivals.sequence = {"dip", "place", "dip"};
-  s.crosses.occupied = {0};
+  s.fixture("crosses").occupied = {0};
   auto wr = World::create(s);
   ASSERT_TRUE(wr) << wr.error().message;
   World& w = **wr;
-  TaskRun task(w);
+  TaskRun task(w, s);
   const Arrivals& arrivals = task.arrivals();
   EXPECT_EQ(w.object_count(), 1u);  // the occupied cross
   w.step_for(0.45);
@@ -76,11 +77,11 @@ TEST(Arrivals, AttendantRule) {
 
   // Place it on the first free cross (index 1): it stays, and the third object arrives.
   ASSERT_TRUE(pick(w, place, 0.15));
-  ASSERT_TRUE(put_down(w, s.crosses.positions[1][0], s.crosses.positions[1][1], 0.20));
+  ASSERT_TRUE(put_down(w, s.fixture("crosses").positions[1][0], s.fixture("crosses").positions[1][1], 0.20));
   w.step_for(1.5);
   ASSERT_TRUE(w.object(place).has_value()) << "a placed object stays";
   const Eigen::Vector3d pc = w.object(place)->X_world_object.translation();
-  EXPECT_LT(std::hypot(pc.x() - s.crosses.positions[1][0], pc.y() - s.crosses.positions[1][1]), 0.005) << pc.transpose();
+  EXPECT_LT(std::hypot(pc.x() - s.fixture("crosses").positions[1][0], pc.y() - s.fixture("crosses").positions[1][1]), 0.005) << pc.transpose();
   EXPECT_EQ(arrivals.arrived(), 3u);
   EXPECT_EQ(w.object_count(), 3u);  // cross 0, cross 1, the new dip object
 }
@@ -95,7 +96,7 @@ TEST(Arrivals, AnObjectPutInByHandIsAttendedLikeAnArrival) {
   auto wr = World::create(s);
   ASSERT_TRUE(wr) << wr.error().message;
   World& w = **wr;
-  TaskRun task(w);
+  TaskRun task(w, s);
   Arrivals& arrivals = task.arrivals();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.50, 0.05, 0.5 * s.find_class("dip")->height() + 0.0005);
@@ -128,7 +129,7 @@ TEST(Arrivals, RunOnlyWhileATaskRunIsInstalled) {
   ASSERT_TRUE(wr) << wr.error().message;
   World& w = **wr;
   {
-    TaskRun task(w);
+    TaskRun task(w, s);
     w.step_for(0.45);
     EXPECT_EQ(task.arrivals().arrived(), 0u);
     w.step_for(0.1);

@@ -9,16 +9,17 @@
 #include "world/stepping.hpp"
 
 using namespace world;
+using world::test::Scenario;
 
 namespace {
 
 long allocations_with_the_attendant(Scenario s, int steps) {
   s.arrivals.sequence = {"dip", "place"};  // the dip object arrives and stays; the cube waits
-  s.crosses.occupied = {0, 1};
+  s.fixture("crosses").occupied = {0, 1};
   auto wr = World::create(s);
   if (!wr) throw std::runtime_error(wr.error().message);
   World& w = **wr;
-  task::TaskRun task(w);
+  task::TaskRun task(w, s);
   w.step_for(1.5);  // the first arrival at 0.5 s settles
   if (task.arrivals().arrived() != 1) throw std::runtime_error("expected one arrival");
   const Vector7d qa = w.q();

@@ -17,7 +17,7 @@
 #include "operator/replay.hpp"
 #include "operator/virtual_operator.hpp"
 #include "train/train_session.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace ersa::train {
@@ -73,11 +73,11 @@ std::vector<json> events(const std::vector<FeedbackEvent>& feedback, const std::
 }
 
 TEST(LiveSessionAndReplay, BranchAndRunPressedBetweenSamplesReplayExactly) {
-  auto scenario = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  auto scenario = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   ASSERT_TRUE(scenario) << scenario.error().message;
   auto plan = op::load_plan_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.plan.yaml");
   ASSERT_TRUE(plan) << plan.error().message;
-  const world::Scenario sc = op::teaching_scenario(*scenario, *plan);  // a cube on cross 0
+  const task::Scenario sc = op::teaching_scenario(*scenario, *plan);  // a cube on cross 0
   const std::string out = (std::filesystem::path(ERSA_TEST_OUTPUT_DIR) / "live_replay_out").string();
   std::filesystem::remove_all(out);
   TrainConfig config;

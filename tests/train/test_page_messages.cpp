@@ -8,7 +8,7 @@
 
 #include "train/page_messages.hpp"
 #include "train/train_session.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::train {
 namespace {
@@ -67,7 +67,7 @@ TEST(PageMessages, TheSchemaDeclaresEveryMessageStrictly) {
 // Score blocks the session for the whole test schedule: "scoring" is handed to the server (the
 // blocking hook sends the outbox) before the run starts, the score after it.
 TEST(PageMessages, ScoringReachesThePageBeforeTheScoreRuns) {
-  auto scenario = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  auto scenario = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   ASSERT_TRUE(scenario) << scenario.error().message;
   TrainConfig c;
   c.render_wrist = false;

@@ -19,7 +19,7 @@
 #include "train/page_messages.hpp"
 #include "train/replay_session.hpp"
 #include "expect_declared.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace ersa::train {
@@ -38,9 +38,9 @@ std::string make_run(const std::string& name, bool over_rectangle = false) {
   const std::string dir = std::string(ERSA_TEST_OUTPUT_DIR) + "/" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  auto s = world::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
+  auto s = task::load_scenario_file(kRoot + "/scenarios/dip_or_place.yaml");
   if (!s) throw std::runtime_error(s.error().message);
-  std::ofstream(dir + "/scenario.yaml") << world::scenario_to_yaml(*s);
+  std::ofstream(dir + "/scenario.yaml") << task::scenario_to_yaml(*s);
   fs::copy_file(kRoot + "/scenarios/programs/dip_or_place.json", dir + "/program.json");
   auto w = world::World::create(*s);
   if (!w) throw std::runtime_error(w.error().message);

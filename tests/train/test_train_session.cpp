@@ -18,7 +18,7 @@
 #include "operator/replay.hpp"
 #include "train/train_session.hpp"
 #include "expect_declared.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace ersa::train {
@@ -26,8 +26,8 @@ namespace {
 
 using nlohmann::json;
 
-world::Scenario study() {
-  auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+task::Scenario study() {
+  auto s = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!s) throw std::runtime_error(s.error().message);
   return *s;
 }
@@ -182,7 +182,7 @@ TEST(TrainSession, DraggingMovesTheArmWithinTheForceCap) {
 TEST(TrainSession, GesturesThroughDragMessagesAreRecognizedAndTheSessionReplaysToTheSameProgram) {
   const std::string out = (std::filesystem::path(ERSA_TEST_OUTPUT_DIR) / "train_session_out").string();
   std::filesystem::remove_all(out);
-  const world::Scenario sc = study();
+  const task::Scenario sc = study();
   Tutorial tut;
   tut.steps.push_back({"g", "G", "t", "", "", "grab"});
   tut.steps.push_back({"p", "P", "t", "gesture", "pin_down", ""});

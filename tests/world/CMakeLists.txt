@@ -1,32 +1,28 @@
 ersa_test_seconds(timeout_600 600)
-add_executable(test_world_scenario test_scenario.cpp)
-target_link_libraries(test_world_scenario PRIVATE ersa_world GTest::gtest_main)
-gtest_discover_tests(test_world_scenario DISCOVERY_TIMEOUT 60)
-
 add_executable(test_world_cell test_world.cpp)
 target_link_libraries(test_world_cell PRIVATE ersa_world ersa_task GTest::gtest_main)
 gtest_discover_tests(test_world_cell DISCOVERY_TIMEOUT 60)
 
 add_executable(test_world_release test_release.cpp)
-target_link_libraries(test_world_release PRIVATE ersa_world GTest::gtest_main)
+target_link_libraries(test_world_release PRIVATE ersa_world ersa_task GTest::gtest_main)
 gtest_discover_tests(test_world_release DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout_600})
 
 add_executable(test_world_alloc test_world_alloc.cpp)
-target_link_libraries(test_world_alloc PRIVATE ersa_world GTest::gtest_main)
+target_link_libraries(test_world_alloc PRIVATE ersa_world ersa_task GTest::gtest_main)
 gtest_discover_tests(test_world_alloc DISCOVERY_TIMEOUT 60)
 
 add_executable(test_world_faults test_physics_faults.cpp)
-target_link_libraries(test_world_faults PRIVATE ersa_world GTest::gtest_main)
+target_link_libraries(test_world_faults PRIVATE ersa_world ersa_task GTest::gtest_main)
 gtest_discover_tests(test_world_faults DISCOVERY_TIMEOUT 60)
 
 add_executable(test_world_grasp_lock test_grasp_lock.cpp)
-target_link_libraries(test_world_grasp_lock PRIVATE ersa_world GTest::gtest_main)
+target_link_libraries(test_world_grasp_lock PRIVATE ersa_world ersa_task GTest::gtest_main)
 gtest_discover_tests(test_world_grasp_lock DISCOVERY_TIMEOUT 60)
 
 add_executable(test_world_set_down test_set_down.cpp)
-target_link_libraries(test_world_set_down PRIVATE ersa_world GTest::gtest_main)
+target_link_libraries(test_world_set_down PRIVATE ersa_world ersa_task GTest::gtest_main)
 gtest_discover_tests(test_world_set_down DISCOVERY_TIMEOUT 60)
 
 add_executable(test_world_joint_motor test_joint_motor.cpp)
-target_link_libraries(test_world_joint_motor PRIVATE ersa_world GTest::gtest_main)
+target_link_libraries(test_world_joint_motor PRIVATE ersa_world ersa_task GTest::gtest_main)
 gtest_discover_tests(test_world_joint_motor DISCOVERY_TIMEOUT 60)

@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 
 #include "world/controllers/motion.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 #include "world/world.hpp"
 
 namespace world::test {
 
+// The study cell as its scenario file gives it (the task's sections ride along; a World reads
+// only its cell).
+using Scenario = ::task::Scenario;
 inline Scenario study_scenario() {
-  auto s = load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+  auto s = ::task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
   if (!s) throw std::runtime_error(s.error().message);
   return *s;
 }
@@ -47,7 +50,7 @@ inline double guided_rest_drift(World& w, double seconds) {
 inline bool pick(World& w, int id, double lift_z = 0.20) {
   auto o = w.object(id);
   if (!o) return false;
-  const auto* cls = w.scenario().find_class(o->class_name);
+  const auto* cls = w.cell().find_class(o->class_name);
   const Eigen::Vector3d p = o->X_world_object.translation();
   const double yaw = std::atan2(o->X_world_object.linear()(1, 0), o->X_world_object.linear()(0, 0));
   const double fold = cls->symmetry.continuous ? 0.0 : std::remainder(yaw, cls->symmetry.period);
@@ -63,7 +66,7 @@ inline bool pick(World& w, int id, double lift_z = 0.20) {
 inline bool put_down(World& w, double x, double y, double retreat_z = 0.20) {
   const int id = w.held_object();
   if (id < 0) return false;
-  const auto* cls = w.scenario().find_class(w.object(id)->class_name);
+  const auto* cls = w.cell().find_class(w.object(id)->class_name);
   const Eigen::Matrix3d R = w.X_world_tcp().linear();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = R;

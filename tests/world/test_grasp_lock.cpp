@@ -15,7 +15,7 @@ namespace {
 Scenario lock_scenario(bool lock) {
   Scenario s = study_scenario();
   s.arrivals.sequence.clear();
-  s.crosses.occupied.clear();
+  s.fixture("crosses").occupied.clear();
   s.physics.grasp_lock = lock;
   return s;
 }
@@ -27,7 +27,7 @@ std::unique_ptr<World> make_world(const Scenario& s) {
 }
 
 int spawn_resting(World& w, const std::string& cls_name, double x, double y) {
-  const auto* cls = w.scenario().find_class(cls_name);
+  const auto* cls = w.cell().find_class(cls_name);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(x, y, 0.5 * cls->height() + 0.0005);
   const int id = w.spawn_object(cls_name, X);
@@ -168,7 +168,7 @@ TEST_P(GraspLock, SetsDownWhereThePadsContactsSetItDown) {
 // decide from then on), and the grasp itself goes on.
 TEST_P(GraspLock, AnythingElseTouchingTheObjectEndsTheLock) {
   auto w = make_world(lock_scenario(true));
-  const auto* cls = w->scenario().find_class(GetParam());
+  const auto* cls = w->cell().find_class(GetParam());
   const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
   ASSERT_TRUE(pick(*w, id));
   ASSERT_EQ(w->grasp_locked_object(), id);
@@ -192,7 +192,7 @@ TEST_P(GraspLock, AnythingElseTouchingTheObjectEndsTheLock) {
 TEST_P(GraspLock, ASlowlyLiftedGraspIsLockedWithinASecond) {
   auto w = make_world(lock_scenario(true));
   const int id = spawn_resting(*w, GetParam(), 0.50, 0.05);
-  const auto* cls = w->scenario().find_class(GetParam());
+  const auto* cls = w->cell().find_class(GetParam());
   actuate_gripper(*w, false, 1.5);
   ASSERT_EQ(go(*w, down({0.50, 0.05, 0.20})).status, MoveStatus::Reached);
   ASSERT_EQ(go(*w, down({0.50, 0.05, grasp_height(*cls)}), 0.2).status, MoveStatus::Reached);
@@ -221,7 +221,7 @@ TEST(GraspLockLoad, AForceBeyondWhatThePadsCarryEndsTheLock) {
   const int id = spawn_resting(*w, "place", 0.50, 0.05);
   ASSERT_TRUE(pick(*w, id));
   ASSERT_EQ(w->grasp_locked_object(), id);
-  const auto& s = w->scenario();
+  const auto& s = w->cell();
   const double capacity = 2.0 * s.find_class("place")->friction * s.robot.pad_friction * s.robot.grip_force;
   for (int i = 0; i < 200; ++i) {
     w->apply_object_force(id, {0, 0, -0.2 * capacity});
@@ -237,7 +237,7 @@ TEST(GraspLockLoad, AForceBeyondWhatThePadsCarryEndsTheLock) {
 
 TEST(GraspLockLoad, OpeningTheGripperLetsTheObjectFall) {
   auto w = make_world(lock_scenario(true));
-  const auto* cls = w->scenario().find_class("dip");
+  const auto* cls = w->cell().find_class("dip");
   const int id = spawn_resting(*w, "dip", 0.50, 0.05);
   ASSERT_TRUE(pick(*w, id, 0.12));
   ASSERT_EQ(w->grasp_locked_object(), id);

@@ -12,6 +12,7 @@
 #include "world/cell_robot_port.hpp"
 
 using namespace world;
+using world::test::Scenario;
 
 namespace {
 
@@ -41,7 +42,7 @@ ersa::Program tiny_program() {
 
 TEST(PhysicsFaults, NoneInTheStudyCell) {
   Scenario s = test::study_scenario();
-  s.crosses.occupied = {0, 1, 2};
+  s.fixture("crosses").occupied = {0, 1, 2};
   auto w = make_world(s);
   w->spawn_object("dip", at(0.50, 0.05, 0.0305));
   w->step_for(2.0);
@@ -106,7 +107,7 @@ TEST(PhysicsFaults, RunawayEnergyIsFatal) {
   w->step();
   const auto& r = w->faults()[PhysicsFaultKind::Energy];
   ASSERT_EQ(r.count, 1);
-  EXPECT_GT(r.value, w->scenario().physics.fault_energy);
+  EXPECT_GT(r.value, w->cell().physics.fault_energy);
   EXPECT_EQ(r.id_a, id);
   EXPECT_TRUE(w->faulted());
 }

@@ -168,7 +168,7 @@ class Grasp : public ::testing::TestWithParam<std::string> {};
 TEST_P(Grasp, HoldsThroughDipAndRestsWhereReleased) {
   auto w = make_world(no_arrivals());
   Eigen::Isometry3d X0 = Eigen::Isometry3d::Identity();
-  const auto* cls = w->scenario().find_class(GetParam());
+  const auto* cls = w->cell().find_class(GetParam());
   X0.translation() = Eigen::Vector3d(0.50, 0.05, 0.5 * cls->height() + 0.0005);
   const int id = w->spawn_object(GetParam(), X0);
   w->step_for(0.3);
@@ -177,17 +177,18 @@ TEST_P(Grasp, HoldsThroughDipAndRestsWhereReleased) {
   EXPECT_NEAR(w->finger_position(0), w->finger_position(1), 1e-3);
   auto rel = [&] { return Eigen::Isometry3d(w->X_world_tcp().inverse() * w->object(id)->X_world_object); };
   const Eigen::Isometry3d held0 = rel();
-  const auto& c = w->scenario().container;
+  const auto& c = w->cell().fixture("container");
+  const double dip_depth = 0.03;  // the study's dip role
   // Start so that 10 cm down brings the object's bottom 1 cm below the dip depth.
   const double bottom_offset = w->X_world_tcp().translation().z() - (w->object(id)->X_world_object.translation().z() - 0.5 * cls->height());
-  const double top = c.rim_height - c.dip_depth - 0.01 + bottom_offset + 0.10;
+  const double top = c.rim_height - dip_depth - 0.01 + bottom_offset + 0.10;
   ASSERT_EQ(go(*w, down({c.center[0], c.center[1], top})).status, MoveStatus::Reached);
   double worst_slip = 0;
   for (int dip = 0; dip < 2; ++dip) {
     // Down 10 cm into the container and up again, 0.5 m/s peak.
     EXPECT_EQ(go(*w, down({c.center[0], c.center[1], top - 0.10}), 0.5).status, MoveStatus::Reached);
     const double bottom = w->object(id)->X_world_object.translation().z() - 0.5 * cls->height();
-    EXPECT_LT(bottom, c.rim_height - c.dip_depth) << "the object must enter dip_depth below the rim";
+    EXPECT_LT(bottom, c.rim_height - dip_depth) << "the object must enter dip_depth below the rim";
     EXPECT_EQ(w->held_object(), id);
     EXPECT_EQ(go(*w, down({c.center[0], c.center[1], top}), 0.5).status, MoveStatus::Reached);
     EXPECT_EQ(w->held_object(), id) << "dropped during dip " << dip;
@@ -226,7 +227,7 @@ TEST_P(Grasp, HoldsThroughDipAndRestsWhereReleased) {
 // that run, cured by the objects' rolling friction, is not reproduced by this simpler release.)
 TEST_P(Grasp, TiltedGripperHoldsAndReleasedObjectRests) {
   auto w = make_world(no_arrivals());
-  const auto* cls = w->scenario().find_class(GetParam());
+  const auto* cls = w->cell().find_class(GetParam());
   Eigen::Isometry3d X0 = Eigen::Isometry3d::Identity();
   X0.translation() = Eigen::Vector3d(0.50, 0.051, 0.5 * cls->height() + 0.0005);
   const int id = w->spawn_object(GetParam(), X0);
@@ -293,8 +294,8 @@ INSTANTIATE_TEST_SUITE_P(Classes, Grasp, ::testing::Values("dip", "place"));
 // observer; a removed rule no longer runs.
 TEST(World, AfterStepRulesRunEveryStepBeforeTheObserver) {
   auto w = make_world(no_arrivals());
-  ASSERT_TRUE(w->scenario().physics.skip_quiet);
-  ASSERT_GT(w->scenario().physics.free_step_factor, 1);
+  ASSERT_TRUE(w->cell().physics.skip_quiet);
+  ASSERT_GT(w->cell().physics.free_step_factor, 1);
   std::int64_t first = 0, second = 0, observed = 0;
   bool order_ok = true;
   const int a = w->add_after_step([&](World& ww) {
@@ -321,9 +322,9 @@ TEST(World, AfterStepRulesRunEveryStepBeforeTheObserver) {
 TEST(World, SameSeedSameHash) {
   auto run = [] {
     Scenario s = study_scenario();
-    s.crosses.occupied = {1};
+    s.fixture("crosses").occupied = {1};
     auto w = make_world(s);
-    task::TaskRun task(*w);
+    task::TaskRun task(*w, s);
     w->step_for(1.0);  // the first object arrives at 0.5 s
     const auto objs = w->objects();
     int arrived = -1;
@@ -340,10 +341,11 @@ TEST(World, SameSeedSameHash) {
   Scenario s2 = study_scenario();
   s2.random_seed = 99;
   auto w2 = make_world(s2);
-  task::TaskRun task2(*w2);
+  task::TaskRun task2(*w2, s2);
   w2->step_for(1.0);
-  auto w1 = make_world(study_scenario());
-  task::TaskRun task1(*w1);
+  const Scenario s1 = study_scenario();
+  auto w1 = make_world(s1);
+  task::TaskRun task1(*w1, s1);
   w1->step_for(1.0);
   EXPECT_NE(w1->state_hash(), w2->state_hash());
 }
@@ -354,8 +356,8 @@ TEST(World, SameSeedSameHash) {
 // docs/operator.md.)
 TEST(World, AnObjectHeldStillFallsWhenTheGripperOpens) {
   auto w = make_world(no_arrivals());
-  ASSERT_TRUE(w->scenario().physics.object_sleeping) << "the shipped stepping lets objects sleep";
-  const auto* cls = w->scenario().find_class("place");
+  ASSERT_TRUE(w->cell().physics.object_sleeping) << "the shipped stepping lets objects sleep";
+  const auto* cls = w->cell().find_class("place");
   ASSERT_NE(cls, nullptr);
   Eigen::Isometry3d X0 = Eigen::Isometry3d::Identity();
   X0.translation() = Eigen::Vector3d(0.50, 0.05, 0.5 * cls->height() + 0.0005);

@@ -9,9 +9,11 @@
 
 #include "../support/counting_new.hpp"
 #include "cell_helpers.hpp"
+#include "task/task_run.hpp"
 #include "world/stepping.hpp"
 
 using namespace world;
+using world::test::Scenario;
 
 namespace {
 
@@ -43,10 +45,10 @@ long allocations_while_the_arm_moves(World& w, int steps) {
 
 long allocations_in_steady_steps(Scenario s, int steps) {
   s.arrivals.sequence.clear();
-  s.crosses.occupied = {0, 1, 2};
   auto wr = World::create(s);
   if (!wr) throw std::runtime_error(wr.error().message);
   World& w = **wr;
+  for (int k : {0, 1, 2}) task::place_on_mark(w, s.fixture("crosses"), k);  // cubes resting on three crosses
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.50, 0.05, 0.0305);
   w.spawn_object("dip", X);
@@ -102,7 +104,6 @@ TEST(WorldAllocation, NoneInThousandStepsCarryingALockedGrasp) {
   Scenario s = world::test::study_scenario();
   s.physics.grasp_lock = true;
   s.arrivals.sequence.clear();
-  s.crosses.occupied.clear();
   auto wr = World::create(s);
   ASSERT_TRUE(wr) << wr.error().message;
   World& w = **wr;
