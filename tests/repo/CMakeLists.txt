@@ -3,3 +3,6 @@
 add_test(NAME repo.hygiene COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_hygiene.py ${CMAKE_SOURCE_DIR})
 add_test(NAME repo.hygiene_finds_planted_faults COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_hygiene_planted.py)
 set_tests_properties(repo.hygiene repo.hygiene_finds_planted_faults PROPERTIES LABELS repo TIMEOUT 60)
+# The layers of docs/design.md: every folder includes only what its row allows (sim/world nothing of the task).
+add_test(NAME repo.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${CMAKE_SOURCE_DIR})
+add_test(NAME repo.layers_finds_planted_faults COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_planted.py ${CMAKE_SOURCE_DIR})

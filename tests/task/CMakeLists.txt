@@ -23,3 +23,12 @@ add_test(NAME task.researcher_written COMMAND ${CMAKE_SOURCE_DIR}/tests/support/
          ${CMAKE_CURRENT_SOURCE_DIR}/researcher_task_test.sh $<TARGET_FILE:ersa>)
 set_tests_properties(task.researcher_written PROPERTIES LABELS operator_acceptance TIMEOUT ${researcher_task_wall_s}
                      ENVIRONMENT "ERSA_DATA_DIR=${CMAKE_BINARY_DIR}/share/ersa;LP_NUM_THREADS=1")
+
+# The shipped tasks besides dip-or-place: reference program, expert with ten seeds (reference
+# structure, every object correct), typical and novice sessions. ~4 min CPU.
+ersa_test_seconds(shipped_tasks_cpu_s 1500)
+ersa_test_seconds(shipped_tasks_wall_s 3600)
+add_test(NAME task.shipped_tasks COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${shipped_tasks_cpu_s} --
+         /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/shipped_tasks_test.py $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(task.shipped_tasks PROPERTIES LABELS operator_acceptance TIMEOUT ${shipped_tasks_wall_s}
+                     ENVIRONMENT "ERSA_DATA_DIR=${CMAKE_BINARY_DIR}/share/ersa;LP_NUM_THREADS=1")

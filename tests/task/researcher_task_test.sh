@@ -100,7 +100,7 @@ expect_refused() {  # FILE EXPECTED-TEXT COMMAND...
   grep -qF "$want" "$tmp/out.txt" || fail "for $file expected '$want', got: $(cat "$tmp/out.txt")"
 }
 sed 's/fixture: bin}/fixture: bucket}/' "$tmp/wash.yaml" > "$tmp/bad_fixture.yaml"
-expect_refused bad_fixture "bad_fixture.yaml:15:" "$ersa" config "$tmp/bad_fixture.yaml"
+expect_refused bad_fixture "bad_fixture.yaml:13:49: roles[1].fixture" "$ersa" config "$tmp/bad_fixture.yaml"
 expect_refused bad_fixture "roles[1].fixture: unknown fixture 'bucket'" "$ersa" config "$tmp/bad_fixture.yaml"
 sed 's/kind: deliver_into/kind: deliver_to/' "$tmp/wash.yaml" > "$tmp/bad_kind.yaml"
 expect_refused bad_kind "roles[1].kind: expected 'dip_and_return', 'place_on_first_free', 'deliver_into', got 'deliver_to'" "$ersa" config "$tmp/bad_kind.yaml"
@@ -109,9 +109,9 @@ expect_refused bad_role "object_classes[1].role: unknown role 'binnd'" "$ersa" c
 sed 's/sequence: \[green, yellow/sequence: [green, purple/' "$tmp/wash.yaml" > "$tmp/bad_class.yaml"
 expect_refused bad_class "arrivals.sequence[1]: unknown object class 'purple'" "$ersa" config "$tmp/bad_class.yaml"
 sed 's/fixture: bin, offset: \[0, 0, 0.10\]/fixture: bucket, offset: [0, 0, 0.10]/' "$tmp/wash.plan.yaml" > "$tmp/bad_place.plan.yaml"
-expect_refused bad_place "bad_place.plan.yaml:39: case 'yellow' step 'y_over_bin': scenario 'wash_and_bin' has no fixture 'bucket'" \
+expect_refused bad_place "bad_place.plan.yaml:33: case 'yellow' step 'y_over_bin': scenario 'wash_and_bin' has no fixture 'bucket'" \
   "$ersa" teach "$tmp/wash.yaml" --plan "$tmp/bad_place.plan.yaml" --profile expert --seed 1 --out "$tmp/bad_teach"
 sed 's/offset: \[0, 0, 0.10\]}}/offset: [0, 0, 1.40]}}/' "$tmp/wash.plan.yaml" > "$tmp/far.plan.yaml"
-expect_refused far "far.plan.yaml:39: case 'yellow' step 'y_over_bin' at (0.280, -0.420, 1.470) is out of the arm's reach" \
+expect_refused far "far.plan.yaml:33: case 'yellow' step 'y_over_bin' at (0.280, -0.420, 1.470) is out of the arm's reach" \
   "$ersa" teach "$tmp/wash.yaml" --plan "$tmp/far.plan.yaml" --profile expert --seed 1 --out "$tmp/far_teach"
 echo "PASS: a researcher's task taught and scored; its mistakes refused with file, line and field"
