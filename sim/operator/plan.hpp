@@ -85,7 +85,7 @@ struct PlanCase {
 struct Plan {
   std::string scenario;
   Eigen::Vector3d home{0.40, 0.0, 0.60};
-  PlaceRef home_place{PlaceRef::Frame::World, {0.40, 0.0, 0.60}};  // `home` as a place (either form)
+  PlaceRef home_place{PlaceRef::Frame::World, {0.40, 0.0, 0.60}, "", -1, 0};  // `home` as a place (either form)
   std::string setup_marks = "crosses"; // the marks fixture the setup's lists refer to
   std::vector<int> occupied_crosses;  // researcher's setup before the session (marks of setup_marks)
   // Crosses the researcher occupies just before a loop is demonstrated twice (the second

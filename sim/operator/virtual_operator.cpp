@@ -17,6 +17,8 @@
 #include "ersa/session_log.hpp"
 #include "ersa/stage_clock.hpp"
 #include "operator/arrival_rectangle.hpp"
+#include "operator/live_port.hpp"
+#include "operator/researcher_cell.hpp"
 #include "operator/diagnosis.hpp"
 #include "operator/guiding_driver.hpp"
 #include "operator/plan_places.hpp"
@@ -51,12 +53,7 @@ namespace {
 // The participant's natural gripper heading: turned by pi about world z from the reference's,
 // which keeps the last joint mid-range (docs/operator.md); a parallel gripper grasps the same.
 constexpr double kHeading = M_PI;
-// A cube counts as on a cross within 3 cm of its centre; the researcher clears what lies within
-// 6 cm (the study's crosses are 10 cm apart) unless it is in the arrival rectangle.
-constexpr double kOnCrossRadius_m = 0.03;
-constexpr double kCrossClearRadius_m = 0.06;
 constexpr double kRegraspClearRadius_m = 0.05;  // objects this near the case object's place are taken away before it is put back
-constexpr double kRectangleEdge_m = 0.05;       // beyond the rectangle's border, wider than the attendant's 2 cm keep-clear margin
 
 std::optional<GestureKind> gesture_of(Action a) {
   switch (a) {
@@ -79,32 +76,6 @@ struct Applied {
 enum class StepOutcome { Done, Rewind, GaveUp, Repair };
 enum class CaseOutcome { Done, Failed, Repair };
 
-// The cell's robot port as the live session uses it: when the robot moves by itself the hand lets
-// go and the arm leaves guiding mode (friction motors off, position control), then goes back.
-class LivePort : public RobotPort {
- public:
-  LivePort(world::World& w, RobotPort& inner, Hand& hand) : w_(w), inner_(inner), hand_(hand) {}
-  Pose current_pose() const override { return inner_.current_pose(); }
-  MoveOutcome move_to(const Pose& target) override {
-    hand_.release();
-    w_.arm_hold();
-    const MoveOutcome m = inner_.move_to(target);
-    w_.arm_guiding();
-    return m;
-  }
-  double now() const override { return inner_.now(); }
-  void wait(double s) override {
-    w_.arm_hold();
-    inner_.wait(s);
-    w_.arm_guiding();
-  }
-
- private:
-  world::World& w_;
-  RobotPort& inner_;
-  Hand& hand_;
-};
-
 class Session {
  public:
   Session(const task::Scenario& scenario, const Plan& plan, const Profile& profile, const TeachOptions& opt)
@@ -118,7 +89,9 @@ class Session {
     pc.seed = opt.seed;
     renderer_ = nullptr;
     perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
-    live_ = std::make_unique<LivePort>(*world_, *port_, hand_);
+    live_ = std::make_unique<LivePort>(*world_, *port_, [this](LivePort::Motion m, bool starting) {
+      if (m == LivePort::Motion::Move && starting) hand_.release();  // the robot moves by itself: the hand lets go
+    });
     session_ = std::make_unique<ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base(),
                                                     opt.settings.session);
     gesture_limits_ = gesture_limits(opt.settings.session.recognizer);
@@ -684,30 +657,9 @@ class Session {
   }
   // The marks fixture the plan's setup lists refer to (the crosses of the study).
   const world::FixtureConfig& setup_marks() const { return scenario().fixture(plan_.setup_marks); }
-  bool near_cross(const world::FixtureConfig& marks, const world::ObjectState& o, int k, double radius_m) const {
-    const Eigen::Vector2d c = world::mark_xy(marks, std::size_t(k));
-    const Eigen::Vector3d p = o.X_world_object.translation();
-    return world_->held_object() != o.id && std::hypot(p.x() - c.x(), p.y() - c.y()) < radius_m && p.z() < 0.1;
-  }
-  bool on_cross(const world::FixtureConfig& marks, const world::ObjectState& o, int k) const {
-    return near_cross(marks, o, k, kOnCrossRadius_m);
-  }
-  bool on_cross(const world::ObjectState& o, int k) const { return on_cross(setup_marks(), o, k); }
-  void occupy_demonstration_crosses() {
-    for (int k : plan_.demonstration_crosses) {
-      bool occupied = false;
-      for (const auto& o : world_->objects()) occupied = occupied || on_cross(o, k);
-      if (!occupied) {
-        ::task::place_on_mark(*world_, setup_marks(), k);
-        stats_.notes.push_back("researcher put a cube on cross " + std::to_string(k) + " for the demonstration");
-      }
-    }
-  }
-  void clear_demonstration_crosses() {
-    for (int k : plan_.demonstration_crosses)
-      for (const auto& o : world_->objects())
-        if (on_cross(o, k)) world_->remove_object(o.id);
-  }
+  bool on_cross(const world::ObjectState& o, int k) const { return on_mark(*world_, setup_marks(), o, k); }
+  void occupy_demonstration_crosses() { occupy_marks(*world_, setup_marks(), plan_.demonstration_crosses, stats_.notes); }
+  void clear_demonstration_crosses() { clear_marks(*world_, setup_marks(), plan_.demonstration_crosses); }
 
   // After a rewind the world must match the state teaching resumes in. Undos move the robot and
   // replay the gripper, not what fell: a state reached with the gripper closed on the case's object
@@ -870,83 +822,22 @@ class Session {
     return true;
   }
 
-  // The researcher resets the crosses before a case is taught again: cubes the participant put on
-  // crosses or knocked beside them are taken away, and a setup cross that lost its cube gets one.
+  // The researcher resets the marks before a case is taught again (researcher_cell.hpp).
   void reset_crosses() {
     for (const auto& marks : scenario().fixtures)
-      if (marks.kind == world::FixtureKind::Marks) reset_marks(marks);
-  }
-  void reset_marks(const world::FixtureConfig& marks) {
-    const auto is_setup = [&](int k) {
-      for (int c : marks.occupied)
-        if (c == k) return true;
-      return false;
-    };
-    for (const auto& o : world_->objects()) {
-      const Eigen::Vector3d p = o.X_world_object.translation();
-      if (inside_rectangle(p)) continue;  // an arrival, not the participant's
-      bool keep = true;
-      for (std::size_t k = 0; k < marks.positions.size() && keep; ++k)
-        if (near_cross(marks, o, int(k), kCrossClearRadius_m) && !(is_setup(int(k)) && on_cross(marks, o, int(k)))) keep = false;
-      if (!keep) {
-        world_->remove_object(o.id);
-        stats_.notes.push_back("researcher cleared object " + std::to_string(o.id) + " from the " + marks.name);
-      }
-    }
-    for (std::size_t k = 0; k < marks.positions.size(); ++k) {
-      if (!is_setup(int(k))) continue;
-      bool occupied = false;
-      for (const auto& o : world_->objects()) occupied = occupied || on_cross(marks, o, int(k));
-      if (!occupied) {
-        ::task::place_on_mark(*world_, marks, int(k));
-        stats_.notes.push_back("researcher put the setup cube back on cross " + std::to_string(k));
-      }
-    }
+      if (marks.kind == world::FixtureKind::Marks) reset_marks(*world_, marks, area(), stats_.notes);
   }
 
-  // No object arrives: the researcher looks at the rectangle. An object knocked to its edge (e.g. by
-  // a circle drawn low over a state taught there) is outside what the participant takes as "in the
-  // rectangle" but near enough that the attendant puts nothing beside it; the researcher takes it
-  // away so the next one can come. True when something was taken away.
-  bool clear_rectangle_edge() {
-    const auto& r = area();
-    bool cleared = false;
-    for (const auto& o : world_->objects()) {
-      const Eigen::Vector3d p = o.X_world_object.translation();
-      const Eigen::Vector2d l = rectangle_local_abs(p);
-      const bool near = l.x() < 0.5 * r.size[0] + kRectangleEdge_m && l.y() < 0.5 * r.size[1] + kRectangleEdge_m && p.z() < 0.1;
-      if (near && !inside_rectangle(p) && world_->held_object() != o.id) {
-        world_->remove_object(o.id);
-        stats_.notes.push_back("researcher took object " + std::to_string(o.id) + " away from the rectangle's edge");
-        cleared = true;
-      }
-    }
-    return cleared;
-  }
-
-  // Every object resting in the rectangle that is not of class `keep` and not held.
-  void take_away_from_rectangle(const std::string& keep) {
-    const auto objects = world_->objects();
-    for (const int id : objects_to_take_away(area(), objects, keep, world_->held_object())) {
-      const auto o = std::find_if(objects.begin(), objects.end(), [&](const auto& x) { return x.id == id; });
-      world_->remove_object(id);
-      stats_.notes.push_back("researcher took the " + o->class_name + " object " + std::to_string(id) +
-                             " out of the rectangle (the case needs a " + keep + " object)");
-    }
-  }
+  // No object arrives: the researcher takes what was knocked to the rectangle's edge away.
+  bool clear_rectangle_edge() { return clear_area_edge(*world_, area(), stats_.notes); }
+  void take_away_from_rectangle(const std::string& keep) { take_away_from_area(*world_, area(), keep, stats_.notes); }
 
   // No object arrives (the attendant's list is used up): the researcher puts one of class `cls` in
   // the middle of the rectangle, turned with it.
   bool put_into_rectangle(const std::string& cls) {
-    const auto* c = world_->cell().find_class(cls);
-    if (!c || object_in_rectangle()) return false;
-    const auto& r = area();
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = Eigen::Vector3d(r.center[0], r.center[1], 0.5 * c->height() + 0.0005);
-    X.linear() = Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const int id = world_->spawn_object(cls, X);
+    if (!world_->cell().find_class(cls) || object_in_rectangle()) return false;
+    const int id = put_into_area(*world_, area(), cls, stats_.notes);
     task_->arrivals().attend(*world_, id);
-    stats_.notes.push_back("no object arrived: the researcher put a " + cls + " object (" + std::to_string(id) + ") into the rectangle");
     hands_off(0.5);  // it settles
     return object_in_rectangle().has_value();
   }

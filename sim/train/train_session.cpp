@@ -1,5 +1,7 @@
 #include "train/train_session.hpp"
 
+#include "operator/live_port.hpp"
+
 #include "train/page_messages.hpp"
 
 #include "cell/motion_recorder.hpp"
@@ -37,36 +39,6 @@ op::HandConfig mouse_hand_config() {
 
 namespace {
 
-// The cell's robot port while the robot moves by itself (restore, gripper, RUN): the hand lets go
-// and the arm leaves guiding mode for position control, then goes back (as the virtual operator).
-class LivePort : public ersa::RobotPort {
- public:
-  LivePort(world::World& w, ersa::RobotPort& inner, std::function<void(bool)> moving)
-      : w_(w), inner_(inner), moving_(std::move(moving)) {}
-  ersa::Pose current_pose() const override { return inner_.current_pose(); }
-  ersa::MoveOutcome move_to(const ersa::Pose& target) override {
-    moving_(true);
-    w_.arm_hold();
-    const ersa::MoveOutcome m = inner_.move_to(target);
-    w_.arm_guiding();
-    moving_(false);
-    return m;
-  }
-  double now() const override { return inner_.now(); }
-  void wait(double s) override {
-    moving_(true);
-    w_.arm_hold();
-    inner_.wait(s);
-    w_.arm_guiding();
-    moving_(false);
-  }
-
- private:
-  world::World& w_;
-  ersa::RobotPort& inner_;
-  std::function<void(bool)> moving_;
-};
-
 std::array<double, 3> vec(const Eigen::Vector3d& v, double scale = 1e4) {
   return {std::round(v.x() * scale) / scale, std::round(v.y() * scale) / scale, std::round(v.z() * scale) / scale};
 }
@@ -96,7 +68,9 @@ TrainSession::TrainSession(const task::Scenario& scenario, TrainConfig config, c
   perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
   // When the robot moves by itself the hand lets go (as the virtual operator's): the page's grab
   // ends, so the hand does not pull the arm back to where it was.
-  live_ = std::make_unique<LivePort>(*world_, *port_, [this](bool moving) {
+  // While the robot moves by itself (restore, gripper, RUN) the page's hand lets go
+  // (op::LivePort, as the virtual operator's).
+  live_ = std::make_unique<op::LivePort>(*world_, *port_, [this](op::LivePort::Motion, bool moving) {
     in_blocking_ = moving;
     if (moving) perception_->clear_robot_pose();  // the arm leaves the last sample's pose
     if (moving && grabbed_) {

@@ -89,6 +89,21 @@ def study_file(dir_):
     return doc if isinstance(doc, dict) else {}
 
 
+def is_paper_task(dir_):
+    """The paper's figures (PAC-U mean 2.43, n = 7) are for its dip-or-place task: a study of another
+    task (another scenario name) is not compared with them."""
+    scenario = str(study_file(dir_).get("scenario", ""))
+    if not scenario:
+        return True
+    path = scenario if os.path.isabs(scenario) else os.path.join(dir_, scenario)
+    try:
+        with open(path) as f:
+            doc = yaml.safe_load(f) or {}
+        return (doc.get("name") if isinstance(doc, dict) else None) in (None, "dip_or_place")
+    except (OSError, yaml.YAMLError):
+        return os.path.basename(scenario) == "dip_or_place.yaml"
+
+
 def without_machine_paths(text, dir_):
     """The study file as shown in the report: absolute paths of this machine shortened to what
     follows the checkout (scenarios/..., tests/...) or to the file name, so a report can be shared."""
@@ -128,8 +143,9 @@ def fig_levels(rows, profiles, dir_, summary):
     mean = summary.get("pacu_mean")
     if mean is not None:
         ax.axvline(mean, color="black", linestyle="-", linewidth=1.2, label=f"simulated mean {mean:.2f}")
-    ax.axvline(PAPER_PACU_MEAN, color="grey", linestyle="--", linewidth=1.2,
-               label=f"paper mean {PAPER_PACU_MEAN} (n = 7)")
+    if is_paper_task(dir_):
+        ax.axvline(PAPER_PACU_MEAN, color="grey", linestyle="--", linewidth=1.2,
+                   label=f"paper mean {PAPER_PACU_MEAN} (n = 7)")
     ax.set_xticks(levels)
     ax.set_xlabel("PAC-U-style level (project's own rubric)")
     ax.set_ylabel("participants")
@@ -172,7 +188,7 @@ def fig_profiles(rows, profiles, dir_):
         for x, d in zip(positions, data):
             if d:
                 ax.scatter(x + rng.uniform(-0.12, 0.12, len(d)), d, s=10, color="tab:blue", alpha=0.6, zorder=3)
-        if key == "pacu_level":
+        if key == "pacu_level" and is_paper_task(dir_):
             ax.axhline(PAPER_PACU_MEAN, color="grey", linestyle="--", linewidth=1)
             ax.text(0.5, PAPER_PACU_MEAN + 0.08, "paper", color="grey", fontsize=7)
         ax.set_xticks(positions)
@@ -559,7 +575,8 @@ def main(argv):
                 + (f" (sd {fmt(summary.get('pacu_sd'))}, 95 % CI {fmt(ci[0])} – {fmt(ci[1])})" if ci else "")
                 + f" over {summary.get('completed', 0)} completed participants"
                 + (f"; <span class='bad'>{summary.get('failed')} failed</span>" if summary.get("failed") else "")
-                + f". The paper's seven participants: {PAPER_PACU_MEAN}.")
+                + (f". The paper's seven participants: {PAPER_PACU_MEAN}." if is_paper_task(dir_) else
+                   ". (The paper's figures are for its dip-or-place task, not this one.)"))
     name = html.escape(summary.get("study") or meta.get("name", "study"))
     doc = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>ERSA study {name}</title><style>{CSS}</style></head>
