@@ -60,7 +60,7 @@ configure_file(cmake/ersa_source_dir.hpp.in ${CMAKE_BINARY_DIR}/generated/ersa_s
 
 # Dependencies point one way: headless -> study -> operator -> (task, render, perception)
 # -> world -> robot -> ersa. Each directory has its own CMakeLists.txt; a directory without one is skipped.
-set(ERSA_DIRS sim/ersa sim/data sim/config sim/robot sim/world sim/task sim/render sim/perception sim/cell sim/operator sim/train study study/batch headless)
+set(ERSA_DIRS sim/ersa sim/data sim/config sim/robot sim/world sim/task sim/render sim/perception sim/cell sim/operator sim/train sim/lab study study/batch headless)
 if(ERSA_FUZZ)
   set(ERSA_DIRS sim/ersa sim/data sim/config)  # the readers; tests/fuzz compiles the YAML ones itself
 endif()
@@ -106,7 +106,7 @@ endfunction()
 if(ERSA_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
-  foreach(dir ersa robot world task render perception cell operator train study batch headless config install python repo)
+  foreach(dir ersa robot world task render perception cell operator train lab study batch headless config install python repo)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${dir}/CMakeLists.txt)
       add_subdirectory(tests/${dir})
     endif()

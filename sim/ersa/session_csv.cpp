@@ -1,5 +1,7 @@
 #include "ersa/session_csv.hpp"
 
+#include "ersa/csv.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -13,73 +15,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxRows = 50'000'000;      // ~70 h at 200 Hz: more is not a session
 constexpr std::size_t kMaxOutputSamples = 100'000'000;
 
-struct Cell {
-  std::string text;
-  int col = 0;  // 1-based character column of the cell's first character
-};
-struct Row {
-  int line = 0;
-  std::vector<Cell> cells;
-};
+using csv::Cell;
+using csv::Row;
+using csv::parse_number;
 
-std::string trim(std::string_view s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
-  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
-  return std::string(s.substr(a, b - a));
-}
-
-// Comma-separated, optional double quotes around a cell, '#' comment lines and blank lines skipped.
 Expected<std::vector<Row>> split_csv(const std::string& text, const std::string& name) {
-  std::vector<Row> rows;
-  std::istringstream in(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    if (rows.size() >= kMaxRows) return make_error(name + ":" + std::to_string(n) + ": more than " + std::to_string(kMaxRows) + " rows");
-    Row r;
-    r.line = n;
-    std::size_t i = 0;
-    while (true) {
-      Cell c;
-      c.col = static_cast<int>(i) + 1;
-      std::string v;
-      std::size_t j = i;
-      while (j < line.size() && (line[j] == ' ' || line[j] == '\t')) ++j;
-      if (j < line.size() && line[j] == '"') {
-        ++j;
-        while (j < line.size() && line[j] != '"') v.push_back(line[j++]);
-        if (j >= line.size()) return make_error(name + ":" + std::to_string(n) + ":" + std::to_string(c.col) + ": unterminated quote");
-        ++j;
-        while (j < line.size() && line[j] != ',') {
-          if (line[j] != ' ' && line[j] != '\t' && line[j] != '\r')
-            return make_error(name + ":" + std::to_string(n) + ":" + std::to_string(j + 1) + ": text after a closing quote");
-          ++j;
-        }
-      } else {
-        while (j < line.size() && line[j] != ',') v.push_back(line[j++]);
-      }
-      c.text = trim(v);
-      r.cells.push_back(std::move(c));
-      if (j >= line.size()) break;
-      i = j + 1;
-    }
-    rows.push_back(std::move(r));
-  }
-  return rows;
-}
-
-std::optional<double> parse_number(const std::string& s) {
-  double v = 0;
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (b != e && *b == '+') ++b;
-  auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || p != e || !std::isfinite(v)) return std::nullopt;
-  return v;
+  return csv::split(text, name, kMaxRows);
 }
 
 std::string where(const std::string& name, const Row& r, const Cell& c) {
