@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "lab/lab_messages.hpp"
 #include "config/fields_doc.hpp"
 #include "batch/calibration.hpp"
 #include "batch/participant_row.hpp"
@@ -36,8 +37,8 @@ void add_config(CLI::App& root, Command& cmd) {
   app->add_flag("--list", o->list, "print one line per setting: KEY = VALUE (the keys --set takes)");
   app->add_option("--schema", o->schema, "print the JSON Schema generated from the declarations of a file: "
                                          "config (scenario + system), teach (teach.json), result (result.json), participant (participant.json), summary (summary.json), calibration (ersa calibrate's file), "
-                                         "page-messages (what ersa train and ersa replay send to the page)")
-      ->check(CLI::IsMember({"config", "teach", "result", "participant", "summary", "calibration", "page-messages"}));
+                                         "page-messages (what ersa train and ersa replay send to the page), lab-messages (what ersa lab sends besides)")
+      ->check(CLI::IsMember({"config", "teach", "result", "participant", "summary", "calibration", "page-messages", "lab-messages"}));
   cmd.app = app;
   cmd.run = [o]() {
     if (o->doc) {
@@ -57,6 +58,7 @@ void add_config(CLI::App& root, Command& cmd) {
       else if (o->schema == "calibration") s = fields::JsonSchemaWriter::schema<batch::CalibrationFile>("calibration file (ersa calibrate)");
       else if (o->schema == "summary") s = fields::JsonSchemaWriter::schema<batch::SummaryReport>("summary.json");
       else if (o->schema == "page-messages") s = train::page::page_messages_schema();
+      else if (o->schema == "lab-messages") s = lab::msg::lab_messages_schema();
       else s = fields::JsonSchemaWriter::schema<batch::ParticipantRow>("participant.json");
       std::cout << s.dump(2) << "\n";
       return kExitOk;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -74,18 +75,20 @@ struct Server::Impl {
     Impl& impl;
     websocket::stream<beast::tcp_stream> ws;
     int id;
+    std::string target;  // the upgrade's path and query (the lab's page key)
     beast::flat_buffer buf;
     std::deque<std::pair<std::shared_ptr<const std::string>, bool>> queue;
     bool closed = false;
     Ws(Impl& i, tcp::socket&& s, int id_) : impl(i), ws(std::move(s)), id(id_) {}
 
     void start(http::request<http::string_body> req) {
+      target = std::string(req.target());
       ws.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
       ws.read_message_max(impl.cfg.max_ws_message_bytes);
       ws.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
         if (ec) return self->impl.note("websocket accept failed: " + ec.message());
         self->impl.sockets[self->id] = self;
-        self->impl.push({Inbound::Connect, self->id, {}});
+        self->impl.push({Inbound::Connect, self->id, self->target});
         self->read();
       });
     }
@@ -138,6 +141,10 @@ struct Server::Impl {
       http::async_read(stream, buf, req, [self = shared_from_this()](beast::error_code ec, std::size_t) {
         if (ec) return;
         if (websocket::is_upgrade(self->req)) {
+          if (self->impl.cfg.accept_ws && !self->impl.cfg.accept_ws(std::string(self->req.target()))) {
+            self->impl.note("websocket refused: " + std::string(self->req.target()).substr(0, 40) + " (no valid key)");
+            return self->respond(http::status::forbidden);
+          }
           auto ws = std::make_shared<Ws>(self->impl, self->stream.release_socket(), self->impl.next_conn++);
           ws->start(std::move(self->req));
           return;
@@ -145,7 +152,7 @@ struct Server::Impl {
         self->respond();
       });
     }
-    void respond() {
+    void respond(std::optional<http::status> status = std::nullopt) {
       auto res = std::make_shared<http::response<http::string_body>>();
       res->version(req.version());
       res->keep_alive(req.keep_alive());
@@ -154,7 +161,11 @@ struct Server::Impl {
       std::string target(req.target());
       if (const auto q = target.find('?'); q != std::string::npos) target.resize(q);
       std::string file;
-      if (req.method() != http::verb::get && req.method() != http::verb::head) {
+      if (status) {
+        res->result(*status);
+        res->set(http::field::content_type, "text/plain");
+        res->body() = "forbidden: this page needs its key\n";
+      } else if (req.method() != http::verb::get && req.method() != http::verb::head) {
         res->result(http::status::method_not_allowed);
       } else if (target.find("..") != std::string::npos || target.empty() || target[0] != '/') {
         res->result(http::status::bad_request);
@@ -272,7 +283,15 @@ void Server::run(const std::atomic<bool>& stop, const std::function<void(const s
     const double handle0 = wall();
     for (auto& e : in) {
       if (e.kind == Inbound::Connect) {
-        const int c = I.session.connect();
+        const int c = I.session.connect_as(e.text);
+        if (c < 0) {
+          log("connection " + std::to_string(e.conn) + ": refused by the session");
+          asio::post(I.io, [&I, conn = e.conn] {
+            if (auto it = I.sockets.find(conn); it != I.sockets.end())
+              it->second->ws.async_close(websocket::close_code::policy_error, [](beast::error_code) {});
+          });
+          continue;
+        }
         client_of[e.conn] = c;
         log("connection " + std::to_string(e.conn) + ": " + (I.session.is_hand(c) ? "hand" : "viewer"));
       } else if (e.kind == Inbound::Disconnect) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "train/pacer.hpp"
 #include "train/stream_session.hpp"
@@ -22,6 +23,9 @@ struct ServerConfig {
   std::size_t max_ws_message_bytes = 65536;  // Beast closes a connection beyond this; smaller junk is dropped by the protocol
   std::size_t max_queued_per_client = 256;   // outbound backlog of a slow page (oldest dropped)
   PacerConfig pacer;
+  // Whether a WebSocket upgrade to this target (path and query) is let in (runs on the network
+  // thread; must be thread-safe): refused with 403. Empty: every one (ersa train, replay).
+  std::function<bool(std::string_view target)> accept_ws;
 };
 
 class Server {

@@ -21,6 +21,11 @@ class StreamSession {
  public:
   virtual ~StreamSession() = default;
   virtual int connect() = 0;  // returns the client id
+  // A connection to `target` (the WebSocket's path and query): the client id, or < 0 to refuse it.
+  virtual int connect_as(std::string_view target) {
+    (void)target;
+    return connect();
+  }
   virtual void disconnect(int client) = 0;
   virtual bool is_hand(int client) const = 0;
   virtual void receive(int client, std::string_view text) = 0;

@@ -161,15 +161,61 @@ int TrainSession::connect() {
   return id;
 }
 
+int TrainSession::connect_viewer() {
+  view_only_.insert(next_client_);
+  if (hand_client_ < 0) hand_client_ = 0;  // keeps connect() from giving this one the hand
+  const int id = connect();
+  if (hand_client_ == 0) hand_client_ = -1;
+  return id;
+}
+
 void TrainSession::disconnect(int client) {
   last_seq_.erase(client);
+  view_only_.erase(client);
   if (client != hand_client_) return;
   if (grabbed_) {
     hand_.release();
     grabbed_ = false;
   }
-  hand_client_ = last_seq_.empty() ? -1 : last_seq_.begin()->first;
+  hand_client_ = -1;
+  for (const auto& [c, seq] : last_seq_)
+    if (!view_only_.count(c)) {
+      hand_client_ = c;
+      break;
+    }
   if (hand_client_ > 0) send(hand_client_, page::Role{page::PageRole::Hand});
+}
+
+void TrainSession::researcher_hint(const std::string& kind, const std::string& answer) {
+  ++hints_;
+  ++hints_by_kind_[kind];
+  if (writer_) {
+    session::Event ev;
+    ev.t = std::max(world_->time(), last_event_t_);
+    last_event_t_ = ev.t;
+    ev.kind = "hint";
+    ev.data = {{"answer", answer}, {"diagnosis", kind}, {"by", "researcher"}};
+    writer_->write(ev);
+  }
+  send(-1, page::Hint{hints_, kind, answer});
+  write_outputs();
+}
+
+std::pair<std::string, std::string> TrainSession::suggested_hint() const {
+  const Hint h = hint();
+  return {h.kind, h.answer};
+}
+
+json TrainSession::score() {
+  if (!score_fn_) return nullptr;
+  send(-1, page::Scoring{});
+  if (blocking_hook_) blocking_hook_();
+  grabbed_ = false;
+  hand_.release();
+  last_result_ = score_fn_(session_->started() ? session_->programmer().program() : ersa::Program{}, hints_, undos_);
+  send(-1, page::Score{last_result_});
+  write_outputs();
+  return last_result_;
 }
 
 void TrainSession::drop(int client, const std::string& why) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 #include <string>
@@ -93,6 +94,8 @@ class TrainSession : public StreamSession {
   // Connections. The first is the hand; later ones view only (a viewer becomes the hand when
   // the hand leaves). Returns the client id.
   int connect() override;
+  // A page that only ever views (the lab's researcher console): never the hand.
+  int connect_viewer();
   void disconnect(int client) override;
   bool is_hand(int client) const override { return client == hand_client_; }
 
@@ -114,6 +117,13 @@ class TrainSession : public StreamSession {
   void set_blocking_hook(std::function<void()> hook) override { blocking_hook_ = std::move(hook); }
   void set_score_fn(ScoreFn f) { score_fn_ = std::move(f); }
   void start_tutorial() { tutorial_progress_.start(); }
+  // A hint given by a person (the lab's researcher console): counted by `kind` as the simulated
+  // researcher's hints are (teach.json hints, hints_by_kind; the level), logged and shown.
+  void researcher_hint(const std::string& kind, const std::string& answer);
+  // What the simulated researcher would answer now: {diagnosis kind, answer}.
+  std::pair<std::string, std::string> suggested_hint() const;
+  // Score now (as the page's Score): the result.json object, also written to out_dir; null without a score function.
+  nlohmann::json score();
 
   // Ends the stream (a motion still running is plain guiding), writes the final outputs.
   void finish();
@@ -170,6 +180,7 @@ class TrainSession : public StreamSession {
   std::size_t versions_written_ = 0;
 
   std::map<int, std::int64_t> last_seq_;  // per client
+  std::set<int> view_only_;
   int next_client_ = 1, hand_client_ = -1;
   std::vector<Outgoing> outbox_;
   std::vector<std::string> log_;

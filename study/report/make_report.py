@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Report of an `ersa study` directory: figures (PNG and SVG) and a self-contained report.html.
 
-Usage: /usr/bin/python3 study/report/make_report.py STUDY_DIR [--no-diagrams]
+Usage: /usr/bin/python3 study/report/make_report.py STUDY_DIR [--no-diagrams] [--lab LAB_DIR]
 
 Reads STUDY_DIR/participants.csv, summary.json, study.json and study.yaml (written by
 `ersa study`), writes STUDY_DIR/figures/{pacu_levels,profiles}.{png,svg}, STUDY_DIR/diagrams/
 pNNNN.svg (the program diagrams, when Graphviz `dot` is installed; where the scored run failed is
-drawn orange) and STUDY_DIR/report.html (fits 1280 px, wide tables scroll; a failed program's
+drawn orange) and STUDY_DIR/report.html (with --lab, a real study's participants.csv written by
+`ersa lab` side by side with the simulated one, study/report/lab_section.py) (fits 1280 px, wide tables scroll; a failed program's
 cause beside its level; groups under 5 shown without a box). Needs Debian's python3 with
 matplotlib, numpy and yaml (python3-matplotlib, python3-numpy, python3-yaml); the figures' look
 follows the paper's Fig. 3 (one panel per measure, box plots with the mean marked).
@@ -545,6 +546,19 @@ def main(argv):
     svg_levels = fig_levels(rows, profiles, dir_, summary)
     svg_profiles = fig_profiles(rows, profiles, dir_)
     diagrams = {} if "--no-diagrams" in argv else make_diagrams(dir_, rows)
+    lab_html = ""
+    if "--lab" in argv:
+        i = argv.index("--lab")
+        if i + 1 >= len(argv):
+            print("make_report.py: --lab needs the directory ersa lab wrote", file=sys.stderr)
+            return 2
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import lab_section
+        try:
+            lab_html = lab_section.section(rows, argv[i + 1], dir_, num, fmt, save, inline_svg)
+        except (OSError, ValueError) as e:
+            print(f"make_report.py: --lab: {e}", file=sys.stderr)
+            return 2
     version = ""
     if os.path.exists(os.path.join(dir_, "version.txt")):
         with open(os.path.join(dir_, "version.txt")) as f:
@@ -583,6 +597,7 @@ Confidence intervals: {html.escape(summary.get('ci_method', ''))}.</p>
 <h2>Per profile</h2>
 {profile_table(summary)}
 {design_section(summary, rows)}
+{lab_html}
 <h2>Participants</h2>
 <p>Rows as in <a href="participants.csv">participants.csv</a>; summary in <a href="summary.json">summary.json</a>.
 Program diagrams and keyframes link into the study directory (keep it together with this file).
