@@ -72,6 +72,7 @@
     const training = TRAINING.has(p.kind);
     overlay.hidden = training;
     bar.hidden = !training;
+    (training ? overlay : bar).replaceChildren();  // a hidden page keeps no buttons of its own
     document.documentElement.classList.toggle('lab-training', training);
     if (training) showBar(m); else showPage(m);
   }

@@ -282,8 +282,9 @@ void LabSession::send_console() {
     if (c.role == Role::Researcher) send(id, m);
 }
 
-void LabSession::start_training(bool practice) {
+void LabSession::start_training(bool practice, bool tutorial) {
   train_ = factory_(cfg_.dir + (practice ? "/practice" : "/teach"), practice);
+  if (tutorial) train_->start_tutorial();  // before the pages connect: their hello shows it running
   train_practice_ = practice;
   train_log_seen_ = 0;
   if (hook_) train_->set_blocking_hook(hook_);
@@ -334,10 +335,9 @@ void LabSession::enter(int index) {
   phase_start_ = now;
   record_["phases"].push_back({{"id", phases_[index].id}, {"entered_utc", utc_now()}, {"left_utc", ""}});
   if ((kind == PhaseKind::Tutorial || kind == PhaseKind::Practice) && !train_) {
-    start_training(true);
-    if (kind == PhaseKind::Tutorial) train_->start_tutorial();
+    start_training(true, kind == PhaseKind::Tutorial);
   } else if (kind == PhaseKind::Task && !train_) {
-    start_training(false);
+    start_training(false, false);
   }
   if (kind == PhaseKind::Thanks) {
     record_["phases"].back()["left_utc"] = record_["phases"].back()["entered_utc"];

@@ -87,7 +87,7 @@ class LabSession : public train::StreamSession {
   void request_hint(int client);
   void enter(int index);
   void leave_training(const std::string& outcome);
-  void start_training(bool practice);
+  void start_training(bool practice, bool tutorial);
   void drop(int client, const std::string& why);
   void send_lab(int client);
   void send_console();

@@ -26,3 +26,6 @@ add_test(NAME lab_browser
                  --lab-schema ${CMAKE_SOURCE_DIR}/docs/schemas/lab-messages.schema.json
                  --src ${CMAKE_SOURCE_DIR} --work ${CMAKE_BINARY_DIR}/tests/lab/browser_lab_out)
 set_tests_properties(lab_browser PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_2400} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
+# The report with a real study beside a simulated one (fixtures; numbers computed by hand).
+add_test(NAME lab_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_lab_test.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(lab_report PROPERTIES TIMEOUT ${timeout_300})

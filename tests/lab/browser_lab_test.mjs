@@ -72,7 +72,7 @@ function request(url, upgrade) {
     req.end();
   });
 }
-const readJson = p => JSON.parse(fs.readFileSync(p, 'utf8'));
+const readJson = p => { try { return JSON.parse(fs.readFileSync(p, 'utf8')); } catch (e) { return null; } };
 const csvRows = text => {
   const [head, ...rows] = text.trim().split('\n').map(l => l.split(','));
   return rows.map(r => Object.fromEntries(head.map((h, i) => [h, r[i]])));
@@ -186,7 +186,7 @@ try {
   for (let i = 0; i < 5; ++i) await answer(P, `sus${String(i + 1).padStart(2, '0')}`, sus[i]);
   server.proc.kill('SIGKILL');
   await server.exit;
-  check(readJson(path.join(pdir, 'questionnaires.json')).sus.answers.sus05 === 4, 'the answers given are on disk when the server is killed');
+  check((readJson(path.join(pdir, 'questionnaires.json')) || { sus: { answers: {} } }).sus.answers.sus05 === 4, 'the answers given are on disk when the server is killed');
   await P.waitForFunction(() => document.querySelector('#lab-overlay h1') && document.querySelector('#lab-overlay h1').textContent.includes('Connection lost'),
                           null, { timeout: 30000 }).catch(() => {});
   server = await started(startLab());
@@ -225,15 +225,15 @@ checkPageMessages(messages, check, schemaPath, work, ['hello', 'scene', 'state',
 for (const f of ['teach/session.jsonl', 'teach/program.json', 'teach/feedback.jsonl', 'teach/teach.json', 'teach/programs.jsonl',
                  'run/result.json', 'lab.json', 'lab_events.jsonl', 'questionnaires.json', 'sus_answers.csv', 'nasa_tlx_answers.csv', 'participant.json'])
   check(fs.existsSync(path.join(pdir, f)), `participant directory has ${f}`);
-const teach = readJson(path.join(pdir, 'teach', 'teach.json'));
+const teach = readJson(path.join(pdir, 'teach', 'teach.json')) || { hints_by_kind: {} };
 check(teach.hints === 1 && Object.values(teach.hints_by_kind).reduce((a, b) => a + b, 0) === 1, `teach.json counts the hint (${JSON.stringify(teach.hints_by_kind)})`);
-const lab = readJson(path.join(pdir, 'lab.json'));
+const lab = readJson(path.join(pdir, 'lab.json')) || { notes: [], phases: [] };
 check(lab.notes.length === 1 && lab.notes[0].text === 'taught the dip case without help', 'lab.json has the note with its time');
 check(lab.phases.map(p => p.id).join(' ') === 'consent introduction tutorial practice task task questionnaire:sus questionnaire:sus questionnaire:nasa_tlx thanks' ||
       lab.phases.map(p => p.id).join(' ').startsWith('consent introduction tutorial practice task'),
       `every phase is logged (${lab.phases.map(p => p.id).join(', ')})`);
 // participants.csv: ersa study's columns, then the questionnaires' scores.
-const csvText = fs.readFileSync(path.join(out, 'participants.csv'), 'utf8');
+const csvText = fs.existsSync(path.join(out, 'participants.csv')) ? fs.readFileSync(path.join(out, 'participants.csv'), 'utf8') : '';
 const header = csvText.split('\n')[0].split(',');
 const studyHeader = 'participant,profile,condition,seed,test_seed,status,reason,pacu_level,program_quality,hints,undos,teach_time_s,objects_total,objects_correct,end_reason,errors_total';
 check(csvText.startsWith(studyHeader), 'participants.csv begins with ersa study\'s columns');
