@@ -39,7 +39,9 @@
         el('button', { id: 'console-end-task', onclick: () => L.send({ type: 'console', action: 'end_task' }) }, 'End the task'),
         el('button', { id: 'console-end', onclick: () => L.send({ type: 'console', action: 'end' }) }, 'End the session')),
       el('ol', { id: 'console-notes' }));
-    document.body.appendChild(panel);
+    // At the top of the side panel (the keypad is hidden for the console): the cell stays in view.
+    const side = document.getElementById('side');
+    if (side) side.insertBefore(panel, side.firstChild); else document.body.appendChild(panel);
   }
   function status() {
     const s = document.getElementById('console-status');

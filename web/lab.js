@@ -56,7 +56,9 @@
     overlay = el('div', { id: 'lab-overlay' });
     bar = el('div', { id: 'lab-bar' });
     document.body.appendChild(overlay);
-    document.body.appendChild(bar);
+    // The bar goes at the top of the side panel, not over the cell: the view is where the mouse guides the arm.
+    const side = document.getElementById('side');
+    if (side) side.insertBefore(bar, side.firstChild); else document.body.appendChild(bar);
   }
   const TRAINING = new Set(['tutorial', 'practice', 'task']);
   let timer = null, phaseT0 = 0, phaseElapsed = 0;
