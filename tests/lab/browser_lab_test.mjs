@@ -124,6 +124,9 @@ try {
                           null, { timeout: 60000 });
   check(fs.existsSync(path.join(pdir, 'practice', 'session.jsonl')), 'the practice wrote its own session (practice/)');
 
+  // The console leaves while the participant teaches (two pages drawing the cell in software GL
+  // take the cores that the real-time hand needs on a small machine) and comes back for the hint.
+  await R.goto('about:blank');
   // The dip case.
   let T = makeTrainee(P, check);
   const red = c => c[0] > 0.5 && c[1] < 0.3;
@@ -133,6 +136,8 @@ try {
   await T.teachDip(dip.p);
 
   // A hint: the participant asks, the console answers with the diagnosis, the page shows it.
+  await R.goto(server.rurl);
+  await R.waitForFunction(() => window.ersaLab && window.ersaLab.console && window.ersaLab.console.participant_connected, null, { timeout: 30000 });
   await P.keyboard.press('7');
   await R.waitForFunction(() => window.ersaLab.hintRequests.length === 1, null, { timeout: 30000 });
   const req = await R.evaluate(() => window.ersaLab.hintRequests[0]);
@@ -147,6 +152,7 @@ try {
   await R.waitForFunction(() => window.ersaLab.console.notes.length === 1, null, { timeout: 30000 });
   check(true, 'the console counts the hint and keeps the note');
   await R.screenshot({ path: path.join(work, 'console.png') });
+  await R.goto('about:blank');
 
   // The participant closes the page in the middle of the task and comes back.
   await P.close();
@@ -205,6 +211,10 @@ try {
   for (const [item, v] of Object.entries(tlx)) await answer(P, item, v);
   await P.click('#lab-next');
   await waitPhase(P, 'thanks');
+  await R.goto(server.rurl);
+  await R.waitForFunction(() => window.ersaLab && window.ersaLab.console, null, { timeout: 30000 });
+  const counted = await R.evaluate(() => window.ersaLab.console);
+  check(counted.hints === 1 && counted.notes.length === 1, `the console, opened again after a server restart, counts 1 hint and 1 note (${counted.hints}, ${counted.notes.length})`);
   check(await P.evaluate(() => window.ersaLab.lab.finished), 'the thank-you page ends the session');
   await P.screenshot({ path: path.join(work, 'thanks.png') });
   check(pageErrors.length === 0, 'no page errors' + (pageErrors.length ? ': ' + pageErrors.join('; ') : ''));
