@@ -517,6 +517,14 @@ std::vector<train::Outgoing> LabSession::take_outbox() {
         const auto it = lab_of_train_.find(o.client);
         if (it == lab_of_train_.end()) continue;
         o.client = it->second;
+      } else if (!o.binary && o.data.rfind("{\"type\":\"state\"", 0) == 0) {
+        // The cell's 100 Hz state: every one to the participant, one in console_state_every to the
+        // console, which only watches (a page drawing every state takes a core that the
+        // participant's hand needs on a small machine).
+        const bool to_console = ++states_seen_ % cfg_.console_state_every == 0;
+        for (const auto& [id, c] : clients_)
+          if (c.train_id >= 0 && (c.role == Role::Participant || to_console)) outbox_.push_back({id, o.data, false});
+        continue;
       }
       outbox_.push_back(std::move(o));
     }

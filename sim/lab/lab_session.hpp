@@ -37,6 +37,7 @@ struct LabConfig {
   std::string participant_key, researcher_key;  // the pages' keys (/ws?key=...)
   double dt = 0.001;                            // the clock between training sessions (the scenario's physics step)
   std::size_t max_message_bytes = 4096;
+  int console_state_every = 10;                 // the console gets every 10th state of the cell (10 Hz)
 };
 
 // Makes the training session of the practice (`practice`: with the tutorial) or of the task,
@@ -108,6 +109,7 @@ class LabSession : public train::StreamSession {
   std::unique_ptr<train::TrainSession> train_;
   bool train_practice_ = false;
   std::size_t train_log_seen_ = 0;
+  std::int64_t states_seen_ = 0;
   double clock_ = 0;  // time of the training sessions before this one, and between them
   std::map<int, Client> clients_;
   std::map<int, int> lab_of_train_;  // training session's client id -> ours

@@ -124,9 +124,8 @@ try {
                           null, { timeout: 60000 });
   check(fs.existsSync(path.join(pdir, 'practice', 'session.jsonl')), 'the practice wrote its own session (practice/)');
 
-  // The console leaves while the participant teaches (two pages drawing the cell in software GL
-  // take the cores that the real-time hand needs on a small machine) and comes back for the hint.
-  await R.goto('about:blank');
+  // The participant's page in front (a background tab's timers and input are throttled).
+  await P.bringToFront();
   // The dip case.
   let T = makeTrainee(P, check);
   const red = c => c[0] > 0.5 && c[1] < 0.3;
@@ -136,8 +135,7 @@ try {
   await T.teachDip(dip.p);
 
   // A hint: the participant asks, the console answers with the diagnosis, the page shows it.
-  await R.goto(server.rurl);
-  await R.waitForFunction(() => window.ersaLab && window.ersaLab.console && window.ersaLab.console.participant_connected, null, { timeout: 30000 });
+  check(await R.evaluate(() => window.ersaLab.console.participant_connected), 'the console sees the participant connected');
   await P.keyboard.press('7');
   await R.waitForFunction(() => window.ersaLab.hintRequests.length === 1, null, { timeout: 30000 });
   const req = await R.evaluate(() => window.ersaLab.hintRequests[0]);
@@ -151,8 +149,10 @@ try {
   await R.click('#console-note');
   await R.waitForFunction(() => window.ersaLab.console.notes.length === 1, null, { timeout: 30000 });
   check(true, 'the console counts the hint and keeps the note');
+  await R.bringToFront();
+  await sleep(1000);
   await R.screenshot({ path: path.join(work, 'console.png') });
-  await R.goto('about:blank');
+  await P.bringToFront();
 
   // The participant closes the page in the middle of the task and comes back.
   await P.close();
@@ -160,6 +160,7 @@ try {
   P = await context.newPage();
   watchErrors(P);
   await P.goto(server.purl);
+  await P.bringToFront();
   await waitPhase(P, 'task');
   await P.waitForFunction(() => window.ersa.ready && window.ersa.program && window.ersa.program.transitions === 15, null, { timeout: 60000 });
   check(true, 'a new page continues the task where it was (the dip case\'s 15 transitions)');
@@ -213,6 +214,7 @@ try {
   await waitPhase(P, 'thanks');
   await R.goto(server.rurl);
   await R.waitForFunction(() => window.ersaLab && window.ersaLab.console, null, { timeout: 30000 });
+  await R.waitForFunction(() => window.ersaLab.console && window.ersaLab.lab && window.ersaLab.lab.phase.id === 'thanks', null, { timeout: 30000 });
   const counted = await R.evaluate(() => window.ersaLab.console);
   check(counted.hints === 1 && counted.notes.length === 1, `the console, opened again after a server restart, counts 1 hint and 1 note (${counted.hints}, ${counted.notes.length})`);
   check(await P.evaluate(() => window.ersaLab.lab.finished), 'the thank-you page ends the session');
