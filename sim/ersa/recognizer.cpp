@@ -255,6 +255,7 @@ void GestureRecognizer::reset() {
   merge_pending_ = merging_ = false;
   merge_n_ = merge_first_ = 0;
   mexc_p_ = mexc_q_ = mexc_tilt_ = 0;
+  stir_ = {};
 }
 
 namespace {
@@ -363,6 +364,7 @@ bool GestureRecognizer::track_rest(const MotionSample& s) {
 
 void GestureRecognizer::enter_standstill(const MotionSample& s, const PoseMean& after) {
   state_ = State::Standstill;
+  stir_.active = false;
   standstill_ = after;
   last_quiet_t_ = s.t;
   preroll_head_ = preroll_size_ = 0;
@@ -444,9 +446,11 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
         last_quiet_t_ = s.t;
       }
       if (!loud) {
+        if (auto e = track_stir(s, quiet)) out.push_back(std::move(*e));
         store_point(s, false);
         break;
       }
+      stir_.active = false;  // a motion: its segment has the stir's path in its pre-roll
       // Motion starts: the segment begins with the pre-roll (the path while the filter lagged).
       before_ = standstill_;
       segment_t_start_ = last_quiet_t_;
@@ -541,6 +545,62 @@ std::vector<GestureEvent> GestureRecognizer::finish() {
   }
   reset();
   return out;
+}
+
+std::optional<GestureEvent> GestureRecognizer::track_stir(const MotionSample& s, bool quiet) {
+  const RecognizerConfig& c = config_;
+  const Eigen::Vector3d p = s.X_world_tcp.translation();
+  Stir& k = stir_;
+  if (!k.active) {
+    if (quiet || standstill_.n == 0) return std::nullopt;
+    k = {};
+    k.active = true;
+    k.t_start = last_quiet_t_;
+    k.before = standstill_;
+    k.z_axis0 = standstill_.pose().linear().col(2);
+    k.z_min = k.z_max = standstill_.p.z();
+  }
+  if (!quiet) k.t_last_unquiet = s.t;
+  const Eigen::Vector3d& p0 = k.before.p;
+  k.z_min = std::min(k.z_min, p.z());
+  k.z_max = std::max(k.z_max, p.z());
+  k.lateral = std::max(k.lateral, (p - p0).head<2>().norm());
+  k.twist = std::max(k.twist, std::abs(s.q_last - k.before.q_last));
+  k.tilt = std::max(k.tilt, std::acos(std::clamp(s.X_world_tcp.linear().col(2).dot(k.z_axis0), -1.0, 1.0)));
+  if (s.t - k.t_last_unquiet < c.standstill_min_duration_s) return std::nullopt;
+  k.active = false;  // quiet again for a standstill's length: the stir is over
+  const double depth = p0.z() - k.z_min, height = k.z_max - p0.z();
+  const bool down = depth >= height;
+  const double amplitude = std::max(depth, height), overshoot = std::min(depth, height);
+  const double duration = k.t_last_unquiet - k.t_start, net = (p - p0).norm();
+  // Most of a pin (at least near_min_factor of its depth), and a pin in everything but depth.
+  if (amplitude < c.near_min_factor * c.pin_min_depth_m || amplitude >= c.pin_min_depth_m) return std::nullopt;
+  if (duration < c.pin_min_duration_s || duration > c.pin_max_duration_s || ratio(k.lateral, amplitude) > c.pin_max_lateral_ratio ||
+      ratio(overshoot, amplitude) > c.pin_max_overshoot_ratio || ratio(net, amplitude) > c.pin_max_return_ratio ||
+      k.twist > c.pin_max_twist_rad || k.tilt > c.pin_max_tilt_rad)
+    return std::nullopt;
+  GestureEvent e;
+  e.verdict = SegmentVerdict::Rejected;
+  e.kind = down ? GestureKind::PinDown : GestureKind::PinUp;
+  e.t_start = k.t_start;
+  e.t_end = k.t_last_unquiet;
+  e.t_detected = s.t;
+  e.X_world_tcp_before = k.before.pose();
+  e.q_last_before = k.before.q_last;
+  e.X_world_tcp_after = s.X_world_tcp;
+  GestureFeatures& f = e.features;
+  f.duration_s = duration;
+  f.depth_m = depth;
+  f.height_m = height;
+  f.vertical_extent_m = depth + height;
+  f.lateral_m = k.lateral;
+  f.net_displacement_m = net;
+  f.tilt_rad = k.tilt;
+  f.twist_rad = k.twist;
+  e.confidence = std::min(0.5 * amplitude / c.pin_min_depth_m, std::nextafter(0.5, 0.0));
+  e.reason = std::string(to_string(e.kind)) + " rejected: " + (down ? "depth " : "height ") + format_value(amplitude, Unit::Metre) +
+             " below minimum " + format_value(c.pin_min_depth_m, Unit::Metre);
+  return e;
 }
 
 GestureEvent GestureRecognizer::classify(double t_end, double t_detected, int first, int n_end, const PoseMean& before,

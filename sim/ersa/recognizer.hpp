@@ -255,7 +255,18 @@ class GestureRecognizer {
   GestureEvent end_motion(double t_end, double t_detected, int n);
   bool is_home(const Eigen::Vector3d& p, double q, const Eigen::Vector3d& z, const PoseMean& ref, double exc_p, double exc_q,
                double exc_tilt) const;
+  // A motion too small and slow to leave the standstill (below the leave speed): tracked from the
+  // first sample that is not quiet; when it is a pin in all but its depth (a first-time
+  // trainee's 6 mm pin), it is reported as that pin, rejected, with its depth (never a gesture).
+  std::optional<GestureEvent> track_stir(const MotionSample& s, bool quiet);
 
+  struct Stir {
+    bool active = false;
+    double t_start = 0, t_last_unquiet = 0;
+    PoseMean before;
+    Eigen::Vector3d z_axis0 = Eigen::Vector3d::UnitZ();
+    double z_min = 0, z_max = 0, lateral = 0, twist = 0, tilt = 0;
+  };
   RecognizerConfig config_;
   State state_ = State::Unknown;
   bool has_prev_ = false;
@@ -263,6 +274,7 @@ class GestureRecognizer {
   Eigen::Vector3d v1_ = Eigen::Vector3d::Zero(), v2_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w1_ = Eigen::Vector3d::Zero(), w2_ = Eigen::Vector3d::Zero();
   double speed_ = 0, rate_ = 0;
+  Stir stir_;
 
   bool quiet_run_ = false;
   double quiet_start_ = 0;

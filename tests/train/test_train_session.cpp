@@ -245,6 +245,33 @@ TEST(TrainSession, GesturesThroughDragMessagesAreRecognizedAndTheSessionReplaysT
   EXPECT_GE(teach["gestures_recognized"].get<int>(), 2);
 }
 
+// A pin too small to count (6 mm down and back in 0.65 s, as a first-time trainee makes it) is
+// answered, as a too-small twist or circle is: "almost a pin down", with the measured depth.
+TEST(TrainSession, ATooSmallPinIsAnsweredAsANearMiss) {
+  TrainSession s(study(), test_config());
+  Page page(s);
+  page.run(0.5);
+  page.grab();
+  page.run(1.0);
+  // Down and back in a triangle, mouse events every 16 ms (the hand's filter and the arm make the
+  // TCP's excursion smaller still: about 4 mm, too slow to leave the recognizer's standstill).
+  for (int k = 1; k <= 40; ++k) {
+    const double u = k / 40.0;
+    page.offset = {0, 0, -0.006 * (u < 0.5 ? 2 * u : 2 - 2 * u)};
+    page.send({{"type", "drag"}, {"offset", {0, 0, page.offset.z()}}, {"twist", 0}});
+    page.run(0.01625);
+  }
+  page.run(1.5);
+  page.send({{"type", "release"}});
+  page.run(0.5);
+  std::string message;
+  for (const auto& j : page.got)
+    if (j["type"] == "feedback" && j["event"]["kind"] == "gesture") message = j["event"]["message"];
+  EXPECT_EQ(page.recognized("pin_down"), 0);
+  EXPECT_NE(message.find("almost a pin down"), std::string::npos) << "heard: '" << message << "'";
+  EXPECT_NE(message.find("below minimum 10.0 mm"), std::string::npos) << message;
+}
+
 // A trainee closes the gripper on nothing: the fingers pass their closed limit (the opening goes
 // negative in Bullet), and the written session log must still read back (the reader refuses a
 // negative opening, so the samples carry the reading clamped at 0).
@@ -289,8 +316,8 @@ TEST(TrainSession, TheResearchersHintIsTheDiagnosisOfTheProgramSoFar) {
   // Nothing taught: the researcher's diagnosis says the task's first step, where, in this layout.
   EXPECT_EQ(kind, "next_action");
   EXPECT_NE(answer.find("absolute move"), std::string::npos) << answer;
-  EXPECT_NE(answer.find("(0.5, 0.05, 0.5)"), std::string::npos) << answer;
-  EXPECT_NE(answer.find("[observe]"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("over the middle of the arrival rectangle, 50 cm above the table"), std::string::npos) << answer;
+  EXPECT_EQ(answer.find("observe"), std::string::npos) << "no plan label: " << answer;
   EXPECT_EQ(s.hints(), 1);
   EXPECT_EQ(s.teach_json()["hints"], 1);
   EXPECT_EQ(s.teach_json()["hints_by_kind"]["next_action"], 1);
