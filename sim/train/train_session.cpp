@@ -1,6 +1,7 @@
 #include "train/train_session.hpp"
 
 #include "train/page_messages.hpp"
+#include "train/hint_words.hpp"
 
 #include "cell/motion_recorder.hpp"
 
@@ -376,27 +377,18 @@ TrainSession::Hint TrainSession::hint() const {
     spec.states.back().name = "start";
     d = op::diagnose(ersa::Program(std::move(spec)), 0, false, *plan_);
   }
-  std::ostringstream o;
-  o << d.message;
-  // Where, in this scenario's layout, for the step the answer names.
-  if (d.plan_case >= 0 && d.plan_case < int(plan_->cases.size()) && d.plan_step >= 0 &&
-      d.plan_step < int(plan_->cases[d.plan_case].steps.size())) {
-    const op::PlanStep& s = plan_->cases[d.plan_case].steps[d.plan_step];
-    if (s.at) {
-      if (s.at->frame == op::PlaceRef::Frame::Object) {
-        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above the object's centre";
-      } else if (s.at->frame == op::PlaceRef::Frame::Cross) {
-        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->cross + 1 << " from the right";
-      } else {
-        const Eigen::Vector3d p = op::resolve_place(*s.at, scenario_);
-        o << "; with the gripper at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
-      }
-    }
-    if (!s.link_to.empty()) o << " (circle where '" << s.link_to << "' was taught)";
-    if (!s.label.empty()) o << " [" << s.label << "]";
+  // In the cell's words and the page's state names (train/hint_words.hpp).
+  HintContext now;
+  if (session_->started()) {
+    const auto& pr = session_->programmer();
+    const auto& states = pr.spec().states;
+    const StateId q = pr.current_state();
+    now.current_state = q >= 0 && q < StateId(states.size()) ? states[q].name : "";
+    now.branch_pending = session_->programmer().pending().has_value();
+  } else {
+    now.current_state = "start";
   }
-  if (d.kind == op::DiagnosisKind::Correct) o << ": press RUN, then Score.";
-  return {op::to_string(d.kind), o.str()};
+  return {op::to_string(d.kind), hint_answer(d, *plan_, scenario_, now)};
 }
 
 std::optional<page::TutorialState> TrainSession::tutorial_state() const {
