@@ -50,6 +50,72 @@
   marker.visible = false;
   scene.add(marker);
 
+  // Depth cues (one oblique view gives no sense of height): a drop line from the TCP straight down
+  // to whatever is below it, a shadow disc where it lands, and the heights in #depth. The world
+  // frame's origin is on the table top (docs/formats/scenario.md), so z is the height above it.
+  const dropGeometry = new THREE.BufferGeometry();
+  dropGeometry.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, 0, 0, 0], 3));
+  const dropLine = new THREE.Line(dropGeometry, new THREE.LineBasicMaterial({ color: 0xd02020 }));
+  const shadow = new THREE.Mesh(new THREE.CircleGeometry(0.018, 24),
+                                new THREE.MeshBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.35, depthWrite: false }));
+  dropLine.visible = shadow.visible = false;
+  dropLine.userData.cue = shadow.userData.cue = true;
+  scene.add(dropLine, shadow);
+  const depthEl = document.getElementById('depth');
+  const downRay = new THREE.Raycaster();
+  downRay.far = 3;
+  function updateDepthCues(s) {
+    const tcp = new THREE.Vector3(...s.tcp);
+    // Nearest surface straight below the TCP among the cell and the objects (not the robot).
+    downRay.set(tcp, new THREE.Vector3(0, 0, -1));
+    const hits = downRay.intersectObjects(objects.filter((o, k) => o && (k < staticCount || k >= staticCount + robotCount)));
+    const hit = hits.find(h => h.point.z < tcp.z);
+    const below = hit ? hit.point : new THREE.Vector3(tcp.x, tcp.y, 0);
+    const isObject = hit && objects.indexOf(hit.object) >= staticCount + robotCount;
+    const onTable = !hit || below.z < 0.002;  // the table top or the tape on it
+    const pos = dropGeometry.attributes.position;
+    pos.setXYZ(0, tcp.x, tcp.y, tcp.z); pos.setXYZ(1, below.x, below.y, below.z + 0.0008); pos.needsUpdate = true;
+    dropGeometry.computeBoundingSphere();
+    shadow.position.set(below.x, below.y, below.z + 0.0008);
+    dropLine.visible = shadow.visible = true;
+    const cm = v => (v * 100).toFixed(1) + ' cm';
+    const what = isObject ? 'the object below' : 'the fixture below';
+    const text = `TCP ${cm(tcp.z)} above the table` + (onTable ? '' : ` · ${cm(tcp.z - below.z)} above ${what}`);
+    E.depth = { table: tcp.z, below: onTable ? null : tcp.z - below.z, object: !!isObject, text };
+    setDisplay(depthEl, 'block');
+    setText(depthEl, text);
+  }
+
+  // The second view (key V): a side view (from the operator's right, x across, z up) or a top
+  // view, orthographic and centred on the TCP, in the view's top-right corner.
+  const PIP_MODES = ['side', 'top', 'off'];
+  let pipMode = 'side';
+  const PIP_W = 300, PIP_H = 220, PIP_SPAN = 0.6;  // CSS pixels; metres across
+  const pipCamera = new THREE.OrthographicCamera(-PIP_SPAN / 2, PIP_SPAN / 2, PIP_SPAN / 2 * PIP_H / PIP_W, -PIP_SPAN / 2 * PIP_H / PIP_W, 0.01, 10);
+  function placePipCamera() {
+    const c = E.state ? new THREE.Vector3(...E.state.tcp) : new THREE.Vector3(0.4, 0, 0.3);
+    if (pipMode === 'top') { pipCamera.up.set(-1, 0, 0); pipCamera.position.set(c.x, c.y, c.z + 3); }
+    else { pipCamera.up.set(0, 0, 1); c.z = Math.max(c.z - 0.1, PIP_SPAN * PIP_H / PIP_W / 2 - 0.05); pipCamera.position.set(c.x, c.y + 3, c.z); }
+    pipCamera.lookAt(c);
+  }
+  function setPip(mode) {
+    pipMode = mode;
+    const b = document.getElementById('pip-toggle');
+    if (b) b.textContent = mode === 'off' ? 'second view: off' : mode + ' view';
+    E.pip = mode;
+    dirty = true;
+  }
+  // The wrist image at its size or larger (key W).
+  let wristLarge = false;
+  function setWristLarge(on) {
+    wristLarge = on;
+    const b = document.getElementById('wrist-toggle');
+    if (b) b.textContent = on ? 'wrist: smaller' : 'wrist: larger';
+    E.wristLarge = on;
+    layoutHud(view.clientWidth, view.clientHeight);
+    dirty = true;
+  }
+
   let dirty = true;
   let geometries = [], objects = [], staticCount = 0, robotCount = 0;
   function buildMeshes(msg) {
@@ -135,17 +201,21 @@
   const wristTexture = new THREE.Texture();
   wristTexture.minFilter = THREE.LinearFilter;
   wristTexture.generateMipmaps = false;
-  const WRIST_W = 240, WRIST_H = 180, MARGIN = 8;
+  const WRIST_W = 240, WRIST_H = 180, WRIST_LARGE = 2.5, MARGIN = 8;
   const wristFrame = new THREE.Mesh(new THREE.PlaneBufferGeometry(1, 1), new THREE.MeshBasicMaterial({ color: 0x444444 }));
   const wristQuad = new THREE.Mesh(new THREE.PlaneBufferGeometry(1, 1), new THREE.MeshBasicMaterial({ map: wristTexture }));
   wristQuad.visible = wristFrame.visible = false;
   hud.add(wristFrame, wristQuad);
   function layoutHud(w, h) {
     hudCamera.right = w; hudCamera.top = h; hudCamera.updateProjectionMatrix();
-    wristQuad.scale.set(WRIST_W, WRIST_H, 1);
-    wristQuad.position.set(MARGIN + WRIST_W / 2, MARGIN + WRIST_H / 2, 0);
-    wristFrame.scale.set(WRIST_W + 4, WRIST_H + 4, 1);
-    wristFrame.position.set(MARGIN + WRIST_W / 2, MARGIN + WRIST_H / 2, -0.5);
+    // Larger: up to 2.5 times, within the view.
+    const k = wristLarge ? Math.max(1, Math.min(WRIST_LARGE, (w - 2 * MARGIN) / WRIST_W, (h - 60) / WRIST_H)) : 1;
+    const ww = WRIST_W * k, wh = WRIST_H * k;
+    wristQuad.scale.set(ww, wh, 1);
+    wristQuad.position.set(MARGIN + ww / 2, MARGIN + wh / 2, 0);
+    wristFrame.scale.set(ww + 4, wh + 4, 1);
+    wristFrame.position.set(MARGIN + ww / 2, MARGIN + wh / 2, -0.5);
+    E.wristRect = { w: ww, h: wh };
   }
   function showWrist(blob) {
     const img = new Image();
@@ -188,7 +258,7 @@
       E.state = m;
       E.stateCount++;
       { const now = performance.now(); if (E.lastStateAt !== undefined) { const g = (E.stateGaps = E.stateGaps || []); g.push(now - E.lastStateAt); if (g.length > 5000) g.splice(0, g.length - 5000); } E.lastStateAt = now; }
-      if (applyDrawables(m.d)) dirty = true;
+      if (applyDrawables(m.d)) { dirty = true; updateDepthCues(m); }
       if (pendingMotion) {
         const d = Math.hypot(m.tcp[0] - pendingMotion.tcp[0], m.tcp[1] - pendingMotion.tcp[1], m.tcp[2] - pendingMotion.tcp[2]);
         if (pendingMotion.seq && m.seq >= pendingMotion.seq && pendingMotion.ack === undefined) { pendingMotion.ack = performance.now() - pendingMotion.t0; (E.latencyParts = E.latencyParts || []).push({ handler: pendingMotion.th - pendingMotion.t0, round_trip: performance.now() - pendingMotion.th, ev: E.moveEvent }); }
@@ -213,17 +283,15 @@
       E.program = m;
       const dia = document.getElementById('diagram');
       dia.innerHTML = m.svg || '';
-      // Keep the current (highlighted) state in sight in a long program.
-      const cur = dia.querySelector('[fill="#ffd54f"]');
-      if (cur) { const r = cur.getBoundingClientRect(), c = dia.getBoundingClientRect(); dia.scrollTop += r.top - c.top - c.height / 2; }
+      diagramShown();
       // A replayed session draws the program as it was at the slider's time (one of its versions).
       const version = E.replay && m.versions > 1 ? ` · as it was at ${m.version_t.toFixed(1)} s (version ${m.version + 1} of ${m.versions})` : '';
       document.getElementById('program-info').textContent = m.states ? `${m.states} states, ${m.transitions} transitions${E.replay ? version : ', current: ' + m.current}` : '';
       if (E.replay && E.replay.state) highlightState(E.replay.state.state_index);
     },
     tutorial(m) { showTutorial(m.state); },
-    hint(m) { E.hint = m; document.getElementById('hint').textContent = `Hint ${m.hints} (${m.kind.replace(/_/g, ' ')}): ${m.answer}`; },
-    scoring() { document.getElementById('score').textContent = 'running the program on the test schedule…'; },
+    hint(m) { E.hint = m; const el = document.getElementById('hint'); el.textContent = `Hint ${m.hints} (${m.kind.replace(/_/g, ' ')}): ${m.answer}`; keepInView(el); },
+    scoring() { const el = document.getElementById('score'); el.textContent = 'running the program on the test schedule…'; keepInView(el); },
     score(m) { E.score = m.result; showScore(m.result); },
     pong(m) { E.rtt = performance.now() - m.t; },
   };
@@ -270,7 +338,7 @@
       }
       // Keep it in sight in a long program.
       const r = g.getBoundingClientRect(), c = dia.getBoundingClientRect();
-      if (r.top < c.top || r.bottom > c.bottom) dia.scrollTop += r.top - c.top - c.height / 2;
+      if (r.top < c.top || r.bottom > c.bottom || r.left < c.left || r.right > c.right) centreDiagramOn(g);
     }
   }
   function showReplayState(r) {
@@ -296,13 +364,116 @@
     }
   }
 
+  // ---------------------------------------------------------------- the program diagram
+  // Zoom (wheel, + − fit) and pan (drag) inside #diagram. A new diagram keeps the zoom the user
+  // chose; by default it is "readable": the whole program when its labels are at least
+  // READABLE_PX high at that size, else labels of that size with the current state in the middle
+  // (its neighbourhood in view).
+  const READABLE_PX = 12;
+  const diaEl = document.getElementById('diagram');
+  let diaZoom = null;  // null: automatic (readable), else the user's zoom (1 = Graphviz's size)
+  function diaSvg() { return diaEl.querySelector('svg'); }
+  function diaNatural(svg) {
+    const vb = svg.viewBox && svg.viewBox.baseVal;
+    if (vb && vb.width > 0) return { w: vb.width, h: vb.height };
+    return { w: parseFloat(svg.getAttribute('width')) || 100, h: parseFloat(svg.getAttribute('height')) || 100 };
+  }
+  function diaFontUnits(svg) {
+    const t = svg.querySelector('g.node text');
+    return t ? parseFloat(t.getAttribute('font-size')) || 14 : 14;
+  }
+  function diaFit(svg) {
+    const n = diaNatural(svg);
+    return Math.min((diaEl.clientWidth - 4) / n.w, (diaEl.clientHeight - 4) / n.h);
+  }
+  function diaAutoZoom(svg) {
+    const fit = diaFit(svg), readable = READABLE_PX / diaFontUnits(svg);
+    return fit * diaFontUnits(svg) >= READABLE_PX ? Math.min(fit, 1.5) : readable;
+  }
+  function setDiaZoom(z, about) {
+    const svg = diaSvg();
+    if (!svg) return;
+    const n = diaNatural(svg);
+    const old = svg.getBoundingClientRect(), c = diaEl.getBoundingClientRect();
+    // The point under `about` (client coordinates; default: the middle) stays put.
+    const ax = about ? about.x : c.left + c.width / 2, ay = about ? about.y : c.top + c.height / 2;
+    const fx = old.width ? (ax - old.left) / old.width : 0.5, fy = old.height ? (ay - old.top) / old.height : 0.5;
+    svg.setAttribute('width', (n.w * z).toFixed(1) + 'px');
+    svg.setAttribute('height', (n.h * z).toFixed(1) + 'px');
+    svg.style.width = svg.style.height = '';
+    const now = svg.getBoundingClientRect();
+    diaEl.scrollLeft += now.left + fx * now.width - ax;
+    diaEl.scrollTop += now.top + fy * now.height - ay;
+    E.diagramZoom = z;
+  }
+  function currentNode() {
+    const cur = diaEl.querySelector('[fill="#ffd54f"]');
+    return cur ? cur.closest('g.node') || cur : null;
+  }
+  function centreDiagramOn(el) {
+    const r = el.getBoundingClientRect(), c = diaEl.getBoundingClientRect();
+    diaEl.scrollLeft += r.left + r.width / 2 - (c.left + c.width / 2);
+    diaEl.scrollTop += r.top + r.height / 2 - (c.top + c.height / 2);
+  }
+  function diagramShown() {
+    const svg = diaSvg();
+    if (!svg) return;
+    svg.removeAttribute('style');
+    setDiaZoom(diaZoom === null ? diaAutoZoom(svg) : diaZoom);
+    const cur = currentNode();
+    if (cur) centreDiagramOn(cur);
+  }
+  diaEl.addEventListener('wheel', ev => {
+    const svg = diaSvg();
+    if (!svg) return;
+    ev.preventDefault();
+    const z = Math.max(0.1, Math.min(4, (E.diagramZoom || 1) * Math.exp(-ev.deltaY * 0.0015)));
+    diaZoom = z;
+    setDiaZoom(z, { x: ev.clientX, y: ev.clientY });
+  }, { passive: false });
+  let diaPan = null;
+  diaEl.addEventListener('mousedown', ev => {
+    if (ev.button !== 0) return;
+    diaPan = { x: ev.clientX, y: ev.clientY, l: diaEl.scrollLeft, t: diaEl.scrollTop };
+    diaEl.classList.add('panning');
+    ev.preventDefault();
+  });
+  document.addEventListener('mousemove', ev => {
+    if (!diaPan) return;
+    diaEl.scrollLeft = diaPan.l - (ev.clientX - diaPan.x);
+    diaEl.scrollTop = diaPan.t - (ev.clientY - diaPan.y);
+  });
+  document.addEventListener('mouseup', () => { if (diaPan) { diaPan = null; diaEl.classList.remove('panning'); } });
+  document.getElementById('dia-in').onclick = () => { diaZoom = Math.min(4, (E.diagramZoom || 1) * 1.25); setDiaZoom(diaZoom); };
+  document.getElementById('dia-out').onclick = () => { diaZoom = Math.max(0.1, (E.diagramZoom || 1) / 1.25); setDiaZoom(diaZoom); };
+  document.getElementById('dia-fit').onclick = () => { const svg = diaSvg(); if (svg) { diaZoom = diaFit(svg); setDiaZoom(diaZoom); } };
+  document.getElementById('dia-here').onclick = () => { diaZoom = null; diagramShown(); };
+  // Tests: the current state's label on the screen (its height in CSS pixels, whether in view).
+  E.diagramCurrent = () => {
+    const g = currentNode();
+    if (!g) return null;
+    const t = (g.querySelector ? g.querySelector('text') : null) || g;
+    const r = t.getBoundingClientRect(), c = diaEl.getBoundingClientRect();
+    return { label: t.textContent, height: r.height, inView: r.left >= c.left - 1 && r.right <= c.right + 1 && r.top >= c.top - 1 && r.bottom <= c.bottom + 1 };
+  };
+
   function addFeedback(kind, code, message) {
     const li = document.createElement('li');
     li.className = kind;
-    li.textContent = `${kind}: ${message}`;
+    // The kind as a prefix, unless the message already begins with it ("gesture: pin up").
+    li.textContent = message.startsWith(kind + ':') ? message : `${kind}: ${message}`;
     const ol = document.getElementById('feedback');
     ol.appendChild(li);
     ol.scrollTop = ol.scrollHeight;
+    keepInView(li);
+  }
+  // What just arrived (the newest feedback, a hint, the score) must be seen without scrolling: the
+  // layout keeps the side panel within the window; if a long answer still pushes it out, the
+  // panel scrolls to it.
+  function keepInView(el) {
+    const side = document.getElementById('side');
+    const r = el.getBoundingClientRect(), c = side.getBoundingClientRect();
+    if (r.bottom > c.bottom || r.top < c.top) el.scrollIntoView({ block: 'nearest' });
   }
 
   function showTutorial(t) {
@@ -324,10 +495,12 @@
   function showScore(r) {
     const el = document.getElementById('score');
     if (r.error) { el.textContent = 'score failed: ' + r.error; return; }
-    const rows = (r.objects || []).map((o, i) => `<tr><td>${o.arrival ?? i + 1}</td><td>${o.class ?? ''}</td><td>${o.outcome ?? ''}</td></tr>`).join('');
-    el.innerHTML = `<div>PAC-U-style level <b>${r.pacu.level}</b> of 5 (${r.pacu.program}, ${r.pacu.hints} hints; the project's own rubric)</div>` +
-      `<div>${r.objects_correct} of ${r.objects_total} objects correct; the run ended: ${r.end_message || r.end_reason}</div>` +
-      `<table><tr><th>#</th><th>object</th><th>outcome</th></tr>${rows}</table>`;
+    // Two columns of objects: a whole test schedule fits beside the hint at 1280x800.
+    const esc = t => String(t).replace(/[&<>]/g, c => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c]);
+    const rows = (r.objects || []).map((o, i) => `<span class="${o.outcome === 'correct' ? '' : 'bad'}">${esc(o.arrival ?? i + 1)}. ${esc(o.class ?? '')}: ${esc(o.outcome ?? '')}</span>`).join('');
+    el.innerHTML = `<div id="score-line"><b>${r.objects_correct} of ${r.objects_total}</b> objects correct · PAC-U-style level <b>${r.pacu.level}</b> of 5 (${esc(r.pacu.program)}, ${r.pacu.hints} hints; the project's own rubric)</div>` +
+      `<div>the run ended: ${esc(r.end_message || r.end_reason)}</div><div class="objects">${rows}</div>`;
+    keepInView(el);
   }
 
   // ---------------------------------------------------------------- buttons
@@ -449,8 +622,12 @@
     grab.twist = Math.max(-TWIST_MAX, Math.min(TWIST_MAX, grab.twist + ev.deltaY * TWIST_PER_WHEEL));
     sendDrag(true);
   }, { passive: false });
+  document.getElementById('pip-toggle').onclick = () => setPip(PIP_MODES[(PIP_MODES.indexOf(pipMode) + 1) % PIP_MODES.length]);
+  document.getElementById('wrist-toggle').onclick = () => setWristLarge(!wristLarge);
   document.addEventListener('keydown', ev => {
     if (ev.target && ev.target.tagName === 'INPUT') return;
+    if (!grab && (ev.key === 'v' || ev.key === 'V')) { setPip(PIP_MODES[(PIP_MODES.indexOf(pipMode) + 1) % PIP_MODES.length]); return; }
+    if (!grab && (ev.key === 'w' || ev.key === 'W')) { setWristLarge(!wristLarge); return; }
     const b = BUTTONS.find(b => b.key === ev.key);
     if (b) { pressButton(b.name); ev.preventDefault(); return; }
     if (grab && (ev.key === 'q' || ev.key === 'Q' || ev.key === 'e' || ev.key === 'E')) {
@@ -490,11 +667,31 @@
     renderer.autoClear = true;
     renderer.render(scene, camera);
     renderer.autoClear = false;
+    if (pipMode !== 'off') {
+      const w = view.clientWidth, h = view.clientHeight;
+      const x = w - PIP_W - MARGIN, y = h - PIP_H - 36;  // below the warning line
+      placePipCamera();
+      renderer.setScissorTest(true);
+      renderer.setScissor(x - 2, y - 2, PIP_W + 4, PIP_H + 4);
+      renderer.setViewport(x - 2, y - 2, PIP_W + 4, PIP_H + 4);
+      renderer.setClearColor(0x445566);
+      renderer.clear();
+      renderer.setScissor(x, y, PIP_W, PIP_H);
+      renderer.setViewport(x, y, PIP_W, PIP_H);
+      renderer.setClearColor(0xd8dde2);
+      renderer.clear();
+      renderer.render(scene, pipCamera);
+      renderer.setScissorTest(false);
+      renderer.setViewport(0, 0, w, h);
+      renderer.setClearColor(0xb8c4d0);
+      E.pipRect = { left: x, top: h - y - PIP_H, width: PIP_W, height: PIP_H };
+    }
     renderer.clearDepth();
     renderer.render(hud, hudCamera);
     const ms = performance.now() - t0;
     E.renderMs = E.renderMs === undefined ? ms : 0.9 * E.renderMs + 0.1 * ms;
   }
+  setPip(pipMode);
   resize();
   connect();
   requestAnimationFrame(frame);

@@ -5,7 +5,7 @@ ersa_test_seconds(timeout_600 600)
 ersa_test_seconds(timeout_900 900)
 ersa_test_seconds(timeout_1200 1200)
 ersa_test_seconds(timeout_1800 1800)
-add_executable(train_tests test_protocol.cpp test_pacer_tutorial.cpp test_train_session.cpp test_replay_session.cpp
+add_executable(train_tests test_protocol.cpp test_hint_words.cpp test_pacer_tutorial.cpp test_train_session.cpp test_replay_session.cpp
                            test_page_messages.cpp test_live_replay.cpp)
 target_link_libraries(train_tests PRIVATE ersa_train GTest::gtest_main)
 target_compile_definitions(train_tests PRIVATE ERSA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/train")
@@ -36,6 +36,15 @@ add_test(NAME train_browser_dip
                  --schema ${CMAKE_SOURCE_DIR}/docs/schemas/page-messages.schema.json
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_dip_out)
 set_tests_properties(train_browser_dip PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_1800} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
+# What a first-time trainee sees at 1280x800 and 1920x1080: the hint, the newest feedback and the
+# score in view without scrolling, the height readout, a too-small pin answered (screenshots kept).
+add_test(NAME train_browser_view
+         COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_view_test.mjs
+                 --ersa $<TARGET_FILE:ersa> --node-modules ${_node_dir}/node_modules --chromium ${ERSA_CHROMIUM}
+                 --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
+                 --schema ${CMAKE_SOURCE_DIR}/docs/schemas/page-messages.schema.json
+                 --work ${CMAKE_BINARY_DIR}/tests/train/browser_view_out)
+set_tests_properties(train_browser_view PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_1200} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
 # The server -> page messages: docs/schemas/page-messages.schema.json is what the declarations
 # generate, a valid JSON Schema, every message is named in docs/training.md and handled by the page.
 add_test(NAME train_page_schema COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/page_schema_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})

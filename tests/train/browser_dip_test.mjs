@@ -1,10 +1,15 @@
-// A scripted trainee teaches the dip case of the dip-or-place task through the page:
-// the mouse guides the gripper to each place of the teaching plan (scenarios/dip_or_place.plan.yaml,
-// case "dip"), makes the gesture or presses the button of each step, and the program the server
-// built must have the dip case's structure; `ersa program` must replay the written session into
-// the same program. Then Score runs it on the test schedule (result.json, PAC-U-style level); the
-// page says it is scoring while the run lasts. Every message the page received is checked against
-// docs/schemas/page-messages.schema.json. Same arguments as browser_test.mjs (no golden).
+// A scripted trainee teaches the whole dip-or-place task through the page, with only the mouse,
+// Shift, the wheel and the keys: the mouse guides the gripper to each place of the teaching plan
+// (scenarios/dip_or_place.plan.yaml), makes the gesture or presses the button of each step. First
+// the dip case; RUN then stops at the observation pose with a cube, and the place case is taught
+// there, with the loop over the crosses (a circle back to the cross check) and the free cross.
+// After the circle the researcher's hint must say where the next step is (back over the next
+// cross, then BRANCH). The program must have the task's structure (27 transitions) and `ersa
+// program` must replay the written session into the same program. Score runs it on the test
+// schedule: every object correct (8 of 8); the page says it is scoring while the run lasts. The
+// height readout above the object matches the TCP's height above the object's top within 1 mm.
+// Every message the page received is checked against docs/schemas/page-messages.schema.json.
+// Same arguments as browser_test.mjs (no golden).
 import fs from 'node:fs';
 import path from 'node:path';
 import { checkPageMessages, circlePoints, launchChromium, line, makeChecker, moveThrough as moveThroughOn, parseArgs, replaySession,
@@ -126,7 +131,15 @@ try {
 
   await step('observe', 'applied:absolute_move', async () => { await guideTo([0.50, 0.05, 0.50]); await pin(0.03); });
   await step('branch', 'applied:branch', async () => key('3'));
-  await step('dip_above', 'applied:object_relative_move', async () => { await guideTo(above(0.105)); await key('1'); });
+  await step('dip_above', 'applied:object_relative_move', async () => {
+    await guideTo(above(0.105));
+    // The height readout: the TCP above the table and above the cylinder's top (6 cm high).
+    const d = await E(() => ({ d: window.ersa.depth, tcp: window.ersa.state.tcp }));
+    const want = d.tcp[2] - (O[2] + 0.03);
+    check(d.d && d.d.object && Math.abs(d.d.below - want) <= 0.001 && Math.abs(d.d.table - d.tcp[2]) <= 0.001,
+          `the height readout over the cylinder (${d.d && d.d.text}) matches the TCP: ${(d.tcp[2] * 100).toFixed(1)} cm above the table, ${(want * 100).toFixed(1)} cm above its top`);
+    await key('1');
+  });
   await step('dip_at', 'applied:relative_move', async () => { await guideTo(above(0.005)); await pin(-0.03); });
   await step('dip_closed', 'applied:gripper', async () => key('2'));
   await step('dip_saved', 'applied:save', async () => { await grab(); await sleep(1200); await twist(+1); });
@@ -151,6 +164,49 @@ try {
   check(program && program.transitions === 15, `the program has the dip case's 15 transitions (${program && program.transitions})`);
   await page.screenshot({ path: path.join(work, 'dip_taught.png') });
 
+  // ---------------------------------------------------------------- the place case, with the loop
+  // The cube that stopped the run lies in the arrival rectangle.
+  let cube = null;
+  for (let t = 0; t < 20000 && !cube; t += 250) {
+    cube = (await E(() => window.ersa.objects())).find(o => o.rgba[2] > 0.5 && o.rgba[0] < 0.3 && Math.abs(o.p[0] - 0.50) < 0.08 && Math.abs(o.p[1] - 0.05) < 0.06);
+    if (!cube) await sleep(250);
+  }
+  check(!!cube, 'a place object (blue cube) lies in the arrival rectangle');
+  const C = cube.p;
+  const aboveC = dz => [C[0], C[1], C[2] + dz];
+  // The crosses of scenarios/dip_or_place.yaml, right to left; heights are above the table top (z = 0).
+  const cross = (k, z) => [0.30, -0.30 - 0.10 * k, z];
+  await step('place_object', 'applied:branch', async () => key('3'));
+  await step('place_above', 'applied:object_relative_move', async () => { await guideTo(aboveC(0.105)); await key('1'); });
+  await step('place_at', 'applied:relative_move', async () => { await guideTo(aboveC(0.005)); await pin(-0.03); });
+  await step('place_closed', 'applied:gripper', async () => key('2'));
+  await step('place_lifted', 'applied:relative_move', async () => { await guideTo(aboveC(0.155)); await pin(-0.03); });
+  await step('cross_check', 'applied:absolute_move', async () => { await guideTo(cross(0, 0.24)); await pin(0.03); });
+  await step('cross_occupied', 'applied:branch', async () => key('3'));
+  await step('cross_next', 'applied:relative_move', async () => { await guideTo(cross(1, 0.24)); await pin(-0.03); });
+  await step('link to cross_check', 'applied:link', async () => { await circleAbout(cross(0, 0.25), 0.05); });
+  if (hand) await release();
+  // The loop step: the researcher says where the next step is (back over the next cross first).
+  await page.keyboard.press('7');
+  await page.waitForFunction(() => window.ersa.hint, null, { timeout: 10000 });
+  const loopHint = await E(() => window.ersa.hint.answer);
+  check(/back over the second cross from the right, 24 cm above the table/.test(loopHint) && /BRANCH/.test(loopHint) &&
+        loopHint.includes(await E(() => window.ersa.program.current)),
+        `after the circle back to the cross check the hint says where: ${loopHint}`);
+  await step('cross_free', 'applied:branch', async () => { await guideTo(cross(1, 0.24)); await key('3'); });
+  await step('cross_at', 'applied:relative_move', async () => { await guideTo(cross(1, 0.027)); await pin(-0.03); });
+  await step('cross_released', 'applied:gripper', async () => key('2'));
+  await step('cross_clear', 'applied:relative_move', async () => { await guideTo(cross(1, 0.177)); await pin(-0.03); });
+  await step('place_home', 'applied:absolute_move', async () => { await guideTo([0.50, 0.05, 0.50]); await pin(0.03); });
+  await step('link to observe (place)', 'applied:link', async () => { await circleAbout([0.50, 0.05, 0.51], 0.05); });
+  if (hand) await release();
+  program = await E(() => window.ersa.program);
+  check(program && program.transitions === 27, `the program has the whole task's 27 transitions (${program && program.transitions})`);
+  // The diagram shows the current state's label readably (the diagram zooms to it).
+  const cur = await E(() => window.ersa.diagramCurrent());
+  check(cur && cur.inView && cur.height >= 10, `the current state's label in the diagram is in view and readable (${cur && JSON.stringify(cur)})`);
+  await page.screenshot({ path: path.join(work, 'task_taught.png') });
+
   // Score: the program on the test schedule, with the hints counted (none asked).
   await page.keyboard.press('8');
   // The page says the score is running (the "scoring" message comes before the run, not with the score).
@@ -159,11 +215,12 @@ try {
   check(scoringShown, 'while Score runs, the page says so');
   await page.waitForFunction(() => window.ersa.score, null, { timeout: 600000 });
   // Sent with the score they would arrive within a millisecond of it; sent first, a run earlier
-  // (the dip-only program idles at the first place object: some tenths of a second here).
+  // (the whole task's run on the test schedule: seconds).
   const scoringLead = messages.first.score - messages.first.scoring;
   check(scoringLead > 100, `the scoring message came ${scoringLead} ms before the score`);
   const score = await E(() => window.ersa.score);
   check(score && score.pacu && Number.isInteger(score.pacu.level), `Score shows a PAC-U-style level (${score && score.pacu && score.pacu.level}, ${score && score.pacu && score.pacu.program})`);
+  check(score && score.objects_total === 8 && score.objects_correct === 8, `the taught program scores ${score && score.objects_correct} of ${score && score.objects_total}`);
   await E(() => { document.getElementById('side').scrollTop = 1e6; });
   await sleep(300);
   await page.screenshot({ path: path.join(work, 'dip_scored.png') });
@@ -180,7 +237,7 @@ check(fs.existsSync(path.join(out, 'result.json')), 'result.json written');
 const rep = replaySession(args.ersa, out, work);
 check(rep.ok, 'ersa program replays the session' + (rep.ok ? '' : ': ' + rep.error));
 if (rep.ok) {
-  check(rep.live.transitions.length === 15 && rep.live.inputs.length === 1,
+  check(rep.live.transitions.length === 27 && rep.live.inputs.length === 3,
         `the written program: ${rep.live.transitions.length} transitions, ${rep.live.inputs.length} input`);
   check(rep.same, `the replayed session gives the same program (largest difference ${rep.maxDiff.toExponential(1)})`);
 }
