@@ -1,5 +1,5 @@
 // ersa snapshot SCENARIO.yaml --camera study|wrist|top --out FILE.png [--depth FILE.png]
-//               [--joints q1,...,q7] [--seed N]
+//               [--pose home|initial | --joints q1,...,q7] [--seed N]
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -7,6 +7,9 @@
 #include "cell/cameras.hpp"
 #include "cell/world_scene.hpp"
 #include "cli_common.hpp"
+#include "operator/guiding_driver.hpp"
+#include "operator/plan.hpp"
+#include "operator/plan_places.hpp"
 #include "study/configuration.hpp"
 #include "render/frame_io.hpp"
 #include "render/renderer.hpp"
@@ -45,12 +48,13 @@ bool parse_joints(const std::string& text, std::vector<double>& q, std::string& 
 void add_snapshot(CLI::App& root, Command& cmd) {
   auto* app = root.add_subcommand(
       "snapshot",
-      "Render the scenario's initial scene (or the arm at --joints) with one of the cell's cameras and\n"
+      "Render the scenario's scene with the arm where a session starts (the teaching plan's home, over the\n"
+      "table; --pose initial: the scenario's initial_q; or --joints) with one of the cell's cameras and\n"
       "write a colour PNG (and a 16-bit depth PNG in mm) with a JSON sidecar of intrinsics and pose.\n"
       "Cameras: wrist (eye-in-hand D435), study (operator's side, like the paper's Fig. 1), top, plus any\n"
       "defined in the scenario's cameras section. See docs/cameras.md.");
   struct Args {
-    std::string scenario, camera = "study", out, depth, joints;
+    std::string scenario, camera = "study", out, depth, joints, pose = "home", plan;
     std::uint64_t seed = 0;
     bool seed_given = false;
     std::vector<std::string> overrides;
@@ -61,7 +65,12 @@ void add_snapshot(CLI::App& root, Command& cmd) {
   app->add_option("-o,--out", a->out, "colour PNG to write (a .json sidecar is written next to it)")->required();
   app->add_option("--depth", a->depth, "also write depth as 16-bit PNG in millimetres (0 = invalid)");
   add_set_option(app, a->overrides);
-  app->add_option("--joints", a->joints, "arm joint angles q1,...,q7 in radians (default: the scenario's initial_q)");
+  app->add_option("--joints", a->joints, "arm joint angles q1,...,q7 in radians (instead of --pose)");
+  app->add_option("--pose", a->pose,
+                  "home: the arm at the teaching plan's home, gripper down, as `ersa teach` and `ersa train` start "
+                  "(default); initial: the scenario's robot.initial_q")
+      ->check(CLI::IsMember({"home", "initial"}));
+  app->add_option("--plan", a->plan, "teaching plan whose home --pose home uses (default: SCENARIO.plan.yaml beside the scenario, else the shipped plan)");
   app->add_option("-s,--seed", a->seed, "seed of the D435 depth noise (default: the scenario's random_seed)")
       ->each([a](const std::string&) { a->seed_given = true; });
   cmd.app = app;
@@ -79,6 +88,22 @@ void add_snapshot(CLI::App& root, Command& cmd) {
     const auto cameras = cell::cell_cameras(world.scenario(), world.robot_model());
     const cell::CellCamera* cam = cell::find_camera(cameras, a->camera);
     if (!cam) return fail("--camera: unknown camera '" + a->camera + "' (known: " + cell::camera_names(cameras) + ")");
+    if (a->joints.empty() && a->pose == "home") {
+      // Where a session starts: the plan's home (a place in the scenario's layout), gripper
+      // down at the participant's heading. The scenario's initial_q leans the arm away from the
+      // table (its wrist camera sees only the floor).
+      const std::string plan_path = a->plan.empty() ? op::plan_path_for_scenario(a->scenario) : a->plan;
+      auto plan = op::load_plan_file(plan_path);
+      if (!plan) return fail(plan.error().message);
+      const Eigen::Vector3d home = op::resolve_place(plan->home_place, world.scenario());
+      const auto q = op::guiding_posture(world.robot_model(), world.X_world_base(), home, M_PI);
+      if (!q) {
+        std::ostringstream os;
+        os << "--pose home: the plan's home (" << home.transpose() << ") m of " << plan_path << " is out of the arm's reach";
+        return fail(os.str());
+      }
+      world.reset_arm(*q);
+    }
     if (!a->joints.empty()) {
       std::vector<double> q;
       std::string error;

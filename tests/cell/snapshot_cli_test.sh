@@ -40,6 +40,26 @@ expect 0 "wrist snapshot again" -- "$ersa" snapshot "$scn" --camera wrist --out 
 cmp -s "$tmp/wrist_depth.png" "$tmp/wrist_depth2.png" || { echo "FAIL: depth not reproducible"; fail=1; }
 cmp -s "$tmp/wrist.png" "$tmp/wrist2.png" || { echo "FAIL: colour not reproducible"; fail=1; }
 
+# Default pose: where a session starts (the plan's home over the table): the wrist camera sees the
+# workspace (the table, the arrival rectangle), not a uniform background as at initial_q.
+expect 0 "wrist snapshot at home" -- "$ersa" snapshot "$scn" --camera wrist --out "$tmp/wrist_home.png"
+expect 0 "wrist snapshot at initial_q" -- "$ersa" snapshot "$scn" --camera wrist --pose initial --out "$tmp/wrist_initial.png"
+/usr/bin/python3 - "$tmp/wrist_home" "$tmp/wrist_initial" <<'PY' || fail=1
+import json, os, sys
+home, initial = sys.argv[1:3]
+pose = json.load(open(home + ".json"))["X_world_camera"]
+p = pose["position"]
+w, x, y, z = pose["quaternion_wxyz"]
+# The camera's optical axis (its +z) in the world: the third column of the rotation.
+axis = (2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y))
+size_home, size_initial = os.path.getsize(home + ".png"), os.path.getsize(initial + ".png")
+print(f"wrist at home: camera at {[round(v, 3) for v in p]}, axis {[round(v, 2) for v in axis]}, png {size_home} B; at initial_q png {size_initial} B")
+# Over the table (x 0.2..0.8 m, |y| < 0.6 m, up to 0.8 m high) looking down; an image with
+# content (a uniform frame compresses to a few kB).
+ok = 0.2 < p[0] < 0.8 and abs(p[1]) < 0.6 and 0.2 < p[2] < 0.8 and axis[2] < -0.8 and size_home > 4 * size_initial
+if not ok: print("FAIL: the wrist camera at home does not look down on the workspace"); sys.exit(1)
+PY
+expect 2 "unknown pose" -- "$ersa" snapshot "$scn" --camera wrist --pose nowhere --out "$tmp/x.png"
 expect 2 "six joints" -- "$ersa" snapshot "$scn" --camera wrist --out "$tmp/x.png" --joints 0,0,0,0,0,0
 err_has "got 6 values"
 expect 2 "joint beyond its limit" -- "$ersa" snapshot "$scn" --out "$tmp/x.png" --joints 0,0,0,3.0,0,0,0
