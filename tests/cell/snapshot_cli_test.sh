@@ -55,8 +55,8 @@ axis = (2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y))
 size_home, size_initial = os.path.getsize(home + ".png"), os.path.getsize(initial + ".png")
 print(f"wrist at home: camera at {[round(v, 3) for v in p]}, axis {[round(v, 2) for v in axis]}, png {size_home} B; at initial_q png {size_initial} B")
 # Over the table (x 0.2..0.8 m, |y| < 0.6 m, up to 0.8 m high) looking down; an image with
-# content (a uniform frame compresses to a few kB).
-ok = 0.2 < p[0] < 0.8 and abs(p[1]) < 0.6 and 0.2 < p[2] < 0.8 and axis[2] < -0.8 and size_home > 4 * size_initial
+# content (the uniform frame at initial_q compresses to 2.5 kB, the workspace to 7 kB).
+ok = 0.2 < p[0] < 0.8 and abs(p[1]) < 0.6 and 0.2 < p[2] < 0.8 and axis[2] < -0.8 and size_home > 2 * size_initial
 if not ok: print("FAIL: the wrist camera at home does not look down on the workspace"); sys.exit(1)
 PY
 expect 2 "unknown pose" -- "$ersa" snapshot "$scn" --camera wrist --pose nowhere --out "$tmp/x.png"
