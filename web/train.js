@@ -67,6 +67,7 @@
   function updateDepthCues(s) {
     const tcp = new THREE.Vector3(...s.tcp);
     // Nearest surface straight below the TCP among the cell and the objects (not the robot).
+    scene.updateMatrixWorld();  // the poses just set (a render would do it, but it comes later)
     downRay.set(tcp, new THREE.Vector3(0, 0, -1));
     const hits = downRay.intersectObjects(objects.filter((o, k) => o && (k < staticCount || k >= staticCount + robotCount)));
     const hit = hits.find(h => h.point.z < tcp.z);

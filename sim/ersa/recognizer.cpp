@@ -364,7 +364,7 @@ bool GestureRecognizer::track_rest(const MotionSample& s) {
 
 void GestureRecognizer::enter_standstill(const MotionSample& s, const PoseMean& after) {
   state_ = State::Standstill;
-  stir_.active = false;
+  stir_ = {};
   standstill_ = after;
   last_quiet_t_ = s.t;
   preroll_head_ = preroll_size_ = 0;
@@ -450,7 +450,7 @@ std::vector<GestureEvent> GestureRecognizer::push(const MotionSample& s) {
         store_point(s, false);
         break;
       }
-      stir_.active = false;  // a motion: its segment has the stir's path in its pre-roll
+      stir_ = {};  // a motion: its segment has the stir's path in its pre-roll
       // Motion starts: the segment begins with the pre-roll (the path while the filter lagged).
       before_ = standstill_;
       segment_t_start_ = last_quiet_t_;
@@ -551,31 +551,58 @@ std::optional<GestureEvent> GestureRecognizer::track_stir(const MotionSample& s,
   const RecognizerConfig& c = config_;
   const Eigen::Vector3d p = s.X_world_tcp.translation();
   Stir& k = stir_;
+  const double radius = c.end_rest_radius_m;
   if (!k.active) {
-    if (quiet || standstill_.n == 0) return std::nullopt;
+    if (standstill_.n == 0) return std::nullopt;
+    // The standstill's mean follows a slow stir (it averages quiet samples): the reference is
+    // its value when the TCP was last within half the rest radius of it.
+    if ((p - standstill_.p).norm() <= 0.5 * radius || !k.has_calm) {
+      k.calm = standstill_;
+      k.has_calm = true;
+      return std::nullopt;
+    }
+    if ((p - k.calm.p).norm() <= radius) return std::nullopt;
+    const PoseMean calm = k.calm;
     k = {};
     k.active = true;
-    k.t_start = last_quiet_t_;
-    k.before = standstill_;
-    k.z_axis0 = standstill_.pose().linear().col(2);
-    k.z_min = k.z_max = standstill_.p.z();
+    k.t_start = s.t;
+    k.before = calm;
+    k.z_axis0 = calm.pose().linear().col(2);
+    k.z_min = k.z_max = calm.p.z();
+    k.rest_p = p;
+    k.t_rest = s.t;
   }
-  if (!quiet) k.t_last_unquiet = s.t;
+  // At rest: within half the rest radius for a standstill's length (a slow pin lingers at its
+  // turning point; the rest radius alone would end it there).
+  if ((p - k.rest_p).norm() > 0.5 * radius || !quiet) {
+    k.rest_p = p;
+    k.t_rest = s.t;
+  }
   const Eigen::Vector3d& p0 = k.before.p;
   k.z_min = std::min(k.z_min, p.z());
   k.z_max = std::max(k.z_max, p.z());
   k.lateral = std::max(k.lateral, (p - p0).head<2>().norm());
   k.twist = std::max(k.twist, std::abs(s.q_last - k.before.q_last));
   k.tilt = std::max(k.tilt, std::acos(std::clamp(s.X_world_tcp.linear().col(2).dot(k.z_axis0), -1.0, 1.0)));
-  if (s.t - k.t_last_unquiet < c.standstill_min_duration_s) return std::nullopt;
-  k.active = false;  // quiet again for a standstill's length: the stir is over
+  if (s.t - k.t_rest < c.standstill_min_duration_s) return std::nullopt;
+  // A rest away from the start within a pin's duration: its turning point; it goes on.
+  const double extent = std::max(k.before.p.z() - k.z_min, k.z_max - k.before.p.z());
+  if (ratio((p - k.before.p).norm(), extent) > c.pin_max_return_ratio && s.t - k.t_start < c.pin_max_duration_s) {
+    k.t_rest = s.t;
+    return std::nullopt;
+  }
+  k.active = false;  // at rest again for a standstill's length: the stir is over
+  k.has_calm = false;
   const double depth = p0.z() - k.z_min, height = k.z_max - p0.z();
   const bool down = depth >= height;
   const double amplitude = std::max(depth, height), overshoot = std::min(depth, height);
-  const double duration = k.t_last_unquiet - k.t_start, net = (p - p0).norm();
-  // Most of a pin (at least near_min_factor of its depth), and a pin in everything but depth.
-  if (amplitude < c.near_min_factor * c.pin_min_depth_m || amplitude >= c.pin_min_depth_m) return std::nullopt;
-  if (duration < c.pin_min_duration_s || duration > c.pin_max_duration_s || ratio(k.lateral, amplitude) > c.pin_max_lateral_ratio ||
+  const double duration = k.t_rest - k.t_start, net = (p - p0).norm();
+  // A pin in everything but depth, and at least kStirMinFraction of its depth: the TCP follows a
+  // small, slow pin of the hand by only about 60 % (the hand's low-pass and spring), so this is
+  // the hand's near_min_factor (0.3) of the depth; the duration is counted from 1.5 mm out.
+  constexpr double kStirMinFraction = 0.2;
+  if (amplitude < kStirMinFraction * c.pin_min_depth_m || amplitude >= c.pin_min_depth_m) return std::nullopt;
+  if (duration > c.pin_max_duration_s || ratio(k.lateral, amplitude) > c.pin_max_lateral_ratio ||
       ratio(overshoot, amplitude) > c.pin_max_overshoot_ratio || ratio(net, amplitude) > c.pin_max_return_ratio ||
       k.twist > c.pin_max_twist_rad || k.tilt > c.pin_max_tilt_rad)
     return std::nullopt;
@@ -583,7 +610,7 @@ std::optional<GestureEvent> GestureRecognizer::track_stir(const MotionSample& s,
   e.verdict = SegmentVerdict::Rejected;
   e.kind = down ? GestureKind::PinDown : GestureKind::PinUp;
   e.t_start = k.t_start;
-  e.t_end = k.t_last_unquiet;
+  e.t_end = k.t_rest;
   e.t_detected = s.t;
   e.X_world_tcp_before = k.before.pose();
   e.q_last_before = k.before.q_last;

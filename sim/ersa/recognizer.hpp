@@ -255,14 +255,19 @@ class GestureRecognizer {
   GestureEvent end_motion(double t_end, double t_detected, int n);
   bool is_home(const Eigen::Vector3d& p, double q, const Eigen::Vector3d& z, const PoseMean& ref, double exc_p, double exc_q,
                double exc_tilt) const;
-  // A motion too small and slow to leave the standstill (below the leave speed): tracked from the
-  // first sample that is not quiet; when it is a pin in all but its depth (a first-time
-  // trainee's 6 mm pin), it is reported as that pin, rejected, with its depth (never a gesture).
+  // A motion too small and slow to leave the standstill (below the leave speed, often below the
+  // enter speed too): tracked from the sample where the TCP is end_rest_radius_m away from the
+  // standstill's pose until it rests again (within that radius for standstill_min_duration_s);
+  // when it is a pin in all but its depth (a first-time trainee's 6 mm pin), it is reported as
+  // that pin, rejected, with its depth (never a gesture).
   std::optional<GestureEvent> track_stir(const MotionSample& s, bool quiet);
 
   struct Stir {
     bool active = false;
-    double t_start = 0, t_last_unquiet = 0;
+    double t_start = 0, t_rest = 0;  // began; the TCP has been within end_rest_radius_m of rest_p since t_rest
+    Eigen::Vector3d rest_p = Eigen::Vector3d::Zero();
+    PoseMean calm;                   // the standstill's pose when the TCP was last close to it
+    bool has_calm = false;
     PoseMean before;
     Eigen::Vector3d z_axis0 = Eigen::Vector3d::UnitZ();
     double z_min = 0, z_max = 0, lateral = 0, twist = 0, tilt = 0;

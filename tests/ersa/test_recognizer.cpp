@@ -356,6 +356,30 @@ TEST(Recognizer, NearGesturesAreRejectedWithTheReason) {
   }
 }
 
+// A pin too small and slow to leave the standstill (4 mm in 0.65 s: the filtered speed stays below
+// the leave speed, mostly below the enter speed too) is still answered as a rejected pin with its
+// depth; a slow one-way creep of the same size, a sideways stir, or a pin of about a millimetre
+// (within the hand's tremor and drift) is nothing.
+TEST(Recognizer, APinTooSmallToLeaveTheStandstillIsRejectedWithItsDepth) {
+  const auto shallow = run(scripted(0.65, [](double s) { return std::pair{Eigen::Vector3d(0, 0, -0.004 * bump(s)), 0.0}; }));
+  ASSERT_EQ(shallow.size(), 1u);
+  EXPECT_EQ(shallow[0].verdict, SegmentVerdict::Rejected);
+  EXPECT_EQ(shallow[0].kind, GestureKind::PinDown);
+  EXPECT_NE(shallow[0].reason.find("pin_down rejected: depth 3."), std::string::npos) << shallow[0].reason;
+  EXPECT_NE(shallow[0].reason.find(" mm below minimum 10.0 mm"), std::string::npos) << shallow[0].reason;
+  // Measured from the standstill's pose when the TCP was last within 0.75 mm of it: a small bias.
+  EXPECT_NEAR(shallow[0].features.depth_m, 0.004, 0.0003);
+  EXPECT_LT(shallow[0].confidence, 0.5);
+  const auto up = run(scripted(0.65, [](double s) { return std::pair{Eigen::Vector3d(0, 0, 0.005 * bump(s)), 0.0}; }));
+  ASSERT_EQ(up.size(), 1u);
+  EXPECT_EQ(up[0].kind, GestureKind::PinUp);
+  EXPECT_NE(up[0].reason.find("pin_up rejected: height "), std::string::npos) << up[0].reason;
+  EXPECT_NEAR(up[0].features.height_m, 0.005, 0.0003);
+  EXPECT_TRUE(run(scripted(0.65, [](double s) { return std::pair{Eigen::Vector3d(0, 0, -0.0012 * bump(s)), 0.0}; })).empty());
+  EXPECT_TRUE(run(scripted(0.65, [](double s) { return std::pair{Eigen::Vector3d(0, 0, -0.004 * s * s * (3 - 2 * s)), 0.0}; })).empty());
+  EXPECT_TRUE(run(scripted(0.65, [](double s) { return std::pair{Eigen::Vector3d(0.004 * bump(s), 0, 0), 0.0}; })).empty());
+}
+
 TEST(Recognizer, FarFromAnyGestureIsPlainGuidingWithoutReason) {
   // A 20 cm reach: nothing like a gesture.
   const auto events = run(scripted(1.5, [](double s) {
