@@ -95,8 +95,14 @@
   const pipCamera = new THREE.OrthographicCamera(-PIP_SPAN / 2, PIP_SPAN / 2, PIP_SPAN / 2 * PIP_H / PIP_W, -PIP_SPAN / 2 * PIP_H / PIP_W, 0.01, 10);
   function placePipCamera() {
     const c = E.state ? new THREE.Vector3(...E.state.tcp) : new THREE.Vector3(0.4, 0, 0.3);
+    // Top: 0.6 m across about the TCP. Side: from the table top to above the TCP (the height
+    // is what the side view is for), 0.25 m high at least.
+    let hh = PIP_SPAN * PIP_H / PIP_W;
     if (pipMode === 'top') { pipCamera.up.set(-1, 0, 0); pipCamera.position.set(c.x, c.y, c.z + 3); }
-    else { pipCamera.up.set(0, 0, 1); c.z = Math.max(c.z - 0.1, PIP_SPAN * PIP_H / PIP_W / 2 - 0.05); pipCamera.position.set(c.x, c.y + 3, c.z); }
+    else { hh = Math.max(0.25, c.z + 0.12); c.z = hh / 2 - 0.04; pipCamera.up.set(0, 0, 1); pipCamera.position.set(c.x, c.y + 3, c.z); }
+    const hw = hh * PIP_W / PIP_H;
+    pipCamera.left = -hw / 2; pipCamera.right = hw / 2; pipCamera.top = hh / 2; pipCamera.bottom = -hh / 2;
+    pipCamera.updateProjectionMatrix();
     pipCamera.lookAt(c);
   }
   function setPip(mode) {
