@@ -145,7 +145,7 @@ try {
   await step('dip_saved', 'applied:save', async () => { await grab(); await sleep(1200); await twist(+1); });
   await step('dip_lifted', 'applied:relative_move', async () => { await guideTo(above(0.155)); await pin(-0.03); });
   await step('dip_over_container', 'applied:absolute_move', async () => { await guideTo([0.35, 0.40, 0.25]); await pin(0.03); });
-  await step('dip_in_container', 'applied:absolute_move', async () => { await guideTo([0.35, 0.40, 0.095]); await pin(0.015); });
+  await step('dip_in_container', 'applied:absolute_move', async () => { await guideTo([0.35, 0.40, 0.095]); await pin(0.025); });
   await step('dip_out', 'applied:absolute_move', async () => { await guideTo([0.35, 0.40, 0.25]); await pin(0.03); });
   await step('dip_via', 'applied:absolute_move', async () => { await guideTo([0.50, 0.05, 0.20]); await pin(0.03); });
   await step('dip_restored', 'applied:restore', async () => { await twist(-1); });
