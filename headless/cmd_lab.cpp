@@ -33,7 +33,7 @@
 #include "train/server.hpp"
 #include "train/train_session.hpp"
 #include "train/tutorial.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::cli {
 namespace {
@@ -190,7 +190,7 @@ void add_lab(CLI::App& root, Command& cmd) {
     }
     auto tutorial = train::load_tutorial_file(protocol->tutorial_file.empty() ? ersa::data::path("scenarios/tutorial.yaml") : protocol->tutorial_file);
     if (!tutorial) return std::cerr << me << tutorial.error().message << "\n", kExitUsage;
-    world::Scenario test = conf->scenario;
+    task::Scenario test = conf->scenario;
     const std::string schedule =
         protocol->schedule.empty() ? ersa::data::path("scenarios/schedules/mixed8_cross1_occupied.yaml") : protocol->schedule;
     if (auto r = study::apply_schedule_file(test, schedule); !r) return std::cerr << me << r.error().message << "\n", kExitUsage;
@@ -219,7 +219,7 @@ void add_lab(CLI::App& root, Command& cmd) {
     std::error_code ec;
     fs::create_directories(pdir, ec);
     if (ec) return std::cerr << me << "cannot create " << pdir << ": " << ec.message() << "\n", kExitUsage;
-    const world::Scenario used = plan ? op::teaching_scenario(conf->scenario, *plan) : conf->scenario;
+    const task::Scenario used = plan ? op::teaching_scenario(conf->scenario, *plan) : conf->scenario;
     if (!write_file_atomic(o->out + "/protocol.yaml", config::read_text_file(o->protocol, "protocol"))) return kExitUsage;
 
     const study::CellRunConfig run_config = conf->cell_run_config();
@@ -231,7 +231,7 @@ void add_lab(CLI::App& root, Command& cmd) {
     const train::Tutorial* tut = &*tutorial;
     auto factory = [&, used, test, schedule, run_config, perception_config, system, seed, motion](const std::string& out, bool practice) {
       fs::create_directories(out);
-      if (!write_file_atomic(out + "/scenario.yaml", world::scenario_to_yaml(used))) throw std::runtime_error(out + ": cannot write");
+      if (!write_file_atomic(out + "/scenario.yaml", task::scenario_to_yaml(used))) throw std::runtime_error(out + ": cannot write");
       study::RunConfiguration resolved = *conf;
       resolved.scenario = used;
       if (auto saved = study::save_configuration(resolved, out); !saved) throw std::runtime_error(saved.error().message);

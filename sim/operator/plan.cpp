@@ -195,7 +195,6 @@ Expected<Plan> load_plan_string(const std::string& text, const std::string& f) {
       plan.home_place = place_of(r, *file.home, "home");
       if (plan.home_place.frame == PlaceRef::Frame::Object || plan.home_place.mark >= 0)
         r.fail(r.mark_of("home"), "home", "cannot be relative to an object or a mark");
-      if (plan.home_place.frame == PlaceRef::Frame::World) plan.home = plan.home_place.xyz;
     }
     plan.setup_marks = file.setup.marks;
     plan.occupied_crosses = file.setup.occupied_crosses;

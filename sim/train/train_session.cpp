@@ -3,6 +3,7 @@
 #include "operator/live_port.hpp"
 
 #include "train/page_messages.hpp"
+#include "train/hint_words.hpp"
 
 #include "cell/motion_recorder.hpp"
 
@@ -54,36 +55,25 @@ void TrainSession::send(int client, const M& message) {
 TrainSession::TrainSession(const task::Scenario& scenario, TrainConfig config, const op::Plan* plan,
                            const Tutorial* tutorial)
     : scenario_(scenario), cfg_(std::move(config)), plan_(plan), tutorial_(tutorial), hand_(cfg_.hand),
+      // While the robot moves by itself (restore, gripper, RUN) the page's hand lets go
+      // (op::LivePort, as the virtual operator's).
+      cell_(scenario_, cfg_.settings, cfg_.seed,
+            [this](op::LivePort::Motion, bool moving) {
+              in_blocking_ = moving;
+              if (moving) cell_.perception->clear_robot_pose();  // the arm leaves the last sample's pose
+              if (moving && grabbed_) {
+                grabbed_ = false;
+                send(hand_client_, page::Released{"the robot moves by itself"});
+              }
+              hand_.release();
+              if (!moving) target_ = target_prev_ = op::target_at(cell_.world->X_world_tcp());
+            }),
       tutorial_progress_(tutorial) {
-  auto w = world::World::create(scenario_);
-  if (!w) throw std::runtime_error(w.error().message);
-  world_ = std::move(*w);
-  task_ = std::make_unique<::task::TaskRun>(*world_, scenario_);
-  port_ = std::make_unique<world::CellRobotPort>(*world_, cfg_.settings.motion);
-  port_->set_step_observer([this](const world::World&) {
+  cell_.port->set_step_observer([this](const world::World&) {
     if (blocking_hook_) blocking_hook_();
   });
-  cell::CellPerceptionConfig pc = cfg_.settings.perception;
-  pc.seed = cfg_.seed;
-  perception_ = std::make_unique<cell::CellPerception>(*world_, pc);
-  // When the robot moves by itself the hand lets go (as the virtual operator's): the page's grab
-  // ends, so the hand does not pull the arm back to where it was.
-  // While the robot moves by itself (restore, gripper, RUN) the page's hand lets go
-  // (op::LivePort, as the virtual operator's).
-  live_ = std::make_unique<op::LivePort>(*world_, *port_, [this](op::LivePort::Motion, bool moving) {
-    in_blocking_ = moving;
-    if (moving) perception_->clear_robot_pose();  // the arm leaves the last sample's pose
-    if (moving && grabbed_) {
-      grabbed_ = false;
-      send(hand_client_, page::Released{"the robot moves by itself"});
-    }
-    hand_.release();
-    if (!moving) target_ = target_prev_ = op::target_at(world_->X_world_tcp());
-  });
-  session_ = std::make_unique<op::ProgrammingSession>(*live_, *perception_, world_->robot_model(), world_->X_world_base(),
-                                                      cfg_.settings.session);
-  steps_per_sample_ = std::max(1, static_cast<int>(std::lround(1.0 / (cfg_.sample_rate_hz * world_->dt()))));
-  scene_ = std::make_unique<cell::WorldScene>(*world_);
+  steps_per_sample_ = std::max(1, static_cast<int>(std::lround(1.0 / (cfg_.sample_rate_hz * cell_.world->dt()))));
+  scene_ = std::make_unique<cell::WorldScene>(*cell_.world);
 
   if (!cfg_.out_dir.empty()) {
     std::filesystem::create_directories(cfg_.out_dir);
@@ -100,23 +90,23 @@ TrainSession::TrainSession(const task::Scenario& scenario, TrainConfig config, c
     versions_out_.open(cfg_.out_dir + "/programs.jsonl", std::ios::trunc);
     if (!versions_out_) throw std::runtime_error(cfg_.out_dir + "/programs.jsonl: cannot open");
     if (cfg_.motion_rate_hz > 0) {
-      motion_ = std::make_unique<cell::MotionRecorder>(cfg_.out_dir + "/motion.jsonl", *world_, cfg_.motion_rate_hz);
-      world_->set_step_observer([this](const world::World& w) { motion_->sample(w); });
+      motion_ = std::make_unique<cell::MotionRecorder>(cfg_.out_dir + "/motion.jsonl", *cell_.world, cfg_.motion_rate_hz);
+      cell_.world->set_step_observer([this](const world::World& w) { motion_->sample(w); });
     }
   }
   // The arm starts at the plan's home, gripper down, resting in guiding mode.
-  const Eigen::Vector3d home = plan_ ? plan_->home : cfg_.home;
-  if (auto q = op::guiding_posture(world_->robot_model(), world_->X_world_base(), home, cfg_.home_yaw)) world_->reset_arm(*q);
-  world_->arm_guiding();
-  target_ = target_prev_ = op::target_at(world_->X_world_tcp());
+  const Eigen::Vector3d home = plan_ ? op::resolve_place(plan_->home_place, scenario_) : cfg_.home;
+  if (auto q = op::guiding_posture(cell_.world->robot_model(), cell_.world->X_world_base(), home, cfg_.home_yaw)) cell_.world->reset_arm(*q);
+  cell_.world->arm_guiding();
+  target_ = target_prev_ = op::target_at(cell_.world->X_world_tcp());
   write_outputs();  // teach.json exists from the start
 }
 
 TrainSession::~TrainSession() = default;
 
-double TrainSession::time() const { return world_->time(); }
-double TrainSession::dt() const { return world_->dt(); }
-const std::vector<ersa::FeedbackEvent>& TrainSession::feedback() const { return session_->feedback(); }
+double TrainSession::time() const { return cell_.world->time(); }
+double TrainSession::dt() const { return cell_.world->dt(); }
+const std::vector<ersa::FeedbackEvent>& TrainSession::feedback() const { return cell_.session->feedback(); }
 
 int TrainSession::connect() {
   const int id = next_client_++;
@@ -126,7 +116,7 @@ int TrainSession::connect() {
   hello.client = id;
   hello.role = is_hand(id) ? page::PageRole::Hand : page::PageRole::Viewer;
   hello.scenario = scenario_.name;
-  hello.dt = world_->dt();
+  hello.dt = cell_.world->dt();
   hello.buttons = session::known_buttons();
   hello.tutorial = tutorial_state();
   send(id, hello);
@@ -165,7 +155,7 @@ void TrainSession::researcher_hint(const std::string& kind, const std::string& a
   ++hints_by_kind_[kind];
   if (writer_) {
     session::Event ev;
-    ev.t = std::max(world_->time(), last_event_t_);
+    ev.t = std::max(cell_.world->time(), last_event_t_);
     last_event_t_ = ev.t;
     ev.kind = "hint";
     ev.data = {{"answer", answer}, {"diagnosis", kind}, {"by", "researcher"}};
@@ -186,7 +176,7 @@ json TrainSession::score() {
   if (blocking_hook_) blocking_hook_();
   grabbed_ = false;
   hand_.release();
-  last_result_ = score_fn_(session_->started() ? session_->programmer().program() : ersa::Program{}, hints_, undos_);
+  last_result_ = score_fn_(cell_.session->started() ? cell_.session->programmer().program() : ersa::Program{}, hints_, undos_);
   send(-1, page::Score{last_result_});
   write_outputs();
   return last_result_;
@@ -213,12 +203,12 @@ void TrainSession::receive(int client, std::string_view text) {
 void TrainSession::handle(int client, const ClientMessage& m) {
   applied_seq_ = m.seq;
   if (const auto* g = std::get_if<Grab>(&m.payload)) {
-    const Eigen::Vector3d tcp = world_->X_world_tcp().translation();
+    const Eigen::Vector3d tcp = cell_.world->X_world_tcp().translation();
     const Eigen::Vector3d pt(g->point[0], g->point[1], g->point[2]);
     if ((pt - tcp).norm() > cfg_.grab_radius_m) return drop(client, "grab: the point is not on the gripper");
     grabbed_ = true;
     hand_.release();
-    target_ = op::target_at(world_->X_world_tcp());
+    target_ = op::target_at(cell_.world->X_world_tcp());
     target_prev_ = target_;
     grab_tcp_ = target_.p_world_tcp;
     grab_yaw_ = target_.yaw;
@@ -240,7 +230,7 @@ void TrainSession::handle(int client, const ClientMessage& m) {
     ++hints_by_kind_[h.kind];
     if (writer_) {
       session::Event ev;
-      ev.t = std::max(world_->time(), last_event_t_);
+      ev.t = std::max(cell_.world->time(), last_event_t_);
       last_event_t_ = ev.t;
       ev.kind = "hint";
       ev.data = {{"answer", h.answer}, {"diagnosis", h.kind}};  // "kind" is the event's own key
@@ -261,19 +251,19 @@ void TrainSession::handle(int client, const ClientMessage& m) {
     if (blocking_hook_) blocking_hook_();
     grabbed_ = false;
     hand_.release();
-    last_result_ = score_fn_(session_->started() ? session_->programmer().program() : ersa::Program{}, hints_, undos_);
+    last_result_ = score_fn_(cell_.session->started() ? cell_.session->programmer().program() : ersa::Program{}, hints_, undos_);
     send(-1, page::Score{last_result_});
     write_outputs();
   } else if (const auto* p = std::get_if<Ping>(&m.payload)) {
-    send(client, page::Pong{p->client_time, world_->time()});
+    send(client, page::Pong{p->client_time, cell_.world->time()});
   } else if (std::holds_alternative<Seek>(m.payload) || std::holds_alternative<Play>(m.payload)) {
     drop(client, std::string(type_name(m.payload)) + ": only a replay plays back (ersa train --replay DIR)");
   }
 }
 
 void TrainSession::press(ersa::CommandKind command) {
-  if (!session_->started()) on_sample();  // the programmer starts at the first sample
-  const double t = world_->time();
+  if (!cell_.session->started()) on_sample();  // the programmer starts at the first sample
+  const double t = cell_.world->time();
   if (writer_) writer_->write(session::ButtonPress{t, std::string(ersa::button_name(command))});
   ++buttons_;
   if (command == ersa::CommandKind::Undo) ++undos_;
@@ -281,9 +271,9 @@ void TrainSession::press(ersa::CommandKind command) {
   // A person takes the hand off the gripper to press a button.
   grabbed_ = false;
   hand_.release();
-  for (auto& e : session_->on_button(command, t)) heard(e);
-  world_->arm_guiding();
-  target_ = target_prev_ = op::target_at(world_->X_world_tcp());
+  for (auto& e : cell_.session->on_button(command, t)) heard(e);
+  cell_.world->arm_guiding();
+  target_ = target_prev_ = op::target_at(cell_.world->X_world_tcp());
   write_outputs();
 }
 
@@ -295,29 +285,29 @@ void TrainSession::step() {
     raw.twist = twist_;
     // The mouse target arrives in jumps: a first-order low-pass makes the hand's feed-forward
     // velocity finite; the reach limit (with the force cap) keeps a wild drag from yanking the arm.
-    const double a = world_->dt() / (cfg_.target_tau_s + world_->dt());
+    const double a = cell_.world->dt() / (cfg_.target_tau_s + cell_.world->dt());
     target_prev_ = target_;
     target_.p_world_tcp += a * (raw.p_world_tcp - target_.p_world_tcp);
     target_.yaw = raw.yaw;
     target_.twist += a * (raw.twist - target_.twist);
-    const Eigen::Vector3d tcp = world_->X_world_tcp().translation();
+    const Eigen::Vector3d tcp = cell_.world->X_world_tcp().translation();
     const Eigen::Vector3d d = target_.p_world_tcp - tcp;
     if (d.norm() > cfg_.max_reach_m) target_.p_world_tcp = tcp + d * (cfg_.max_reach_m / d.norm());
-    hand_.apply(*world_, target_, target_prev_);
+    hand_.apply(*cell_.world, target_, target_prev_);
   }
-  world_->step();
+  cell_.world->step();
   if (++step_counter_ % steps_per_sample_ == 0) on_sample();
 }
 
 void TrainSession::on_sample() {
   session::Sample s;
-  s.t = world_->time();
-  for (int i = 0; i < 7; ++i) s.q[i] = world_->q()[i];
-  s.gripper = world_->gripper_reading();
+  s.t = cell_.world->time();
+  for (int i = 0; i < 7; ++i) s.q[i] = cell_.world->q()[i];
+  s.gripper = cell_.world->gripper_reading();
   if (writer_) writer_->write(s);
   // The programmer's robot pose, and the camera's with it, is this sample's (as in a replay of the log).
-  perception_->set_robot_pose(world_->q(), world_->gripper_reading());
-  for (auto& e : session_->on_sample(s)) heard(e);
+  cell_.perception->set_robot_pose(cell_.world->q(), cell_.world->gripper_reading());
+  for (auto& e : cell_.session->on_sample(s)) heard(e);
 }
 
 void TrainSession::heard(const ersa::FeedbackEvent& e) {
@@ -332,7 +322,7 @@ void TrainSession::heard(const ersa::FeedbackEvent& e) {
   if (const auto* g = e.get<ersa::GestureHeard>(); g && g->verdict == ersa::SegmentVerdict::Gesture) ++gestures_recognized_;
   if (writer_) {
     session::Event ev;
-    ev.t = std::max(world_->time(), last_event_t_);
+    ev.t = std::max(cell_.world->time(), last_event_t_);
     last_event_t_ = ev.t;
     ev.kind = "feedback";
     ev.data = {{"feedback", std::string(to_string(e.kind))}, {"code", e.code}, {"message", e.message}};
@@ -346,17 +336,17 @@ void TrainSession::heard(const ersa::FeedbackEvent& e) {
 }
 
 void TrainSession::program_changed() {
-  if (!session_->started()) {
+  if (!cell_.session->started()) {
     send(-1, page::ProgramDiagram{});
     return;
   }
-  const ersa::Program& p = session_->programmer().program();
-  const int cur = session_->programmer().current_state();
+  const ersa::Program& p = cell_.session->programmer().program();
+  const int cur = cell_.session->programmer().current_state();
   std::string dot = ersa::program_to_dot(p);
   if (!cfg_.out_dir.empty()) {
     (void)ersa::save_program_file(p, cfg_.out_dir + "/program.json");
     std::ofstream(cfg_.out_dir + "/program.dot") << dot;
-    const auto& versions = session_->program_versions();
+    const auto& versions = cell_.session->program_versions();
     for (; versions_written_ < versions.size(); ++versions_written_)
       versions_out_ << ersa::program_version_line(versions[versions_written_]) << "\n";
     versions_out_.flush();
@@ -373,7 +363,7 @@ void TrainSession::program_changed() {
     const std::string tmp = (cfg_.out_dir.empty() ? std::filesystem::temp_directory_path().string() : cfg_.out_dir) + "/.live.dot";
     svg = dot_to_svg(dot, tmp);
   }
-  const auto& spec = session_->programmer().spec();
+  const auto& spec = cell_.session->programmer().spec();
   page::ProgramDiagram diagram;
   diagram.states = int(p.states().size());
   diagram.transitions = int(p.transitions().size());
@@ -387,8 +377,8 @@ TrainSession::Hint TrainSession::hint() const {
   // The simulated researcher's answer (operator/diagnosis.hpp), the same as the virtual
   // participants get: the program taught so far against the task, not the commands pressed.
   op::Diagnosis d;
-  if (session_->started()) {
-    const auto& pr = session_->programmer();
+  if (cell_.session->started()) {
+    const auto& pr = cell_.session->programmer();
     d = op::diagnose(pr.program(), pr.current_state(), pr.pending().has_value(), *plan_);
   } else {  // nothing taught yet: the program is its initial state
     ersa::ProgramSpec spec;
@@ -396,29 +386,18 @@ TrainSession::Hint TrainSession::hint() const {
     spec.states.back().name = "start";
     d = op::diagnose(ersa::Program(std::move(spec)), 0, false, *plan_);
   }
-  std::ostringstream o;
-  o << d.message;
-  // Where, in this scenario's layout, for the step the answer names.
-  if (d.plan_case >= 0 && d.plan_case < int(plan_->cases.size()) && d.plan_step >= 0 &&
-      d.plan_step < int(plan_->cases[d.plan_case].steps.size())) {
-    const op::PlanStep& s = plan_->cases[d.plan_case].steps[d.plan_step];
-    if (s.at) {
-      if (s.at->frame == op::PlaceRef::Frame::Object) {
-        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above the object's centre";
-      } else if (s.at->mark >= 0 && s.at->fixture == "crosses") {
-        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above cross " << s.at->mark + 1 << " from the right";
-      } else if (s.at->mark >= 0) {
-        o << "; with the gripper " << s.at->xyz.z() * 100 << " cm above mark " << s.at->mark + 1 << " of " << s.at->fixture;
-      } else {
-        const Eigen::Vector3d p = op::resolve_place(*s.at, scenario_);
-        o << "; with the gripper at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
-      }
-    }
-    if (!s.link_to.empty()) o << " (circle where '" << s.link_to << "' was taught)";
-    if (!s.label.empty()) o << " [" << s.label << "]";
+  // In the cell's words and the page's state names (train/hint_words.hpp).
+  HintContext now;
+  if (cell_.session->started()) {
+    const auto& pr = cell_.session->programmer();
+    const auto& states = pr.spec().states;
+    const StateId q = pr.current_state();
+    now.current_state = q >= 0 && q < StateId(states.size()) ? states[q].name : "";
+    now.branch_pending = cell_.session->programmer().pending().has_value();
+  } else {
+    now.current_state = "start";
   }
-  if (d.kind == op::DiagnosisKind::Correct) o << ": press RUN, then Score.";
-  return {op::to_string(d.kind), o.str()};
+  return {op::to_string(d.kind), hint_answer(d, *plan_, scenario_, now)};
 }
 
 std::optional<page::TutorialState> TrainSession::tutorial_state() const {
@@ -436,14 +415,14 @@ std::optional<page::TutorialState> TrainSession::tutorial_state() const {
 std::string TrainSession::scene_message() const { return train::scene_message(*scene_); }
 
 std::string TrainSession::state_message(bool behind) {
-  scene_->update(*world_);
-  const Eigen::Isometry3d X = world_->X_world_tcp();
+  scene_->update(*cell_.world);
+  const Eigen::Isometry3d X = cell_.world->X_world_tcp();
   page::State m;
-  m.t = r4(world_->time());
+  m.t = r4(cell_.world->time());
   m.seq = applied_seq_;
   m.tcp = vec(X.translation());
   m.grip = vec(X * cfg_.hand.p_tcp_grip);
-  for (int i = 0; i < 7; ++i) m.q[i] = r4(world_->q()[i]);
+  for (int i = 0; i < 7; ++i) m.q[i] = r4(cell_.world->q()[i]);
   m.grabbed = grabbed_;
   m.force = vec(hand_.last_force(), 10);
   m.target = vec(target_.p_world_tcp);
@@ -455,7 +434,7 @@ std::string TrainSession::state_message(bool behind) {
 }
 
 void TrainSession::publish_due(bool behind) {
-  const double t = world_->time();
+  const double t = cell_.world->time();
   if (t - last_state_t_ >= 1.0 / cfg_.state_rate_hz - 1e-9) {
     last_state_t_ = t;
     outbox_.push_back({-1, state_message(behind), false});
@@ -469,8 +448,8 @@ void TrainSession::publish_due(bool behind) {
 void TrainSession::publish_wrist() {
   try {
     if (!wrist_) wrist_ = std::make_unique<WristImage>(cfg_.wrist_width, cfg_.wrist_height);
-    scene_->update(*world_);
-    outbox_.push_back({-1, wrist_->jpeg(*world_, *scene_, cfg_.seed), true});
+    scene_->update(*cell_.world);
+    outbox_.push_back({-1, wrist_->jpeg(*cell_.world, *scene_, cfg_.seed), true});
   } catch (const std::exception& e) {
     log_.push_back(std::string("wrist camera off: ") + e.what());
     cfg_.render_wrist = false;
@@ -486,7 +465,7 @@ std::vector<Outgoing> TrainSession::take_outbox() {
 json TrainSession::teach_json() const {
   json j;
   j["source"] = "trainee";
-  j["teach_time_s"] = world_->time();
+  j["teach_time_s"] = cell_.world->time();
   j["hints"] = hints_;
   j["hints_by_kind"] = hints_by_kind_;
   j["undos"] = undos_;
@@ -497,9 +476,9 @@ json TrainSession::teach_json() const {
   j["messages_dropped"] = dropped_;
   j["seed"] = cfg_.seed;
   j["tutorial"] = {{"passed", tutorial_progress_.passed()}, {"finished", tutorial_progress_.finished()}};
-  if (session_->started()) {
-    j["states"] = session_->programmer().program().states().size();
-    j["transitions"] = session_->programmer().program().transitions().size();
+  if (cell_.session->started()) {
+    j["states"] = cell_.session->programmer().program().states().size();
+    j["transitions"] = cell_.session->programmer().program().transitions().size();
   }
   return j;
 }
@@ -520,11 +499,11 @@ void TrainSession::write_outputs() {
 }
 
 void TrainSession::finish() {
-  for (auto& e : session_->finish()) heard(e);
+  for (auto& e : cell_.session->finish()) heard(e);
   program_changed();
   write_outputs();
   if (motion_) {
-    world_->set_step_observer({});
+    cell_.world->set_step_observer({});
     if (!motion_->close()) log_.push_back(motion_->error());
   }
 }

@@ -23,6 +23,7 @@
 #include "ersa/programmer.hpp"
 #include "operator/hand.hpp"
 #include "operator/plan.hpp"
+#include "operator/session_cell.hpp"
 #include "operator/session_settings.hpp"
 #include "train/page_messages.hpp"
 #include "train/protocol.hpp"
@@ -129,8 +130,8 @@ class TrainSession : public StreamSession {
   void finish();
 
   // Introspection (tests, bench).
-  const world::World& world() const { return *world_; }
-  const op::ProgrammingSession& session() const { return *session_; }
+  const world::World& world() const { return *cell_.world; }
+  const op::ProgrammingSession& session() const { return *cell_.session; }
   const std::vector<ersa::FeedbackEvent>& feedback() const;
   const std::vector<std::string>& log() const override { return log_; }
   bool grabbed() const { return grabbed_; }
@@ -164,15 +165,10 @@ class TrainSession : public StreamSession {
   TrainConfig cfg_;
   const op::Plan* plan_;
   const Tutorial* tutorial_;
-  std::unique_ptr<world::World> world_;
-  std::unique_ptr<::task::TaskRun> task_;  // after world_: gone before it
-  std::unique_ptr<world::CellRobotPort> port_;
-  std::unique_ptr<ersa::RobotPort> live_;
-  std::unique_ptr<cell::CellPerception> perception_;
-  std::unique_ptr<op::ProgrammingSession> session_;
+  op::Hand hand_;        // before cell_: the live port's callback lets go of it
+  op::SessionCell cell_;  // world, task, ports, perception, programming session
   std::unique_ptr<cell::WorldScene> scene_;
   std::unique_ptr<WristImage> wrist_;
-  op::Hand hand_;
   std::unique_ptr<session::SessionWriter> writer_;
   std::unique_ptr<cell::MotionRecorder> motion_;
   std::ofstream feedback_out_;

@@ -11,7 +11,7 @@
 #include "ersa_source_dir.hpp"
 #include "lab/lab_session.hpp"
 #include "train/train_session.hpp"
-#include "world/scenario_yaml.hpp"
+#include "task/scenario_yaml.hpp"
 
 namespace ersa::lab {
 namespace {
@@ -28,13 +28,13 @@ LabProtocol protocol() {
 }
 
 struct Fixture {
-  world::Scenario scenario;
+  task::Scenario scenario;
   std::string dir;
   std::unique_ptr<LabSession> lab;
   std::vector<std::string> made;  // training sessions' out dirs
   std::map<int, std::vector<json>> got;
   explicit Fixture(const std::string& name, bool fresh = true) {
-    auto s = world::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
+    auto s = task::load_scenario_file(std::string(ERSA_SOURCE_DIR) + "/scenarios/dip_or_place.yaml");
     if (!s) throw std::runtime_error(s.error().message);
     scenario = *s;
     dir = std::string(ERSA_TEST_OUTPUT_DIR) + "/" + name;
