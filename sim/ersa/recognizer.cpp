@@ -597,11 +597,9 @@ std::optional<GestureEvent> GestureRecognizer::track_stir(const MotionSample& s,
   const bool down = depth >= height;
   const double amplitude = std::max(depth, height), overshoot = std::min(depth, height);
   const double duration = k.t_rest - k.t_start, net = (p - p0).norm();
-  // A pin in everything but depth, and at least kStirMinFraction of its depth: the TCP follows a
-  // small, slow pin of the hand by only about 60 % (the hand's low-pass and spring), so this is
-  // the hand's near_min_factor (0.3) of the depth; the duration is counted from 1.5 mm out.
-  constexpr double kStirMinFraction = 0.2;
-  if (amplitude < kStirMinFraction * c.pin_min_depth_m || amplitude >= c.pin_min_depth_m) return std::nullopt;
+  // A pin in everything but depth, and at least pin_stir_min_fraction of its depth; the duration
+  // is counted from 1.5 mm out.
+  if (amplitude < c.pin_stir_min_fraction * c.pin_min_depth_m || amplitude >= c.pin_min_depth_m) return std::nullopt;
   if (duration > c.pin_max_duration_s || ratio(k.lateral, amplitude) > c.pin_max_lateral_ratio ||
       ratio(overshoot, amplitude) > c.pin_max_overshoot_ratio || ratio(net, amplitude) > c.pin_max_return_ratio ||
       k.twist > c.pin_max_twist_rad || k.tilt > c.pin_max_tilt_rad)

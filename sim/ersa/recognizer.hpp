@@ -81,6 +81,10 @@ struct RecognizerConfig {
   double pin_max_return_ratio = 0.35;           // |end - start| / depth
   double pin_max_twist_rad = 0.26;              // last-joint excursion (15 deg)
   double pin_max_tilt_rad = 0.35;               // tool-axis tilt (20 deg)
+  // A pin too small to leave the standstill (a stir) is answered as a near miss from this
+  // fraction of pin_min_depth_m: the TCP follows a small, slow pin of the hand by only about 60 %
+  // (the hand's low-pass and spring), so this is near_min_factor (0.3) of the hand's depth.
+  double pin_stir_min_fraction = 0.2;
 
   // Twist of the last joint and back, TCP nearly still.
   double twist_min_duration_s = 0.2;
@@ -138,6 +142,7 @@ struct RecognizerConfig {
     v("pin_max_return_ratio", pin_max_return_ratio, {.min = 0, .doc = "|end - start| / depth"});
     v("pin_max_twist_rad", pin_max_twist_rad, {.unit = "rad", .min = 0, .doc = "last-joint excursion during a pin"});
     v("pin_max_tilt_rad", pin_max_tilt_rad, {.unit = "rad", .min = 0, .doc = "tool-axis tilt during a pin"});
+    v("pin_stir_min_fraction", pin_stir_min_fraction, {.min = 0, .max = 1, .doc = "a pin too small to leave the standstill is a near miss from this fraction of pin_min_depth_m"});
     v("twist_min_duration_s", twist_min_duration_s, {.unit = "s", .min = 0, .doc = "shortest twist"});
     v("twist_max_duration_s", twist_max_duration_s, {.unit = "s", .min = 0, .min_open = true, .doc = "longest twist"});
     v("twist_min_angle_rad", twist_min_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "smallest twist angle"});

@@ -170,7 +170,9 @@ try {
   const cube = await T.findObject(0.50, 0.05, blue);
   check(!!cube, 'a cube lies in the arrival rectangle');
   const scen = fs.readFileSync(path.join(pdir, 'teach', 'scenario.yaml'), 'utf8');
-  const crossText = scen.match(/crosses:[\s\S]*?positions:\s*(\[\[[^\n]*\]\])/);
+  // The marks fixture `crosses` (its frame at the table's origin in the shipped scenario).
+  const crossText = scen.match(/name: crosses\n[\s\S]*?positions:\s*(\[\[[^\n]*\]\])/);
+  check(!!crossText, 'the written scenario has the crosses fixture');
   const crosses = JSON.parse(crossText[1]);
   await T.teachPlace(cube.p, crosses);
   const program = await P.evaluate(() => window.ersa.program);
