@@ -55,12 +55,12 @@ std::string fixture_words(const world::FixtureConfig& f, const task::Scenario& s
 }
 
 // Mark k of a marks fixture as a person sees the row on the page (its default view looks along
-// -x, so +y is to the right): "second cross from the right" when the row runs along y, else
+// -x, so +y is to the right): "the second cross from the right" when the row runs along y, else
 // "cross 2 of the NAME".
 std::string mark_words(const world::FixtureConfig& f, int k, const task::Scenario& s) {
   if (f.positions.size() >= 2 && k >= 0) {
     const Eigen::Vector2d d = world::mark_xy(f, f.positions.size() - 1) - world::mark_xy(f, 0);
-    if (std::abs(d.y()) > 2.0 * std::abs(d.x())) return ordinal(k) + " cross from the " + (d.y() < 0 ? "right" : "left");
+    if (std::abs(d.y()) > 2.0 * std::abs(d.x())) return "the " + ordinal(k) + " cross from the " + (d.y() < 0 ? "right" : "left");
   }
   return "cross " + std::to_string(k + 1) + " of the " + fixture_words(f, s);
 }
@@ -133,7 +133,7 @@ std::string place_words(const op::PlaceRef& at, const task::Scenario& s, const s
       const std::string name = fixture_words(*f, s);
       switch (f->kind) {
         case world::FixtureKind::Marks:
-          return "over the " + mark_words(*f, at.mark, s) + ", " + cm(o.z()) + " above the table";
+          return "over " + mark_words(*f, at.mark, s) + ", " + cm(o.z()) + " above the table";
         case world::FixtureKind::Container: {
           const double table = f->rim_height + o.z();
           const std::string where = centred ? "over the middle of the " + name : "over the " + name;

@@ -181,5 +181,33 @@ TEST(HintWords, PlacesAreInTheCellsWords) {
             std::string::npos) << l.text;
 }
 
+// Other tasks' fixtures by their scenario names (scenarios/two_baths.yaml), and a row of marks
+// that runs along x by its number.
+TEST(HintWords, PlacesNameTheScenariosFixtures) {
+  auto r = task::load_scenario_file(ERSA_SOURCE_DIR "/scenarios/two_baths.yaml");
+  ASSERT_TRUE(r) << r.error().message;
+  task::Scenario s = *r;
+  op::PlaceRef above_bath{op::PlaceRef::Frame::Fixture, {0.0, 0.0, 0.05}, "bath_a", -1, 0};
+  EXPECT_EQ(place_words(above_bath, s, "red"), "over the middle of the bath a, 5 cm above its rim (15 cm above the table)");
+  op::PlaceRef in_bath{op::PlaceRef::Frame::Fixture, {0.02, 0.0, -0.01}, "bath_b", -1, 0};
+  EXPECT_EQ(place_words(in_bath, s, "green"), "inside the bath b, 1 cm below its rim (9 cm above the table)");
+  op::PlaceRef arrival{op::PlaceRef::Frame::Fixture, {0.0, 0.0, 0.30}, s.arrivals.area, -1, 0};
+  EXPECT_EQ(place_words(arrival, s, "red"), "over the middle of the arrival rectangle, 30 cm above the table");
+
+  world::FixtureConfig row;
+  row.name = "shelf_row";
+  row.kind = world::FixtureKind::Marks;
+  row.positions = {{0.30, -0.20}, {0.40, -0.20}, {0.50, -0.20}};
+  s.fixtures.push_back(row);
+  op::PlaceRef mark{op::PlaceRef::Frame::Fixture, {0.0, 0.0, 0.04}, "shelf_row", 1, 0};
+  EXPECT_EQ(place_words(mark, s, "red"), "over cross 2 of the shelf row, 4 cm above the table");
+  row.name = "row_left";
+  row.positions = {{0.30, 0.10}, {0.30, 0.20}};
+  s.fixtures.push_back(row);
+  mark.fixture = "row_left";
+  mark.mark = 0;
+  EXPECT_EQ(place_words(mark, s, "red"), "over the first cross from the left, 4 cm above the table");
+}
+
 }  // namespace
 }  // namespace ersa::train
