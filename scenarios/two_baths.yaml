@@ -73,7 +73,12 @@ roles:
 arrivals:
   area: rectangle
   mode: list
-  sequence: [red, green, red, green, green, red]
+  # Two reds first: the red case is taught on the first, and the RUN that brings the participant
+  # to the green case executes the red path on the second (its save included), so the pose
+  # variable holds a value while the green case is taught. A save forgotten on the green path then
+  # still moves the robot (to the red pickup) and only the restore-before-save warning tells;
+  # a RUN starts with no variable set, so with red, green, ... it would show as "no value yet".
+  sequence: [red, red, green, green, red, green]
   position_range: [0.02, 0.02]
   yaw_range: [-0.3, 0.3]
   first_delay: 0.5
