@@ -40,10 +40,9 @@ targets:
   finished:
     min: 1.0
     source: "paper: all seven programmed the task (the session limit of the plan, 1500 s simulated)"
+# No teaching-time target: the paper gives no times and no other source gives them for this way of
+# programming, so the simulated teaching time is reported (fit report, study summaries), not fitted.
 assumptions:
-  - measure: teach_time_s
-    range: [600, 3600]
-    source: "project's assumption: teaching the task takes tens of minutes for a non-expert (the paper gives no times)"
   - measure: hints
     range: [2, 8]
     source: "project's assumption: 'multiple times' read as a median of 2 to 8 hints"

@@ -2,10 +2,10 @@
 # restore-before-save warning on vs off on the two-baths task (scenarios/two_baths.yaml), where
 # it can tell a participant something new: a green branch taught without its save still moves
 # while teaching (the variable holds the last red pickup), so without the warning nothing shows
-# the slip until a test run. Participants 2k-1 and 2k are one person (same seed, profile draws
+# the slip until a test run (the task's arrivals start with two reds for this). Participants 2k-1 and 2k are one person (same seed, profile draws
 # and test) with and without the warning: 30 persons, 60 sessions. The population is the one
 # fitted to the paper's study (as warning_paired.yaml).
-# Run (about 30 min on 2 idle cores):
+# Run (about 7 min on 2 cores; table and reading: docs/study.md):
 #   ersa study scenarios/studies/two_baths_warning_paired.yaml --out out/two_baths_warning --jobs 2
 version: 1
 name: two_baths_warning_paired

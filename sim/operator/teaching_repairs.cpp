@@ -209,6 +209,11 @@ std::string TeachingSession::final_test_run() {
     stats_.notes.push_back("no object arrived for a test run (the arrival schedule is used up)");
     return {};
   }
+  // The researcher clears the marks first, as before a case is taught again: a test cube must
+  // not be placed onto one of the demonstration's or an earlier test run's.
+  const std::size_t notes_before = stats_.notes.size();
+  reset_crosses();
+  if (stats_.notes.size() != notes_before) hands_off(0.5);  // what was put back settles
   inbox_.clear();
   ++stats_.test_runs;
   press(CommandKind::Run, "test run after teaching");
@@ -275,7 +280,7 @@ void TeachingSession::test_and_repair() {
       d = ask_researcher("the test run failed: " + failure);
       if (d.kind == DiagnosisKind::Correct) {
         // The program is the task's: what failed was the cell's test (a move that timed out, the
-        // crosses full of earlier test cubes, no object left). The researcher says so and the
+        // arrival area blocked, no object left). The researcher says so and the
         // session ends as completed; the scored run after the session decides the program.
         stats_.notes.push_back("the researcher: the program is right, the test run failed outside it (" + failure + ")");
         return;

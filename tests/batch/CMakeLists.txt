@@ -25,6 +25,17 @@ add_test(NAME batch.calibrate_tiny
                  ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_tiny.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/calibrate_tiny)
 set_tests_properties(batch.calibrate_tiny PROPERTIES LABELS batch TIMEOUT ${timeout_3600})
+# The drift guard of the shipped population: 60 new people of paper_population.yaml with the real
+# cell; fails when their mean level leaves 2.43 +- 0.35 or forgot_save stops being the most
+# frequent programming error (docs/study.md "When the population drifts"). CPU-limited (measured
+# 509 s of CPU).
+set(ERSA_POPULATION_GUARD_CPU_S 2400 CACHE STRING "CPU-time budget (s) of batch.population_guard")
+ersa_test_seconds(population_guard_cpu_s ${ERSA_POPULATION_GUARD_CPU_S})
+add_test(NAME batch.population_guard
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${population_guard_cpu_s} --
+                 ${CMAKE_CURRENT_SOURCE_DIR}/population_guard.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/population_guard)
+set_tests_properties(batch.population_guard PROPERTIES LABELS "batch;population" TIMEOUT ${timeout_7200})
 # A full disk while a study runs (stand-in participants, a 1 MiB tmpfs; skipped where no tmpfs
 # can be mounted). Seconds.
 add_test(NAME batch.full_disk
