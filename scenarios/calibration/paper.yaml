@@ -19,7 +19,7 @@ parameters:
 design:
   rounds: 2
   points_per_round: 4
-  participants: 10
+  participants: 30
   seed: 7001
   shrink: 0.5
   prior_weight: 0.05

@@ -1,7 +1,7 @@
 # The population fitted by `ersa calibrate ../calibration/paper.yaml` (calibration 'paper',
-# 2 rounds x 4 points x 10 participants, seed 7001). Fitted:
-#   recovery.ask_probability = 0.1125 (spread +-0.03)
-#   errors.forgot_save = 0.35 (spread +-0.1)
+# 2 rounds x 4 points x 30 participants, seed 7001). Fitted:
+#   recovery.ask_probability = 0.1312 (spread +-0.03)
+#   errors.forgot_save = 0.5375 (spread +-0.1)
 # base_seed differs from the calibration's: running this study is a held-out check. Fit report: docs/study.md.
 version: 1
 name: paper_population
@@ -20,13 +20,13 @@ population:
         errors.forgot_branch:
           uniform: [0.0, 0.05]
         errors.forgot_save:
-          uniform: [0.25, 0.45]
+          uniform: [0.4375, 0.6375]
           min: 0.05
           max: 0.8
         errors.wrong_link:
           uniform: [0.02, 0.1]
         recovery.ask_probability:
-          uniform: [0.0825, 0.1425]
+          uniform: [0.1012, 0.1612]
           min: 0.0
           max: 0.25
         recovery.hint_after_failures:

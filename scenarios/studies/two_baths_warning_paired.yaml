@@ -22,9 +22,9 @@ population:
       vary:
         errors.botched_gesture: {uniform: [0.01, 0.05]}
         errors.forgot_branch: {uniform: [0.0, 0.05]}
-        errors.forgot_save: {uniform: [0.25, 0.45], min: 0.05, max: 0.8}
+        errors.forgot_save: {uniform: [0.4375, 0.6375], min: 0.05, max: 0.8}
         errors.wrong_link: {uniform: [0.02, 0.1]}
-        recovery.ask_probability: {uniform: [0.0825, 0.1425], min: 0.0, max: 0.25}
+        recovery.ask_probability: {uniform: [0.1012, 0.1612], min: 0.0, max: 0.25}
         recovery.hint_after_failures: {choice: [2, 3]}
         recovery.notice_failed_run: {uniform: [0.6, 1.0]}
         recovery.notice_restore_warning: {uniform: [0.5, 1.0]}

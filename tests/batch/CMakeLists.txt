@@ -36,6 +36,10 @@ add_test(NAME batch.population_guard
                  ${CMAKE_CURRENT_SOURCE_DIR}/population_guard.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/population_guard)
 set_tests_properties(batch.population_guard PROPERTIES LABELS "batch;population" TIMEOUT ${timeout_7200})
+# The design experiments' copies of the fitted population equal scenarios/studies/paper_population.yaml.
+add_test(NAME batch.population_copies
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_population_copies.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(batch.population_copies PROPERTIES LABELS batch TIMEOUT ${timeout_120})
 # A full disk while a study runs (stand-in participants, a 1 MiB tmpfs; skipped where no tmpfs
 # can be mounted). Seconds.
 add_test(NAME batch.full_disk
