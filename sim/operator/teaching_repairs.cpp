@@ -213,7 +213,10 @@ std::string TeachingSession::final_test_run() {
   // not be placed onto one of the demonstration's or an earlier test run's.
   const std::size_t notes_before = stats_.notes.size();
   reset_crosses();
-  if (stats_.notes.size() != notes_before) hands_off(0.5);  // what was put back settles
+  if (stats_.notes.size() != notes_before) {
+    stats_.notes.push_back("the researcher reset the marks for test run " + std::to_string(stats_.test_runs + 1));
+    hands_off(0.5);  // what was put back settles
+  }
   inbox_.clear();
   ++stats_.test_runs;
   press(CommandKind::Run, "test run after teaching");

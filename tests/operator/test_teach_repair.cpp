@@ -102,6 +102,26 @@ TEST(Repair, ForgottenSaveFoundByTheTestRunIsRepairedIntoACorrectProgram) {
   expect_reference_program(r->program, in, notes);
 }
 
+// Before every test run the researcher resets the marks as before a case is taught again: the
+// cube the participant placed while teaching the place case is taken off its cross, so the test
+// run's cube goes onto the first free cross, not onto it.
+TEST(Repair, TheMarksAreResetBeforeEveryTestRun) {
+  const Inputs in = inputs(2);
+  TeachOptions opt;
+  opt.seed = 2;
+  opt.keyframes = false;
+  auto r = teach(in.scenario, in.plan, in.profile, opt);
+  ASSERT_TRUE(r) << r.error().message;
+  const std::string notes = notes_of(r->stats);
+  const auto reset = notes.find("the researcher reset the marks for test run 1");
+  ASSERT_NE(reset, std::string::npos) << notes;
+  // The cube taught onto a cross is cleared just before (the reset's own note comes first).
+  const auto cleared = notes.rfind("researcher cleared object", reset);
+  EXPECT_NE(cleared, std::string::npos) << notes;
+  EXPECT_EQ(r->stats.test_runs, 2) << notes;
+  EXPECT_EQ(r->stats.outcome, "completed") << notes;
+}
+
 // With UNDO of a GRIPPER going over a clearance height, the rewind through the place case puts the
 // run's cylinder down, and the undo of the dip's release closes the gripper on nothing: the state
 // after the dip's grasp is resumed with nothing held. The participant undoes the grasp too, the
