@@ -2,8 +2,9 @@
 // notice the restore-before-save warning finds out in the test run after teaching (the run stops
 // with "restore of pose variable 1 which is not set"), reads that feedback, undoes back to the
 // state the save belongs after, saves, re-teaches the rest, tests again, and ends with a correct
-// program. With no repairs allowed, the same participant gives up (an explicit outcome). A rewind
-// that leaves the gripper closed on nothing has the grasp taught again.
+// program. With no repairs allowed, the same participant gives up (an explicit outcome). Before
+// every test run the researcher resets the marks; with an undo clearance the rewind still ends in
+// the reference structure.
 // Whole teach sessions (~30-60 s CPU each; label operator_acceptance).
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
@@ -122,12 +123,12 @@ TEST(Repair, TheMarksAreResetBeforeEveryTestRun) {
   EXPECT_EQ(r->stats.outcome, "completed") << notes;
 }
 
-// With UNDO of a GRIPPER going over a clearance height, the rewind through the place case puts the
-// run's cylinder down, and the undo of the dip's release closes the gripper on nothing: the state
-// after the dip's grasp is resumed with nothing held. The participant undoes the grasp too, the
-// researcher puts a cylinder back, and the grasp is taught again (without it every re-taught dip
-// misses and the participant gives up).
-TEST(Repair, AGraspLostInTheRewindIsTaughtAgainWithTheObjectPutBack) {
+// With UNDO of a GRIPPER going over a clearance height, the rewind after the failed test run
+// drives the arm back through the place case over the crosses with the run's cylinder. Since the
+// researcher resets the marks before every test run, no cube lies in its way: the session ends
+// in the reference structure with one repair and no missed dip (a cube left on a cross could make
+// the rewind lose the grasp; `regrasp_if_lost` would then teach it again).
+TEST(Repair, WithAnUndoClearanceTheRewindEndsInTheReferenceStructure) {
   const Inputs in = inputs(2);
   TeachOptions opt;
   opt.seed = 2;
@@ -137,7 +138,6 @@ TEST(Repair, AGraspLostInTheRewindIsTaughtAgainWithTheObjectPutBack) {
   ASSERT_TRUE(r) << r.error().message;
   const TeachStats& s = r->stats;
   const std::string notes = notes_of(s);
-  EXPECT_NE(notes.find("the gripper held nothing: undid the grasp"), std::string::npos) << notes;
   EXPECT_EQ(s.outcome, "completed") << notes;
   EXPECT_EQ(s.repairs, 1) << notes;
   EXPECT_EQ(s.test_runs, 2) << notes;
