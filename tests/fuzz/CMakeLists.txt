@@ -6,7 +6,10 @@ set(ERSA_FUZZ_RUNS 20000 CACHE STRING "inputs per fuzz target in ctest -L fuzz")
 # The YAML readers, compiled here from their sources (their own libraries pull in Bullet and GL).
 add_library(ersa_fuzz_yaml STATIC
   ${CMAKE_SOURCE_DIR}/sim/world/scenario.cpp
-  ${CMAKE_SOURCE_DIR}/sim/world/scenario_yaml.cpp
+  ${CMAKE_SOURCE_DIR}/sim/world/fixture.cpp
+  ${CMAKE_SOURCE_DIR}/sim/task/scenario.cpp
+  ${CMAKE_SOURCE_DIR}/sim/task/scenario_yaml.cpp
+  ${CMAKE_SOURCE_DIR}/sim/task/roles.cpp
   ${CMAKE_SOURCE_DIR}/sim/operator/plan.cpp
   ${CMAKE_SOURCE_DIR}/sim/operator/profile.cpp
   ${CMAKE_SOURCE_DIR}/study/schedule.cpp
