@@ -45,6 +45,15 @@ Inputs inputs(int max_repairs) {
   return in;
 }
 
+// The forgetting expert of `inputs(2)` teaching with session seed 2 (no keyframes).
+Expected<TeachResult> teach_forgetter(const Inputs& in, double undo_clearance_m = 0.0) {
+  TeachOptions opt;
+  opt.seed = 2;
+  opt.keyframes = false;
+  opt.settings.session.programmer.undo_clearance_m = undo_clearance_m;
+  return teach(in.scenario, in.plan, in.profile, opt);
+}
+
 using test::notes_of;
 
 // A participant whose profile a study drew (tests/operator/data/NAME.yaml), teaching the shipped
@@ -86,10 +95,7 @@ void expect_completed_correct(const TeachResult& r, const std::string& notes) {
 
 TEST(Repair, ForgottenSaveFoundByTheTestRunIsRepairedIntoACorrectProgram) {
   const Inputs in = inputs(2);
-  TeachOptions opt;
-  opt.seed = 2;
-  opt.keyframes = false;
-  auto r = teach(in.scenario, in.plan, in.profile, opt);
+  auto r = teach_forgetter(in);
   ASSERT_TRUE(r) << r.error().message;
   const TeachStats& s = r->stats;
   const std::string notes = notes_of(s);
@@ -108,10 +114,7 @@ TEST(Repair, ForgottenSaveFoundByTheTestRunIsRepairedIntoACorrectProgram) {
 // run's cube goes onto the first free cross, not onto it.
 TEST(Repair, TheMarksAreResetBeforeEveryTestRun) {
   const Inputs in = inputs(2);
-  TeachOptions opt;
-  opt.seed = 2;
-  opt.keyframes = false;
-  auto r = teach(in.scenario, in.plan, in.profile, opt);
+  auto r = teach_forgetter(in);
   ASSERT_TRUE(r) << r.error().message;
   const std::string notes = notes_of(r->stats);
   const auto reset = notes.find("the researcher reset the marks for test run 1");
@@ -130,11 +133,7 @@ TEST(Repair, TheMarksAreResetBeforeEveryTestRun) {
 // the rewind lose the grasp; `regrasp_if_lost` would then teach it again).
 TEST(Repair, WithAnUndoClearanceTheRewindEndsInTheReferenceStructure) {
   const Inputs in = inputs(2);
-  TeachOptions opt;
-  opt.seed = 2;
-  opt.keyframes = false;
-  opt.settings.session.programmer.undo_clearance_m = 0.10;
-  auto r = teach(in.scenario, in.plan, in.profile, opt);
+  auto r = teach_forgetter(in, 0.10);
   ASSERT_TRUE(r) << r.error().message;
   const TeachStats& s = r->stats;
   const std::string notes = notes_of(s);
