@@ -1,8 +1,11 @@
-// Gesture recognizer benchmark: confusion matrix at nominal tremor, accuracy against tremor
-// level, accuracy per velocity profile and per rest before the next motion (with a confusion
-// matrix), at the edges of the documented limits, the latency from a gesture's end to its
-// recognition, false gestures in ordinary guiding, and microseconds per sample.
-//   gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--recognizer JSON] [--verbose]
+// Gesture recognizer benchmark: confusion matrix at nominal tremor (the paper's five gestures and
+// the four interface gestures, all on), the paper's five with only them on (the interface
+// gestures must cost them nothing), accuracy against tremor level, accuracy per velocity profile
+// and per rest before the next motion (with a confusion matrix), at the edges of the documented
+// limits, the latency from a gesture's end to its recognition, false gestures in ordinary
+// guiding, and microseconds per sample.
+//   gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--recognizer JSON]
+//                 [--gestures all|classic] [--verbose]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -27,9 +30,14 @@ using ersa::testing::Edge;
 
 namespace {
 
-constexpr GestureKind kClasses[] = {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw,
-                                    GestureKind::TwistCcw, GestureKind::Circle, GestureKind::Guiding};
-constexpr int kN = 6;
+// The paper's five first (the profile and edge sections use only them), then the interface
+// gestures, then one guiding action.
+constexpr GestureKind kClasses[] = {GestureKind::PinDown, GestureKind::PinUp,     GestureKind::TwistCw,
+                                    GestureKind::TwistCcw, GestureKind::Circle,   GestureKind::Point,
+                                    GestureKind::LiftTwice, GestureKind::TapTwice, GestureKind::Wiggle,
+                                    GestureKind::Guiding};
+constexpr int kN = 10;
+constexpr int kPaperClasses = 5;
 
 int index_of(GestureKind k) {
   for (int i = 0; i < kN; ++i) {
@@ -59,14 +67,14 @@ struct Result {
 
 void print_confusion(const Result& r) {
   std::printf("%-10s", "");
-  for (GestureKind k : kClasses) std::printf("%10s", std::string(ersa::to_string(k)).c_str());
+  for (GestureKind k : kClasses) std::printf("%11s", std::string(ersa::to_string(k)).c_str());
   std::printf("%10s\n", "accuracy");
   for (int i = 0; i < kN; ++i) {
     int total = 0;
     for (int j = 0; j < kN; ++j) total += r.confusion[i][j];
     if (total == 0) continue;
     std::printf("%-10s", std::string(ersa::to_string(kClasses[i])).c_str());
-    for (int j = 0; j < kN; ++j) std::printf("%10d", r.confusion[i][j]);
+    for (int j = 0; j < kN; ++j) std::printf("%11d", r.confusion[i][j]);
     std::printf("%9.1f%%\n", r.accuracy(i));
   }
 }
@@ -95,19 +103,24 @@ std::string latency_text(std::vector<double> v) {
 
 bool g_verbose = false;
 ersa::RecognizerConfig g_config;  // --recognizer '{"key": value, ...}' overrides the defaults
+ersa::GestureSet g_gestures = ersa::GestureSet::all();  // --gestures classic: the paper's five only
 
-// classes: the first `classes` entries of kClasses (5: gestures only, 6: with one guiding action).
+// classes: the first `classes` entries of kClasses (5: the paper's gestures only), and guiding;
+// gestures: what the recognizer classifies.
 Result run_trials(int per_class, double tremor_scale, double rate, std::uint64_t seed, const GestureOptions* options = nullptr,
-                  int classes = kN) {
+                  int classes = kN, ersa::GestureSet gestures = g_gestures) {
   Result r;
   GeneratorConfig gc;
   gc.rate_hz = rate;
   gc.tremor_scale = tremor_scale;
   GestureGenerator gen(seed, gc);
   for (int i = 0; i < per_class; ++i) {
-    for (int c = 0; c < classes; ++c) {
+    for (int c = 0; c < kN; ++c) {
+      if (c >= classes && kClasses[c] != GestureKind::Guiding) continue;
+      if (kClasses[c] != GestureKind::Guiding && !gestures.has(kClasses[c])) continue;
+      if (classes <= kPaperClasses && kClasses[c] == GestureKind::Guiding) continue;
       const auto traj = options ? gen.gesture(kClasses[c], *options) : gen.gesture(kClasses[c]);
-      GestureRecognizer rec(g_config);
+      GestureRecognizer rec(g_config, gestures);
       std::vector<ersa::GestureEvent> events;
       const auto t0 = std::chrono::steady_clock::now();
       for (const auto& s : traj.samples) {
@@ -161,6 +174,14 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--guiding-minutes")) guiding_minutes = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--rate")) rate = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(argv[i + 1], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--gestures")) {
+      if (!std::strcmp(argv[i + 1], "all")) g_gestures = ersa::GestureSet::all();
+      else if (!std::strcmp(argv[i + 1], "classic")) g_gestures = ersa::GestureSet::classic();
+      else {
+        std::fprintf(stderr, "--gestures: all or classic, not %s\n", argv[i + 1]);
+        return 2;
+      }
+    }
     else if (!std::strcmp(argv[i], "--recognizer")) {
       // e.g. the velocity filter alone ends a gesture: '{"end_rest_duration_s": 10, "merge_max_pause_s": 0}'
       auto c = ersa::recognizer_config_from_json(nlohmann::json::parse(argv[i + 1]));
@@ -171,7 +192,8 @@ int main(int argc, char** argv) {
       g_config = *c;
     }
     else {
-      std::fprintf(stderr, "usage: gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--recognizer JSON] [--verbose]\n");
+      std::fprintf(stderr, "usage: gesture_bench [--per-class N] [--guiding-minutes M] [--rate HZ] [--seed S] [--recognizer JSON] "
+                           "[--gestures all|classic] [--verbose]\n");
       return 2;
     }
   }
@@ -179,16 +201,28 @@ int main(int argc, char** argv) {
   std::printf("gesture_bench: %d trials per class, rate %.0f Hz, seed %llu\n\n", per_class, rate,
               static_cast<unsigned long long>(seed));
   const Result nominal = run_trials(per_class, 1.0, rate, seed);
-  std::printf("Confusion matrix at nominal tremor (rows: performed, columns: recognized; 'guiding' = no gesture)\n");
+  std::printf("Confusion matrix at nominal tremor, %s on (rows: performed, columns: recognized; 'guiding' = no gesture)\n",
+              g_gestures == ersa::GestureSet::all() ? "all nine gestures" : "the paper's five gestures");
   print_confusion(nominal);
+  if (!(g_gestures == ersa::GestureSet::classic())) {
+    // The same trials (same seed) with only the paper's five on: the interface gestures' cost.
+    const Result classic = run_trials(per_class, 1.0, rate, seed, nullptr, kPaperClasses, ersa::GestureSet::classic());
+    const Result all_paper = run_trials(per_class, 1.0, rate, seed, nullptr, kPaperClasses, g_gestures);
+    std::printf("\nThe paper's five, same trials: with only them on / with all nine on\n");
+    print_accuracy_header("gestures on", kPaperClasses);
+    print_accuracy_row("paper's five", classic, kPaperClasses);
+    print_accuracy_row("all nine", all_paper, kPaperClasses);
+  }
 
   std::printf("\nAccuracy against tremor level (x nominal 0.1-0.3 mm RMS, 8-12 Hz)\n%-8s", "tremor");
-  for (GestureKind k : kClasses) std::printf("%10s", std::string(ersa::to_string(k)).c_str());
+  for (GestureKind k : kClasses)
+    if (k == GestureKind::Guiding || g_gestures.has(k)) std::printf("%10s", std::string(ersa::to_string(k)).c_str());
   std::printf("\n");
   for (double scale : {0.0, 1.0, 2.0, 4.0, 8.0}) {
     const Result r = scale == 1.0 ? nominal : run_trials(per_class / 2, scale, rate, seed + 100);
     std::printf("%-8s", (std::to_string(static_cast<int>(scale)) + "x").c_str());
     for (int i = 0; i < kN; ++i) {
+      if (kClasses[i] != GestureKind::Guiding && !g_gestures.has(kClasses[i])) continue;
       int total = 0;
       for (int j = 0; j < kN; ++j) total += r.confusion[i][j];
       std::printf("%9.1f%%", 100.0 * r.confusion[i][i] / std::max(total, 1));
@@ -256,7 +290,7 @@ int main(int argc, char** argv) {
   gc.rate_hz = rate;
   GestureGenerator gen(seed + 7, gc);
   const auto traj = gen.guiding(guiding_minutes * 60.0);
-  GestureRecognizer rec(g_config);
+  GestureRecognizer rec(g_config, g_gestures);
   int false_gestures = 0, rejected = 0, segments = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& s : traj.samples) {

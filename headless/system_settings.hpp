@@ -10,6 +10,8 @@ inline op::SessionSettings session_settings(const study::SystemConfig& s) {
   op::SessionSettings out;
   out.session.recognizer = s.recognizer;
   out.session.programmer = s.programmer;
+  // Checked when the configuration was read (study/configuration.cpp): value() cannot throw there.
+  out.session.interface = ersa::Interface::make(s.interface).value();
   out.motion = s.motion;
   out.perception = s.perception;
   return out;

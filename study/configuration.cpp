@@ -21,6 +21,10 @@ void check_system(const SystemConfig& s, const YamlReader& r) {
     if (m.rfind("recognizer config: ", 0) == 0) m = m.substr(19);
     r.fail(r.mark_of("system.recognizer"), "system.recognizer", m);
   }
+  if (auto p = ersa::interface_problem(s.interface)) {
+    const std::string field = "system.interface." + p->field;
+    r.fail(r.mark_of(field), field, p->message);
+  }
   if (s.programmer.range_min_factor >= s.programmer.range_max_factor)
     r.fail(r.mark_of("system.programmer.range_min_factor"), "system.programmer.range_min_factor", "must be below range_max_factor");
 }

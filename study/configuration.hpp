@@ -10,6 +10,7 @@
 
 #include "cell/cell_perception.hpp"
 #include "ersa/expected.hpp"
+#include "ersa/interface.hpp"
 #include "ersa/programmer.hpp"
 #include "ersa/recognizer.hpp"
 #include "study/cell_run.hpp"
@@ -23,6 +24,7 @@ namespace study {
 struct SystemConfig {
   ersa::RecognizerConfig recognizer;
   ersa::ProgrammerConfig programmer;
+  ersa::InterfaceConfig interface;
   world::CellRobotPortConfig motion;
   ersa::cell::CellPerceptionConfig perception;
   CellRunConfig run;  // its scalar limits; motion and checker come from the fields beside it
@@ -33,6 +35,7 @@ struct SystemConfig {
   void describe(V& v) {
     v("recognizer", recognizer, {.doc = "haptic gesture recognizer thresholds (docs/gestures.md)"});
     v("programmer", programmer, {.doc = "the ERSA programmer: taught cones, link ties, warnings, RUN while programming"});
+    v("interface", interface, {.doc = "which input gives each keypad command: its button or a gesture (docs/gestures.md, \"Gestures in place of buttons\")"});
     v("motion", motion, {.doc = "how the cell's robot port executes moves and gripper commands"});
     v("perception", perception, {.doc = "the wrist-camera perception: camera and detector"});
     v("run", run, {.doc = "limits of a program run in the cell (ersa run, a participant's final test)"});

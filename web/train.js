@@ -24,6 +24,7 @@
   const TWIST_PER_WHEEL = 0.0015;  // rad per wheel delta unit (one notch = 100 -> 0.15 rad)
   const TWIST_PER_KEY = 0.12;      // rad per Q/E press
   const TWIST_MAX = 1.5;
+  const TILT_NOD = 0.6;            // rad while R is held (a nod: the point gesture)
   const GRAB_RADIUS = 0.2;         // m from the TCP: a press farther away is not on the gripper
 
   // ---------------------------------------------------------------- state shared with tests
@@ -252,6 +253,7 @@
     hello(m) {
       E.role = m.role; E.scenario = m.scenario;
       buildKeypad(m.buttons || []);
+      addGestureReminders(m.gestures || []);
       if (m.replay) startReplay(m.replay); else showTutorial(m.tutorial);
     },
     role(m) { E.role = m.role; },
@@ -510,6 +512,24 @@
     keepInView(el);
   }
 
+  // ---------------------------------------------------------------- gestures in place of buttons
+  // hello.gestures: the keypad commands this interface gives by gesture (system.interface); each
+  // gets a reminder beside the paper's five, and its button is not on the keypad.
+  const GESTURE_LOOK = { point: '⟟', lift_twice: '⤒⤒', tap_twice: '⤓⤓', wiggle: '↻↺↻' };
+  function addGestureReminders(list) {
+    const el = document.getElementById('reminders');
+    for (const old of el.querySelectorAll('.interface-gesture')) old.remove();
+    E.gestures = list;
+    for (const g of list) {
+      const span = document.createElement('span');
+      span.className = 'interface-gesture';
+      span.dataset.gesture = g.gesture;
+      span.title = g.spoken + ': ' + g.command.replace(/_/g, ' ') + ' (instead of the ' + g.button + ' button)';
+      span.textContent = (GESTURE_LOOK[g.gesture] || '') + ' ' + g.spoken + ' = ' + g.button.toLowerCase();
+      el.appendChild(span);
+    }
+  }
+
   // ---------------------------------------------------------------- buttons
   const bdiv = document.getElementById('buttons');
   function buildKeypad(commandButtons) {
@@ -566,7 +586,9 @@
     if (!force && now - grab.lastSend < 10) return;
     grab.lastSend = now;
     const o = grab.g.clone().sub(grab.h0);
-    send({ type: 'drag', offset: [o.x, o.y, o.z], twist: grab.twist });
+    const d = { type: 'drag', offset: [o.x, o.y, o.z], twist: grab.twist };
+    if (grab.tilt) d.tilt = grab.tilt;
+    send(d);
   }
   function beginMotionTimer(ev) {
     if (!pendingMotion && E.state && !grab.moved) { pendingMotion = { t0: ev.timeStamp || performance.now(), th: performance.now(), tcp: E.state.tcp.slice() }; grab.moved = true; }
@@ -637,11 +659,21 @@
     if (!grab && (ev.key === 'w' || ev.key === 'W')) { setWristLarge(!wristLarge); return; }
     const b = BUTTONS.find(b => b.key === ev.key);
     if (b) { pressButton(b.name); ev.preventDefault(); return; }
+    // R held: the gripper nods (the point gesture, where the interface uses it).
+    if (grab && (ev.key === 'r' || ev.key === 'R')) {
+      if (grab.tilt !== TILT_NOD) { grab.tilt = TILT_NOD; sendDrag(true); }
+      ev.preventDefault();
+      return;
+    }
     if (grab && (ev.key === 'q' || ev.key === 'Q' || ev.key === 'e' || ev.key === 'E')) {
       const s = (ev.key === 'e' || ev.key === 'E') ? 1 : -1;
       grab.twist = Math.max(-TWIST_MAX, Math.min(TWIST_MAX, grab.twist + s * TWIST_PER_KEY));
       sendDrag(true);
     }
+  });
+
+  document.addEventListener('keyup', ev => {
+    if (grab && (ev.key === 'r' || ev.key === 'R') && grab.tilt) { grab.tilt = 0; sendDrag(true); }
   });
 
   const orbit = new THREE.OrbitControls(camera, renderer.domElement);

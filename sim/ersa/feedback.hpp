@@ -112,7 +112,9 @@ inline auto enum_table(RunEnd) {
 }
 inline auto enum_table(GestureKind) {
   return detail::names_by_to_string<GestureKind::Guiding, GestureKind::PinDown, GestureKind::PinUp,
-                                    GestureKind::TwistCw, GestureKind::TwistCcw, GestureKind::Circle>();
+                                    GestureKind::TwistCw, GestureKind::TwistCcw, GestureKind::Circle,
+                                    GestureKind::Point, GestureKind::LiftTwice, GestureKind::TapTwice,
+                                    GestureKind::Wiggle>();
 }
 inline auto enum_table(SegmentVerdict) {
   return detail::names_by_to_string<SegmentVerdict::Gesture, SegmentVerdict::Rejected, SegmentVerdict::Guiding>();
@@ -129,10 +131,12 @@ inline constexpr const char* kBranchWillConflict = "branch_will_conflict";
 inline constexpr const char* kPendingDropped = "pending_branch_dropped";
 inline constexpr const char* kRunError = "run_error";
 inline constexpr const char* kUnknownButton = "unknown_button";
+inline constexpr const char* kButtonNotInInterface = "button_not_in_interface";  // its command is a gesture here
 // offers
 inline constexpr const char* kLoopDetected = "loop_detected";
 // refusals
 inline constexpr const char* kNoObjectBranch = "no_object_branch";
+inline constexpr const char* kNotPointedAt = "not_pointed_at";  // OBJECT by pointing: the object is off the approach axis
 inline constexpr const char* kEpsilonBesideInput = "nondeterministic_epsilon";
 inline constexpr const char* kDuplicateInput = "nondeterministic_duplicate_input";
 inline constexpr const char* kNoLinkTarget = "no_link_target";

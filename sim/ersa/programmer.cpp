@@ -278,6 +278,18 @@ void Programmer::move_command(Ctx& c) {
                           "the camera sees it");
       return;
     }
+    if (c.cmd.pointed) {
+      // The approach axis (tool z) from the TCP: the object must lie ahead on it.
+      const Eigen::Vector3d d = pending_->X_world_object->translation() - p_now.X_world_tcp.translation();
+      const Eigen::Vector3d z = p_now.X_world_tcp.linear().col(2);
+      const double along = d.dot(z), miss = along > 0 ? (d - along * z).norm() : d.norm();
+      if (miss > config_.point_max_miss_m) {
+        c.refuse(feedback::kNotPointedAt, "the gripper points " + std::to_string(int(std::lround(1000 * miss))) +
+                                              " mm past the " + pending_->object_class +
+                                              " object of the pending branch: aim the gripper at it, then nod");
+        return;
+      }
+    }
     u = Update::relative_to_object(Pose{pending_->X_world_object->inverse() * p_now.X_world_tcp, p_now.tool});
   } else if (kind == CommandKind::RelativeMove) {
     u = Update::relative(Pose{p_prev_.X_world_tcp.inverse() * p_now.X_world_tcp, p_now.tool});

@@ -32,6 +32,9 @@ struct Command {
   std::string label;
   // When the gesture or button happened. Empty: robot.now().
   std::optional<double> t;
+  // Object-relative move given by pointing: the pending branch's object must lie on the tool's
+  // approach axis (its z axis) at X_world_tcp, within ProgrammerConfig::point_max_miss_m.
+  bool pointed = false;
 
   static Command make(CommandKind k, std::string label = {}) {
     Command c;
@@ -96,6 +99,10 @@ struct ProgrammerConfig {
   // the cell holding what it holds (world z up). 0 (default for now): straight back. Not the default
   // yet because the virtual operator's repair rewind relies on the straight move (docs/programming.md).
   double undo_clearance_m = 0.0;
+  // OBJECT by pointing (system.interface.object: point): how far the pending branch's object may
+  // lie from the tool's approach axis. A hand aims a gripper 10 cm above a cube to a few mm; a
+  // neighbouring object in the arrival rectangle lies at least a cube's width (4 cm) away.
+  double point_max_miss_m = 0.03;
   // Restore-before-save warning: RESTORE of a pose variable that no path from the start saves.
   bool warn_restore_before_save = true;
   // Loops rolled from two demonstrated iterations (loop_roll.hpp): when they correspond.
@@ -115,6 +122,7 @@ struct ProgrammerConfig {
     v("unrecorded_motion_m", unrecorded_motion_m, {.unit = "m", .min = 0, .doc = "warn when the arm was guided further than this since the state's pose was recorded"});
     v("unrecorded_motion_rad", unrecorded_motion_rad, {.unit = "rad", .min = 0, .doc = "... or turned further than this"});
     v("undo_clearance_m", undo_clearance_m, {.unit = "m", .min = 0, .max = 2, .doc = "UNDO of a GRIPPER moves the robot back over this height above the higher of the two poses (0: straight back)"});
+    v("point_max_miss_m", point_max_miss_m, {.unit = "m", .min = 0, .min_open = true, .max = 1, .doc = "OBJECT by pointing: the pending branch's object lies at most this far from the tool's approach axis"});
     v("warn_restore_before_save", warn_restore_before_save, {.doc = "warn when a RESTORE uses a pose variable no path from the start has saved"});
     v("run", run, {.doc = "RUN while programming (stops at the first state with no transition for what is seen)"});
     v("loop_roll", loop_roll, {.doc = "loops rolled from two demonstrated iterations: when the last transitions taught repeat the ones before them (docs/programming.md)"});

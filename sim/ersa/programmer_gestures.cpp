@@ -4,18 +4,20 @@
 
 namespace ersa {
 
-std::optional<Command> command_for_gesture(const GestureEvent& e) {
+std::optional<Command> command_for_gesture(const GestureEvent& e, const Interface& interface) {
   if (e.verdict != SegmentVerdict::Gesture) return std::nullopt;
-  Command c;
+  const std::optional<CommandKind> k = interface.command_for(e.kind);
+  if (!k) return std::nullopt;
+  Command c = Command::make(*k);
   c.t = e.t_end;
-  switch (e.kind) {
-    case GestureKind::PinDown: c.kind = CommandKind::AbsoluteMove; c.X_world_tcp = e.X_world_tcp_before; break;
-    case GestureKind::PinUp: c.kind = CommandKind::RelativeMove; c.X_world_tcp = e.X_world_tcp_before; break;
-    case GestureKind::TwistCw: c.kind = CommandKind::Save; break;
-    case GestureKind::TwistCcw: c.kind = CommandKind::Restore; break;
-    case GestureKind::Circle: c.kind = CommandKind::Link; c.p_world_circle_center = e.features.circle_center_world; break;
-    case GestureKind::Guiding: return std::nullopt;
+  switch (*k) {
+    case CommandKind::AbsoluteMove:
+    case CommandKind::RelativeMove:
+    case CommandKind::ObjectRelativeMove: c.X_world_tcp = e.X_world_tcp_before; break;
+    case CommandKind::Link: c.p_world_circle_center = e.features.circle_center_world; break;
+    default: break;
   }
+  c.pointed = *k == CommandKind::ObjectRelativeMove && e.kind == GestureKind::Point;
   return c;
 }
 
@@ -27,20 +29,6 @@ std::optional<Command> command_for_button(std::string_view button, double t) {
   return c;
 }
 
-namespace {
-std::string spoken(GestureKind k) {
-  switch (k) {
-    case GestureKind::PinDown: return "pin down";
-    case GestureKind::PinUp: return "pin up";
-    case GestureKind::TwistCw: return "twist clockwise";
-    case GestureKind::TwistCcw: return "twist counter-clockwise";
-    case GestureKind::Circle: return "circle";
-    case GestureKind::Guiding: return "guiding";
-  }
-  return "?";
-}
-}  // namespace
-
 std::optional<FeedbackEvent> gesture_feedback(const GestureEvent& e) {
   if (e.verdict == SegmentVerdict::Guiding) return std::nullopt;
   FeedbackEvent f;
@@ -48,16 +36,16 @@ std::optional<FeedbackEvent> gesture_feedback(const GestureEvent& e) {
   f.t = e.t_end;
   f.code = std::string(to_string(e.kind));
   const bool ok = e.verdict == SegmentVerdict::Gesture;
-  f.message = ok ? "gesture: " + spoken(e.kind) : "almost a " + spoken(e.kind) + ": " + e.reason;
+  f.message = ok ? "gesture: " + spoken_gesture(e.kind) : "almost a " + spoken_gesture(e.kind) + ": " + e.reason;
   GestureHeard g{.verdict = e.verdict, .gesture = e.kind, .t_start = e.t_start, .t_end = e.t_end, .confidence = e.confidence};
   if (!ok) g.reason = e.reason;
   f.data = std::move(g);
   return f;
 }
 
-std::optional<CommandResult> apply_gesture(Programmer& programmer, const GestureEvent& e) {
+std::optional<CommandResult> apply_gesture(Programmer& programmer, const GestureEvent& e, const Interface& interface) {
   if (auto f = gesture_feedback(e)) programmer.emit(*f);
-  if (auto c = command_for_gesture(e)) return programmer.apply(*c);
+  if (auto c = command_for_gesture(e, interface)) return programmer.apply(*c);
   return std::nullopt;
 }
 

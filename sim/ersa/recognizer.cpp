@@ -1,5 +1,6 @@
 #include "ersa/recognizer.hpp"
 #include "ersa/fields_json.hpp"
+#include "ersa/recognizer_criteria.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,66 +11,11 @@
 
 namespace ersa {
 
+using namespace recognizer_detail;
+
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxSmoothingRateHz = 1000.0;  // path smoothing keeps every sample up to this rate
-
-// Parameter table: one place for names, JSON keys and member pointers.
-
-enum class Unit { Metre, Radian, Second, Ratio };
-
-// One test of a segment against a limit: value >= limit (is_min) or value <= limit.
-struct Criterion {
-  const char* what;
-  double value;
-  double limit;
-  bool is_min;
-  Unit unit;
-};
-
-std::string format_value(double v, Unit u) {
-  char buf[64];
-  switch (u) {
-    case Unit::Metre: std::snprintf(buf, sizeof buf, "%.1f mm", v * 1000.0); break;
-    case Unit::Radian: std::snprintf(buf, sizeof buf, "%.0f deg", v * 180.0 / kPi); break;
-    case Unit::Second: std::snprintf(buf, sizeof buf, "%.2f s", v); break;
-    case Unit::Ratio: std::snprintf(buf, sizeof buf, "%.2f", v); break;
-  }
-  return buf;
-}
-
-struct Evaluation {
-  bool pass = true;
-  bool near = true;
-  double confidence = 1.0;
-  std::string failures;
-};
-
-Evaluation evaluate(const std::vector<Criterion>& cs, const RecognizerConfig& c) {
-  Evaluation e;
-  double min_margin = 1.0;
-  for (const Criterion& k : cs) {
-    const double v = std::isfinite(k.value) ? k.value : 1e300;
-    const bool ok = k.is_min ? v >= k.limit : v <= k.limit;
-    const bool near = k.is_min ? v >= c.near_min_factor * k.limit : v <= c.near_max_factor * k.limit;
-    const double scale = std::max(std::abs(k.limit), 1e-12);
-    const double margin = k.is_min ? (v - k.limit) / scale : (k.limit - v) / scale;
-    min_margin = std::min(min_margin, std::clamp(margin, -1.0, 1.0));
-    if (!ok) {
-      e.pass = false;
-      if (!e.failures.empty()) e.failures += "; ";
-      e.failures += std::string(k.what) + " " + format_value(v, k.unit) + (k.is_min ? " below minimum " : " above maximum ") +
-                    format_value(k.limit, k.unit);
-    }
-    e.near = e.near && near;
-  }
-  e.confidence = std::clamp(0.5 + 0.5 * min_margin, 0.0, 1.0);
-  if (!e.pass) e.confidence = std::min(e.confidence, std::nextafter(0.5, 0.0));  // a failed check stays below 0.5
-  return e;
-}
-
-double ratio(double num, double den) { return den > 1e-9 ? num / den : (num > 0 ? 1e300 : 0.0); }
 
 Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
@@ -88,8 +34,30 @@ std::string_view to_string(GestureKind k) {
     case GestureKind::TwistCw: return "twist_cw";
     case GestureKind::TwistCcw: return "twist_ccw";
     case GestureKind::Circle: return "circle";
+    case GestureKind::Point: return "point";
+    case GestureKind::LiftTwice: return "lift_twice";
+    case GestureKind::TapTwice: return "tap_twice";
+    case GestureKind::Wiggle: return "wiggle";
   }
   return "guiding";
+}
+
+bool is_interface_gesture(GestureKind k) {
+  return k == GestureKind::Point || k == GestureKind::LiftTwice || k == GestureKind::TapTwice || k == GestureKind::Wiggle;
+}
+
+GestureSet GestureSet::classic() {
+  GestureSet g;
+  for (GestureKind k : {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw, GestureKind::TwistCcw, GestureKind::Circle})
+    g.add(k);
+  return g;
+}
+
+GestureSet GestureSet::all() {
+  GestureSet g = classic();
+  for (int i = 0; i < kGestureKindCount; ++i)
+    if (is_interface_gesture(static_cast<GestureKind>(i))) g.add(static_cast<GestureKind>(i));
+  return g;
 }
 
 std::optional<GestureKind> gesture_kind_from_string(std::string_view s) {
@@ -131,6 +99,12 @@ Expected<RecognizerConfig> validated(const RecognizerConfig& c) {
   if (c.circle_min_duration_s > c.circle_max_duration_s) return bad("circle_min_duration_s > circle_max_duration_s");
   if (c.circle_min_radius_m <= 0 || c.circle_min_radius_m > c.circle_max_radius_m) return bad("need 0 < circle_min_radius_m <= circle_max_radius_m");
   if (c.circle_min_coverage_rad <= 0 || c.circle_min_coverage_rad > c.circle_max_coverage_rad) return bad("need 0 < circle_min_coverage_rad <= circle_max_coverage_rad");
+  if (c.point_min_duration_s > c.point_max_duration_s) return bad("point_min_duration_s > point_max_duration_s");
+  if (c.point_min_tilt_rad > c.point_max_tilt_rad) return bad("point_min_tilt_rad > point_max_tilt_rad");
+  if (c.double_pin_min_duration_s > c.double_pin_max_duration_s) return bad("double_pin_min_duration_s > double_pin_max_duration_s");
+  if (c.double_pin_in_ratio >= c.double_pin_out_ratio) return bad("double_pin_in_ratio must be < double_pin_out_ratio (hysteresis)");
+  if (c.wiggle_min_duration_s > c.wiggle_max_duration_s) return bad("wiggle_min_duration_s > wiggle_max_duration_s");
+  if (c.wiggle_min_angle_rad > c.wiggle_max_angle_rad) return bad("wiggle_min_angle_rad > wiggle_max_angle_rad");
   if (c.near_min_factor <= 0 || c.near_min_factor > 1) return bad("near_min_factor must be in (0, 1]");
   if (c.near_max_factor < 1) return bad("near_max_factor must be >= 1");
   return c;
@@ -183,6 +157,10 @@ nlohmann::json to_json(const GestureEvent& e) {
                    {"circle_fit_rms_m", f.circle_fit_rms_m},
                    {"circle_closure_m", f.circle_closure_m},
                    {"vertical_extent_m", f.vertical_extent_m},
+                   {"tilt_return_rad", f.tilt_return_rad},
+                   {"dips", f.dips},
+                   {"humps", f.humps},
+                   {"twist_lobes", f.twist_lobes},
                    {"path_points", f.path_points},
                    {"truncated", f.truncated}};
   return j;
@@ -218,7 +196,7 @@ Eigen::Isometry3d GestureRecognizer::PoseMean::pose() const {
   return X;
 }
 
-GestureRecognizer::GestureRecognizer(const RecognizerConfig& config) {
+GestureRecognizer::GestureRecognizer(const RecognizerConfig& config, GestureSet gestures) : gestures_(gestures) {
   auto c = validated(config);
   if (!c) throw std::invalid_argument(c.error().message);
   config_ = *c;
@@ -625,168 +603,6 @@ std::optional<GestureEvent> GestureRecognizer::track_stir(const MotionSample& s,
   e.confidence = std::min(0.5 * amplitude / c.pin_min_depth_m, std::nextafter(0.5, 0.0));
   e.reason = std::string(to_string(e.kind)) + " rejected: " + (down ? "depth " : "height ") + format_value(amplitude, Unit::Metre) +
              " below minimum " + format_value(c.pin_min_depth_m, Unit::Metre);
-  return e;
-}
-
-GestureEvent GestureRecognizer::classify(double t_end, double t_detected, int first, int n_end, const PoseMean& before,
-                                         double t_start) const {
-  const PathPoint* pts = segment_.data() + first;
-  const int n = n_end - first;
-  const RecognizerConfig& c = config_;
-  GestureEvent e;
-  e.t_start = t_start;
-  e.t_end = t_end;
-  e.t_detected = t_detected;
-  e.X_world_tcp_before = before.pose();
-  e.q_last_before = before.q_last;
-  e.X_world_tcp_after = after_.pose();
-
-  GestureFeatures& f = e.features;
-  const Eigen::Vector3d p0 = before.p;
-  const Eigen::Vector3d z0 = e.X_world_tcp_before.linear().col(2);
-  const double q0 = before.q_last;
-  const Eigen::Vector3d p1 = after_.p;
-  f.duration_s = t_end - t_start;
-  f.path_points = n;
-  f.truncated = truncated_;
-  f.net_displacement_m = (p1 - p0).norm();
-  f.circle_closure_m = (p1 - p0).head<2>().norm();
-  f.twist_return_rad = std::abs(after_.q_last - q0);
-
-  double z_min = p0.z(), z_max = p0.z(), twist_pos = 0, twist_neg = 0;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (int i = 0; i < n; ++i) {
-    const PathPoint& pt = pts[i];
-    const Eigen::Vector3d d = pt.p - p0;
-    z_min = std::min(z_min, pt.p.z());
-    z_max = std::max(z_max, pt.p.z());
-    f.lateral_m = std::max(f.lateral_m, d.head<2>().norm());
-    f.translation_m = std::max(f.translation_m, d.norm());
-    f.tilt_rad = std::max(f.tilt_rad, std::acos(std::clamp(pt.z_axis.dot(z0), -1.0, 1.0)));
-    const double dq = c.twist_sign * (pt.q_last - q0);
-    twist_pos = std::max(twist_pos, dq);
-    twist_neg = std::max(twist_neg, -dq);
-    centroid += pt.p.head<2>();
-  }
-  f.depth_m = p0.z() - z_min;
-  f.height_m = z_max - p0.z();
-  f.vertical_extent_m = z_max - z_min;
-  f.twist_rad = twist_pos >= twist_neg ? twist_pos : -twist_neg;
-  f.twist_opposite_rad = twist_pos >= twist_neg ? twist_neg : twist_pos;
-
-  // Horizontal circle: algebraic (Kasa) least-squares fit about the centroid, then the
-  // geometric RMS residual and the angle swept about the centre.
-  if (n >= 3) {
-    centroid /= n;
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d u = pts[i].p.head<2>() - centroid;
-      const Eigen::Vector3d row(u.x(), u.y(), 1.0);
-      A += row * row.transpose();
-      b += row * u.squaredNorm();
-    }
-    const Eigen::Vector3d sol = A.ldlt().solve(b);
-    const Eigen::Vector2d center_local(sol.x() / 2, sol.y() / 2);
-    const double r2 = sol.z() + center_local.squaredNorm();
-    if (sol.allFinite() && r2 > 0) {
-      const double r = std::sqrt(r2);
-      const Eigen::Vector2d center = centroid + center_local;
-      double ss = 0, swept = 0, prev_angle = 0;
-      for (int i = 0; i < n; ++i) {
-        const Eigen::Vector2d u = pts[i].p.head<2>() - center;
-        ss += (u.norm() - r) * (u.norm() - r);
-        const double angle = std::atan2(u.y(), u.x());
-        if (i > 0) {
-          double d = angle - prev_angle;
-          d -= 2 * kPi * std::round(d / (2 * kPi));
-          swept += d;
-        }
-        prev_angle = angle;
-      }
-      f.circle_radius_m = r;
-      f.circle_center_world = Eigen::Vector3d(center.x(), center.y(), 0.5 * (z_min + z_max));
-      f.circle_fit_rms_m = std::sqrt(ss / n);
-      f.circle_coverage_rad = swept;
-    }
-  }
-
-  if (truncated_) {
-    e.verdict = SegmentVerdict::Guiding;
-    e.kind = GestureKind::Guiding;
-    e.reason = "motion longer than the " + format_value(c.max_segment_duration_s, Unit::Second) + " cap: plain guiding";
-    return e;
-  }
-
-  const double twist_max_abs = std::max(twist_pos, twist_neg);
-  const double r = f.circle_radius_m;
-  auto pin = [&](double amplitude, double overshoot, const char* amp_name) {
-    return std::vector<Criterion>{
-        {amp_name, amplitude, c.pin_min_depth_m, true, Unit::Metre},
-        {amp_name, amplitude, c.pin_max_depth_m, false, Unit::Metre},
-        {"duration", f.duration_s, c.pin_min_duration_s, true, Unit::Second},
-        {"duration", f.duration_s, c.pin_max_duration_s, false, Unit::Second},
-        {"lateral/vertical ratio", ratio(f.lateral_m, amplitude), c.pin_max_lateral_ratio, false, Unit::Ratio},
-        {"overshoot ratio", ratio(overshoot, amplitude), c.pin_max_overshoot_ratio, false, Unit::Ratio},
-        {"return ratio (end offset/amplitude)", ratio(f.net_displacement_m, amplitude), c.pin_max_return_ratio, false, Unit::Ratio},
-        {"last-joint rotation", twist_max_abs, c.pin_max_twist_rad, false, Unit::Radian},
-        {"tilt", f.tilt_rad, c.pin_max_tilt_rad, false, Unit::Radian},
-    };
-  };
-  auto twist = [&](double angle, double opposite) {
-    return std::vector<Criterion>{
-        {"twist angle", angle, c.twist_min_angle_rad, true, Unit::Radian},
-        {"twist angle", angle, c.twist_max_angle_rad, false, Unit::Radian},
-        {"duration", f.duration_s, c.twist_min_duration_s, true, Unit::Second},
-        {"duration", f.duration_s, c.twist_max_duration_s, false, Unit::Second},
-        {"return ratio (end angle/twist angle)", ratio(f.twist_return_rad, angle), c.twist_max_return_ratio, false, Unit::Ratio},
-        {"opposite-rotation ratio", ratio(opposite, angle), c.twist_max_opposite_ratio, false, Unit::Ratio},
-        {"TCP translation", f.translation_m, c.twist_max_translation_m, false, Unit::Metre},
-        {"tilt", f.tilt_rad, c.twist_max_tilt_rad, false, Unit::Radian},
-    };
-  };
-  const std::vector<Criterion> circle = {
-      {"radius", r, c.circle_min_radius_m, true, Unit::Metre},
-      {"radius", r, c.circle_max_radius_m, false, Unit::Metre},
-      {"swept angle", std::abs(f.circle_coverage_rad), c.circle_min_coverage_rad, true, Unit::Radian},
-      {"swept angle", std::abs(f.circle_coverage_rad), c.circle_max_coverage_rad, false, Unit::Radian},
-      {"duration", f.duration_s, c.circle_min_duration_s, true, Unit::Second},
-      {"duration", f.duration_s, c.circle_max_duration_s, false, Unit::Second},
-      {"closure gap/radius", ratio(f.circle_closure_m, r), c.circle_max_closure_ratio, false, Unit::Ratio},
-      {"fit RMS/radius", ratio(f.circle_fit_rms_m, r), c.circle_max_fit_rms_ratio, false, Unit::Ratio},
-      {"vertical extent/radius", ratio(f.vertical_extent_m, r), c.circle_max_vertical_ratio, false, Unit::Ratio},
-  };
-
-  struct Candidate {
-    GestureKind kind;
-    Evaluation eval;
-  };
-  const Candidate candidates[] = {
-      {GestureKind::PinDown, evaluate(pin(f.depth_m, f.height_m, "depth"), c)},
-      {GestureKind::PinUp, evaluate(pin(f.height_m, f.depth_m, "height"), c)},
-      {GestureKind::TwistCw, evaluate(twist(twist_pos, twist_neg), c)},
-      {GestureKind::TwistCcw, evaluate(twist(twist_neg, twist_pos), c)},
-      {GestureKind::Circle, evaluate(circle, c)},
-  };
-  const Candidate* best_pass = nullptr;
-  const Candidate* best_near = nullptr;
-  for (const Candidate& k : candidates) {
-    if (k.eval.pass && (!best_pass || k.eval.confidence > best_pass->eval.confidence)) best_pass = &k;
-    if (!k.eval.pass && k.eval.near && (!best_near || k.eval.confidence > best_near->eval.confidence)) best_near = &k;
-  }
-  if (best_pass) {
-    e.verdict = SegmentVerdict::Gesture;
-    e.kind = best_pass->kind;
-    e.confidence = best_pass->eval.confidence;
-  } else if (best_near) {
-    e.verdict = SegmentVerdict::Rejected;
-    e.kind = best_near->kind;
-    e.confidence = best_near->eval.confidence;
-    e.reason = std::string(to_string(best_near->kind)) + " rejected: " + best_near->eval.failures;
-  } else {
-    e.verdict = SegmentVerdict::Guiding;
-    e.kind = GestureKind::Guiding;
-  }
   return e;
 }
 

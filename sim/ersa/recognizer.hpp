@@ -26,11 +26,31 @@
 
 namespace ersa {
 
-enum class GestureKind { Guiding, PinDown, PinUp, TwistCw, TwistCcw, Circle };
-inline constexpr int kGestureKindCount = 6;
+// The first five are the paper's (moves, save, restore, link); the last four can stand in for a
+// keypad button (system.interface, docs/gestures.md "Gestures in place of buttons").
+enum class GestureKind { Guiding, PinDown, PinUp, TwistCw, TwistCcw, Circle, Point, LiftTwice, TapTwice, Wiggle };
+inline constexpr int kGestureKindCount = 10;
 
-std::string_view to_string(GestureKind k);  // guiding, pin_down, pin_up, twist_cw, twist_ccw, circle
+// guiding, pin_down, pin_up, twist_cw, twist_ccw, circle, point, lift_twice, tap_twice, wiggle
+std::string_view to_string(GestureKind k);
 std::optional<GestureKind> gesture_kind_from_string(std::string_view s);
+// point, lift_twice, tap_twice, wiggle: the gestures an interface may give a button's command.
+bool is_interface_gesture(GestureKind k);
+
+// The gestures a recognizer classifies. The paper's five always; an interface gesture only when
+// the interface uses it, so a configuration without them classifies exactly as before (a pin
+// with two dips stays a pin down when no command is made by tapping twice).
+struct GestureSet {
+  unsigned mask = 0;
+  static GestureSet classic();  // pins, twists, circle
+  static GestureSet all();      // ... and every interface gesture
+  bool has(GestureKind k) const { return (mask >> static_cast<unsigned>(k)) & 1u; }
+  GestureSet& add(GestureKind k) {
+    mask |= 1u << static_cast<unsigned>(k);
+    return *this;
+  }
+  bool operator==(const GestureSet&) const = default;
+};
 
 // Gesture: all criteria of `kind` passed. Rejected: close to `kind` but at least one criterion
 // failed (see `reason`). Guiding: not close to any gesture (kind == Guiding).
@@ -110,6 +130,34 @@ struct RecognizerConfig {
   double circle_max_fit_rms_ratio = 0.25;       // RMS distance from the fitted circle / radius
   double circle_max_vertical_ratio = 0.5;       // vertical extent / radius
 
+  // Interface gestures (classified only when an interface uses them; docs/gestures.md).
+  // Point: the gripper aims at an object, then nods: its tool axis tilts and comes back, the TCP
+  // nearly still. The pins allow 20 deg of tilt and the twists 15, so the least nod lies above both.
+  double point_min_duration_s = 0.3;
+  double point_max_duration_s = 3.0;
+  double point_min_tilt_rad = 0.44;             // 25 deg
+  double point_max_tilt_rad = 1.22;             // 70 deg
+  double point_max_return_ratio = 0.35;         // tool-axis angle end vs start / tilt
+  // TCP travel while nodding: the hand tilts the flange and the tip lags (2-3 cm seen). No limit
+  // on the last joint: with the gripper down the wrist is near its singularity (joint 6 near 0),
+  // and a tilt turns joints 5 and 7 against each other by up to 70 deg without the tool spinning.
+  double point_max_translation_m = 0.05;
+  // Lift twice / tap twice: two pins up (down) in one motion, without a rest between them.
+  // Each excursion counts when it passes out_ratio of the largest and the path came back within
+  // in_ratio of it before (hysteresis); depths, tilt and drift limits are the pin's.
+  double double_pin_min_duration_s = 0.4;
+  double double_pin_max_duration_s = 4.0;
+  double double_pin_out_ratio = 0.6;
+  double double_pin_in_ratio = 0.3;
+  // Wiggle: the last joint turns back and forth through its start, at least min_lobes times
+  // past wiggle_min_angle_rad on alternating sides (a twist goes one way only); TCP nearly still.
+  double wiggle_min_duration_s = 0.5;
+  double wiggle_max_duration_s = 4.0;
+  double wiggle_min_angle_rad = 0.17;           // 10 deg each side
+  double wiggle_max_angle_rad = 1.6;            // 90 deg
+  int wiggle_min_lobes = 3;
+  double wiggle_max_return_rad = 0.15;          // |q_end - q_start|
+
   // "Almost a gesture": every criterion within these factors of its limit.
   double near_min_factor = 0.3;                 // value >= factor * minimum
   double near_max_factor = 2.5;                 // value <= factor * maximum
@@ -161,6 +209,22 @@ struct RecognizerConfig {
     v("circle_max_closure_ratio", circle_max_closure_ratio, {.min = 0, .doc = "horizontal |end - start| / radius"});
     v("circle_max_fit_rms_ratio", circle_max_fit_rms_ratio, {.min = 0, .doc = "RMS distance from the fitted circle / radius"});
     v("circle_max_vertical_ratio", circle_max_vertical_ratio, {.min = 0, .doc = "vertical extent / radius"});
+    v("point_min_duration_s", point_min_duration_s, {.unit = "s", .min = 0, .doc = "shortest point (nod of the tool axis)"});
+    v("point_max_duration_s", point_max_duration_s, {.unit = "s", .min = 0, .min_open = true, .doc = "longest point"});
+    v("point_min_tilt_rad", point_min_tilt_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "smallest nod: tool-axis tilt (above pin_max_tilt_rad and twist_max_tilt_rad)"});
+    v("point_max_tilt_rad", point_max_tilt_rad, {.unit = "rad", .min = 0, .min_open = true, .max = 3.2, .doc = "largest nod"});
+    v("point_max_return_ratio", point_max_return_ratio, {.min = 0, .doc = "tool-axis angle between end and start / tilt"});
+    v("point_max_translation_m", point_max_translation_m, {.unit = "m", .min = 0, .doc = "TCP travel during a point"});
+    v("double_pin_min_duration_s", double_pin_min_duration_s, {.unit = "s", .min = 0, .doc = "shortest lift twice / tap twice"});
+    v("double_pin_max_duration_s", double_pin_max_duration_s, {.unit = "s", .min = 0, .min_open = true, .doc = "longest lift twice / tap twice"});
+    v("double_pin_out_ratio", double_pin_out_ratio, {.min = 0, .min_open = true, .max = 1, .doc = "an excursion counts when it passes this share of the largest one"});
+    v("double_pin_in_ratio", double_pin_in_ratio, {.min = 0, .max = 1, .doc = "... after the path came back within this share of it"});
+    v("wiggle_min_duration_s", wiggle_min_duration_s, {.unit = "s", .min = 0, .doc = "shortest wiggle"});
+    v("wiggle_max_duration_s", wiggle_max_duration_s, {.unit = "s", .min = 0, .min_open = true, .doc = "longest wiggle"});
+    v("wiggle_min_angle_rad", wiggle_min_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "a lobe of a wiggle turns the last joint at least this far from its start"});
+    v("wiggle_max_angle_rad", wiggle_max_angle_rad, {.unit = "rad", .min = 0, .min_open = true, .doc = "largest last-joint excursion of a wiggle"});
+    v("wiggle_min_lobes", wiggle_min_lobes, {.min = 2, .max = 20, .doc = "lobes on alternating sides of the start (3: there, back past the start, there again)"});
+    v("wiggle_max_return_rad", wiggle_max_return_rad, {.unit = "rad", .min = 0, .doc = "|last joint at the end - at the start|"});
     v("near_min_factor", near_min_factor, {.min = 0, .min_open = true, .max = 1, .doc = "'almost a gesture' (rejected, not guiding): value >= factor * minimum"});
     v("near_max_factor", near_max_factor, {.min = 1, .doc = "'almost a gesture': value <= factor * maximum"});
   }
@@ -191,6 +255,10 @@ struct GestureFeatures {
   double circle_fit_rms_m = 0;
   double circle_closure_m = 0;     // horizontal |end - start|
   double vertical_extent_m = 0;
+  double tilt_return_rad = 0;      // tool-axis angle between the standstills after and before
+  int dips = 0;                    // excursions below the start (double_pin_* hysteresis)
+  int humps = 0;                   // ... above it
+  int twist_lobes = 0;             // last-joint excursions past wiggle_min_angle_rad, alternating sides
   int path_points = 0;
   bool truncated = false;          // longer than max_segment_duration_s
 };
@@ -213,7 +281,8 @@ nlohmann::json to_json(const GestureEvent& e);
 
 class GestureRecognizer {
  public:
-  explicit GestureRecognizer(const RecognizerConfig& config = {});  // throws std::invalid_argument
+  // Classifies the gestures in `gestures` (the paper's five by default). Throws std::invalid_argument.
+  explicit GestureRecognizer(const RecognizerConfig& config = {}, GestureSet gestures = GestureSet::classic());
 
   // Feeds one sample; returns the segments that ended with it (usually none, at most one).
   // Throws std::invalid_argument if t does not increase or the input is not finite.
@@ -227,6 +296,7 @@ class GestureRecognizer {
   double speed() const { return speed_; }
   double rate() const { return rate_; }
   const RecognizerConfig& config() const { return config_; }
+  GestureSet gestures() const { return gestures_; }
 
   struct PathPoint {
     double t;
@@ -278,6 +348,7 @@ class GestureRecognizer {
     double z_min = 0, z_max = 0, lateral = 0, twist = 0, tilt = 0;
   };
   RecognizerConfig config_;
+  GestureSet gestures_;
   State state_ = State::Unknown;
   bool has_prev_ = false;
   MotionSample prev_;

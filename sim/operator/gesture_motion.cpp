@@ -19,18 +19,42 @@ GestureLimits gesture_limits(const RecognizerConfig& r, const GestureMargins& m)
   g.circle_turns[0] = (1.0 + m.inside_coverage) * r.circle_min_coverage_rad / kTurn;
   g.circle_turns[1] = (1.0 - m.inside_coverage) * r.circle_max_coverage_rad / kTurn;
   // A window too narrow for the margins collapses to its middle (never an inverted clamp).
-  for (double* w : {g.pin_depth, g.pin_time_each_way, g.twist_angle, g.twist_time_each_way, g.circle_radius, g.circle_time, g.circle_turns})
+  g.point_tilt[0] = lo * r.point_min_tilt_rad, g.point_tilt[1] = hi * r.point_max_tilt_rad;
+  g.point_time_each_way[0] = 0.5 * lo * r.point_min_duration_s, g.point_time_each_way[1] = 0.5 * hi * r.point_max_duration_s;
+  g.double_pin_time[0] = lo * r.double_pin_min_duration_s, g.double_pin_time[1] = hi * r.double_pin_max_duration_s;
+  g.wiggle_angle[0] = lo * r.wiggle_min_angle_rad, g.wiggle_angle[1] = hi * r.wiggle_max_angle_rad;
+  g.wiggle_time[0] = lo * r.wiggle_min_duration_s, g.wiggle_time[1] = hi * r.wiggle_max_duration_s;
+  for (double* w : {g.pin_depth, g.pin_time_each_way, g.twist_angle, g.twist_time_each_way, g.circle_radius, g.circle_time, g.circle_turns,
+                    g.point_tilt, g.point_time_each_way, g.double_pin_time, g.wiggle_angle, g.wiggle_time})
     if (w[0] > w[1]) w[0] = w[1] = 0.5 * (w[0] + w[1]);
   for (int i = 0; i < 2; ++i) {
     g.botch_pin_depth[i] = m.botch_pin_depth[i] * r.pin_min_depth_m;
     g.botch_twist_angle[i] = m.botch_twist_angle[i] * r.twist_min_angle_rad;
     g.botch_circle_turns[i] = m.botch_circle_coverage[i] * r.circle_min_coverage_rad / kTurn;
+    g.botch_point_tilt[i] = m.botch_point_tilt[i] * r.point_min_tilt_rad;
   }
   return g;
 }
 
+GestureKind look_alike(GestureKind kind) {
+  switch (kind) {
+    case GestureKind::LiftTwice: return GestureKind::PinUp;
+    case GestureKind::TapTwice: return GestureKind::PinDown;
+    case GestureKind::Wiggle: return GestureKind::TwistCw;
+    default: return GestureKind::Guiding;
+  }
+}
+
 PerformedGesture append_gesture(HandPath& path, GestureKind kind, const GestureStyle& st, Rng& rng,
-                                const Eigen::Vector3d& circle_center, bool botch, const GestureLimits& lim) {
+                                const Eigen::Vector3d& circle_center, bool botch, const GestureLimits& lim, bool confuse) {
+  if (botch && confuse && look_alike(kind) != GestureKind::Guiding) {
+    // Made halfway: the paper gesture it resembles, well made (the recognizer takes it for that).
+    PerformedGesture g = append_gesture(path, look_alike(kind), st, rng, circle_center, false, lim);
+    g.kind = kind;
+    g.botched = true;
+    g.botch = "made like a " + std::string(to_string(look_alike(kind)));
+    return g;
+  }
   PerformedGesture g;
   g.kind = kind;
   g.t_start = path.end_time();
@@ -90,6 +114,46 @@ PerformedGesture append_gesture(HandPath& path, GestureKind kind, const GestureS
       path.circle(Eigen::Vector3d(circle_center.x(), circle_center.y(), p0.z()), turns, T,
                   rng.chance(0.5) ? 1 : -1, 1.0 + sl * rng.uniform(-0.15, 0.15));
       g.amplitude = r;
+      break;
+    }
+    case GestureKind::Point: {
+      double angle = std::clamp(amp(st.point_tilt_rad), lim.point_tilt[0], lim.point_tilt[1]);
+      if (botch) {
+        g.botch = "too small a nod";
+        angle = rng.uniform(lim.botch_point_tilt[0], lim.botch_point_tilt[1]);
+      }
+      const double t_out = std::clamp(tim(st.point_time_s), lim.point_time_each_way[0], lim.point_time_each_way[1]),
+                   t_back = std::clamp(tim(st.point_time_s), lim.point_time_each_way[0], lim.point_time_each_way[1]);
+      // Forward or back along the gripper's heading (a wrist nod; sideways would turn the last joint).
+      const double heading = path.end_target().yaw + (rng.chance(0.5) ? 0.0 : M_PI);
+      path.nod(angle, heading, t_out, rng.uniform(0.0, 0.06), t_back, sl * rng.uniform(-0.10, 0.10));
+      g.amplitude = angle;
+      break;
+    }
+    case GestureKind::LiftTwice:
+    case GestureKind::TapTwice: {
+      double depth = std::clamp(amp(st.pin_depth_m), lim.pin_depth[0], lim.pin_depth[1]);
+      if (botch) {
+        g.botch = "too shallow";
+        depth = rng.uniform(lim.botch_pin_depth[0], lim.botch_pin_depth[1]);
+      }
+      const double T = std::clamp(tim(st.double_pin_time_s), lim.double_pin_time[0], lim.double_pin_time[1]);
+      const double ang = rng.uniform(0.0, 2.0 * M_PI);
+      const Eigen::Vector3d lateral = sl * rng.uniform(0.0, 0.12) * depth * Eigen::Vector3d(std::cos(ang), std::sin(ang), 0);
+      path.pins(kind == GestureKind::TapTwice ? depth : -depth, 2, T, lateral);
+      g.amplitude = depth;
+      break;
+    }
+    case GestureKind::Wiggle: {
+      const double angle = std::clamp(amp(st.wiggle_angle_rad), lim.wiggle_angle[0], lim.wiggle_angle[1]);
+      int lobes = 3;
+      if (botch) {
+        g.botch = "too few turns";
+        lobes = 2;
+      }
+      const double T = std::clamp(tim(st.wiggle_time_s), lim.wiggle_time[0], lim.wiggle_time[1]) * lobes / 3.0;
+      path.wiggle(rng.chance(0.5) ? angle : -angle, lobes, T);
+      g.amplitude = angle;
       break;
     }
     case GestureKind::Guiding: break;

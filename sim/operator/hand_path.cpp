@@ -8,9 +8,13 @@
 namespace ersa::op {
 
 Eigen::Matrix3d HandTarget::R_world_tcp() const {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
-          Eigen::AngleAxisd(twist, Eigen::Vector3d::UnitZ()))
-      .toRotationMatrix();
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(twist, Eigen::Vector3d::UnitZ()))
+                                .toRotationMatrix();
+  if (tilt == 0.0) return R;
+  // About the horizontal axis at right angles to the heading: the tool axis (down) swings towards it.
+  const Eigen::Vector3d axis(std::sin(tilt_heading), -std::cos(tilt_heading), 0.0);
+  return Eigen::AngleAxisd(tilt, axis).toRotationMatrix() * R;
 }
 
 double min_jerk(double u) {
@@ -88,6 +92,38 @@ void HandPath::twist(double angle, double t_out, double dwell, double t_back, do
   push(s);
 }
 
+void HandPath::nod(double angle, double heading, double t_out, double dwell, double t_back, double return_error) {
+  Segment s{};
+  s.kind = Kind::Nod;
+  s.a = angle;
+  s.heading = heading;
+  s.t_out = t_out;
+  s.dwell = dwell;
+  s.t_back = t_back;
+  s.ret = return_error;
+  s.t1 = t_out + dwell + t_back;
+  push(s);
+}
+
+void HandPath::pins(double depth, int count, double duration, const Eigen::Vector3d& lateral) {
+  Segment s{};
+  s.kind = Kind::Pins;
+  s.a = depth;
+  s.count = std::max(1, count);
+  s.lateral = lateral;
+  s.t1 = duration;
+  push(s);
+}
+
+void HandPath::wiggle(double angle, int lobes, double duration) {
+  Segment s{};
+  s.kind = Kind::Wiggle;
+  s.a = angle;
+  s.count = std::max(1, lobes);
+  s.t1 = duration;
+  push(s);
+}
+
 void HandPath::circle(const Eigen::Vector3d& center, double turns, double duration, int direction, double aspect) {
   Segment s{};
   s.kind = Kind::Circle;
@@ -112,6 +148,30 @@ HandTarget HandPath::eval(const Segment& s, double t) const {
       const double u = min_jerk(T > 0 ? tau / T : 1.0);
       h.p_world_tcp = s.start.p_world_tcp + u * (s.goal.p_world_tcp - s.start.p_world_tcp);
       h.yaw = s.start.yaw + u * (s.goal.yaw - s.start.yaw);
+      break;
+    }
+    case Kind::Nod: {
+      double e;
+      if (tau < s.t_out) e = min_jerk(tau / s.t_out);
+      else if (tau < s.t_out + s.dwell) e = 1.0;
+      else e = 1.0 - (1.0 - s.ret) * min_jerk((tau - s.t_out - s.dwell) / s.t_back);
+      h.tilt = e * s.a;
+      h.tilt_heading = s.heading;
+      // Exactly upright at the end when nothing is left over (no tilt term at all).
+      if (h.tilt == 0.0) h.tilt_heading = 0.0;
+      break;
+    }
+    case Kind::Pins: {
+      // Each excursion a raised cosine in time (from rest, the same for each): out and back, at once
+      // into the next.
+      const double u = T > 0 ? tau / T : 1.0;
+      const double e = 0.5 * (1.0 - std::cos(2.0 * M_PI * s.count * u));
+      h.p_world_tcp = s.start.p_world_tcp + e * (Eigen::Vector3d(0, 0, -s.a) + s.lateral);
+      break;
+    }
+    case Kind::Wiggle: {
+      const double u = T > 0 ? tau / T : 1.0;
+      h.twist = s.start.twist + s.a * std::sin(M_PI * s.count * min_jerk(u));
       break;
     }
     case Kind::Pin:

@@ -18,6 +18,10 @@ struct HandTarget {
   Eigen::Vector3d p_world_tcp = Eigen::Vector3d::Zero();
   double yaw = 0.0;
   double twist = 0.0;
+  // A nod (the point gesture): the tool axis tilted by `tilt` about the TCP, towards the world
+  // heading tilt_heading. 0 leaves the orientation exactly as without it.
+  double tilt = 0.0;
+  double tilt_heading = 0.0;
   Eigen::Matrix3d R_world_tcp() const;
 };
 
@@ -48,6 +52,15 @@ class HandPath {
            const Eigen::Vector3d& end_offset);
   // Last-joint twist of `angle` (signed) and back; return_error * angle is left over.
   void twist(double angle, double t_out, double dwell, double t_back, double return_error);
+  // Tool-axis tilt of `angle` towards `heading` and back about the TCP (the point gesture's nod);
+  // return_error * angle is left over.
+  void nod(double angle, double heading, double t_out, double dwell, double t_back, double return_error);
+  // `count` vertical excursions of `depth` (> 0 down: tap twice; < 0 up: lift twice) in one
+  // motion of `duration`, back to the start between them without a rest.
+  void pins(double depth, int count, double duration, const Eigen::Vector3d& lateral);
+  // The last joint turned back and forth: `lobes` half-waves of `angle` on alternating sides,
+  // starting towards the sign of `angle`, in `duration`, ending where it started.
+  void wiggle(double angle, int lobes, double duration);
   // A horizontal circle through the current position about `center` (xy), `turns` turns in
   // `duration` (minimum-jerk progress), ccw when direction > 0, ellipse aspect on the y axis.
   void circle(const Eigen::Vector3d& center, double turns, double duration, int direction, double aspect);
@@ -57,7 +70,7 @@ class HandPath {
   HandTarget nominal(double t) const;
 
  private:
-  enum class Kind { Hold, Reach, Pin, Twist, Circle };
+  enum class Kind { Hold, Reach, Pin, Twist, Circle, Nod, Pins, Wiggle };
   struct Segment {
     Kind kind;
     double t0, t1;
@@ -67,6 +80,8 @@ class HandPath {
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     double r = 0, phi0 = 0, turns = 1, aspect = 1;
     int dir = 1;
+    int count = 1;        // pins: excursions; wiggle: lobes
+    double heading = 0;   // nod
   };
   HandTarget eval(const Segment& s, double t) const;
   void push(Segment s);

@@ -41,7 +41,7 @@ ProgrammingSession::ProgrammingSession(RobotPort& robot, PerceptionPort& percept
       X_world_base_(X_world_base),
       config_(std::move(config)),
       sampled_(std::make_unique<SampledRobot>(robot)),
-      recognizer_(config_.recognizer) {}
+      recognizer_(config_.recognizer, config_.interface.gestures()) {}
 
 ProgrammingSession::~ProgrammingSession() = default;
 
@@ -80,8 +80,8 @@ std::vector<FeedbackEvent> ProgrammingSession::on_sample(const session::Sample& 
   for (const GestureEvent& e : recognizer_.push({s.t, X, q[6]})) {
     stage::Scope programmer(stage::Stage::Programmer);
     gestures_.push_back(e);
-    auto cmd = command_for_gesture(e);
-    auto r = apply_gesture(*programmer_, e);
+    auto cmd = command_for_gesture(e, config_.interface);
+    auto r = apply_gesture(*programmer_, e, config_.interface);
     if (cmd && r) after_command(*cmd, *r);
   }
   return take_new();
@@ -97,6 +97,18 @@ std::vector<FeedbackEvent> ProgrammingSession::on_button(const std::string& butt
 std::vector<FeedbackEvent> ProgrammingSession::on_button(CommandKind command, double t) {
   if (!programmer_) return {};
   stage::Scope stage(stage::Stage::Programmer);
+  if (!config_.interface.by_button(command)) {
+    const std::string b(button_name(command));
+    const auto g = config_.interface.gesture_for(command);
+    std::string said = b;
+    for (const CommandNames& n : kCommands)
+      if (n.kind == command) said = n.spoken;
+    programmer_->emit({FeedbackKind::Warning, t, feedback::kButtonNotInInterface,
+                       "button " + b + " is not in use: this interface gives " + said + " by " +
+                           (g ? "the gesture " + spoken_gesture(*g) : std::string("no button")),
+                       UnknownButton{b}});
+    return take_new();
+  }
   Command cmd = Command::make(command);
   cmd.t = t;
   const CommandResult r = programmer_->apply(cmd);

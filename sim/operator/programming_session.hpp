@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "ersa/interface.hpp"
 #include "ersa/program_history.hpp"
 #include "ersa/programmer.hpp"
 #include "ersa/recognizer.hpp"
@@ -25,6 +26,7 @@ namespace ersa::op {
 struct ProgrammingSessionConfig {
   RecognizerConfig recognizer;
   ProgrammerConfig programmer;
+  Interface interface;  // which gestures and buttons give the commands (the paper's by default)
 };
 
 class ProgrammingSession {
@@ -39,7 +41,8 @@ class ProgrammingSession {
   // and the commands they applied).
   std::vector<FeedbackEvent> on_sample(const session::Sample& s);
   // A keypad button at time t (after the samples up to t): by its session-log name (an unknown
-  // name gives an unknown_button warning), or by the command it gives.
+  // name gives an unknown_button warning, a button whose command the interface gives by gesture
+  // a button_not_in_interface warning), or by the command it gives.
   std::vector<FeedbackEvent> on_button(const std::string& button, double t);
   std::vector<FeedbackEvent> on_button(CommandKind command, double t);
   // End of the stream (a motion still running is plain guiding).

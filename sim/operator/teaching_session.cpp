@@ -179,17 +179,30 @@ void TeachingSession::guide_back_to(const Eigen::Vector3d& p_goal, double yaw) {
   guide_to(p_goal, yaw);
 }
 
-void TeachingSession::gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label) {
+void TeachingSession::gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label, bool confuse) {
   HandPath path = new_path();
-  PerformedGesture g = append_gesture(path, kind, prof_.gestures, rng_, circle_center, botch, gesture_limits_);
+  PerformedGesture g = append_gesture(path, kind, prof_.gestures, rng_, circle_center, botch, gesture_limits_, confuse);
   path.hold(pause());
   run(path);
   ++stats_.gestures_performed;
-  annotate(g.t_start, g.t_end, std::string(to_string(kind)),
-           {{"label", label}, {"botched", botch}, {"amplitude", g.amplitude}, {"duration", g.duration}});
+  nlohmann::json data = {{"label", label}, {"botched", botch}, {"amplitude", g.amplitude}, {"duration", g.duration}};
+  if (botch && confuse) data["confused_with"] = std::string(to_string(look_alike(kind)));
+  annotate(g.t_start, g.t_end, std::string(to_string(kind)), std::move(data));
+}
+
+std::optional<GestureKind> TeachingSession::gesture_for(Action a) const {
+  if (auto g = gesture_of(a)) return g;
+  const std::optional<CommandKind> c = command_of(a);
+  return c ? opt_.settings.session.interface.gesture_for(*c) : std::nullopt;
 }
 
 void TeachingSession::press(CommandKind command, const std::string& why) {
+  if (const auto g = opt_.settings.session.interface.gesture_for(command)) {
+    if (command == CommandKind::Undo) ++stats_.undos;
+    if (command == CommandKind::Run) ++stats_.runs;
+    gesture(*g, cell_.world->X_world_tcp().translation(), false, why);
+    return;
+  }
   const double t = cell_.world->time();
   const std::string button(button_name(command));
   if (writer_) writer_->write(session::ButtonPress{t, button});

@@ -86,9 +86,12 @@ class TeachingSession {
   // place, rather than dragging it through the rim.
   void guide_back_to(const Eigen::Vector3d& p_goal, double yaw);
 
-  void gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label);
+  void gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label, bool confuse = false);
 
+  // Gives a keypad command: its button, or the gesture the interface gives it by (well made).
   void press(CommandKind command, const std::string& why);
+  // The gesture the participant makes for a plan action in this interface (empty: a button).
+  std::optional<GestureKind> gesture_for(Action a) const;
 
   // ---------------------------------------------------------------- the cell as the participant sees it
   struct SeenObject {

@@ -86,9 +86,16 @@ StepOutcome TeachingSession::do_step(const PlanCase& pc, int j, bool allow_error
     inbox_.clear();
     const Eigen::Vector3d p_arm = cell_.world->X_world_tcp().translation();
     bool botch = false;
-    if (auto g = gesture_of(st.action)) {
+    if (auto g = gesture_for(st.action)) {
       if (errors_ok) botch = draw_error("botched_gesture", error_gate * prof_.errors.botched_gesture);
-      gesture(*g, circle_center, botch, st.label);
+      // A botched interface gesture may look like the paper gesture it resembles (counted apart).
+      bool confuse = false;
+      if (botch && is_interface_gesture(*g) && look_alike(*g) != GestureKind::Guiding && rng_.chance(prof_.gestures.confusion_share)) {
+        confuse = true;
+        --stats_.errors["botched_gesture"];
+        ++stats_.errors["confused_gesture"];
+      }
+      gesture(*g, circle_center, botch, st.label, confuse);
     } else if (st.action == Action::ObjectMove) {
       press(CommandKind::ObjectRelativeMove, st.label);
     } else if (st.action == Action::Gripper) {
@@ -119,8 +126,10 @@ StepOutcome TeachingSession::do_step(const PlanCase& pc, int j, bool allow_error
       ++failures;
       // The refusal says what is missing (no branch with an object; an epsilon beside an input or
       // a second epsilon where the meant branch would have given a new input): press BRANCH.
-      if (refused && (branch_forgotten_ || refused->code == feedback::kNoObjectBranch ||
-                      refused->code == feedback::kEpsilonBesideInput))
+      // Not when the step was the branch itself: then its gesture was taken for a move (a tap
+      // twice made as one tap), which the participant heard, and it is simply made again.
+      if (refused && st.action != Action::Branch &&
+          (branch_forgotten_ || refused->code == feedback::kNoObjectBranch || refused->code == feedback::kEpsilonBesideInput))
         repair_forgotten_branch();
       continue;  // not recognized / refused: try again
     }

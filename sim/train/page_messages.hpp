@@ -50,6 +50,18 @@ struct TutorialStep {
   }
 };
 
+// A command the interface gives by gesture instead of its button (system.interface).
+struct GestureInput {
+  std::string gesture, command, spoken, button;
+  template <class V>
+  void describe(V& v) {
+    v("gesture", gesture, {.doc = "the recognizer's name of the gesture (point, lift_twice, tap_twice, wiggle)"});
+    v("command", command, {.doc = "the command it gives"});
+    v("spoken", spoken, {.doc = "how the gesture is said (\"lift twice\")"});
+    v("button", button, {.doc = "the keypad button it replaces"});
+  }
+};
+
 struct TutorialState {
   std::string title;
   bool active = false, finished = false;
@@ -181,6 +193,7 @@ struct Hello {
   std::string scenario;
   double dt = 0;
   std::vector<std::string> buttons;
+  std::vector<GestureInput> gestures;
   std::optional<TutorialState> tutorial;
   std::optional<ReplayInfo> replay;
   template <class V>
@@ -189,7 +202,8 @@ struct Hello {
     v("role", role, {.doc = "hand: this page guides and presses; viewer: it only watches"});
     v("scenario", scenario, {.doc = "the scenario's name"});
     v("dt", dt, {.unit = "s", .min = 0, .min_open = true, .doc = "the session's step"});
-    v("buttons", buttons, {.doc = "the buttons the server accepts (empty in a replay)"});
+    v("buttons", buttons, {.doc = "the buttons the server accepts (empty in a replay); a command the interface gives by gesture has none"});
+    v("gestures", gestures, {.doc = "the keypad commands the interface gives by gesture (empty for the paper's interface)"});
     v("tutorial", tutorial, {.doc = "the tutorial's state (absent without a tutorial, and in a replay)"});
     v("replay", replay, {.doc = "the recording (a replay only)"});
   }

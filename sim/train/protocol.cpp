@@ -60,6 +60,11 @@ Parsed parse_client_message(std::string_view text, std::int64_t& last_seq, const
       d.twist = j["twist"].get<double>();
       if (std::abs(d.twist) > cfg.max_twist_rad) return drop("drag: 'twist' too large");
     }
+    if (j.contains("tilt")) {
+      if (!j["tilt"].is_number() || !std::isfinite(j["tilt"].get<double>())) return drop("drag: 'tilt' must be a finite number");
+      d.tilt = j["tilt"].get<double>();
+      if (std::abs(d.tilt) > cfg.max_tilt_rad) return drop("drag: 'tilt' too large");
+    }
     m.payload = d;
   } else if (type == "release") {
     m.payload = Release{};

@@ -72,6 +72,10 @@ TrainSession::TrainSession(const task::Scenario& scenario, TrainConfig config, c
   cell_.port->set_step_observer([this](const world::World&) {
     if (blocking_hook_) blocking_hook_();
   });
+  if (tutorial_ && !cfg_.settings.session.interface.is_default()) {
+    own_tutorial_ = for_interface(*tutorial_, cfg_.settings.session.interface);
+    tutorial_ = &*own_tutorial_;
+  }
   steps_per_sample_ = std::max(1, static_cast<int>(std::lround(1.0 / (cfg_.sample_rate_hz * cell_.world->dt()))));
   scene_ = std::make_unique<cell::WorldScene>(*cell_.world);
 
@@ -117,7 +121,14 @@ int TrainSession::connect() {
   hello.role = is_hand(id) ? page::PageRole::Hand : page::PageRole::Viewer;
   hello.scenario = scenario_.name;
   hello.dt = cell_.world->dt();
-  hello.buttons = session::known_buttons();
+  // The keypad and the gesture reminders follow the interface (system.interface).
+  const ersa::Interface& in = cfg_.settings.session.interface;
+  for (const std::string& b : session::known_buttons())
+    if (const auto k = ersa::command_kind_from_button(b); k && in.by_button(*k)) hello.buttons.push_back(b);
+  for (const ersa::InterfaceCommand& c : ersa::kInterfaceCommands)
+    if (const auto g = in.gesture_for(c.command))
+      hello.gestures.push_back({std::string(ersa::to_string(*g)), std::string(ersa::to_string(c.command)), ersa::spoken_gesture(*g),
+                                std::string(ersa::button_name(c.command))});
   hello.tutorial = tutorial_state();
   send(id, hello);
   outbox_.push_back({id, scene_message(), false});
@@ -214,11 +225,13 @@ void TrainSession::handle(int client, const ClientMessage& m) {
     grab_yaw_ = target_.yaw;
     offset_.setZero();
     twist_ = 0;
+    tilt_ = 0;
     if (tutorial_progress_.on_event("grab") && tutorial_) send(-1, page::Tutorial{*tutorial_state()});
   } else if (const auto* d = std::get_if<Drag>(&m.payload)) {
     if (!grabbed_) return drop(client, "drag without a grab");
     offset_ = Eigen::Vector3d(d->offset[0], d->offset[1], d->offset[2]);
     twist_ = d->twist;
+    tilt_ = d->tilt;
   } else if (std::holds_alternative<Release>(m.payload)) {
     grabbed_ = false;
     hand_.release();
@@ -283,6 +296,7 @@ void TrainSession::step() {
     raw.p_world_tcp = grab_tcp_ + offset_;
     raw.yaw = grab_yaw_;
     raw.twist = twist_;
+    raw.tilt = tilt_;
     // The mouse target arrives in jumps: a first-order low-pass makes the hand's feed-forward
     // velocity finite; the reach limit (with the force cap) keeps a wild drag from yanking the arm.
     const double a = cell_.world->dt() / (cfg_.target_tau_s + cell_.world->dt());
@@ -290,6 +304,12 @@ void TrainSession::step() {
     target_.p_world_tcp += a * (raw.p_world_tcp - target_.p_world_tcp);
     target_.yaw = raw.yaw;
     target_.twist += a * (raw.twist - target_.twist);
+    // The nod tilts towards the gripper's heading; no tilt term at all until the page nods.
+    if (raw.tilt != 0.0 || target_.tilt != 0.0) {
+      target_.tilt += a * (raw.tilt - target_.tilt);
+      target_.tilt_heading = grab_yaw_;
+      if (raw.tilt == 0.0 && std::abs(target_.tilt) < 1e-4) target_.tilt = 0.0;
+    }
     const Eigen::Vector3d tcp = cell_.world->X_world_tcp().translation();
     const Eigen::Vector3d d = target_.p_world_tcp - tcp;
     if (d.norm() > cfg_.max_reach_m) target_.p_world_tcp = tcp + d * (cfg_.max_reach_m / d.norm());

@@ -165,6 +165,7 @@ class TrainSession : public StreamSession {
   TrainConfig cfg_;
   const op::Plan* plan_;
   const Tutorial* tutorial_;
+  std::optional<Tutorial> own_tutorial_;  // the tutorial rewritten for a non-default interface
   op::Hand hand_;        // before cell_: the live port's callback lets go of it
   op::SessionCell cell_;  // world, task, ports, perception, programming session
   std::unique_ptr<cell::WorldScene> scene_;
@@ -188,6 +189,7 @@ class TrainSession : public StreamSession {
   double grab_yaw_ = 0;
   Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();  // latest from the page
   double twist_ = 0;
+  double tilt_ = 0;  // the page's nod (the point gesture), rad
   op::HandTarget target_, target_prev_;  // filtered
   int steps_per_sample_ = 5;
   std::int64_t step_counter_ = 0;

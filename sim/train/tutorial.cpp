@@ -1,5 +1,7 @@
 #include "train/tutorial.hpp"
 
+#include <cctype>
+
 #include <fstream>
 #include <sstream>
 #include <array>
@@ -121,6 +123,42 @@ void TutorialProgress::skip() {
   if (!active_ || finished()) return;
   ++step_;
   if (finished()) active_ = false;
+}
+
+std::string how_on_the_page(ersa::GestureKind g) {
+  switch (g) {
+    case ersa::GestureKind::Point:
+      return "Hold the gripper still with the object straight below it, then nod: hold R for a moment and let go (the gripper "
+             "tilts about 35 degrees and comes back), and hold still again.";
+    case ersa::GestureKind::LiftTwice:
+      return "From a standstill move the gripper up a few centimetres and back down twice in one go (Shift + drag up, down, up, "
+             "down) without stopping in between, then hold still.";
+    case ersa::GestureKind::TapTwice:
+      return "From a standstill push the gripper down a few centimetres and back up twice in one go (Shift + drag down, up, down, "
+             "up) without stopping in between, then hold still.";
+    case ersa::GestureKind::Wiggle:
+      return "While holding the gripper still, turn the last joint back and forth three times past where it started (E, Q Q, E "
+             "E, Q, or the wheel down, up, down), then hold still.";
+    default: return {};
+  }
+}
+
+Tutorial for_interface(Tutorial t, const ersa::Interface& interface) {
+  for (TutorialStep& s : t.steps) {
+    if (s.feedback_kind != "applied" || s.code.empty()) continue;
+    const auto command = ersa::command_kind_from_string(s.code);
+    if (!command) continue;
+    const auto g = interface.gesture_for(*command);
+    if (!g || !ersa::is_interface_gesture(*g)) continue;
+    std::string name = std::string(ersa::to_string(*command));
+    for (const ersa::CommandNames& n : ersa::kCommands)
+      if (n.kind == *command) name = n.spoken;
+    name[0] = char(std::toupper(static_cast<unsigned char>(name[0])));
+    s.title = name + " (" + ersa::spoken_gesture(*g) + ")";
+    s.text = "In this interface the " + std::string(ersa::button_name(*command)) + " button is replaced by a gesture. " +
+             how_on_the_page(*g);
+  }
+  return t;
 }
 
 }  // namespace ersa::train

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ersa/expected.hpp"
+#include "ersa/interface.hpp"
 #include "ersa/programmer.hpp"
 
 namespace ersa::train {
@@ -25,6 +26,13 @@ struct Tutorial {
 
 ersa::Expected<Tutorial> load_tutorial_file(const std::string& path);
 ersa::Expected<Tutorial> load_tutorial_string(const std::string& yaml, const std::string& file_name);
+
+// The tutorial as the interface has it: a step that teaches a command the interface gives by
+// an interface gesture (its pass is that command, applied) says how to make the gesture on the
+// page instead of which button to press. The paper's interface leaves every step as written.
+Tutorial for_interface(Tutorial tutorial, const ersa::Interface& interface);
+// How a gesture is made on the training page (drag, Shift, wheel, keys).
+std::string how_on_the_page(ersa::GestureKind gesture);
 
 // Progress through a tutorial: which step is current, which passed.
 class TutorialProgress {

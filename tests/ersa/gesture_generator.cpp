@@ -253,6 +253,84 @@ struct GestureGenerator::Impl {
     }, GestureKind::Circle, true);
   }
 
+  // ----- interface gestures (docs/gestures.md, "Gestures in place of buttons") -----
+  // A nod of the tool axis about the TCP and back (point).
+  void nod(Profile prof = Profile::MinJerk) {
+    const double angle = uniform(30.0, 60.0) * kDeg;
+    const double ret = uniform(-0.15, 0.15);
+    const Eigen::Vector3d axis = horizontal_random();
+    const double t_out = uniform(0.25, 0.6), dwell = uniform(0.0, 0.08), t_back = uniform(0.25, 0.6);
+    const Eigen::Vector3d shake = uniform(0.0, 0.005) * unit_random();
+    const double wobble = uniform(-4, 4) * kDeg;
+    const Nominal n0 = cur;
+    const double total = t_out + dwell + t_back;
+    phase(total, [=](double s) {
+      const double tt = s * total;
+      Nominal n = n0;
+      double e;
+      if (tt <= t_out) e = progress(prof, tt / t_out, false, true);
+      else if (tt <= t_out + dwell) e = 1.0;
+      else e = 1.0 + (ret - 1.0) * progress(prof, (tt - t_out - dwell) / t_back, true, false);
+      n.R_base = Eigen::AngleAxisd(e * angle, axis).toRotationMatrix() * n0.R_base;
+      n.p = n0.p + bump(s) * shake;
+      n.theta = n0.theta + wobble * bump(s);
+      return n;
+    }, GestureKind::Point, true);
+  }
+
+  // Two pins in one motion, down (tap twice) or up (lift twice), without a rest between them.
+  void double_pin(bool down, Profile prof = Profile::MinJerk) {
+    const double depth = uniform(0.012, 0.05);
+    const double second = depth * uniform(0.75, 1.0);  // the second excursion a little smaller
+    const double duration = uniform(0.8, 2.2);
+    const Eigen::Vector3d side = uniform(0.0, 0.12) * depth * horizontal_random();
+    const Eigen::Vector3d end = uniform(0.0, 0.15) * depth * unit_random();
+    const double wobble = uniform(-2, 2) * kDeg;
+    const double sign = down ? -1.0 : 1.0;
+    const Nominal n0 = cur;
+    phase(duration, [=](double s) {
+      Nominal n = n0;
+      const double u = progress(prof, s, false, false);
+      const double a = u < 0.5 ? depth : second;
+      n.p = n0.p + Eigen::Vector3d(0, 0, sign * a * 0.5 * (1.0 - std::cos(4.0 * kPi * u))) + bump(s) * side + min_jerk(s) * end;
+      n.theta = n0.theta + wobble * bump(s);
+      return n;
+    }, down ? GestureKind::TapTwice : GestureKind::LiftTwice, true);
+  }
+
+  // The last joint back and forth through its start: three (sometimes four) lobes.
+  void wiggle(Profile prof = Profile::MinJerk) {
+    const double angle = (chance(0.5) ? 1.0 : -1.0) * uniform(15.0, 45.0) * kDeg;
+    const int lobes = chance(0.8) ? 3 : 4;
+    const double duration = uniform(0.9, 2.5) * lobes / 3.0;
+    const Eigen::Vector3d shake = uniform(0.0, 0.003) * unit_random();
+    const Eigen::Vector3d tilt_axis = horizontal_random();
+    const double tilt = uniform(0.0, 3.0) * kDeg;
+    const Nominal n0 = cur;
+    phase(duration, [=](double s) {
+      Nominal n = n0;
+      n.theta = n0.theta + angle * std::sin(kPi * lobes * progress(prof, s, false, false));
+      n.p = n0.p + bump(s) * shake;
+      n.R_base = Eigen::AngleAxisd(tilt * bump(s), tilt_axis).toRotationMatrix() * n0.R_base;
+      return n;
+    }, GestureKind::Wiggle, true);
+  }
+
+  void any(GestureKind kind, const GestureOptions& o) {
+    switch (kind) {
+      case GestureKind::PinDown: pin(true, o.profile, o.edge); break;
+      case GestureKind::PinUp: pin(false, o.profile, o.edge); break;
+      case GestureKind::TwistCw: twist(true, o.profile, o.edge); break;
+      case GestureKind::TwistCcw: twist(false, o.profile, o.edge); break;
+      case GestureKind::Circle: circle(o.profile, o.edge); break;
+      case GestureKind::Point: nod(o.profile); break;
+      case GestureKind::LiftTwice: double_pin(false, o.profile); break;
+      case GestureKind::TapTwice: double_pin(true, o.profile); break;
+      case GestureKind::Wiggle: wiggle(o.profile); break;
+      case GestureKind::Guiding: guiding_action(); break;
+    }
+  }
+
   // ----- ordinary guiding -----
   Eigen::Vector3d workspace_point() {
     return Eigen::Vector3d(uniform(0.3, 0.7), uniform(-0.6, 0.5), uniform(0.05, 0.5));
@@ -407,14 +485,7 @@ Trajectory GestureGenerator::gesture(GestureKind kind) {
   Impl g{config_, rng_, {}, {}, {}, {}, 0.0, 0.0};
   g.start_random_pose();
   g.standstill();
-  switch (kind) {
-    case GestureKind::PinDown: g.pin(true); break;
-    case GestureKind::PinUp: g.pin(false); break;
-    case GestureKind::TwistCw: g.twist(true); break;
-    case GestureKind::TwistCcw: g.twist(false); break;
-    case GestureKind::Circle: g.circle(); break;
-    case GestureKind::Guiding: g.guiding_action(); break;
-  }
+  g.any(kind, GestureOptions{});
   g.standstill();
   return g.finish();
 }
@@ -423,14 +494,7 @@ Trajectory GestureGenerator::gesture(GestureKind kind, const GestureOptions& o) 
   Impl g{config_, rng_, {}, {}, {}, {}, 0.0, 0.0};
   g.start_random_pose();
   g.standstill();
-  switch (kind) {
-    case GestureKind::PinDown: g.pin(true, o.profile, o.edge); break;
-    case GestureKind::PinUp: g.pin(false, o.profile, o.edge); break;
-    case GestureKind::TwistCw: g.twist(true, o.profile, o.edge); break;
-    case GestureKind::TwistCcw: g.twist(false, o.profile, o.edge); break;
-    case GestureKind::Circle: g.circle(o.profile, o.edge); break;
-    case GestureKind::Guiding: g.guiding_action(); break;
-  }
+  g.any(kind, o);
   if (o.rest_after_s >= 0) {
     g.hold(o.rest_after_s);
     Eigen::Vector3d target = g.workspace_point();

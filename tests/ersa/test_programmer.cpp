@@ -615,6 +615,39 @@ TEST(ProgrammerRefusals, ObjectRelativeMoveNeedsAPendingBranchWithAnObject) {
   expect_same(observe(p), with_s0);  // the pending s0 stays
 }
 
+// OBJECT by pointing (system.interface.object: point): the move is taught only when the pending
+// branch's object lies on the tool's approach axis at the pose before the nod.
+TEST(ProgrammerRefusals, ObjectByPointingNeedsTheObjectOnTheApproachAxis) {
+  MiniCell cell(tcp_down(0.5, 0.05, 0.5));
+  Programmer p(cell, cell);
+  cell.add("place", 0.52, 0.06, 0.02, 0.3, M_PI / 2);
+  ASSERT_TRUE(p.apply(K::Branch).applied);
+  const Observed pending = observe(p);
+  // Aimed 5 cm beside the object (over the table next to it): refused, nothing changes.
+  Command off = Command::at(K::ObjectRelativeMove, tcp_down(0.57, 0.06, 0.13));
+  off.pointed = true;
+  CommandResult r = p.apply(off);
+  EXPECT_FALSE(r.applied);
+  EXPECT_TRUE(has_code(r, FeedbackKind::Refused, feedback::kNotPointedAt));
+  EXPECT_NE(message_of(r, FeedbackKind::Refused).find("50 mm past the place object"), std::string::npos)
+      << message_of(r, FeedbackKind::Refused);
+  expect_same(observe(p), pending);
+  // Above it, pointing down 2 cm off its centre: taught as the button would teach it.
+  Command on = Command::at(K::ObjectRelativeMove, tcp_down(0.52, 0.08, 0.13));
+  on.pointed = true;
+  r = p.apply(on);
+  EXPECT_TRUE(r.applied) << message_of(r, FeedbackKind::Refused);
+  EXPECT_EQ(last_transition(p).update.kind, UpdateKind::RelativeToObject);
+  // Behind the tool (the object above the TCP) is never "pointed at".
+  MiniCell cell2(tcp_down(0.5, 0.05, 0.5));
+  Programmer q(cell2, cell2);
+  cell2.add("place", 0.52, 0.06, 0.02, 0.3, M_PI / 2);
+  ASSERT_TRUE(q.apply(K::Branch).applied);
+  Command behind = Command::at(K::ObjectRelativeMove, tcp_down(0.52, 0.06, -0.02));
+  behind.pointed = true;
+  EXPECT_FALSE(q.apply(behind).applied);
+}
+
 // A state with a sigma transition: an epsilon command, an epsilon link, a second transition or
 // link for the same sigma are all refused; so is a sigma beside an epsilon.
 TEST(ProgrammerRefusals, NonDeterminismIsRefusedWithNoChange) {

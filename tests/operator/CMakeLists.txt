@@ -31,6 +31,13 @@ if(TARGET ersa_study)
   gtest_discover_tests(operator_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout_900} LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)
 endif()
 
+# Gestures in place of buttons (system.interface): two whole sessions + one run, ~1 min CPU.
+if(TARGET ersa_study)
+  add_executable(operator_interface_tests test_teach_interface.cpp)
+  target_link_libraries(operator_interface_tests PRIVATE ersa_operator ersa_study GTest::gtest_main)
+  gtest_discover_tests(operator_interface_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout_900} LABELS operator_acceptance ENVIRONMENT LP_NUM_THREADS=1)
+endif()
+
 # Cases taught with objects of their class whatever arrives (two whole sessions, ~30 s CPU).
 add_executable(operator_arrival_tests test_teach_arrivals.cpp)
 target_link_libraries(operator_arrival_tests PRIVATE ersa_operator GTest::gtest_main)

@@ -31,8 +31,12 @@ struct Tally {
 
 // One gesture session: reach to a place, rest, gesture, rest; `n` gestures cycling the kinds.
 // `rest_after` is the range of the rest between a gesture's end and the next reach.
+const std::vector<GestureKind> kPaperKinds = {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw,
+                                             GestureKind::TwistCcw, GestureKind::Circle};
+
 void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally& tally,
-                     std::pair<double, double> rest_after = {0.7, 1.1}) {
+                     std::pair<double, double> rest_after = {0.7, 1.1}, const std::vector<GestureKind>& kinds = kPaperKinds,
+                     GestureSet gestures = GestureSet::classic()) {
   auto w = world::World::create(study());
   ASSERT_TRUE(w) << w.error().message;
   world::World& world = **w;
@@ -45,7 +49,7 @@ void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally
   Hand hand;
   GuidingDriver driver(world, hand, 0.005);
   TcpKinematics fk(world.robot_model(), world.X_world_base());
-  GestureRecognizer rec;
+  GestureRecognizer rec(RecognizerConfig{}, gestures);
   std::vector<GestureEvent> events;
   auto sample = [&](const world::World& wd) {
     MotionSample s{wd.time(), fk.X_world_tcp(wd.q()), wd.q()[6]};
@@ -58,15 +62,13 @@ void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally
   path.hold(1.0);
   const std::vector<Eigen::Vector3d> places = {
       {0.50, 0.05, 0.30}, {0.36, 0.38, 0.22}, {0.33, -0.33, 0.22}, {0.55, -0.10, 0.42}, {0.47, 0.20, 0.17}, {0.42, -0.42, 0.25}};
-  const GestureKind kinds[] = {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw, GestureKind::TwistCcw,
-                               GestureKind::Circle};
   std::vector<PerformedGesture> performed;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = places[rng.next() % places.size()] + Eigen::Vector3d(rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03), 0);
     const double d = (p - path.end_target().p_world_tcp).norm();
     path.reach(p, M_PI + rng.uniform(-0.4, 0.4), HandPath::reach_duration(d, rng.uniform(0.3, 0.6)));
     path.hold(rng.uniform(1.0, 1.4));  // the arm settles (orientation last), then a standstill
-    performed.push_back(append_gesture(path, kinds[i % 5], style, rng, p));
+    performed.push_back(append_gesture(path, kinds[std::size_t(i) % kinds.size()], style, rng, p));
     path.hold(rng.uniform(rest_after.first, rest_after.second));
   }
   driver.run_until(path.end_time(), &path, sample);
@@ -91,9 +93,9 @@ void gesture_session(std::uint64_t seed, const GestureStyle& style, int n, Tally
       // Say why, for tuning.
       for (const auto& e : events)
         if (!(e.t_end < g.t_start - 0.1 || e.t_start > g.t_end + 0.3))
-          std::printf("  seed %llu t=%.2f-%.2f intent %s: [%.2f %.2f] %s %s %s depth %.1f mm height %.1f twist %.2f dur %.2f\n", (unsigned long long)seed, g.t_start, g.t_end,
+          std::printf("  seed %llu t=%.2f-%.2f intent %s: [%.2f %.2f] %s %s %s depth %.1f mm height %.1f twist %.2f dur %.2f dips %d tilt %.2f transl %.1f\n", (unsigned long long)seed, g.t_start, g.t_end,
                       std::string(to_string(g.kind)).c_str(), e.t_start, e.t_end, std::string(to_string(e.verdict)).c_str(),
-                      std::string(to_string(e.kind)).c_str(), e.reason.c_str(), 1000*e.features.depth_m, 1000*e.features.height_m, e.features.twist_rad, e.features.duration_s);
+                      std::string(to_string(e.kind)).c_str(), e.reason.c_str(), 1000*e.features.depth_m, 1000*e.features.height_m, e.features.twist_rad, e.features.duration_s, e.features.dips, e.features.tilt_rad, 1000 * e.features.translation_m);
     }
     tally.confusion[std::string(to_string(g.kind)) + "->" + got]++;
   }
@@ -135,6 +137,59 @@ TEST(PhysicalGestures, AShortRestAfterTheGestureSuffices) {
   RecordProperty("accuracy_short_rest", std::to_string(acc));
   EXPECT_GE(acc, 0.97);
   EXPECT_EQ(tally.false_gestures, 0);
+}
+
+// The interface gestures (point, lift twice, tap twice, wiggle) made through the hand, with all
+// nine gestures on: each recognized as what was meant, and the paper's five no worse for it.
+TEST(PhysicalGestures, InterfaceGesturesRecognizedFromTheWorldsJointStates) {
+  const std::vector<GestureKind> all = {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw, GestureKind::TwistCcw,
+                                        GestureKind::Circle, GestureKind::Point, GestureKind::LiftTwice, GestureKind::TapTwice,
+                                        GestureKind::Wiggle};
+  Tally tally;
+  GestureStyle typical;
+  for (std::uint64_t seed = 21; seed <= 23; ++seed) gesture_session(seed, typical, 18, tally, {0.7, 1.1}, all, GestureSet::all());
+  for (const auto& [k, v] : tally.confusion) std::printf("%-22s %d\n", k.c_str(), v);
+  const double acc = double(tally.correct) / tally.intended;
+  std::printf("physical gestures, all nine on: %d/%d correct (%.1f %%), %d false\n", tally.correct, tally.intended, 100 * acc,
+              tally.false_gestures);
+  RecordProperty("accuracy_all_gestures", std::to_string(acc));
+  EXPECT_GE(acc, 0.98);
+  EXPECT_EQ(tally.false_gestures, 0);
+}
+
+// Made halfway (the virtual operator's confusion error), an interface gesture is the paper
+// gesture it resembles: recognized as that, so the participant hears the wrong command.
+TEST(PhysicalGestures, AHalfMadeInterfaceGestureIsItsLookAlike) {
+  auto w = world::World::create(study());
+  ASSERT_TRUE(w) << w.error().message;
+  world::World& world = **w;
+  auto q0 = guiding_posture(world.robot_model(), world.X_world_base(), {0.45, 0.0, 0.35}, M_PI);
+  ASSERT_TRUE(q0);
+  world.reset_arm(*q0);
+  world.arm_guiding();
+  Hand hand;
+  GuidingDriver driver(world, hand, 0.005);
+  TcpKinematics fk(world.robot_model(), world.X_world_base());
+  GestureRecognizer rec(RecognizerConfig{}, GestureSet::all());
+  std::vector<GestureEvent> events;
+  HandTarget start = target_at(world.X_world_tcp());
+  start.yaw = M_PI;
+  HandPath path(start, world.time(), TremorConfig{}, 5);
+  path.hold(1.2);
+  Rng rng(9);
+  const GestureKind kinds[] = {GestureKind::LiftTwice, GestureKind::TapTwice, GestureKind::Wiggle};
+  for (GestureKind k : kinds) {
+    append_gesture(path, k, GestureStyle{}, rng, path.end_target().p_world_tcp, true, gesture_limits(RecognizerConfig{}), true);
+    path.hold(1.2);
+  }
+  driver.run_until(path.end_time(), &path, [&](const world::World& wd) {
+    for (auto& e : rec.push({wd.time(), fk.X_world_tcp(wd.q()), wd.q()[6]})) events.push_back(e);
+  });
+  std::vector<GestureKind> got;
+  for (const auto& e : events)
+    if (e.verdict == SegmentVerdict::Gesture) got.push_back(e.kind);
+  ASSERT_EQ(got.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(got[std::size_t(i)], look_alike(kinds[i])) << to_string(kinds[i]);
 }
 
 }  // namespace

@@ -45,6 +45,15 @@ add_test(NAME train_browser_view
                  --schema ${CMAKE_SOURCE_DIR}/docs/schemas/page-messages.schema.json
                  --work ${CMAKE_BINARY_DIR}/tests/train/browser_view_out)
 set_tests_properties(train_browser_view PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_1200} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
+# The gesture interface in the page: keypad, reminders and tutorial follow system.interface; tap
+# twice, wiggle and nod made through the page are heard as branch, variable and point.
+add_test(NAME train_browser_gestures
+         COMMAND ${ERSA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_gestures_test.mjs
+                 --ersa $<TARGET_FILE:ersa> --node-modules ${_node_dir}/node_modules --chromium ${ERSA_CHROMIUM}
+                 --scenario ${CMAKE_SOURCE_DIR}/scenarios/dip_or_place.yaml
+                 --schema ${CMAKE_SOURCE_DIR}/docs/schemas/page-messages.schema.json
+                 --work ${CMAKE_BINARY_DIR}/tests/train/browser_gestures_out)
+set_tests_properties(train_browser_gestures PROPERTIES FIXTURES_REQUIRED train_node TIMEOUT ${timeout_900} RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=1")
 # The server -> page messages: docs/schemas/page-messages.schema.json is what the declarations
 # generate, a valid JSON Schema, every message is named in docs/training.md and handled by the page.
 add_test(NAME train_page_schema COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/page_schema_test.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR})
