@@ -113,7 +113,8 @@ void add_program(CLI::App& root, Command& cmd) {
       j.hints = hints;
       if (!by_kind.empty()) j.hints_by_kind = by_kind;
       j.errors = op::logged_errors(*log);
-      j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer);
+      j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer,
+                                            Interface::make(conf->system.interface).value().gestures());
     }
     j.gestures_performed = r->gestures;
     j.physics_faults = r->physics_faults;

@@ -7,6 +7,7 @@
 
 #include "cli_common.hpp"
 #include "study/configuration.hpp"
+#include "ersa/interface.hpp"
 #include "ersa/recognizer.hpp"
 #include "ersa/session_log.hpp"
 #include "robot/kinematics.hpp"
@@ -33,7 +34,7 @@ void add_recognize(CLI::App& root, Command& cmd) {
   app->add_flag("--all", o->all, "include rejected and guiding segments");
   app->add_option("--config", o->config, "JSON file overriding recognizer thresholds (docs/gestures.md)");
   app->add_option("--urdf", o->urdf, "robot URDF (default: the shipped LWR IV + gripper)");
-  app->add_option("--scenario", o->scenario, "take the recognizer settings from this run configuration's system: section");
+  app->add_option("--scenario", o->scenario, "take the recognizer settings and the interface's gestures from this run configuration's system: section");
   add_set_option(app, o->overrides);
   cmd.app = app;
   cmd.run = [o]() {
@@ -92,7 +93,9 @@ void add_recognize(CLI::App& root, Command& cmd) {
       return kExitUsage;
     }
     robot::RobotData data(model);
-    GestureRecognizer recognizer(config);
+    // The gestures of the configuration's interface (system.interface): the paper's five, and the
+    // interface gestures it uses.
+    GestureRecognizer recognizer(config, Interface::make(conf.system.interface).value().gestures());
     std::vector<GestureEvent> events;
     for (const auto& s : log->samples) {
       robot::Vector7d q;

@@ -155,7 +155,8 @@ void add_teach(CLI::App& root, Command& cmd) {
     j.transitions = int(r->program.transitions().size());
     // The log audited against its own annotations: what the recognizer made of the gestures meant.
     if (auto log = session::read_session_file(o->out + "/session.jsonl")) {
-      j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer);
+      j.gestures = op::gesture_audit_json(*log, op::X_world_base(*scenario), conf->system.recognizer,
+                                            Interface::make(conf->system.interface).value().gestures());
     }
     std::string ref = o->reference;
     if (ref.empty()) ref = ersa::data::path("scenarios/programs/" + used.name + ".json");

@@ -50,7 +50,10 @@ per = {}
 for c in errs:
     vals = [float(r[c]) for r in ok if r[c] != ""]
     per[c[7:]] = (sum(vals) / len(ok), sum(1 for v in vals if v > 0))
-prog = sorted(((k, v) for k, v in per.items() if k != "botched_gesture"), key=lambda kv: -kv[1][0])
+# Gesture slips (near misses, and with an interface's gestures the confused ones) are interaction
+# slips, not programming errors: outside the ranking, as in scenarios/calibration/paper.yaml.
+SLIPS = ("botched_gesture", "confused_gesture")
+prog = sorted(((k, v) for k, v in per.items() if k not in SLIPS), key=lambda kv: -kv[1][0])
 print("programming errors per participant:", " > ".join(f"{k} {v[0]:.3f} ({v[1]} with one)" for k, v in prog),
       "; wanted forgot_save > wrong_link > forgot_branch:",
       "met" if [k for k, _ in prog][:3] == ["forgot_save", "wrong_link", "forgot_branch"] else "NOT met")

@@ -24,7 +24,8 @@
   const TWIST_PER_WHEEL = 0.0015;  // rad per wheel delta unit (one notch = 100 -> 0.15 rad)
   const TWIST_PER_KEY = 0.12;      // rad per Q/E press
   const TWIST_MAX = 1.5;
-  const TILT_NOD = 0.6;            // rad while R is held (a nod: the point gesture)
+  const TILT_NOD = 1.2;            // rad asked while R is held (the mouse hand's torque cap reaches less than half: a 30 deg nod)
+  const TILT_RAMP_S = 0.4;         // the nod goes out and back this smoothly (a jump would drag the tip along)
   const GRAB_RADIUS = 0.2;         // m from the TCP: a press farther away is not on the gripper
 
   // ---------------------------------------------------------------- state shared with tests
@@ -515,7 +516,7 @@
   // ---------------------------------------------------------------- gestures in place of buttons
   // hello.gestures: the keypad commands this interface gives by gesture (system.interface); each
   // gets a reminder beside the paper's five, and its button is not on the keypad.
-  const GESTURE_LOOK = { point: '⟟', lift_twice: '⤒⤒', tap_twice: '⤓⤓', wiggle: '↻↺↻' };
+  const GESTURE_LOOK = { point: '∠', lift_twice: '⤒⤒', tap_twice: '⤓⤓', wiggle: '↻↺↻' };
   function addGestureReminders(list) {
     const el = document.getElementById('reminders');
     for (const old of el.querySelectorAll('.interface-gesture')) old.remove();
@@ -607,7 +608,7 @@
     ev.stopImmediatePropagation();
     ev.preventDefault();
     if (orbit) orbit.enabled = false;
-    grab = { h0: p.clone(), g: p.clone(), twist: 0, lastSend: 0, moved: false };
+    grab = { h0: p.clone(), g: p.clone(), twist: 0, tilt: 0, tiltGoal: 0, lastSend: 0, moved: false };
     E.grabbed = true;
     marker.position.copy(p);
     marker.visible = true;
@@ -661,7 +662,7 @@
     if (b) { pressButton(b.name); ev.preventDefault(); return; }
     // R held: the gripper nods (the point gesture, where the interface uses it).
     if (grab && (ev.key === 'r' || ev.key === 'R')) {
-      if (grab.tilt !== TILT_NOD) { grab.tilt = TILT_NOD; sendDrag(true); }
+      tiltTo(TILT_NOD);
       ev.preventDefault();
       return;
     }
@@ -673,8 +674,22 @@
   });
 
   document.addEventListener('keyup', ev => {
-    if (grab && (ev.key === 'r' || ev.key === 'R') && grab.tilt) { grab.tilt = 0; sendDrag(true); }
+    if (grab && (ev.key === 'r' || ev.key === 'R')) tiltTo(0);
   });
+  // The nod ramps to its goal at TILT_NOD per TILT_RAMP_S, a drag message every 20 ms.
+  let tiltTimer = null;
+  function tiltTo(goal) {
+    if (!grab) return;
+    grab.tiltGoal = goal;
+    if (tiltTimer) return;
+    tiltTimer = setInterval(() => {
+      if (!grab) { clearInterval(tiltTimer); tiltTimer = null; return; }
+      const step = TILT_NOD / TILT_RAMP_S * 0.02, d = grab.tiltGoal - grab.tilt;
+      grab.tilt = Math.abs(d) <= step ? grab.tiltGoal : grab.tilt + Math.sign(d) * step;
+      sendDrag(true);
+      if (grab.tilt === grab.tiltGoal) { clearInterval(tiltTimer); tiltTimer = null; }
+    }, 20);
+  }
 
   const orbit = new THREE.OrbitControls(camera, renderer.domElement);
   orbit.target.set(0.35, 0.0, 0.25);

@@ -138,10 +138,12 @@ struct RecognizerConfig {
   double point_min_tilt_rad = 0.44;             // 25 deg
   double point_max_tilt_rad = 1.22;             // 70 deg
   double point_max_return_ratio = 0.35;         // tool-axis angle end vs start / tilt
-  // TCP travel while nodding: the hand tilts the flange and the tip lags (2-3 cm seen). No limit
-  // on the last joint: with the gripper down the wrist is near its singularity (joint 6 near 0),
-  // and a tilt turns joints 5 and 7 against each other by up to 70 deg without the tool spinning.
-  double point_max_translation_m = 0.05;
+  // TCP travel while nodding: a hand nods the gripper about where it holds it, not about the
+  // fingertips, so the TCP swings by about the grip's distance times the tilt (the operator's
+  // nods 2-3 cm, the training page's weaker mouse hand 7.5 cm). No limit on the last joint: with
+  // the gripper down the wrist is near its singularity (joint 6 near 0), and a tilt turns joints
+  // 5 and 7 against each other by up to 70 deg without the tool spinning.
+  double point_max_translation_m = 0.10;
   // Lift twice / tap twice: two pins up (down) in one motion, without a rest between them.
   // Each excursion counts when it passes out_ratio of the largest and the path came back within
   // in_ratio of it before (hysteresis); depths, tilt and drift limits are the pin's.

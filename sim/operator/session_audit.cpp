@@ -15,9 +15,9 @@ bool overlaps(const GestureEvent& e, const session::Annotation& a) { return !(e.
 }  // namespace
 
 GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotModel& model,
-                            const Eigen::Isometry3d& X_world_base, const RecognizerConfig& config) {
+                            const Eigen::Isometry3d& X_world_base, const RecognizerConfig& config, GestureSet set) {
   robot::RobotData data(model);
-  GestureRecognizer recognizer(config);
+  GestureRecognizer recognizer(config, set);
   std::vector<GestureEvent> gestures;
   auto keep = [&](std::vector<GestureEvent> ev) {
     for (auto& e : ev)
@@ -61,10 +61,10 @@ nlohmann::json to_json(const GestureAudit& a) {
 }
 
 nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base,
-                                  const RecognizerConfig& config) {
+                                  const RecognizerConfig& config, GestureSet set) {
   try {
     const auto model = robot::RobotModel::load(robot::default_robot_urdf_path());
-    return to_json(audit_gestures(log, model, X_world_base, config));
+    return to_json(audit_gestures(log, model, X_world_base, config, set));
   } catch (const std::exception& e) {
     return {{"error", e.what()}};
   }

@@ -28,9 +28,10 @@ struct GestureAudit {
 
 // A recognized gesture counts for an annotation when its motion overlaps [t_start - 0.1 s,
 // t_end + 0.3 s] (the recognizer's segment includes the settling after the hand's motion).
+// `gestures`: those the session's interface used (system.interface).
 GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotModel& model,
                             const Eigen::Isometry3d& X_world_base = Eigen::Isometry3d::Identity(),
-                            const RecognizerConfig& config = {});
+                            const RecognizerConfig& config = {}, GestureSet gestures = GestureSet::classic());
 
 // teach.json's "gestures" section.
 nlohmann::json to_json(const GestureAudit& audit);
@@ -38,7 +39,7 @@ nlohmann::json to_json(const GestureAudit& audit);
 // audit_gestures with the shipped robot model, as teach.json's "gestures" section; a model that
 // cannot be loaded gives {"error": message}.
 nlohmann::json gesture_audit_json(const session::SessionLog& log, const Eigen::Isometry3d& X_world_base,
-                                  const RecognizerConfig& config = {});
+                                  const RecognizerConfig& config = {}, GestureSet gestures = GestureSet::classic());
 
 // Error annotations ({"intent": "error", "error": TYPE}) by type.
 std::map<std::string, int> logged_errors(const session::SessionLog& log);

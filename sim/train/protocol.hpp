@@ -19,7 +19,7 @@ struct ProtocolConfig {
   std::size_t max_message_bytes = 4096;  // the page's messages are < 300 bytes; anything larger is junk
   double max_offset_m = 1.0;             // |drag offset| beyond this is not a mouse on this cell
   double max_twist_rad = 3.2;
-  double max_tilt_rad = 1.2;
+  double max_tilt_rad = 1.6;
 };
 
 // Press on the robot: the grabbed point in the world frame.

@@ -128,8 +128,8 @@ void TutorialProgress::skip() {
 std::string how_on_the_page(ersa::GestureKind g) {
   switch (g) {
     case ersa::GestureKind::Point:
-      return "Hold the gripper still with the object straight below it, then nod: hold R for a moment and let go (the gripper "
-             "tilts about 35 degrees and comes back), and hold still again.";
+      return "Hold the gripper still with the object straight below it, then nod: hold R for about a second and let go (the "
+             "gripper tilts about 30 degrees and comes back), and hold still again.";
     case ersa::GestureKind::LiftTwice:
       return "From a standstill move the gripper up a few centimetres and back down twice in one go (Shift + drag up, down, up, "
              "down) without stopping in between, then hold still.";

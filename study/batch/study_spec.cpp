@@ -158,10 +158,11 @@ struct StudyFile {
 
 namespace {
 
-// "" when KEY=VALUE is a valid override of the run configuration, else why not.
-std::string check_system_setting(const std::string& assignment) {
+// "" when the KEY=VALUE overrides are valid, one by one and together (a mapping of
+// system.interface can be wrong only as a whole), of the run configuration, else why not.
+std::string check_system_setting(const std::vector<std::string>& assignments) {
   study::RunConfiguration c;
-  auto r = study::apply_overrides(c, {assignment});
+  auto r = study::apply_overrides(c, assignments);
   if (r) return "";
   std::string m = r.error().message;
   if (m.rfind("--set ", 0) == 0) m = m.substr(m.find(": ") + 2);
@@ -233,11 +234,14 @@ StudySpec parse(const std::string& path) {
       r.fail(r.mark_of(field + ".name"), field + ".name", "empty or listed twice: '" + c.name + "'");
     ConditionSpec cs;
     cs.name = c.name;
+    std::vector<std::string> all;
     for (const auto& [key, value] : c.set) {
-      if (const std::string e = check_system_setting(key + "=" + value); !e.empty())
+      if (const std::string e = check_system_setting({key + "=" + value}); !e.empty())
         r.fail(r.mark_of(field + ".set." + key), field + ".set." + key, e);
       cs.set.emplace_back(key, value);
+      all.push_back(key + "=" + value);
     }
+    if (const std::string e = check_system_setting(all); !e.empty()) r.fail(r.mark_of(field + ".set"), field + ".set", e);
     for (const auto& [key, value] : c.profile) {
       if (const std::string e = check_profile_setting(key, value); !e.empty())
         r.fail(r.mark_of(field + ".profile." + key), field + ".profile." + key, e);

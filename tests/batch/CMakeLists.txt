@@ -37,6 +37,11 @@ add_test(NAME batch.population_guard
                  ${CMAKE_CURRENT_BINARY_DIR}/population_guard)
 set_tests_properties(batch.population_guard PROPERTIES LABELS "batch;population" TIMEOUT ${timeout_7200})
 # The design experiments' copies of the fitted population equal scenarios/studies/paper_population.yaml.
+# The guard can fail: hand-made folders give exit 0, 1 (drifted mean, another top error) and 2.
+add_test(NAME batch.population_guard_fails
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/heldout_guard_fixtures.py ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/population_guard_fixtures)
+set_tests_properties(batch.population_guard_fails PROPERTIES LABELS batch TIMEOUT ${timeout_120})
 add_test(NAME batch.population_copies
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_population_copies.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(batch.population_copies PROPERTIES LABELS batch TIMEOUT ${timeout_120})

@@ -108,6 +108,19 @@ TEST(StudyFile, ErrorsNameFileLineAndColumn) {
   s = load_study_file(f.string());
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("no participant 3"), std::string::npos) << s.error().message;
+  // An interface mapping is wrong as a whole: each key is valid alone, the two together are not.
+  f = write_study(d, "participants: 2\nbase_seed: 1\npopulation: {profiles: [expert]}\nconditions:\n  - name: g\n"
+                     "    set: {system.interface.gripper: tap_twice, system.interface.branch: tap_twice}\n");
+  s = load_study_file(f.string());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("conditions[0].set: "), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("tap_twice already gives the gripper command"), std::string::npos) << s.error().message;
+  f = write_study(d, "participants: 2\nbase_seed: 1\npopulation: {profiles: [expert]}\nconditions:\n  - name: g\n"
+                     "    set: {system.interface.object: nod}\n");
+  s = load_study_file(f.string());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("conditions[0].set.system.interface.object"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("unknown gesture \"nod\""), std::string::npos) << s.error().message;
 }
 
 TEST(StudyFile, ShippedStudiesLoad) {

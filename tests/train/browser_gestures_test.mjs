@@ -2,7 +2,7 @@
 // VARIABLE by gesture; docs/gestures.md "Gestures in place of buttons"): the keypad has only the
 // buttons still in use, the reminders show the four gestures, the tutorial's VARIABLE step says
 // how to wiggle; a trainee taps twice (branch), wiggles (variable) and nods (point) through the
-// page and the programmer answers each as its command. Every message is checked against the
+// page and the programmer recognizes each as its gesture and answers the first two with their command. Every message is checked against the
 // schema. Same arguments as browser_view_test.mjs.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -87,10 +87,11 @@ try {
   await sleep(1500);
   n = await fbCount();
   await page.keyboard.down('r');
-  await sleep(700);
+  await sleep(1000);
   await page.keyboard.up('r');
   got = await waitFor(n, ['gesture:point']);
-  check(got.includes('gesture:point'), `R held then let go is a point (${got.join(' ')})`);
+  const heard = await E(n => window.ersa.feedback.slice(n).filter(f => f.code === 'point').map(f => f.message), n);
+  check(heard.includes('gesture: point'), `R held then let go is a point, recognized (${heard.join(' | ')})`);
   await page.mouse.up();
   await page.screenshot({ path: path.join(work, 'gesture_interface.png') });
 } catch (e) {
