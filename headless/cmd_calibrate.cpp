@@ -15,13 +15,15 @@ void add_calibrate(CLI::App& root, Command& cmd) {
       "the base study at design points of the free parameters (the same people at every point), fits a\n"
       "response surface to the targets (mean PAC-U-style level, hint share, error ranking, finishing),\n"
       "evaluates the fitted point once more and writes the fitted population as a study file, plus\n"
-      "DIR/fit_report.md and DIR/fit.json. Rerunning the same command continues. Format:\n"
+      "DIR/fit_report.md and DIR/fit.json, all under DIR. Rerunning the same command continues. Format:\n"
       "docs/formats/calibration.md; method and the shipped fit: docs/study.md.");
   auto opt = std::make_shared<batch::CalibrationOptions>();
   app->add_option("calibration", opt->file, "calibration file (YAML), e.g. scenarios/calibration/paper.yaml")->required();
   app->add_option("-o,--out", opt->out_dir, "work directory: the points' studies, fit.json, fit_report.md (reused to continue)")->required();
   app->add_option("-j,--jobs", opt->jobs, "participants run at the same time")->check(CLI::Range(1, 4096));
-  app->add_option("--population", opt->population, "write the fitted population here instead of the file's output.population");
+  app->add_option("--population", opt->population,
+                  "write the fitted population here (default: DIR/ under output.population's file name; naming the shipped file "
+                  "replaces it, deliberately: rerunning the same command runs nothing again)");
   cmd.app = app;
   cmd.run = [=]() {
     batch::CalibrationOptions o = *opt;

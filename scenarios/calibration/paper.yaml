@@ -1,6 +1,7 @@
 # Calibration of the simulated participants to the paper's user study (Sauer & Henrich; seven
 # participants, October 2020): `ersa calibrate scenarios/calibration/paper.yaml --out out/calib --jobs 2`
-# writes scenarios/studies/paper_population.yaml and out/calib/fit_report.md (docs/study.md
+# writes out/calib/paper_population.yaml and out/calib/fit_report.md (the same command with
+# --population scenarios/studies/paper_population.yaml ships the fit; docs/study.md
 # "Calibration"). Format: docs/formats/calibration.md.
 version: 1
 name: paper

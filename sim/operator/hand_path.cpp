@@ -162,10 +162,20 @@ HandTarget HandPath::eval(const Segment& s, double t) const {
       break;
     }
     case Kind::Pins: {
-      // Each excursion a raised cosine in time (from rest, the same for each): out and back, at once
-      // into the next.
+      // Each excursion a half sine in time, the same for each. From rest and back to rest it is
+      // sin^2 (smooth); between two excursions the hand bounces: it swings a quarter of the depth
+      // past the start and straight into the next excursion, so the arm (which lags the hand)
+      // comes back to the start without stopping there. A person tapping twice does not rest
+      // between the taps; sin^2 there would make the arm dwell at the start long enough to end
+      // the motion after the first, and a bounce that only reaches the start leaves the arm short
+      // of it.
+      constexpr double kBounce = 0.25;
       const double u = T > 0 ? tau / T : 1.0;
-      const double e = 0.5 * (1.0 - std::cos(2.0 * M_PI * s.count * u));
+      const double x = std::clamp(u, 0.0, 1.0) * s.count;
+      const int k = std::min(static_cast<int>(x), s.count - 1);
+      const double v = x - k, sv = std::sin(M_PI * v);
+      const bool outer = (k == 0 && v < 0.5) || (k == s.count - 1 && v >= 0.5);
+      const double e = outer ? sv * sv : (1.0 + kBounce) * sv - kBounce;
       h.p_world_tcp = s.start.p_world_tcp + e * (Eigen::Vector3d(0, 0, -s.a) + s.lateral);
       break;
     }

@@ -8,8 +8,10 @@
 
 namespace ersa::op {
 namespace {
+// A gesture annotation: the intent is a gesture's name (the paper's five and the interface gestures).
 bool is_gesture_intent(const std::string& s) {
-  return s == "pin_down" || s == "pin_up" || s == "twist_cw" || s == "twist_ccw" || s == "circle";
+  const auto k = gesture_kind_from_string(s);
+  return k && *k != GestureKind::Guiding;
 }
 bool overlaps(const GestureEvent& e, const session::Annotation& a) { return !(e.t_end < a.t_start - 0.1 || e.t_start > a.t_end + 0.3); }
 }  // namespace
@@ -23,7 +25,21 @@ GestureAudit audit_gestures(const session::SessionLog& log, const robot::RobotMo
     for (auto& e : ev)
       if (e.verdict == SegmentVerdict::Gesture) gestures.push_back(std::move(e));
   };
+  // The live session restarts its recognizer after each command that moved the robot by itself
+  // (ProgrammingSession::after_command): so does the audit, at the times those were heard.
+  std::vector<double> resets;
+  for (const auto& e : log.events) {
+    if (e.kind != "feedback") continue;
+    const std::string fb = e.data.value("feedback", ""), code = e.data.value("code", "");
+    if (fb == "run" || (fb == "applied" && (code == "restore" || code == "gripper" || code == "undo" || code == "run")))
+      resets.push_back(e.t);
+  }
+  std::sort(resets.begin(), resets.end());
+  std::size_t next_reset = 0;
   for (const auto& s : log.samples) {
+    bool reset = false;
+    while (next_reset < resets.size() && resets[next_reset] < s.t) reset = true, ++next_reset;
+    if (reset) recognizer.reset();
     robot::Vector7d q;
     for (int i = 0; i < 7; ++i) q[i] = s.q[i];
     keep(recognizer.push(MotionSample{s.t, X_world_base * robot::X_base_tcp(model, data, q), s.q[6]}));

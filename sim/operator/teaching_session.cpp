@@ -181,6 +181,10 @@ void TeachingSession::guide_back_to(const Eigen::Vector3d& p_goal, double yaw) {
 
 void TeachingSession::gesture(GestureKind kind, const Eigen::Vector3d& circle_center, bool botch, const std::string& label, bool confuse) {
   HandPath path = new_path();
+  // A gesture in place of a button often follows a command that moved the robot by itself (a
+  // restore, then GRIPPER): the participant waits until the arm is still in the hand first, as the
+  // recognizer needs a standstill before a gesture (a button needs none).
+  if (is_interface_gesture(kind)) path.hold(pause());
   PerformedGesture g = append_gesture(path, kind, prof_.gestures, rng_, circle_center, botch, gesture_limits_, confuse);
   path.hold(pause());
   run(path);

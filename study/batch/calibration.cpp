@@ -385,7 +385,10 @@ int run_calibration(const CalibrationOptions& opt) {
     return 2;
   }
   CalibrationFile& f = spec->file;
-  if (!opt.population.empty()) spec->population = fs::absolute(opt.population).string();
+  // Everything goes under --out: the shipped population (output.population) is only named.
+  const std::string shipped = spec->population;
+  spec->population = opt.population.empty() ? (fs::absolute(opt.out_dir) / fs::path(shipped).filename()).string()
+                                            : fs::absolute(opt.population).string();
   auto base = load_study_file(spec->study);
   if (!base) {
     std::cerr << "ersa calibrate: " << base.error().message << "\n";
@@ -628,6 +631,9 @@ int run_calibration(const CalibrationOptions& opt) {
   for (int i = 0; i < d; ++i) std::cout << " " << f.parameters[i].key << "=" << fields::format_plain(fitted[i]);
   std::cout << "; " << met << "/" << rows.size() << " targets met" << (check ? " at the check point" : " (predicted)") << "; population "
             << spec->population << "; report " << (out / "fit_report.md").string() << "\n";
+  if (fs::absolute(spec->population).lexically_normal() != fs::path(shipped).lexically_normal())
+    // Rerunning continues (nothing is run again) and writes the file there, its paths relative to it.
+    std::cout << "ersa calibrate: to make it the shipped population, rerun with --population " << shipped << "\n";
   return 0;
 }
 

@@ -123,7 +123,7 @@ struct CalibrationOutput {
   std::uint64_t base_seed = 2;  // must differ from design.seed: the population file is a held-out check
   template <class V>
   void describe(V& v) {
-    v("population", population, {.required = true, .doc = "where the fitted population is written, as a study file (relative to this file; --population overrides)"});
+    v("population", population, {.required = true, .doc = "the population file this fit is for (relative to this file): the fit is written to OUT/ under its file name (--population: elsewhere); replacing this file is a separate, deliberate step"});
     v("name", name, {.doc = "its study name (default: the file's stem)"});
     v("participants", participants, {.min = 1, .max = 1000000, .doc = "its participants"});
     v("base_seed", base_seed, {.doc = "its base seed; different from design.seed, so running it is a held-out check"});
@@ -157,7 +157,7 @@ struct CalibrationSpec {
   std::string path;           // the calibration file as given
   std::string dir;            // its directory (absolute)
   std::string study;          // base study, absolute
-  std::string population;     // output population, absolute
+  std::string population;     // output.population, absolute: the file this fit would replace
 };
 
 // Loads and checks a calibration file; errors name file:line:column and the field.
@@ -184,7 +184,10 @@ std::array<double, 3> mean_of_n_quantiles(const std::vector<int>& levels, int n,
 struct CalibrationOptions {
   std::string file;
   std::string out_dir;
-  std::string population;  // overrides output.population
+  // Where the fitted population is written. Empty: OUT/<output.population's file name>; the
+  // calibration never writes outside --out unless told so here (the shipped file is replaced
+  // deliberately: the same command again with --population naming it, which runs nothing).
+  std::string population;
   int jobs = 1;
   std::string exe;
   std::string version;

@@ -7,41 +7,35 @@ ersa_test_seconds(timeout_7200 7200)
 add_executable(batch_test batch_test.cpp calibration_test.cpp batch_support.cpp)
 target_link_libraries(batch_test PRIVATE ersa_batch GTest::gtest_main)
 gtest_discover_tests(batch_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS batch TIMEOUT ${timeout_120})
-# Limited by CPU time, not wall time (on a busy machine it needs more than 900 s wall):
-# ERSA_STUDY_ACCEPTANCE_CPU_S of CPU for the whole process tree (measured: docs/reliability.md);
-# the wall TIMEOUT is only a far guard against a hang that sleeps.
-set(ERSA_STUDY_ACCEPTANCE_CPU_S 2400 CACHE STRING "CPU-time budget (s) of batch.study_acceptance")
-ersa_test_seconds(study_acceptance_cpu_s ${ERSA_STUDY_ACCEPTANCE_CPU_S})
-add_test(NAME batch.study_acceptance
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${study_acceptance_cpu_s} --
-                 ${CMAKE_CURRENT_SOURCE_DIR}/study_acceptance.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/acceptance)
-set_tests_properties(batch.study_acceptance PROPERTIES LABELS batch TIMEOUT ${timeout_7200})
-# ersa calibrate end to end on a tiny budget with the real participant (6 sessions); CPU-limited.
-set(ERSA_CALIBRATE_TINY_CPU_S 1500 CACHE STRING "CPU-time budget (s) of batch.calibrate_tiny")
-ersa_test_seconds(calibrate_tiny_cpu_s ${ERSA_CALIBRATE_TINY_CPU_S})
-add_test(NAME batch.calibrate_tiny
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${calibrate_tiny_cpu_s} --
-                 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_tiny.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/calibrate_tiny)
-set_tests_properties(batch.calibrate_tiny PROPERTIES LABELS batch TIMEOUT ${timeout_3600})
+# Tests limited by the CPU time of their whole process tree (tests/support/cpu_budget.py), not by
+# wall time: on a busy machine they need far more wall time than CPU. The budget is a cache
+# variable (a slower machine raises it; a changed default needs a fresh configure); the wall
+# TIMEOUT is only a far guard against a hang that sleeps. SCRIPT gets ersa, the source and WORK.
+function(ersa_cpu_budget_test name budget_var budget_s doc script work labels timeout)
+  set(${budget_var} ${budget_s} CACHE STRING "${doc}")
+  ersa_test_seconds(cpu_s ${${budget_var}})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${cpu_s} --
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${work})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+endfunction()
+# A whole study with the real participant (measured: docs/reliability.md).
+ersa_cpu_budget_test(batch.study_acceptance ERSA_STUDY_ACCEPTANCE_CPU_S 2400 "CPU-time budget (s) of batch.study_acceptance"
+                     study_acceptance.sh acceptance batch ${timeout_7200})
+# ersa calibrate end to end on a tiny budget with the real participant (6 sessions).
+ersa_cpu_budget_test(batch.calibrate_tiny ERSA_CALIBRATE_TINY_CPU_S 1500 "CPU-time budget (s) of batch.calibrate_tiny"
+                     calibrate_tiny.sh calibrate_tiny batch ${timeout_3600})
 # The drift guard of the shipped population: 60 new people of paper_population.yaml with the real
 # cell; fails when their mean level leaves 2.43 +- 0.35 or forgot_save stops being the most
-# frequent programming error (docs/study.md "When the population drifts"). CPU-limited (measured
-# 509 s of CPU).
-set(ERSA_POPULATION_GUARD_CPU_S 2400 CACHE STRING "CPU-time budget (s) of batch.population_guard")
-ersa_test_seconds(population_guard_cpu_s ${ERSA_POPULATION_GUARD_CPU_S})
-add_test(NAME batch.population_guard
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/support/cpu_budget.py ${population_guard_cpu_s} --
-                 ${CMAKE_CURRENT_SOURCE_DIR}/population_guard.sh $<TARGET_FILE:ersa> ${CMAKE_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/population_guard)
-set_tests_properties(batch.population_guard PROPERTIES LABELS "batch;population" TIMEOUT ${timeout_7200})
-# The design experiments' copies of the fitted population equal scenarios/studies/paper_population.yaml.
+# frequent programming error (docs/study.md "When the population drifts"; measured 509 s of CPU).
+ersa_cpu_budget_test(batch.population_guard ERSA_POPULATION_GUARD_CPU_S 2400 "CPU-time budget (s) of batch.population_guard"
+                     population_guard.sh population_guard "batch;population" ${timeout_7200})
 # The guard can fail: hand-made folders give exit 0, 1 (drifted mean, another top error) and 2.
 add_test(NAME batch.population_guard_fails
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/heldout_guard_fixtures.py ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/population_guard_fixtures)
 set_tests_properties(batch.population_guard_fails PROPERTIES LABELS batch TIMEOUT ${timeout_120})
+# The design experiments' copies of the fitted population equal scenarios/studies/paper_population.yaml.
 add_test(NAME batch.population_copies
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_population_copies.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(batch.population_copies PROPERTIES LABELS batch TIMEOUT ${timeout_120})

@@ -48,7 +48,11 @@ print(f"calibration: {len(ids)} points, {questions} questions asked; fitted",
       {p["key"]: p["fitted"] for p in fit["parameters"]})
 PY
 # The population file loads as a study (paths relative to where it was written).
-"$ersa" study "$work/pop/tiny_population.yaml" --check > "$work/pop.resolved" || fail "the fitted population does not load as a study"
+# Written under --out; the file output.population names (the shipped one, in a real calibration) is not touched.
+[ ! -e "$work/pop/tiny_population.yaml" ] || fail "the calibration wrote outside --out (output.population)"
+grep -q "^ersa calibrate: to make it the shipped population, rerun with --population $work/pop/tiny_population.yaml" "$work/stdout" \
+  || { cat "$work/stdout"; fail "no hint how to ship the fit"; }
+"$ersa" study "$work/out/tiny_population.yaml" --check > "$work/pop.resolved" || fail "the fitted population does not load as a study"
 grep -q "participants: 200" "$work/pop.resolved" || fail "population size"
 grep -q "recovery.ask_probability" "$work/pop.resolved" || fail "fitted parameter missing in the population"
 echo "calibrate_tiny: ok"

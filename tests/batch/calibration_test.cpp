@@ -73,7 +73,9 @@ TEST(Calibration, StandInFitFindsTheTargetLevelAndWritesALoadableStudy) {
   const auto p2 = nlohmann::json::parse(read_file(d / "out" / "points" / "r2p2" / "participants" / "p0003" / "participant.json"));
   EXPECT_EQ(p1["seed"], p2["seed"]);
   // The fitted population is a study with the output's size and seed and the fitted values.
-  auto pop = load_study_file((d / "pop" / "fitted.yaml").string());
+  // Written under --out, never where output.population points (the file a fit is for).
+  EXPECT_FALSE(fs::exists(d / "pop" / "fitted.yaml"));
+  auto pop = load_study_file((d / "out" / "fitted.yaml").string());
   ASSERT_TRUE(pop) << pop.error().message;
   EXPECT_EQ(pop->participants, 50);
   EXPECT_EQ(pop->base_seed, 12u);

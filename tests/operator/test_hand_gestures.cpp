@@ -140,7 +140,8 @@ TEST(PhysicalGestures, AShortRestAfterTheGestureSuffices) {
 }
 
 // The interface gestures (point, lift twice, tap twice, wiggle) made through the hand, with all
-// nine gestures on: each recognized as what was meant, and the paper's five no worse for it.
+// nine gestures on (typical and novice styles, 90 gestures): each recognized as what was meant,
+// and the paper's five no worse for it.
 TEST(PhysicalGestures, InterfaceGesturesRecognizedFromTheWorldsJointStates) {
   const std::vector<GestureKind> all = {GestureKind::PinDown, GestureKind::PinUp, GestureKind::TwistCw, GestureKind::TwistCcw,
                                         GestureKind::Circle, GestureKind::Point, GestureKind::LiftTwice, GestureKind::TapTwice,
@@ -148,6 +149,11 @@ TEST(PhysicalGestures, InterfaceGesturesRecognizedFromTheWorldsJointStates) {
   Tally tally;
   GestureStyle typical;
   for (std::uint64_t seed = 21; seed <= 23; ++seed) gesture_session(seed, typical, 18, tally, {0.7, 1.1}, all, GestureSet::all());
+  GestureStyle novice = typical;  // as the paper gestures' test: wider spreads, sloppier
+  novice.amplitude_spread = 0.25;
+  novice.timing_spread = 0.25;
+  novice.sloppiness = 1.5;
+  for (std::uint64_t seed = 24; seed <= 25; ++seed) gesture_session(seed, novice, 18, tally, {0.7, 1.1}, all, GestureSet::all());
   for (const auto& [k, v] : tally.confusion) std::printf("%-22s %d\n", k.c_str(), v);
   const double acc = double(tally.correct) / tally.intended;
   std::printf("physical gestures, all nine on: %d/%d correct (%.1f %%), %d false\n", tally.correct, tally.intended, 100 * acc,

@@ -6,12 +6,15 @@
 #include "ersa_source_dir.hpp"
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "shipped_inputs.hpp"
 
 #include "ersa/program_json.hpp"
 #include "operator/plan.hpp"
 #include "operator/profile.hpp"
 #include "operator/program_compare.hpp"
+#include "operator/session_audit.hpp"
 #include "operator/virtual_operator.hpp"
 #include "study/cell_run.hpp"
 #include "study/cell_views.hpp"
@@ -30,10 +33,11 @@ Interface gesture_interface() {
   return Interface::make(c).value();
 }
 
-TeachResult teach_with(const Profile& prof, const Interface& in, std::uint64_t seed) {
+TeachResult teach_with(const Profile& prof, const Interface& in, std::uint64_t seed, const std::string& out_dir = {}) {
   TeachOptions opt;
   opt.seed = seed;
   opt.keyframes = false;
+  opt.out_dir = out_dir;
   opt.settings.session.interface = in;
   auto r = teach(test::study_scenario(), test::shipped_plan(), prof, opt);
   if (!r) throw std::runtime_error(r.error().message);
@@ -55,8 +59,23 @@ int button_presses(const TeachResult& r) {
 TEST(InterfaceTeach, AnExpertWithGesturesForTheButtonsTeachesTheReferenceAndScoresEight) {
   auto reference = load_program_file(kRoot + "/scenarios/programs/dip_or_place.json");
   ASSERT_TRUE(reference) << reference.error().message;
-  const TeachResult r = teach_with(test::shipped_profile("expert"), gesture_interface(), 1);
+  const std::string dir = ::testing::TempDir() + "interface_expert";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const TeachResult r = teach_with(test::shipped_profile("expert"), gesture_interface(), 1, dir);
   EXPECT_TRUE(r.stats.finished) << notes_of(r);
+  // The logged session audited with the interface's gestures (teach.json's "gestures"): every
+  // gesture the expert meant, the interface ones included, recognized as meant, none extra.
+  auto log = session::read_session_file(dir + "/session.jsonl");
+  ASSERT_TRUE(log) << log.error().message;
+  const GestureAudit audit = audit_gestures(*log, robot::RobotModel::load(robot::default_robot_urdf_path()),
+                                            X_world_base(test::study_scenario()), RecognizerConfig{}, gesture_interface().gestures());
+  std::string confusion;
+  for (const auto& [k, n] : audit.confusion) confusion += k + " " + std::to_string(n) + "; ";
+  EXPECT_GE(audit.intended, 30) << confusion;
+  EXPECT_EQ(audit.recognized, audit.intended) << confusion;
+  EXPECT_EQ(audit.false_gestures, 0);
+  EXPECT_GE(audit.confusion.count("tap_twice->tap_twice"), 1u);
   EXPECT_EQ(button_presses(r), 0) << "no button of a command the interface gives by gesture was pressed";
   // The keypad was used only for what stays a button (UNDO, RUN, LOOP): the expert's final RUN.
   EXPECT_LE(r.stats.buttons, 2) << notes_of(r);
