@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
 
   std::printf("\nAccuracy against tremor level (x nominal 0.1-0.3 mm RMS, 8-12 Hz)\n%-8s", "tremor");
   for (GestureKind k : kClasses)
-    if (k == GestureKind::Guiding || g_gestures.has(k)) std::printf("%10s", std::string(ersa::to_string(k)).c_str());
+    if (k == GestureKind::Guiding || g_gestures.has(k)) std::printf("%11s", std::string(ersa::to_string(k)).c_str());
   std::printf("\n");
   for (double scale : {0.0, 1.0, 2.0, 4.0, 8.0}) {
     const Result r = scale == 1.0 ? nominal : run_trials(per_class / 2, scale, rate, seed + 100);
@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
       if (kClasses[i] != GestureKind::Guiding && !g_gestures.has(kClasses[i])) continue;
       int total = 0;
       for (int j = 0; j < kN; ++j) total += r.confusion[i][j];
-      std::printf("%9.1f%%", 100.0 * r.confusion[i][i] / std::max(total, 1));
+      std::printf("%10.1f%%", 100.0 * r.confusion[i][i] / std::max(total, 1));
     }
     std::printf("\n");
   }
