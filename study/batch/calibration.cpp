@@ -305,7 +305,7 @@ std::string fmt(double v, int prec = 3) {
 nlohmann::json stats_json(const PointStats& s) {
   return {{"participants", s.participants}, {"mean_level", s.mean_level}, {"hint_share", s.hint_share},
           {"finished_share", s.finished_share}, {"errors_per_participant", s.errors_per_participant},
-          {"medians", s.medians}, {"levels", s.levels}};
+          {"medians", s.medians}, {"levels", s.levels}, {"standard_errors", s.standard_errors}};
 }
 
 bool write_text(const fs::path& p, const std::string& text) {
@@ -349,11 +349,35 @@ PointStats point_stats(const std::vector<ParticipantRow>& rows) {
     med["repairs"].push_back(r.repairs.value_or(0));
   }
   if (s.participants == 0) return s;
-  s.mean_level /= s.participants;
-  s.hint_share = double(with_hint) / s.participants;
-  s.finished_share = double(finished) / s.participants;
-  for (const auto& [k, n] : errors) s.errors_per_participant[k] = n / s.participants;
+  const double n = s.participants;
+  s.mean_level /= n;
+  s.hint_share = double(with_hint) / n;
+  s.finished_share = double(finished) / n;
+  for (const auto& [k, c] : errors) s.errors_per_participant[k] = c / n;
   for (const auto& [k, v] : med) s.medians[k] = median_of(v);
+  // Standard errors: sample sd / sqrt(n) of the per-participant values (a share's is
+  // sqrt(p (1 - p) / n)); 0 for a single participant.
+  auto se_of = [&](const std::vector<double>& v) {
+    if (v.size() < 2) return 0.0;
+    double m = 0, ss = 0;
+    for (double x : v) m += x;
+    m /= v.size();
+    for (double x : v) ss += (x - m) * (x - m);
+    return std::sqrt(ss / (v.size() - 1) / v.size());
+  };
+  std::vector<double> lv(s.levels.begin(), s.levels.end());
+  s.standard_errors["mean_level"] = se_of(lv);
+  s.standard_errors["hint_share"] = std::sqrt(s.hint_share * (1 - s.hint_share) / n);
+  s.standard_errors["finished_share"] = std::sqrt(s.finished_share * (1 - s.finished_share) / n);
+  for (const auto& [k, total] : errors) {
+    std::vector<double> per;
+    for (const auto& r : rows) {
+      if (r.status != "ok" || !r.pacu_level) continue;
+      const auto it = r.errors.find(k);
+      per.push_back(it == r.errors.end() ? 0.0 : it->second);
+    }
+    s.standard_errors["errors." + k] = se_of(per);
+  }
   return s;
 }
 
@@ -531,6 +555,15 @@ int run_calibration(const CalibrationOptions& opt) {
     const auto m = stat_values(check->stats, types);
     return m.count(k) ? m.at(k) : 0.0;
   };
+  // " +- se" of a statistic at the check point (its Monte Carlo error: another sample of as many
+  // people may put it that far away); nothing for a prediction.
+  const auto se = [&](const std::string& k, int prec) {
+    if (!check || !check->stats.standard_errors.count(k)) return std::string();
+    return " +- " + fmt(check->stats.standard_errors.at(k), prec);
+  };
+  const auto se_value = [&](const std::string& k) {
+    return check && check->stats.standard_errors.count(k) ? check->stats.standard_errors.at(k) : 0.0;
+  };
   struct TargetRow {
     std::string name, wanted, got, source;
     bool met;
@@ -541,11 +574,11 @@ int run_calibration(const CalibrationOptions& opt) {
   if (check) q = mean_of_n_quantiles(check->stats.levels, t.mean_level.n, f.design.seed ^ 0x6d65616e6f666eull);
   const bool central = check && q[0] <= t.mean_level.value && t.mean_level.value <= q[2];
   rows.push_back({"mean level (mean of " + std::to_string(t.mean_level.n) + " in its central 50 %)", fmt(t.mean_level.value, 2),
-                  check ? fmt(measured("mean_level"), 2) + " (mean of " + std::to_string(t.mean_level.n) + ": quartiles " + fmt(q[0], 2) + "-" + fmt(q[2], 2) + ")"
+                  check ? fmt(measured("mean_level"), 2) + se("mean_level", 2) + " (mean of " + std::to_string(t.mean_level.n) + ": quartiles " + fmt(q[0], 2) + "-" + fmt(q[2], 2) + ")"
                         : fmt(predicted("mean_level"), 2) + " (predicted)",
                   t.mean_level.source, check ? central : std::abs(predicted("mean_level") - t.mean_level.value) <= t.mean_level.tolerance});
   if (t.hint_share)
-    rows.push_back({"share with >= 1 hint", ">= " + fmt(t.hint_share->min, 2), fmt(measured("hint_share"), 2), t.hint_share->source,
+    rows.push_back({"share with >= 1 hint", ">= " + fmt(t.hint_share->min, 2), fmt(measured("hint_share"), 2) + se("hint_share", 2), t.hint_share->source,
                     measured("hint_share") >= t.hint_share->min});
   if (t.error_ranking) {
     std::string order, got;
@@ -565,11 +598,18 @@ int run_calibration(const CalibrationOptions& opt) {
     std::vector<std::pair<double, std::string>> by;
     for (const auto& x : t.error_ranking->among) by.push_back({-measured("errors." + x), x});
     std::sort(by.begin(), by.end());
-    for (std::size_t i = 0; i < by.size(); ++i) got += (i ? ", " : "") + by[i].second + " " + fmt(-by[i].first, 2);
+    for (std::size_t i = 0; i < by.size(); ++i) got += (i ? ", " : "") + by[i].second + " " + fmt(-by[i].first, 2) + se("errors." + by[i].second, 2);
+    // Whether the sample ranks them for a reason: the first two orders' difference in units of its
+    // standard error (independent-sample bound; the same people make it smaller).
+    if (check && o.size() >= 2) {
+      const double diff = measured("errors." + o[0]) - measured("errors." + o[1]);
+      const double sd = std::hypot(se_value("errors." + o[0]), se_value("errors." + o[1]));
+      got += "; " + o[0] + " - " + o[1] + " = " + fmt(diff, 2) + (sd > 0 ? " (" + fmt(diff / sd, 1) + " standard errors)" : "");
+    }
     rows.push_back({"error ranking (per participant)", order, got, t.error_ranking->source, ok});
   }
   if (t.finished)
-    rows.push_back({"share finished (outcome completed)", ">= " + fmt(t.finished->min, 2), fmt(measured("finished_share"), 2), t.finished->source,
+    rows.push_back({"share finished (outcome completed)", ">= " + fmt(t.finished->min, 2), fmt(measured("finished_share"), 2) + se("finished_share", 2), t.finished->source,
                     measured("finished_share") >= t.finished->min});
   j["targets"] = nlohmann::json::array();
   for (const auto& r : rows) j["targets"].push_back({{"target", r.name}, {"wanted", r.wanted}, {"got", r.got}, {"source", r.source}, {"met", r.met}});

@@ -173,6 +173,9 @@ struct PointStats {
   std::map<std::string, double> errors_per_participant;
   std::map<std::string, double> medians;  // teach_time_s, hints, undos, repairs
   std::vector<int> levels;
+  // Monte Carlo standard error of each statistic over the point's participants (mean_level,
+  // hint_share, finished_share, errors.TYPE): how far another sample of as many people may put it.
+  std::map<std::string, double> standard_errors;
 };
 PointStats point_stats(const std::vector<ParticipantRow>& rows);
 

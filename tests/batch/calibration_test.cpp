@@ -1,6 +1,8 @@
 // ersa calibrate (study/batch/calibration.hpp) with the stand-in participant (fake_ersa.py), whose
 // hints follow the profile's question rate: the fit must find the rate that gives the target level.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <unistd.h>
 
 #include <filesystem>
@@ -68,6 +70,25 @@ TEST(Calibration, StandInFitFindsTheTargetLevelAndWritesALoadableStudy) {
   EXPECT_GT(ask, 0.08);
   EXPECT_LT(ask, 0.3);
   EXPECT_NEAR(level, 2.43, 0.35) << "ask " << ask;
+  // Each statistic's Monte Carlo error at the check point: the mean level's is sd / sqrt(n) of the
+  // check's own levels (computed here from them), a share's sqrt(p (1 - p) / n).
+  {
+    const auto& st = fit["check"]["stats"];
+    const auto levels = st["levels"].get<std::vector<int>>();
+    ASSERT_GE(levels.size(), 2u);
+    double m = 0, ss = 0;
+    for (int v : levels) m += v;
+    m /= levels.size();
+    for (int v : levels) ss += (v - m) * (v - m);
+    const double n = double(levels.size());
+    EXPECT_NEAR(st["standard_errors"]["mean_level"].get<double>(), std::sqrt(ss / (n - 1) / n), 1e-12);
+    const double p = st["hint_share"].get<double>();
+    EXPECT_NEAR(st["standard_errors"]["hint_share"].get<double>(), std::sqrt(p * (1 - p) / n), 1e-12);
+    bool shown = false;
+    for (const auto& t : fit["targets"])
+      if (t["target"].get<std::string>().rfind("mean level", 0) == 0) shown = t["got"].get<std::string>().find(" +- ") != std::string::npos;
+    EXPECT_TRUE(shown) << fit["targets"].dump();
+  }
   // Every point ran the same people (common random numbers): the same seeds at every point.
   const auto p1 = nlohmann::json::parse(read_file(d / "out" / "points" / "r1p1" / "participants" / "p0003" / "participant.json"));
   const auto p2 = nlohmann::json::parse(read_file(d / "out" / "points" / "r2p2" / "participants" / "p0003" / "participant.json"));
