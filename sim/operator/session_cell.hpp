@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cell/cell_perception.hpp"
+#include "ersa/session_log.hpp"
 #include "operator/live_port.hpp"
 #include "operator/programming_session.hpp"
 #include "operator/session_settings.hpp"
@@ -34,5 +35,12 @@ struct SessionCell {
   std::unique_ptr<LivePort> live;
   std::unique_ptr<ProgrammingSession> session;
 };
+
+// DIR/session.jsonl opened with its header (DIR created): the session log of a teach session
+// (`source` simulated) and of a training session (trainee). `extra`: more header fields. Throws
+// std::runtime_error naming the file when it cannot be written.
+std::unique_ptr<session::SessionWriter> open_session_log(const std::string& dir, double rate_hz, const std::string& scenario,
+                                                          std::uint64_t seed, const std::string& source,
+                                                          const nlohmann::json& extra = nlohmann::json::object());
 
 }  // namespace ersa::op

@@ -22,16 +22,7 @@ TeachingSession::TeachingSession(const task::Scenario& scenario, const Plan& pla
   gesture_limits_ = gesture_limits(opt.settings.session.recognizer);
   driver_ = std::make_unique<GuidingDriver>(*cell_.world, hand_, 1.0 / opt.sample_rate_hz);
   if (!opt.out_dir.empty()) {
-    std::filesystem::create_directories(opt.out_dir);
-    session::Header h;
-    h.rate_hz = opt.sample_rate_hz;
-    h.scenario = opt.scenario_name;
-    h.seed = opt.seed;
-    h.source = "simulated";
-    h.extra = {{"profile", prof_.name}};
-    auto wr = session::SessionWriter::open(opt.out_dir + "/session.jsonl", h);
-    if (!wr) throw std::runtime_error(wr.error().message);
-    writer_ = std::make_unique<session::SessionWriter>(std::move(*wr));
+    writer_ = open_session_log(opt.out_dir, opt.sample_rate_hz, opt.scenario_name, opt.seed, "simulated", {{"profile", prof_.name}});
     if (opt.keyframes) std::filesystem::create_directories(opt.out_dir + "/keyframes");
     if (opt.motion_rate_hz > 0) {
       motion_ = std::make_unique<cell::MotionRecorder>(opt.out_dir + "/motion.jsonl", *cell_.world, opt.motion_rate_hz);

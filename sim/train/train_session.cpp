@@ -80,15 +80,7 @@ TrainSession::TrainSession(const task::Scenario& scenario, TrainConfig config, c
   scene_ = std::make_unique<cell::WorldScene>(*cell_.world);
 
   if (!cfg_.out_dir.empty()) {
-    std::filesystem::create_directories(cfg_.out_dir);
-    session::Header h;
-    h.rate_hz = cfg_.sample_rate_hz;
-    h.scenario = cfg_.scenario_name;
-    h.seed = cfg_.seed;
-    h.source = "trainee";
-    auto wr = session::SessionWriter::open(cfg_.out_dir + "/session.jsonl", h);
-    if (!wr) throw std::runtime_error(wr.error().message);
-    writer_ = std::make_unique<session::SessionWriter>(std::move(*wr));
+    writer_ = op::open_session_log(cfg_.out_dir, cfg_.sample_rate_hz, cfg_.scenario_name, cfg_.seed, "trainee");
     feedback_out_.open(cfg_.out_dir + "/feedback.jsonl", std::ios::trunc);
     if (!feedback_out_) throw std::runtime_error(cfg_.out_dir + "/feedback.jsonl: cannot open");
     versions_out_.open(cfg_.out_dir + "/programs.jsonl", std::ios::trunc);
